@@ -1,0 +1,59 @@
+/* libmarschner: evaluating the BCSDF S(omega_i, omega_r). */
+#ifndef MARSCHNER_EVAL_H
+#define MARSCHNER_EVAL_H
+
+#include <stddef.h>
+#include "export.h"
+#include "model.h"
+#include "result.h"
+
+MARSCHNER_EXTERN_C_BEGIN
+
+/* All calls write S = sum_p M_p N_p / cos^2(theta_d) per channel (RGB) into rgb,
+ * and, when `lobes` is not NULL, each lobe's share: lobes[9 * i + 3 * p + c] for
+ * item i, lobe p (enum marschner_lobe) and channel c. S is in 1/sr, radiance out
+ * per irradiance on the fiber's projected width.
+ *
+ * Angles are in the fiber frame (u along the fiber root to tip, v and w across):
+ * theta in [-pi/2, pi/2] from the normal plane towards u, phi any finite value,
+ * from v towards w. omega_i points to the light, omega_r to the eye.
+ *
+ * Every input is checked before anything is computed; on any error nothing is
+ * written. The single-item calls are the batch calls with n = 1 and give
+ * bit-identical results. */
+
+/* Batch over n items; each array has n entries. rgb has 3n doubles, lobes (or
+ * NULL) 9n. n = 0 succeeds and writes nothing. Since 1.0. */
+MARSCHNER_API marschner_result_t marschner_eval_angles_batch(
+    const marschner_model_t *model, size_t n, const double *theta_i, const double *phi_i,
+    const double *theta_r, const double *phi_r, double *rgb, double *lobes);
+
+/* One item. Since 1.0. */
+MARSCHNER_API marschner_result_t marschner_eval_angles(const marschner_model_t *model,
+                                                       double theta_i, double phi_i,
+                                                       double theta_r, double phi_r,
+                                                       double rgb[3], double lobes[9]);
+
+/* Batch from world-space vectors, three doubles an item: wi towards the light, wr
+ * towards the eye, tangent u (root to tip) and v, the frame axis that orients an
+ * elliptical cross section (its major axis). None need be unit length; v need
+ * only not be parallel to u, as its part along u is removed. v may be NULL for a
+ * circular fiber (a = 1), whose S does not depend on it. A direction along the
+ * fiber has azimuth 0. Since 1.0. */
+MARSCHNER_API marschner_result_t marschner_eval_dirs_batch(const marschner_model_t *model,
+                                                           size_t n, const double *wi,
+                                                           const double *wr,
+                                                           const double *tangent,
+                                                           const double *v, double *rgb,
+                                                           double *lobes);
+
+/* One item from vectors; v may be NULL as above. Since 1.0. */
+MARSCHNER_API marschner_result_t marschner_eval_dirs(const marschner_model_t *model,
+                                                     const double wi[3], const double wr[3],
+                                                     const double tangent[3],
+                                                     const double v[3], double rgb[3],
+                                                     double lobes[9]);
+
+MARSCHNER_EXTERN_C_END
+
+#endif /* MARSCHNER_EVAL_H */

@@ -1,0 +1,32 @@
+/* libmarschner: the model object. */
+#ifndef MARSCHNER_MODEL_H
+#define MARSCHNER_MODEL_H
+
+#include "export.h"
+#include "params.h"
+#include "result.h"
+
+MARSCHNER_EXTERN_C_BEGIN
+
+/* An opaque, immutable model: validated parameters plus everything that does not
+ * depend on direction. Once created it is never written, so any number of threads
+ * may evaluate with one model at once. The library keeps no global or per-thread
+ * mutable state. */
+typedef struct marschner_model marschner_model_t;
+
+/* Validates *params (see marschner_params_validate), precomputes, and stores a new
+ * model in *out. On error *out is left untouched. Since 1.0. */
+MARSCHNER_API marschner_result_t marschner_model_create(const marschner_params_t *params,
+                                                        marschner_model_t **out);
+
+/* Frees a model made by marschner_model_create; NULL is a no-op. Since 1.0. */
+MARSCHNER_API void marschner_model_destroy(marschner_model_t *model);
+
+/* Copies the model's parameters into *out, honouring out->size as set by the
+ * caller (at least MARSCHNER_PARAMS_SIZE_1_0). Since 1.0. */
+MARSCHNER_API marschner_result_t marschner_model_get_params(const marschner_model_t *model,
+                                                            marschner_params_t *out);
+
+MARSCHNER_EXTERN_C_END
+
+#endif /* MARSCHNER_MODEL_H */

@@ -1,0 +1,75 @@
+/* libmarschner: the fiber's parameters (Marschner et al. 2003, Table 1). */
+#ifndef MARSCHNER_PARAMS_H
+#define MARSCHNER_PARAMS_H
+
+#include <stddef.h>
+#include "export.h"
+#include "result.h"
+
+MARSCHNER_EXTERN_C_BEGIN
+
+/* Lobe indices, the p of the paper: number of internal chords. */
+enum marschner_lobe {
+    MARSCHNER_LOBE_R = 0,   /* surface reflection */
+    MARSCHNER_LOBE_TT = 1,  /* transmission through the fiber */
+    MARSCHNER_LOBE_TRT = 2, /* one internal reflection */
+    MARSCHNER_LOBE_COUNT = 3
+};
+
+/* Colour channels of every per-channel quantity. */
+enum marschner_channel {
+    MARSCHNER_CHANNEL_R = 0,
+    MARSCHNER_CHANNEL_G = 1,
+    MARSCHNER_CHANNEL_B = 2,
+    MARSCHNER_CHANNEL_COUNT = 3
+};
+
+/* Parameters of one fiber. Angles in radians, lengths in fiber radii.
+ *
+ * The struct begins with its size and only ever grows at its end: a caller sets
+ * `size` to the sizeof it was compiled with (marschner_params_init does), and the
+ * library reads a field only when that size covers it. Fill it with
+ * marschner_params_init, change what you need, and pass it to
+ * marschner_model_create, which validates every field. */
+typedef struct marschner_params {
+    size_t size;                       /* sizeof(marschner_params_t) of the caller */
+    double eta;                        /* index of refraction, 1.55 */
+    double sigma_a[3];                 /* absorption per channel, 1/radius; +inf is opaque */
+    double eccentricity;               /* a: minor over major axis, 1 is circular */
+    double alpha[3];                   /* longitudinal shift per lobe, radians */
+    double beta[3];                    /* longitudinal width (standard deviation) per lobe */
+    double glint_scale;                /* k_G */
+    double glint_width;                /* w_c, azimuthal width of the caustic, radians */
+    double glint_fade;                 /* d_eta', fade range of the caustic merge */
+    double glint_limit;                /* dh_M, caustic intensity limit */
+} marschner_params_t;
+
+/* The size of the 1.0 struct: the smallest size the library accepts. */
+#define MARSCHNER_PARAMS_SIZE_1_0 (offsetof(marschner_params_t, glint_limit) + sizeof(double))
+
+/* Writes the defaults into the first `size` bytes of *params and sets
+ * params->size = size. `size` is sizeof(marschner_params_t) as the caller sees
+ * it (an FFI passes its own sizeof); it must be at least MARSCHNER_PARAMS_SIZE_1_0
+ * and at most what this library knows, else MARSCHNER_ERROR_STRUCT_SIZE.
+ * Defaults: eta 1.55, sigma_a (0.5, 0.8, 1.4), a 1, alpha_R -7.5 deg and
+ * beta_R 7.5 deg with TT and TRT tied to them (marschner_params_tie_lobes),
+ * k_G 0.5, w_c 15 deg, d_eta' 0.3, dh_M 0.5. Since 1.0. */
+MARSCHNER_API marschner_result_t marschner_params_init(marschner_params_t *params, size_t size);
+
+/* Ties TT and TRT to R as the paper does: alpha_TT = -alpha_R / 2,
+ * alpha_TRT = -3 alpha_R / 2, beta_TT = beta_R / 2, beta_TRT = 2 beta_R.
+ * Call it after changing alpha_R or beta_R when the lobes are meant to stay tied;
+ * any of the six can be set by hand instead. Since 1.0. */
+MARSCHNER_API marschner_result_t marschner_params_tie_lobes(marschner_params_t *params);
+
+/* Validates every field, in struct order, and returns the code of the first one
+ * that is wrong (MARSCHNER_SUCCESS if none). marschner_model_create calls it too.
+ * Since 1.0. */
+MARSCHNER_API marschner_result_t marschner_params_validate(const marschner_params_t *params);
+
+/* Convenience for C callers: marschner_params_init with the compiled sizeof. */
+#define MARSCHNER_PARAMS_INIT(params) marschner_params_init((params), sizeof *(params))
+
+MARSCHNER_EXTERN_C_END
+
+#endif /* MARSCHNER_PARAMS_H */

@@ -1,0 +1,46 @@
+/* libmarschner: result codes. Every call that can fail returns one. */
+#ifndef MARSCHNER_RESULT_H
+#define MARSCHNER_RESULT_H
+
+#include <stdint.h>
+#include "export.h"
+
+MARSCHNER_EXTERN_C_BEGIN
+
+/* A fixed-width result, kept apart from the enum so its size never depends on
+ * the compiler's choice of enum width. */
+typedef int32_t marschner_result_t;
+
+/* Numbered explicitly; a value is never renumbered or reused. On any error a call
+ * writes nothing to its outputs. */
+enum marschner_result_code {
+    MARSCHNER_SUCCESS = 0,
+    MARSCHNER_ERROR_NULL_ARGUMENT = 1,        /* a required pointer was NULL */
+    MARSCHNER_ERROR_STRUCT_SIZE = 2,          /* params->size is not one this library knows */
+    MARSCHNER_ERROR_OUT_OF_MEMORY = 3,
+    MARSCHNER_ERROR_INVALID_ETA = 4,          /* eta not finite or outside (2/sqrt(3), 1e6] */
+    MARSCHNER_ERROR_INVALID_SIGMA_A = 5,      /* a channel NaN, negative or -inf (+inf is opaque) */
+    MARSCHNER_ERROR_INVALID_ECCENTRICITY = 6, /* a not finite or outside [1/sqrt(2), 1] */
+    MARSCHNER_ERROR_INVALID_ALPHA = 7,        /* a lobe shift not finite or |alpha| > pi/2 */
+    MARSCHNER_ERROR_INVALID_BETA = 8,         /* a lobe width not finite or outside [1e-8, pi] */
+    MARSCHNER_ERROR_INVALID_GLINT_SCALE = 9,  /* k_G not finite or negative */
+    MARSCHNER_ERROR_INVALID_GLINT_WIDTH = 10, /* w_c not finite or outside [1e-8, pi] */
+    MARSCHNER_ERROR_INVALID_GLINT_FADE = 11,  /* d_eta' not finite or not > 0 */
+    MARSCHNER_ERROR_INVALID_GLINT_LIMIT = 12, /* dh_M not finite or outside (0, 2] */
+    MARSCHNER_ERROR_INVALID_ANGLE = 13,       /* an angle not finite, or |theta| > pi/2 */
+    MARSCHNER_ERROR_INVALID_DIRECTION = 14,   /* a direction not finite or of zero length */
+    MARSCHNER_ERROR_INVALID_FRAME = 15        /* tangent zero or not finite; v along the
+                                                 tangent; v missing for an elliptical fiber */
+};
+
+/* Returns a static, NUL-terminated English sentence describing `result`, never
+ * NULL ("unknown result code" for a value this version does not define). Since 1.0. */
+MARSCHNER_API const char *marschner_result_message(marschner_result_t result);
+
+/* Returns the code's name as a static string, "MARSCHNER_ERROR_INVALID_ETA", or
+ * "MARSCHNER_UNKNOWN_RESULT". Since 1.0. */
+MARSCHNER_API const char *marschner_result_name(marschner_result_t result);
+
+MARSCHNER_EXTERN_C_END
+
+#endif /* MARSCHNER_RESULT_H */

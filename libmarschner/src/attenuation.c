@@ -1,0 +1,31 @@
+/* Virtual indices, 2D Fresnel and absorption (MODEL.md). */
+#include <math.h>
+
+#include "attenuation.h"
+
+void refraction_init(refraction *r, double eta, double sin_td, double cos_td)
+{
+    /* eta^2 - sin^2 = (eta - sin)(eta + sin), with eta - sin written as
+     * (eta - 1) + (1 - sin) and 1 - sin = cos^2 / (1 + sin): all terms >= 0, so
+     * nothing cancels as eta -> 1 or theta_d -> 90 deg. */
+    double eta_minus_s = (eta - 1.0) + cos_td * cos_td / (1.0 + sin_td);
+    double root = sqrt(eta_minus_s) * sqrt(eta + sin_td); /* sqrt(eta^2 - sin^2) */
+    r->inv_eta_prime = cos_td / root;
+    r->eta_pp = eta * eta * r->inv_eta_prime;
+    r->cos_theta_t = root / eta;
+}
+
+void attenuation_internal(const refraction *r, int p, double cos_gi, double cos_gt,
+                          const double sigma_a[3], double out[3])
+{
+    double f, tf;
+    fresnel(r, cos_gi, cos_gt, &f, &tf);
+    double surface = tf * tf; /* enter and leave */
+    for (int k = 1; k < p; ++k) surface *= f; /* p - 1 internal reflections */
+    /* p chords of length 2 cos gamma_t in the normal plane, 1/cos theta_t in 3D. */
+    double path = (double)p * 2.0 * cos_gt / r->cos_theta_t;
+    for (int c = 0; c < 3; ++c) {
+        /* sigma_a = +inf (opaque) gives exp(-inf) = 0; path > 0 always. */
+        out[c] = surface * exp(-sigma_a[c] * path);
+    }
+}

@@ -1,0 +1,52 @@
+/* Refraction through the fiber: Bravais' virtual indices, the 2D Fresnel factor
+ * and absorption along the internal chords (MODEL.md, "The azimuthal function").
+ * Internal. */
+#ifndef MARSCHNER_ATTENUATION_H
+#define MARSCHNER_ATTENUATION_H
+
+#include <math.h>
+
+/* What the projection into the normal plane needs, for one eta and theta_d. */
+typedef struct refraction {
+    double inv_eta_prime; /* 1/eta' = cos theta_d / sqrt(eta^2 - sin^2 theta_d): stays
+                             finite where eta' overflows */
+    double eta_pp;        /* eta'' = eta^2 / eta' */
+    double cos_theta_t;   /* cos of the refracted longitudinal angle (sin theta_t =
+                             sin theta_d / eta), for the chords' 3D length */
+} refraction;
+
+/* eta > 1; sin_td = |sin theta_d|, cos_td = cos theta_d >= 0. */
+void refraction_init(refraction *r, double eta, double sin_td, double cos_td);
+
+/* The 2D Fresnel factor at external angle gamma_i (cos_gi) with the projected
+ * refraction angle gamma_t (cos_gt): F = (r_s^2 + r_p^2) / 2 and its complement
+ * 1 - F, each formed without cancellation. Equal, by Stokes' relations, to the
+ * internal factor F(1/eta', 1/eta'', gamma_t). */
+static inline void fresnel(const refraction *r, double cos_gi, double cos_gt, double *f,
+                           double *one_minus_f)
+{
+    double as = r->inv_eta_prime * cos_gi, bs = cos_gt; /* r_s = (as - bs)/(as + bs) */
+    double ap = r->eta_pp * cos_gi, bp = cos_gt;        /* r_p = (ap - bp)/(ap + bp) */
+    double ds = as + bs, dp = ap + bp;
+    /* Both sums vanish only at grazing with eta' = 1 in rounding: the limit F = 1. */
+    double rs = ds > 0.0 ? (as - bs) / ds : 1.0;
+    double rp = dp > 0.0 ? (ap - bp) / dp : 1.0;
+    double ts = ds > 0.0 ? 4.0 * as * bs / (ds * ds) : 0.0; /* 1 - r_s^2 */
+    double tp = dp > 0.0 ? 4.0 * ap * bp / (dp * dp) : 0.0; /* 1 - r_p^2 */
+    *f = 0.5 * (rs * rs + rp * rp);
+    *one_minus_f = 0.5 * (ts + tp);
+}
+
+/* cos gamma_t from h = sin gamma_i: sin gamma_t = h / eta'. */
+static inline double refraction_cos_gamma_t(const refraction *r, double h)
+{
+    double s = h * r->inv_eta_prime;
+    return sqrt((1.0 - s) * (1.0 + s));
+}
+
+/* The attenuation A(p, h) of MODEL.md for p >= 1, per channel:
+ * (1 - F)^2 F^(p-1) T^p with T = exp(-2 sigma_a cos gamma_t / cos theta_t). */
+void attenuation_internal(const refraction *r, int p, double cos_gi, double cos_gt,
+                          const double sigma_a[3], double out[3]);
+
+#endif /* MARSCHNER_ATTENUATION_H */

@@ -1,0 +1,53 @@
+/* Model creation: validate once, precompute everything direction-independent. */
+#include <stdlib.h>
+#include <string.h>
+
+#include "marschner/model.h"
+#include "model_internal.h"
+
+marschner_result_t marschner_model_create(const marschner_params_t *params,
+                                          marschner_model_t **out)
+{
+    if (!params || !out) return MARSCHNER_ERROR_NULL_ARGUMENT;
+    marschner_result_t rc = marschner_params_validate(params);
+    if (rc != MARSCHNER_SUCCESS) return rc;
+
+    marschner_model_t *m = malloc(sizeof *m);
+    if (!m) return MARSCHNER_ERROR_OUT_OF_MEMORY;
+    /* Fields beyond the caller's size keep this library's defaults. */
+    marschner_params_init(&m->params, sizeof m->params);
+    memcpy(&m->params, params, params->size);
+    m->params.size = sizeof m->params;
+
+    const marschner_params_t *p = &m->params;
+    for (int l = 0; l < MARSCHNER_LOBE_COUNT; ++l)
+        longitudinal_lobe_init(&m->lobe[l], p->alpha[l], p->beta[l]);
+    glint_params_init(&m->glint, p->glint_scale, p->glint_width, p->glint_fade,
+                      p->glint_limit);
+    for (int c = 0; c < 3; ++c) m->sigma_a[c] = p->sigma_a[c];
+
+    /* eta*_1 = 2(eta-1)a^2 - eta + 2, eta*_2 = 2(eta-1)/a^2 - eta + 2 (MODEL.md). */
+    double a2 = p->eccentricity * p->eccentricity;
+    double e1 = 2.0 * (p->eta - 1.0) * a2 - p->eta + 2.0;
+    double e2 = 2.0 * (p->eta - 1.0) / a2 - p->eta + 2.0;
+    m->elliptical = p->eccentricity < 1.0;
+    m->eta_star_mean = 0.5 * (e1 + e2);
+    m->eta_star_half_diff = 0.5 * (e1 - e2);
+
+    *out = m;
+    return MARSCHNER_SUCCESS;
+}
+
+void marschner_model_destroy(marschner_model_t *model) { free(model); }
+
+marschner_result_t marschner_model_get_params(const marschner_model_t *model,
+                                              marschner_params_t *out)
+{
+    if (!model || !out) return MARSCHNER_ERROR_NULL_ARGUMENT;
+    size_t size = out->size;
+    if (size < MARSCHNER_PARAMS_SIZE_1_0 || size > sizeof *out)
+        return MARSCHNER_ERROR_STRUCT_SIZE;
+    memcpy(out, &model->params, size);
+    out->size = size;
+    return MARSCHNER_SUCCESS;
+}

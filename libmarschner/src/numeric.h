@@ -1,0 +1,43 @@
+/* Small numerical helpers shared by the model's files. Internal. */
+#ifndef MARSCHNER_NUMERIC_H
+#define MARSCHNER_NUMERIC_H
+
+#include <math.h>
+
+#define MARSCHNER_PI 3.14159265358979323846
+#define MARSCHNER_TWO_PI 6.28318530717958647693
+#define MARSCHNER_HALF_PI 1.57079632679489661923
+#define MARSCHNER_INV_SQRT_TWO_PI 0.39894228040143267794
+
+/* sqrt of a quantity that is >= 0 in exact arithmetic but may round below. */
+static inline double safe_sqrt(double x) { return sqrt(x > 0.0 ? x : 0.0); }
+
+/* asin of a quantity that is in [-1, 1] in exact arithmetic. */
+static inline double safe_asin(double x)
+{
+    return asin(x < -1.0 ? -1.0 : (x > 1.0 ? 1.0 : x));
+}
+
+static inline double safe_acos(double x)
+{
+    return acos(x < -1.0 ? -1.0 : (x > 1.0 ? 1.0 : x));
+}
+
+static inline double clamp01(double x) { return x < 0.0 ? 0.0 : (x > 1.0 ? 1.0 : x); }
+
+/* Wraps an angle into (-pi, pi]. Exact for |x| <= 3 pi, which covers every
+ * difference the model forms. */
+static inline double wrap_angle(double x)
+{
+    while (x > MARSCHNER_PI) x -= MARSCHNER_TWO_PI;
+    while (x <= -MARSCHNER_PI) x += MARSCHNER_TWO_PI;
+    return x;
+}
+
+/* (1 - exp(-x)) / x for x >= 0, 1 at x = 0, without cancellation. */
+static inline double one_minus_exp_over(double x)
+{
+    return x > 1e-300 ? -expm1(-x) / x : 1.0;
+}
+
+#endif /* MARSCHNER_NUMERIC_H */

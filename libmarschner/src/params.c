@@ -1,0 +1,83 @@
+/* Parameter defaults and validation. */
+#include <math.h>
+#include <stddef.h>
+#include <string.h>
+
+#include "marschner/params.h"
+#include "numeric.h"
+
+#define DEG (MARSCHNER_PI / 180.0)
+
+/* Limits, each explained in README.md's parameter table. */
+#define ETA_MIN 1.15470053837925152902 /* 2/sqrt(3): below it the cubic's TT map turns */
+#define ETA_MAX 1e6
+#define ECCENTRICITY_MIN 0.70710678118654752440 /* 1/sqrt(2): eta*_1 > 1 above it */
+#define WIDTH_MIN 1e-8
+
+static int params_size_ok(size_t size)
+{
+    return size >= MARSCHNER_PARAMS_SIZE_1_0 && size <= sizeof(marschner_params_t);
+}
+
+marschner_result_t marschner_params_init(marschner_params_t *params, size_t size)
+{
+    if (!params) return MARSCHNER_ERROR_NULL_ARGUMENT;
+    if (!params_size_ok(size)) return MARSCHNER_ERROR_STRUCT_SIZE;
+    marschner_params_t d;
+    memset(&d, 0, sizeof d);
+    d.size = size;
+    d.eta = 1.55;
+    d.sigma_a[0] = 0.5;
+    d.sigma_a[1] = 0.8;
+    d.sigma_a[2] = 1.4;
+    d.eccentricity = 1.0;
+    d.alpha[MARSCHNER_LOBE_R] = -7.5 * DEG;
+    d.beta[MARSCHNER_LOBE_R] = 7.5 * DEG;
+    d.glint_scale = 0.5;
+    d.glint_width = 15.0 * DEG;
+    d.glint_fade = 0.3;
+    d.glint_limit = 0.5;
+    marschner_params_tie_lobes(&d);
+    memcpy(params, &d, size);
+    return MARSCHNER_SUCCESS;
+}
+
+marschner_result_t marschner_params_tie_lobes(marschner_params_t *params)
+{
+    if (!params) return MARSCHNER_ERROR_NULL_ARGUMENT;
+    if (!params_size_ok(params->size)) return MARSCHNER_ERROR_STRUCT_SIZE;
+    double alpha = params->alpha[MARSCHNER_LOBE_R], beta = params->beta[MARSCHNER_LOBE_R];
+    params->alpha[MARSCHNER_LOBE_TT] = -0.5 * alpha;
+    params->alpha[MARSCHNER_LOBE_TRT] = -1.5 * alpha;
+    params->beta[MARSCHNER_LOBE_TT] = 0.5 * beta;
+    params->beta[MARSCHNER_LOBE_TRT] = 2.0 * beta;
+    return MARSCHNER_SUCCESS;
+}
+
+/* x in [lo, hi], false for NaN. */
+static int in_range(double x, double lo, double hi) { return x >= lo && x <= hi; }
+
+marschner_result_t marschner_params_validate(const marschner_params_t *p)
+{
+    if (!p) return MARSCHNER_ERROR_NULL_ARGUMENT;
+    if (!params_size_ok(p->size)) return MARSCHNER_ERROR_STRUCT_SIZE;
+    if (!(p->eta > ETA_MIN && p->eta <= ETA_MAX)) return MARSCHNER_ERROR_INVALID_ETA;
+    for (int c = 0; c < 3; ++c)
+        if (!(p->sigma_a[c] >= 0.0)) return MARSCHNER_ERROR_INVALID_SIGMA_A;
+    if (!(p->eccentricity > ECCENTRICITY_MIN && p->eccentricity <= 1.0))
+        return MARSCHNER_ERROR_INVALID_ECCENTRICITY;
+    for (int l = 0; l < MARSCHNER_LOBE_COUNT; ++l)
+        if (!in_range(p->alpha[l], -MARSCHNER_HALF_PI, MARSCHNER_HALF_PI))
+            return MARSCHNER_ERROR_INVALID_ALPHA;
+    for (int l = 0; l < MARSCHNER_LOBE_COUNT; ++l)
+        if (!in_range(p->beta[l], WIDTH_MIN, MARSCHNER_PI)) return MARSCHNER_ERROR_INVALID_BETA;
+    if (!in_range(p->glint_scale, 0.0, HUGE_VAL) || isinf(p->glint_scale))
+        return MARSCHNER_ERROR_INVALID_GLINT_SCALE;
+    if (!in_range(p->glint_width, WIDTH_MIN, MARSCHNER_PI))
+        return MARSCHNER_ERROR_INVALID_GLINT_WIDTH;
+    if (!(p->glint_fade > 0.0 && isfinite(p->glint_fade)))
+        return MARSCHNER_ERROR_INVALID_GLINT_FADE;
+    if (!(p->glint_limit > 0.0 && p->glint_limit <= 2.0))
+        return MARSCHNER_ERROR_INVALID_GLINT_LIMIT;
+    return MARSCHNER_SUCCESS;
+}

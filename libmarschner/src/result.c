@@ -1,0 +1,49 @@
+/* Result codes to names and messages. */
+#include "marschner/result.h"
+
+typedef struct result_text {
+    const char *name;
+    const char *message;
+} result_text;
+
+/* Indexed by code; codes are numbered densely from 0. */
+static const result_text texts[] = {
+    {"MARSCHNER_SUCCESS", "success"},
+    {"MARSCHNER_ERROR_NULL_ARGUMENT", "a required pointer argument was NULL"},
+    {"MARSCHNER_ERROR_STRUCT_SIZE",
+     "params->size is smaller than the 1.0 struct or larger than this library knows"},
+    {"MARSCHNER_ERROR_OUT_OF_MEMORY", "out of memory"},
+    {"MARSCHNER_ERROR_INVALID_ETA",
+     "eta must be finite and in (2/sqrt(3), 1e6]: the cubic's TT map turns below 2/sqrt(3)"},
+    {"MARSCHNER_ERROR_INVALID_SIGMA_A",
+     "sigma_a must be >= 0 in every channel (NaN and -inf rejected; +inf means opaque)"},
+    {"MARSCHNER_ERROR_INVALID_ECCENTRICITY",
+     "eccentricity a must be in (1/sqrt(2), 1]: below, eta*_1 falls to 1 or less"},
+    {"MARSCHNER_ERROR_INVALID_ALPHA", "a lobe shift alpha must be finite and in [-pi/2, pi/2]"},
+    {"MARSCHNER_ERROR_INVALID_BETA", "a lobe width beta must be in [1e-8, pi] radians"},
+    {"MARSCHNER_ERROR_INVALID_GLINT_SCALE", "glint_scale k_G must be finite and >= 0"},
+    {"MARSCHNER_ERROR_INVALID_GLINT_WIDTH",
+     "glint_width w_c must be in [1e-8, pi] radians"},
+    {"MARSCHNER_ERROR_INVALID_GLINT_FADE", "glint_fade d_eta' must be finite and > 0"},
+    {"MARSCHNER_ERROR_INVALID_GLINT_LIMIT", "glint_limit dh_M must be in (0, 2]"},
+    {"MARSCHNER_ERROR_INVALID_ANGLE",
+     "an angle is not finite, or a theta is outside [-pi/2, pi/2]"},
+    {"MARSCHNER_ERROR_INVALID_DIRECTION", "a direction is not finite or has zero length"},
+    {"MARSCHNER_ERROR_INVALID_FRAME",
+     "the tangent is not finite or zero, v is not finite or (nearly) parallel to it, "
+     "or v is NULL for an elliptical fiber"},
+};
+
+#define TEXT_COUNT ((int)(sizeof texts / sizeof texts[0]))
+
+const char *marschner_result_message(marschner_result_t result)
+{
+    return result >= 0 && result < TEXT_COUNT ? texts[result].message
+                                              : "unknown result code";
+}
+
+const char *marschner_result_name(marschner_result_t result)
+{
+    return result >= 0 && result < TEXT_COUNT ? texts[result].name
+                                              : "MARSCHNER_UNKNOWN_RESULT";
+}

@@ -1,0 +1,159 @@
+/* marschner-eval: prints S and its lobes for given angles, and a sweep over phi.
+ * Angles on the command line are in degrees. */
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <marschner/marschner.h>
+
+#define DEG (3.14159265358979323846 / 180.0)
+
+static void usage(FILE *out)
+{
+    fprintf(out,
+            "usage: marschner-eval [options]\n"
+            "Prints S = S_R + S_TT + S_TRT (RGB, 1/sr) of the Marschner hair model.\n"
+            "  --theta-i DEG --phi-i DEG    direction to the light (default 20, 0)\n"
+            "  --theta-r DEG --phi-r DEG    direction to the eye (default -10, 30)\n"
+            "  --sweep N                    also print N points of phi_r over [-180, 180]\n"
+            "                               (default 13; 0 for none)\n"
+            "  --eta X  --eccentricity A  --sigma-a R,G,B\n"
+            "  --alpha-r DEG --beta-r DEG   R lobe shift and width; TT and TRT tied\n"
+            "  --glint-scale K --glint-width DEG --glint-fade X --glint-limit X\n");
+}
+
+static int parse_number(const char *flag, const char *text, double *out)
+{
+    char *end;
+    errno = 0;
+    double x = strtod(text, &end);
+    if (end == text || *end != '\0' || errno == ERANGE || !isfinite(x)) {
+        fprintf(stderr, "marschner-eval: %s needs a finite number, got '%s'\n", flag, text);
+        return 0;
+    }
+    *out = x;
+    return 1;
+}
+
+static int parse_rgb(const char *flag, const char *text, double out[3])
+{
+    char buf[256];
+    if (strlen(text) >= sizeof buf) {
+        fprintf(stderr, "marschner-eval: %s value too long\n", flag);
+        return 0;
+    }
+    strcpy(buf, text);
+    char *parts[3];
+    int n = 0;
+    for (char *tok = strtok(buf, ","); tok && n < 4; tok = strtok(NULL, ","))
+        parts[n < 3 ? n : 2] = tok, ++n;
+    if (n != 3) {
+        fprintf(stderr, "marschner-eval: %s needs three comma-separated numbers, got '%s'\n",
+                flag, text);
+        return 0;
+    }
+    for (int c = 0; c < 3; ++c)
+        if (!parse_number(flag, parts[c], &out[c])) return 0;
+    return 1;
+}
+
+static void print_row(double phi_r_deg, const double rgb[3], const double lobes[9])
+{
+    printf("%8.2f  %12.6g %12.6g %12.6g | R %12.6g  TT %12.6g %12.6g %12.6g  TRT %12.6g %12.6g "
+           "%12.6g\n",
+           phi_r_deg, rgb[0], rgb[1], rgb[2], lobes[0], lobes[3], lobes[4], lobes[5], lobes[6],
+           lobes[7], lobes[8]);
+}
+
+int main(int argc, char **argv)
+{
+    marschner_params_t p;
+    MARSCHNER_PARAMS_INIT(&p);
+    double theta_i = 20, phi_i = 0, theta_r = -10, phi_r = 30, sweep = 13;
+    int tie = 0;
+
+    for (int k = 1; k < argc; ++k) {
+        const char *flag = argv[k];
+        if (!strcmp(flag, "--help") || !strcmp(flag, "-h")) {
+            usage(stdout);
+            return 0;
+        }
+        if (k + 1 >= argc) {
+            fprintf(stderr, "marschner-eval: unknown option or missing value: %s\n", flag);
+            usage(stderr);
+            return 2;
+        }
+        const char *val = argv[++k];
+        double x = 0;
+        int ok = 1;
+        if (!strcmp(flag, "--sigma-a")) ok = parse_rgb(flag, val, p.sigma_a);
+        else if (!(ok = parse_number(flag, val, &x))) ok = 0;
+        else if (!strcmp(flag, "--theta-i")) theta_i = x;
+        else if (!strcmp(flag, "--phi-i")) phi_i = x;
+        else if (!strcmp(flag, "--theta-r")) theta_r = x;
+        else if (!strcmp(flag, "--phi-r")) phi_r = x;
+        else if (!strcmp(flag, "--sweep")) sweep = x;
+        else if (!strcmp(flag, "--eta")) p.eta = x;
+        else if (!strcmp(flag, "--eccentricity")) p.eccentricity = x;
+        else if (!strcmp(flag, "--alpha-r")) p.alpha[MARSCHNER_LOBE_R] = x * DEG, tie = 1;
+        else if (!strcmp(flag, "--beta-r")) p.beta[MARSCHNER_LOBE_R] = x * DEG, tie = 1;
+        else if (!strcmp(flag, "--glint-scale")) p.glint_scale = x;
+        else if (!strcmp(flag, "--glint-width")) p.glint_width = x * DEG;
+        else if (!strcmp(flag, "--glint-fade")) p.glint_fade = x;
+        else if (!strcmp(flag, "--glint-limit")) p.glint_limit = x;
+        else {
+            fprintf(stderr, "marschner-eval: unknown option: %s\n", flag);
+            usage(stderr);
+            return 2;
+        }
+        if (!ok) return 2;
+    }
+    if (sweep < 0 || sweep > 100000 || sweep != floor(sweep)) {
+        fprintf(stderr, "marschner-eval: --sweep needs a whole number from 0 to 100000\n");
+        return 2;
+    }
+    if (tie) marschner_params_tie_lobes(&p);
+
+    marschner_model_t *model = NULL;
+    marschner_result_t rc = marschner_model_create(&p, &model);
+    if (rc != MARSCHNER_SUCCESS) {
+        fprintf(stderr, "marschner-eval: %s: %s\n", marschner_result_name(rc),
+                marschner_result_message(rc));
+        return 2;
+    }
+
+    double rgb[3], lobes[9];
+    rc = marschner_eval_angles(model, theta_i * DEG, phi_i * DEG, theta_r * DEG, phi_r * DEG,
+                               rgb, lobes);
+    if (rc != MARSCHNER_SUCCESS) {
+        fprintf(stderr, "marschner-eval: %s: %s\n", marschner_result_name(rc),
+                marschner_result_message(rc));
+        marschner_model_destroy(model);
+        return 2;
+    }
+    printf("libmarschner %s, eta %g, sigma_a (%g, %g, %g), a %g\n", marschner_version_string(),
+           p.eta, p.sigma_a[0], p.sigma_a[1], p.sigma_a[2], p.eccentricity);
+    printf("theta_i %g, phi_i %g, theta_r %g, phi_r %g (degrees)\n", theta_i, phi_i, theta_r,
+           phi_r);
+    const char *names[3] = {"R", "TT", "TRT"};
+    for (int l = 0; l < 3; ++l)
+        printf("S_%-3s = (%.9g, %.9g, %.9g) 1/sr\n", names[l], lobes[3 * l], lobes[3 * l + 1],
+               lobes[3 * l + 2]);
+    printf("S     = (%.9g, %.9g, %.9g) 1/sr\n", rgb[0], rgb[1], rgb[2]);
+
+    int n = (int)sweep;
+    if (n > 0) {
+        printf("\nphi_r sweep at theta_i %g, phi_i %g, theta_r %g:\n", theta_i, phi_i, theta_r);
+        printf("   phi_r             S (R, G, B)              |    lobes\n");
+        for (int k = 0; k < n; ++k) {
+            double pr = n == 1 ? 0.0 : -180.0 + 360.0 * k / (n - 1);
+            marschner_eval_angles(model, theta_i * DEG, phi_i * DEG, theta_r * DEG, pr * DEG, rgb,
+                                  lobes);
+            print_row(pr, rgb, lobes);
+        }
+    }
+    marschner_model_destroy(model);
+    return 0;
+}

@@ -1,0 +1,3 @@
+marschner_eval_exe = executable('marschner-eval', 'main.c',
+  dependencies : [marschner_dep, m_dep],
+  install : true)

@@ -1,0 +1,2 @@
+# Command-line tools. Each lives in a folder of its own.
+subdir('marschner-eval')
