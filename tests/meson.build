@@ -1,1 +1,7 @@
-
+subdir('abi')
+subdir('headers')
+subdir('vectors')
+subdir('consumer-rust')
+subdir('fuzz')
+subdir('threads')
+subdir('setups')
