@@ -1,1 +1,12 @@
-# placeholder
+# Vectors shared by the C tests and the Rust consumer, computed from closed forms
+# by make_vectors.py (never by the library).
+vector_files = files('bcsdf.csv', 'validation.csv')
+
+check_vectors_exe = executable('check-vectors', 'check_vectors.c',
+  dependencies : [marschner_dep, m_dep])
+test('vectors-c', check_vectors_exe, args : vector_files, suite : 'vectors')
+
+# The committed files are what make_vectors.py writes.
+test('vectors-reproducible', python3,
+  args : [files('make_vectors.py'), '--check', meson.current_source_dir()],
+  suite : 'scripts')
