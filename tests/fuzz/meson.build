@@ -1,1 +1,42 @@
-# placeholder
+# Fuzz targets. Each target is one C file defining LLVMFuzzerTestOneInput, with a
+# committed corpus in corpus/<name>/. Every build runs the corpus through the
+# target as an ordinary test (replay_main.c supplies main); a clang build with
+# libFuzzer also builds fuzz-<name>, the fuzzer itself, which
+# scripts/run-hardening.sh runs for a bounded time.
+#
+# To add a target (a table reader, say): put targets/<name>.c and corpus/<name>/
+# beside these, and add an entry below with the dependencies it links, e.g.
+#   'table-csv' : {'sources' : files('targets/table_csv.c'), 'dependencies' : [tables_dep]},
+# run-hardening.sh fuzzes every target listed here.
+fuzz_targets = {
+  'params' : {'sources' : files('targets/params.c'), 'dependencies' : [marschner_dep, m_dep]},
+  'eval-angles' : {'sources' : files('targets/eval_angles.c'),
+                   'dependencies' : [marschner_dep, m_dep]},
+  'eval-dirs' : {'sources' : files('targets/eval_dirs.c'),
+                 'dependencies' : [marschner_dep, m_dep]},
+}
+
+fuzz_with_libfuzzer = false
+if not get_option('fuzzing').disabled()
+  fuzz_with_libfuzzer = cc.get_id() == 'clang' and cc.links('''
+      #include <stddef.h>
+      #include <stdint.h>
+      int LLVMFuzzerTestOneInput(const uint8_t *d, size_t n) { (void)d; (void)n; return 0; }''',
+    args : ['-fsanitize=fuzzer'], name : 'libFuzzer')
+  if get_option('fuzzing').enabled() and not fuzz_with_libfuzzer
+    error('-Dfuzzing=enabled needs clang with libFuzzer (Debian: clang, libclang-rt-14-dev)')
+  endif
+endif
+
+fuzz_corpus_dir = meson.current_source_dir() / 'corpus'
+foreach name, target : fuzz_targets
+  replay = executable('fuzz-replay-' + name, target['sources'], 'replay_main.c',
+    dependencies : target['dependencies'])
+  test('fuzz-corpus-' + name, replay, args : [fuzz_corpus_dir / name], suite : 'fuzz')
+  if fuzz_with_libfuzzer
+    executable('fuzz-' + name, target['sources'],
+      dependencies : target['dependencies'],
+      c_args : ['-fsanitize=fuzzer'],
+      link_args : ['-fsanitize=fuzzer'])
+  endif
+endforeach

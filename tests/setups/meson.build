@@ -1,1 +1,28 @@
-# placeholder
+# Test setups for the hardening configurations (scripts/run-hardening.sh):
+#   meson test --setup valgrind   memcheck over every compiled test, in any build
+#   meson test --setup asan       in a build configured with -Db_sanitize=address,undefined
+#   meson test --setup tsan       in a build configured with -Db_sanitize=thread
+# Suites of tests that are scripts, not compiled programs, are left out: wrapping
+# an interpreter checks the interpreter, not the library.
+hardening_script_suites = ['abi', 'headers', 'scripts', 'consumer', 'python']
+
+valgrind = find_program('valgrind', required : false)
+if valgrind.found()
+  add_test_setup('valgrind',
+    exe_wrapper : [valgrind, '--tool=memcheck', '--error-exitcode=99', '--leak-check=full',
+                   '--errors-for-leak-kinds=definite,indirect', '--show-leak-kinds=definite,indirect',
+                   '--track-fds=no', '--quiet'],
+    timeout_multiplier : 20,
+    exclude_suites : hardening_script_suites)
+endif
+
+add_test_setup('asan',
+  env : {'ASAN_OPTIONS' : 'detect_leaks=1:abort_on_error=1:halt_on_error=1:strict_string_checks=1',
+         'UBSAN_OPTIONS' : 'print_stacktrace=1:halt_on_error=1'},
+  timeout_multiplier : 5,
+  exclude_suites : hardening_script_suites)
+
+add_test_setup('tsan',
+  env : {'TSAN_OPTIONS' : 'halt_on_error=1:second_deadlock_stack=1'},
+  timeout_multiplier : 10,
+  exclude_suites : hardening_script_suites)

@@ -1,0 +1,91 @@
+#!/usr/bin/env bash
+# The hardening configurations, each in a build folder of its own:
+#   1. valgrind memcheck over every compiled test of the normal build (build-test),
+#   2. AddressSanitizer + UndefinedBehaviorSanitizer (gcc) over the same tests,
+#   3. ThreadSanitizer (gcc) over the threads suite,
+#   4. every libFuzzer target (clang, with ASan + UBSan) for FUZZ_SECONDS each,
+#      starting from its committed corpus.
+# Expects scripts/install-deps.sh to have run (scripts/run-tests.sh runs it first).
+# FUZZ_SECONDS (default 60) bounds each fuzzer's run; 0 skips fuzzing.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+fuzz_seconds=${FUZZ_SECONDS:-60}
+jobs=(-j 2)
+# Sanitizers stop at the first report, and UB is an error, not a warning.
+sanitize_args=(-Dwerror=true -Dconsumer_rust=disabled -Dabi_check=disabled)
+no_recover=-fno-sanitize-recover=all
+
+step() { printf '\n=== %s\n' "$*"; }
+
+step "valgrind memcheck (build-test)"
+[ -d build-test ] || meson setup build-test -Dwerror=true
+meson compile -C build-test "${jobs[@]}"
+meson test -C build-test --setup valgrind --print-errorlogs
+
+# gcc links its sanitizer runtimes into the shared library itself, so the library
+# keeps -Wl,--no-undefined and needs no package beyond gcc; clang is kept for
+# libFuzzer, which only it has.
+step "AddressSanitizer + UndefinedBehaviorSanitizer, gcc (build-asan)"
+[ -d build-asan ] || CC=gcc CXX=g++ meson setup build-asan "${sanitize_args[@]}" \
+    -Db_sanitize=address,undefined \
+    "-Dc_args=$no_recover -fsanitize=float-cast-overflow"
+meson compile -C build-asan "${jobs[@]}"
+meson test -C build-asan --setup asan --print-errorlogs
+
+step "ThreadSanitizer, gcc (build-tsan)"
+[ -d build-tsan ] || CC=gcc CXX=g++ meson setup build-tsan "${sanitize_args[@]}" \
+    -Db_sanitize=thread "-Dc_args=$no_recover"
+meson compile -C build-tsan "${jobs[@]}"
+meson test -C build-tsan --setup tsan --suite threads --print-errorlogs
+
+if [ "$fuzz_seconds" = 0 ]; then
+  step "fuzzing skipped (FUZZ_SECONDS=0)"
+  exit 0
+fi
+
+step "libFuzzer, clang with ASan + UBSan (build-fuzz), ${fuzz_seconds} s a target"
+# clang links its sanitizer runtimes into executables only: the shared library is
+# left with undefined sanitizer symbols, hence -Db_lundef=false.
+[ -d build-fuzz ] || CC=clang CXX=clang++ meson setup build-fuzz "${sanitize_args[@]}" \
+    -Db_sanitize=address,undefined -Db_lundef=false "-Dc_args=$no_recover" \
+    -Dfuzzing=enabled -Dtools=disabled
+# Every fuzz-NAME executable of tests/fuzz/meson.build, as "NAME PATH" lines.
+fuzzers=$(meson introspect build-fuzz --targets | python3 -c '
+import json, sys
+for t in json.load(sys.stdin):
+    name = t["name"]
+    if t["type"] == "executable" and name.startswith("fuzz-") \
+            and not name.startswith("fuzz-replay-"):
+        print(name[len("fuzz-"):], t["filename"][0])')
+[ -n "$fuzzers" ] || { echo "no fuzz target built"; exit 1; }
+# shellcheck disable=SC2046
+meson compile -C build-fuzz "${jobs[@]}" $(echo "$fuzzers" | sed 's/^\([^ ]*\) .*/fuzz-\1/')
+
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+failed=0
+while read -r name exe; do
+  fuzzer=fuzz-$name
+  corpus=tests/fuzz/corpus/$name
+  [ -d "$corpus" ] || { echo "$fuzzer: no corpus folder $corpus"; failed=1; continue; }
+  mkdir -p "$work/$name/new" "$work/$name/artifacts"
+  # New inputs go to a scratch folder; the committed corpus is only read.
+  if "$exe" -max_total_time="$fuzz_seconds" -timeout=10 -rss_limit_mb=2048 \
+      -print_final_stats=1 -artifact_prefix="$work/$name/artifacts/" \
+      "$work/$name/new" "$corpus" < /dev/null > "$work/$name/log" 2>&1; then
+    runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$work/$name/log")
+    echo "$fuzzer: ${runs:-?} inputs in ${fuzz_seconds} s, no finding"
+  else
+    failed=1
+    echo "$fuzzer: FINDING"
+    grep -v '^#[0-9]' "$work/$name/log" | head -n 40
+    for artifact in "$work/$name/artifacts"/*; do
+      [ -f "$artifact" ] || continue
+      echo "input $(basename "$artifact") ($(wc -c < "$artifact") bytes), base64:"
+      base64 -w 76 "$artifact"
+    done
+  fi
+done <<< "$fuzzers"
+exit "$failed"

@@ -1,0 +1,175 @@
+/* Parameters from fuzzer bytes, and the result result.h documents for them.
+ * Only the 1.0 fields are touched: later fields keep marschner_params_init's
+ * defaults, so the targets stay valid as the struct grows. */
+#ifndef MARSCHNER_FUZZ_PARAMS_H
+#define MARSCHNER_FUZZ_PARAMS_H
+
+#include <marschner/marschner.h>
+
+#include "fuzz_bytes.h"
+
+/* The limits as result.h states them. */
+#define FUZZ_ETA_MIN 1.15470053837925152902  /* 2/sqrt(3), excluded */
+#define FUZZ_ETA_MAX 1e6
+#define FUZZ_ECC_MIN 0.70710678118654752440  /* 1/sqrt(2) */
+#define FUZZ_WIDTH_MIN 1e-8
+
+/* Where every S is asserted finite. Validation accepts more than this:
+ * - S is linear in k_G and any finite k_G is accepted, so k_G near DBL_MAX
+ *   overflows S to inf; checked up to 1e6, far beyond the paper's 0.5 to 5.
+ * - N_TT(pi) = A / (2 |6c/pi - 2|) diverges as eta' falls to 2/sqrt(3), the
+ *   excluded lower limit of eta: at theta_d = 0 and eta within an ulp or two of
+ *   it, 6c/pi - 2 rounds to 0 and S is inf (or NaN where M underflows to 0);
+ *   checked from eta = 1.1547006 up, where N_TT(pi) is still about 1e7. */
+#define FUZZ_GLINT_SCALE_EVAL_MAX 1e6
+#define FUZZ_ETA_EVAL_MIN 1.1547006
+
+static inline int fuzz_evaluation_checked(const marschner_params_t *p)
+{
+    return p->glint_scale <= FUZZ_GLINT_SCALE_EVAL_MAX && p->eta >= FUZZ_ETA_EVAL_MIN;
+}
+
+#define FUZZ_COUNT(a) (sizeof(a) / sizeof((a)[0]))
+
+/* The 1.0 fields in struct order, as pointers into one struct. */
+#define FUZZ_FIELD_COUNT 15
+static inline void fuzz_param_fields(marschner_params_t *p, double *f[FUZZ_FIELD_COUNT])
+{
+    double *list[FUZZ_FIELD_COUNT] = {
+        &p->eta,      &p->sigma_a[0],  &p->sigma_a[1], &p->sigma_a[2], &p->eccentricity,
+        &p->alpha[0], &p->alpha[1],    &p->alpha[2],   &p->beta[0],    &p->beta[1],
+        &p->beta[2],  &p->glint_scale, &p->glint_width, &p->glint_fade, &p->glint_limit};
+    memcpy(f, list, sizeof list);
+}
+
+/* The parameters a failure report prints (see fuzz_watch_params). */
+static const marschner_params_t *fuzz_watched_params;
+
+static void fuzz_print_watched_params(void)
+{
+    const marschner_params_t *p = fuzz_watched_params;
+    if (!p) return;
+    fprintf(stderr, "  params: size %zu eta %.17g sigma_a (%.17g, %.17g, %.17g) a %.17g\n"
+                    "  alpha (%.17g, %.17g, %.17g) beta (%.17g, %.17g, %.17g)\n"
+                    "  glint scale %.17g width %.17g fade %.17g limit %.17g\n",
+            p->size, p->eta, p->sigma_a[0], p->sigma_a[1], p->sigma_a[2], p->eccentricity,
+            p->alpha[0], p->alpha[1], p->alpha[2], p->beta[0], p->beta[1], p->beta[2],
+            p->glint_scale, p->glint_width, p->glint_fade, p->glint_limit);
+}
+
+/* Makes every failure report print *p. */
+static inline void fuzz_watch_params(const marschner_params_t *p)
+{
+    fuzz_watched_params = p;
+    fuzz_describe = fuzz_print_watched_params;
+}
+
+/* A value inside field k's documented range, and inside the domain where S is
+ * asserted finite: spread over it, or one of its edges and stiff places. */
+static inline double fuzz_valid_field(fuzz_bytes *in, int k)
+{
+    static const double eta[] = {FUZZ_ETA_EVAL_MIN, 1.2, 1.55, 2.0, 2.3, 10.0, 1e6};
+    static const double sigma[] = {0.0, INFINITY, 4.9e-324, 1e-300, 0.5, 1e300, DBL_MAX};
+    static const double ecc[] = {0.70710678118654768, 0.7072, 0.85, 0.9999999999, 1.0};
+    static const double alpha[] = {-FUZZ_HALF_PI, FUZZ_HALF_PI, 0.0, -0.1308996938995747};
+    static const double width[] = {FUZZ_WIDTH_MIN, 1e-7, 0.13, 1.0, FUZZ_PI};
+    static const double scale[] = {0.0, 0.5, 5.0, 100.0, FUZZ_GLINT_SCALE_EVAL_MAX};
+    static const double fade[] = {4.9e-324, 1e-300, 0.3, 1e300, DBL_MAX};
+    static const double limit[] = {4.9e-324, 1e-12, 0.5, 2.0};
+    int pick = fuzz_u8(in) & 1;
+    switch (k) {
+    case 0: return pick ? fuzz_pick(in, eta, FUZZ_COUNT(eta))
+                        : fuzz_log_range(in, FUZZ_ETA_EVAL_MIN, FUZZ_ETA_MAX);
+    case 1: case 2: case 3:
+        return pick ? fuzz_pick(in, sigma, FUZZ_COUNT(sigma)) : fuzz_log_range(in, 1e-6, 1e3);
+    case 4: return pick ? fuzz_pick(in, ecc, FUZZ_COUNT(ecc))
+                        : fuzz_in_range(in, 0.70710678118654768, 1.0);
+    case 5: case 6: case 7:
+        return pick ? fuzz_pick(in, alpha, FUZZ_COUNT(alpha))
+                    : fuzz_in_range(in, -FUZZ_HALF_PI, FUZZ_HALF_PI);
+    case 8: case 9: case 10: case 12:
+        return pick ? fuzz_pick(in, width, FUZZ_COUNT(width))
+                    : fuzz_log_range(in, FUZZ_WIDTH_MIN, FUZZ_PI);
+    case 11: return pick ? fuzz_pick(in, scale, FUZZ_COUNT(scale)) : fuzz_in_range(in, 0, 10);
+    case 13: return pick ? fuzz_pick(in, fade, FUZZ_COUNT(fade)) : fuzz_log_range(in, 1e-6, 10);
+    default: return pick ? fuzz_pick(in, limit, FUZZ_COUNT(limit)) : fuzz_log_range(in, 1e-6, 2);
+    }
+}
+
+/* Values on and around every documented limit, and none at all. */
+static inline double fuzz_special(fuzz_bytes *in)
+{
+    static const double v[] = {0.0, -0.0, NAN, -NAN, INFINITY, -INFINITY, 4.9e-324, -4.9e-324,
+                               DBL_MIN, DBL_MAX, -DBL_MAX, 1.0, -1.0, 2.0, 2.0000000000000004,
+                               FUZZ_ETA_MIN, 1.1547005383792517, FUZZ_ETA_MAX,
+                               1000000.0000000001, FUZZ_ECC_MIN, 0.70710678118654768,
+                               FUZZ_HALF_PI, -FUZZ_HALF_PI, 1.5707963267948968, FUZZ_PI,
+                               3.1415926535897936, FUZZ_WIDTH_MIN, 9.999999999999998e-9};
+    return fuzz_pick(in, v, FUZZ_COUNT(v));
+}
+
+/* Fills *p from the bytes: each field raw, in range, special or default. */
+static inline void fuzz_any_params(fuzz_bytes *in, marschner_params_t *p)
+{
+    double *f[FUZZ_FIELD_COUNT];
+    fuzz_param_fields(p, f);
+    for (int k = 0; k < FUZZ_FIELD_COUNT; ++k) {
+        switch (fuzz_u8(in) & 3) {
+        case 0: *f[k] = fuzz_raw_double(in); break;
+        case 1: *f[k] = fuzz_valid_field(in, k); break;
+        case 2: *f[k] = fuzz_special(in); break;
+        default: break; /* keep the default */
+        }
+    }
+}
+
+/* Fills *p with values that are all inside their documented ranges. */
+static inline void fuzz_valid_params(fuzz_bytes *in, marschner_params_t *p)
+{
+    double *f[FUZZ_FIELD_COUNT];
+    fuzz_param_fields(p, f);
+    uint8_t tie = fuzz_u8(in);
+    for (int k = 0; k < FUZZ_FIELD_COUNT; ++k)
+        if (fuzz_u8(in) & 1) *f[k] = fuzz_valid_field(in, k);
+    /* Often the paper's tied lobes, which keep alpha and beta in range only when
+     * alpha_R is within pi/3 and beta_R within pi/2. */
+    if ((tie & 1) && fabs(p->alpha[0]) <= FUZZ_PI / 3.0 && p->beta[0] <= FUZZ_HALF_PI &&
+        p->beta[0] >= 2.0 * FUZZ_WIDTH_MIN)
+        marschner_params_tie_lobes(p);
+}
+
+/* Whether x is in [lo, hi] (or (lo, hi] when open_lo); *fuzzy is set when x is
+ * within a few ulps of a limit, where either answer is right. */
+static inline int fuzz_in(double x, double lo, double hi, int open_lo, int *fuzzy)
+{
+    if (fuzz_near(x, lo) || fuzz_near(x, hi)) *fuzzy = 1;
+    return (open_lo ? x > lo : x >= lo) && x <= hi;
+}
+
+/* The code result.h documents for *p, checking fields in struct order. */
+static inline marschner_result_t fuzz_expected_params(const marschner_params_t *p, int *fuzzy)
+{
+    *fuzzy = 0;
+    if (p->size < MARSCHNER_PARAMS_SIZE_1_0 || p->size > sizeof *p)
+        return MARSCHNER_ERROR_STRUCT_SIZE;
+    if (!fuzz_in(p->eta, FUZZ_ETA_MIN, FUZZ_ETA_MAX, 1, fuzzy)) return MARSCHNER_ERROR_INVALID_ETA;
+    for (int c = 0; c < 3; ++c)
+        if (!(p->sigma_a[c] >= 0.0)) return MARSCHNER_ERROR_INVALID_SIGMA_A;
+    if (!fuzz_in(p->eccentricity, FUZZ_ECC_MIN, 1.0, 1, fuzzy))
+        return MARSCHNER_ERROR_INVALID_ECCENTRICITY;
+    for (int l = 0; l < 3; ++l)
+        if (!fuzz_in(p->alpha[l], -FUZZ_HALF_PI, FUZZ_HALF_PI, 0, fuzzy))
+            return MARSCHNER_ERROR_INVALID_ALPHA;
+    for (int l = 0; l < 3; ++l)
+        if (!fuzz_in(p->beta[l], FUZZ_WIDTH_MIN, FUZZ_PI, 0, fuzzy))
+            return MARSCHNER_ERROR_INVALID_BETA;
+    if (!(isfinite(p->glint_scale) && p->glint_scale >= 0.0))
+        return MARSCHNER_ERROR_INVALID_GLINT_SCALE;
+    if (!fuzz_in(p->glint_width, FUZZ_WIDTH_MIN, FUZZ_PI, 0, fuzzy))
+        return MARSCHNER_ERROR_INVALID_GLINT_WIDTH;
+    if (!(isfinite(p->glint_fade) && p->glint_fade > 0.0)) return MARSCHNER_ERROR_INVALID_GLINT_FADE;
+    if (!fuzz_in(p->glint_limit, 0.0, 2.0, 1, fuzzy)) return MARSCHNER_ERROR_INVALID_GLINT_LIMIT;
+    return MARSCHNER_SUCCESS;
+}
+
+#endif /* MARSCHNER_FUZZ_PARAMS_H */
