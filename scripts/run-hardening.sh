@@ -16,7 +16,7 @@ jobs=(-j 2)
 sanitize_args=(-Dwerror=true -Dconsumer_rust=disabled -Dabi_check=disabled)
 no_recover=-fno-sanitize-recover=all
 
-step() { printf '\n=== %s\n' "$*"; }
+step() { printf '\n=== %s (at %d s)\n' "$*" "$SECONDS"; }
 
 step "valgrind memcheck (build-test)"
 [ -d build-test ] || meson setup build-test -Dwerror=true
@@ -88,4 +88,5 @@ while read -r name exe; do
     done
   fi
 done <<< "$fuzzers"
+echo "hardening finished in $SECONDS s"
 exit "$failed"
