@@ -19,7 +19,7 @@ no_recover=-fno-sanitize-recover=all
 step() { printf '\n=== %s (at %d s)\n' "$*" "$SECONDS"; }
 
 step "valgrind memcheck (build-test)"
-[ -d build-test ] || meson setup build-test -Dwerror=true
+[ -d build-test ] || meson setup build-test -Dwerror=true -Dabi_check=enabled -Dconsumer_rust=enabled
 meson compile -C build-test "${jobs[@]}"
 meson test -C build-test --setup valgrind --print-errorlogs
 
