@@ -1,1 +1,12 @@
+# The core's tests: each an executable that prints its checks and exits non-zero
+# on any failure. Public-API tests link the shared library; tests of internal
+# pieces link the same objects statically.
+public_tests = [
+  'test_r_lobe',
+  'test_energy_integral',
+]
 
+foreach t : public_tests
+  exe = executable(t, t + '.c', dependencies : [marschner_dep, m_dep])
+  test(t, exe, suite : 'core')
+endforeach

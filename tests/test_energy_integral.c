@@ -1,0 +1,112 @@
+/* The integral of N_p over phi equals the h-average of A(p, h):
+ *   int_{-pi}^{pi} N_p(phi) dphi = 1/2 int_{-1}^{1} A(p, h) dh,
+ * since N_p sums A / |2 dphi/dh| over every path h exiting at phi. The left side
+ * integrates the library's N_p (from S_p through the public API) by Simpson's
+ * rule; the right side integrates reference.h's independent A(p, h) in gamma_i.
+ * The same right side with the original notes' A, and with the paper's absorption
+ * 2(1 + cos 2 gamma_t), is shown to differ by far more than the tolerance, so the
+ * test tells the corrected forms from those. */
+#include <marschner/marschner.h>
+
+#include "check.h"
+#include "reference.h"
+
+typedef enum { A_CORRECTED, A_SEED_NOTES, A_PAPER_CHORD } a_variant;
+
+/* The attenuation in one of its three published forms, one channel. */
+static long double attenuation(a_variant v, int p, long double eta, long double td,
+                               long double sigma, long double h)
+{
+    if (p == 0) return ref_fresnel(eta, ref_incidence(td, asinl(h)));
+    if (v == A_CORRECTED) return ref_attenuation(p, eta, td, sigma, h);
+    long double ep = ref_eta_prime(eta, td), gi = asinl(h), gt = asinl(h / ep);
+    long double f = ref_fresnel(eta, ref_incidence(td, gi));
+    if (v == A_SEED_NOTES) {
+        /* (1 - F)^2 (1 - F)^(p-1) T with T = exp(-sigma 2 cos 2 gamma_i). */
+        long double a = (1 - f) * (1 - f) * powl(1 - f, p - 1);
+        return a * expl(-sigma * 2.0L * cosl(2.0L * gi));
+    }
+    /* The paper's chord 2(1 + cos 2 gamma_t) in otherwise corrected A. */
+    long double st = sinl(td) / eta, ctt = sqrtl(1 - st * st);
+    long double t = expl(-sigma * 2.0L * (1.0L + cosl(2.0L * gt)) / ctt);
+    return (1 - f) * (1 - f) * powl(f, p - 1) * powl(t, p);
+}
+
+/* 1/2 int A dh = 1/2 int A(sin g) cos g dg over [-pi/2, pi/2], Simpson. */
+static long double h_average(a_variant v, int p, long double eta, long double td,
+                             long double sigma)
+{
+    const int n = 20000;
+    long double step = REF_PI / n, sum = 0;
+    for (int k = 0; k <= n; ++k) {
+        long double g = -REF_PI / 2 + k * step;
+        long double w = (k == 0 || k == n) ? 1 : (k % 2 ? 4 : 2);
+        sum += w * attenuation(v, p, eta, td, sigma, sinl(g)) * cosl(g);
+    }
+    return 0.5L * sum * step / 3.0L;
+}
+
+/* int N_p dphi from the library, channel 0, Simpson over (-pi, pi]. */
+static double phi_integral(const marschner_model_t *m, const marschner_params_t *p, int lobe,
+                           double td)
+{
+    const int n = 200000;
+    double th = p->alpha[lobe]; /* M_p at its peak, known exactly */
+    double theta_i = th - td, theta_r = th + td;
+    double td_in = 0.5 * (theta_r - theta_i), th_in = 0.5 * (theta_r + theta_i);
+    double mp = (double)ref_gaussian(p->beta[lobe], th_in - p->alpha[lobe]);
+    double cd2 = cos(td_in) * cos(td_in);
+    double step = 2 * 3.14159265358979323846 / n, sum = 0;
+    for (int k = 0; k <= n; ++k) {
+        double phi = -3.14159265358979323846 + k * step, rgb[3], lobes[9];
+        marschner_eval_angles(m, theta_i, 0.0, theta_r, phi, rgb, lobes);
+        double w = (k == 0 || k == n) ? 1 : (k % 2 ? 4 : 2);
+        sum += w * lobes[3 * lobe] * cd2 / mp;
+    }
+    return sum * step / 3.0;
+}
+
+static void check_lobe(double eta, double sigma, int lobe, double td_deg)
+{
+    marschner_params_t p;
+    MARSCHNER_PARAMS_INIT(&p);
+    p.eta = eta;
+    p.sigma_a[0] = sigma;
+    marschner_model_t *m = NULL;
+    CHECK(marschner_model_create(&p, &m) == MARSCHNER_SUCCESS, "create eta %g", eta);
+    double td = td_deg * 3.14159265358979323846 / 180.0;
+    double got = phi_integral(m, &p, lobe, td);
+    double td_in = 0.5 * ((p.alpha[lobe] + td) - (p.alpha[lobe] - td));
+    long double want = h_average(A_CORRECTED, lobe, eta, td_in, sigma);
+    double err = fabs(got - (double)want) / (double)want;
+    const double tol = 1e-10; /* seen: <= 3e-14 */
+    CHECK(err < tol, "lobe %d eta %g sigma %g theta_d %g: int N = %.12g, h-average A = %.12Lg (rel %.2g)",
+          lobe, eta, sigma, td_deg, got, want, err);
+    printf("lobe %d eta %.2f sigma_a %.2f theta_d %4.1f: int N dphi %.10f  avg A %.10Lf  rel %.1e",
+           lobe, eta, sigma, td_deg, got, want, err);
+    if (lobe > 0 && sigma > 0) {
+        long double seed = h_average(A_SEED_NOTES, lobe, eta, td_in, sigma);
+        long double chord = h_average(A_PAPER_CHORD, lobe, eta, td_in, sigma);
+        double ds = fabs(got - (double)seed) / (double)want;
+        double dc = fabs(got - (double)chord) / (double)want;
+        printf("  | notes' A off by %.1e, paper's chord by %.1e", ds, dc);
+        CHECK(ds > 100 * tol, "the notes' A is indistinguishable here (%.2g)", ds);
+        CHECK(dc > 100 * tol, "the paper's chord is indistinguishable here (%.2g)", dc);
+    }
+    printf("\n");
+    marschner_model_destroy(m);
+}
+
+int main(void)
+{
+    const double td[] = {0, 20, 45, 70};
+    for (int k = 0; k < 4; ++k) {
+        check_lobe(1.55, 0.0, MARSCHNER_LOBE_R, td[k]);
+        check_lobe(1.55, 0.0, MARSCHNER_LOBE_TT, td[k]);
+        check_lobe(1.55, 0.5, MARSCHNER_LOBE_TT, td[k]);
+        /* eta' >= 2.5 > 2 + d_eta': no caustic, no glint, the bare N_TRT. */
+        check_lobe(2.5, 0.3, MARSCHNER_LOBE_TRT, td[k]);
+        check_lobe(2.5, 0.0, MARSCHNER_LOBE_TRT, td[k]);
+    }
+    return check_finish("test_energy_integral");
+}
