@@ -10,3 +10,12 @@ foreach t : public_tests
   exe = executable(t, t + '.c', dependencies : [marschner_dep, m_dep])
   test(t, exe, suite : 'core')
 endforeach
+
+internal_tests = [
+  'test_cubic_roots',
+]
+
+foreach t : internal_tests
+  exe = executable(t, t + '.c', dependencies : [marschner_internal_dep])
+  test(t, exe, suite : 'core', timeout : 120)
+endforeach
