@@ -4,6 +4,11 @@
 public_tests = [
   'test_r_lobe',
   'test_energy_integral',
+  'test_symmetry',
+  'test_continuity',
+  'test_bad_input',
+  'test_batch',
+  'test_version',
 ]
 
 foreach t : public_tests
@@ -19,3 +24,8 @@ foreach t : internal_tests
   exe = executable(t, t + '.c', dependencies : [marschner_internal_dep])
   test(t, exe, suite : 'core', timeout : 120)
 endforeach
+
+# A program built against the installed header and .pc reproduces the numbers.
+test('install_consumer', find_program('install/check-install.sh'),
+  args : [meson.project_build_root(), meson.project_source_root()],
+  depends : libmarschner, suite : 'install', is_parallel : false)

@@ -1,0 +1,82 @@
+/* Symmetries the model must have: reciprocity S(i, r) = S(r, i) (also for
+ * elliptical fibers, whose eta*(phi_h) is symmetric in i and r); N even in phi for
+ * a = 1; a circular fiber's S independent of phi_h; a -> 1 joining the circular
+ * case; and an elliptical fiber's TRT that does depend on phi_h. */
+#include <marschner/marschner.h>
+
+#include "check.h"
+#include "rng.h"
+
+#define PI 3.14159265358979323846
+
+static marschner_model_t *make(double a)
+{
+    marschner_params_t p;
+    MARSCHNER_PARAMS_INIT(&p);
+    p.eccentricity = a;
+    marschner_model_t *m = NULL;
+    CHECK(marschner_model_create(&p, &m) == MARSCHNER_SUCCESS, "create a = %g", a);
+    return m;
+}
+
+static void eval(const marschner_model_t *m, double ti, double pi_, double tr, double pr,
+                 double lobes[9])
+{
+    double rgb[3];
+    CHECK(marschner_eval_angles(m, ti, pi_, tr, pr, rgb, lobes) == MARSCHNER_SUCCESS, "eval");
+}
+
+/* Lobe values agree to tol relative to the largest lobe value of the item. */
+static int lobes_close(const double *a, const double *b, double tol)
+{
+    double scale = 0;
+    for (int k = 0; k < 9; ++k) scale = fmax(scale, fmax(fabs(a[k]), fabs(b[k])));
+    for (int k = 0; k < 9; ++k)
+        if (fabs(a[k] - b[k]) > tol * scale) return 0;
+    return 1;
+}
+
+int main(void)
+{
+    marschner_model_t *round = make(1.0), *ellip = make(0.85), *near1 = make(1.0 - 1e-12);
+    rng r = {2024};
+    int differs_with_phi_h = 0;
+    for (int k = 0; k < 20000; ++k) {
+        double ti = rng_range(&r, -PI / 2, PI / 2), tr = rng_range(&r, -PI / 2, PI / 2);
+        double pi_ = rng_range(&r, -PI, PI), pr = rng_range(&r, -PI, PI);
+        double a[9], b[9];
+        for (int e = 0; e < 2; ++e) {
+            const marschner_model_t *m = e ? ellip : round;
+            eval(m, ti, pi_, tr, pr, a);
+            eval(m, tr, pr, ti, pi_, b);
+            CHECK(lobes_close(a, b, 1e-12), "reciprocity (a = %s) at %g %g %g %g",
+                  e ? "0.85" : "1", ti, pi_, tr, pr);
+        }
+        /* Even in phi for a = 1. */
+        double phi = pr - pi_;
+        eval(round, ti, 0.0, tr, phi, a);
+        eval(round, ti, 0.0, tr, -phi, b);
+        CHECK(lobes_close(a, b, 1e-12), "N even in phi at %g %g %g", ti, tr, phi);
+        /* a = 1: only phi_r - phi_i matters. */
+        double shift = rng_range(&r, -10, 10);
+        eval(round, ti, pi_ + shift, tr, pr + shift, b);
+        eval(round, ti, pi_, tr, pr, a);
+        CHECK(lobes_close(a, b, 1e-12), "phi_h dependence at a = 1 (%g %g %g %g)", ti, pi_, tr, pr);
+        /* a -> 1 meets the circular path: a = 1 - 1e-12 moves eta* by ~2e-12, and
+         * the far glint tails exp(-d^2 / 2 w_c^2) amplify that up to ~100-fold. */
+        eval(near1, ti, pi_, tr, pr, b);
+        CHECK(lobes_close(a, b, 1e-8), "a = 1 - 1e-12 vs a = 1 at %g %g %g %g", ti, pi_, tr, pr);
+        /* An elliptical fiber's TRT does change with phi_h. */
+        eval(ellip, ti, pi_, tr, pr, a);
+        eval(ellip, ti, pi_ + PI / 2, tr, pr + PI / 2, b);
+        if (fabs(a[6] - b[6]) > 1e-3 * fmax(a[6], b[6])) ++differs_with_phi_h;
+        CHECK(close_rel(a[0], b[0], 1e-12) && close_rel(a[3], b[3], 1e-12),
+              "R and TT do not see eta*: %g %g, %g %g", a[0], b[0], a[3], b[3]);
+    }
+    CHECK(differs_with_phi_h > 5000, "elliptical TRT changed with phi_h in only %d of 20000",
+          differs_with_phi_h);
+    marschner_model_destroy(round);
+    marschner_model_destroy(ellip);
+    marschner_model_destroy(near1);
+    return check_finish("test_symmetry");
+}
