@@ -9,6 +9,7 @@ public_tests = [
   'test_bad_input',
   'test_batch',
   'test_version',
+  'test_kajiya_kay',
 ]
 
 foreach t : public_tests
@@ -17,7 +18,7 @@ foreach t : public_tests
 endforeach
 
 internal_tests = [
-  'test_cubic_roots',
+  'test_exit_roots',
 ]
 
 foreach t : internal_tests

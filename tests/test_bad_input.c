@@ -93,6 +93,12 @@ static void check_params(void)
         F(glint_limit, 0.0, MARSCHNER_ERROR_INVALID_GLINT_LIMIT),
         F(glint_limit, 2.5, MARSCHNER_ERROR_INVALID_GLINT_LIMIT),
         F(glint_limit, nan, MARSCHNER_ERROR_INVALID_GLINT_LIMIT),
+        F(kk_diffuse[0], -1.0, MARSCHNER_ERROR_INVALID_KAJIYA_KAY),
+        F(kk_diffuse[2], nan, MARSCHNER_ERROR_INVALID_KAJIYA_KAY),
+        F(kk_specular[1], inf, MARSCHNER_ERROR_INVALID_KAJIYA_KAY),
+        F(kk_exponent, 0.5, MARSCHNER_ERROR_INVALID_KAJIYA_KAY),
+        F(kk_exponent, 2e4, MARSCHNER_ERROR_INVALID_KAJIYA_KAY),
+        F(kk_exponent, nan, MARSCHNER_ERROR_INVALID_KAJIYA_KAY),
     };
     for (size_t k = 0; k < sizeof cases / sizeof cases[0]; ++k) {
         MARSCHNER_PARAMS_INIT(&p);
@@ -103,6 +109,49 @@ static void check_params(void)
               marschner_result_name(cases[k].code));
         CHECK(marschner_params_validate(&p) == cases[k].code, "validate %s", cases[k].name);
         CHECK(m == sentinel, "%s: create wrote *out on error", cases[k].name);
+    }
+
+    /* The enums, and the lower bound of eta that depends on the azimuthal mode. */
+    const int32_t bad_enums[] = {-1, 2, 1000};
+    for (int k = 0; k < 3; ++k) {
+        MARSCHNER_PARAMS_INIT(&p);
+        p.kind = bad_enums[k];
+        CHECK(marschner_params_validate(&p) == MARSCHNER_ERROR_INVALID_KIND, "kind %d", bad_enums[k]);
+        MARSCHNER_PARAMS_INIT(&p);
+        p.azimuthal = bad_enums[k];
+        CHECK(marschner_params_validate(&p) == MARSCHNER_ERROR_INVALID_AZIMUTHAL, "azimuthal %d",
+              bad_enums[k]);
+    }
+    MARSCHNER_PARAMS_INIT(&p);
+    p.eta = 1.1;
+    CHECK(marschner_params_validate(&p) == MARSCHNER_ERROR_INVALID_ETA, "eta 1.1 with the cubic");
+    p.azimuthal = MARSCHNER_AZIMUTHAL_EXACT;
+    CHECK(marschner_params_validate(&p) == MARSCHNER_SUCCESS, "eta 1.1 with exact Snell");
+    p.eta = 1.0;
+    CHECK(marschner_params_validate(&p) == MARSCHNER_ERROR_INVALID_ETA, "eta 1 with exact Snell");
+
+    /* A caller built against 1.0 gets the 1.1 fields' defaults: the cubic
+     * Marschner model, equal to a full-size default struct's. */
+    {
+        marschner_params_t old;
+        memset(&old, 0x7F, sizeof old); /* garbage past the 1.0 fields */
+        marschner_params_init(&old, MARSCHNER_PARAMS_SIZE_1_0);
+        marschner_model_t *a = NULL, *b = NULL;
+        MARSCHNER_PARAMS_INIT(&p);
+        CHECK(marschner_model_create(&old, &a) == MARSCHNER_SUCCESS, "1.0-sized create");
+        CHECK(marschner_model_create(&p, &b) == MARSCHNER_SUCCESS, "full create");
+        double ra[3], rb[3];
+        marschner_eval_angles(a, 0.3, 0.1, -0.2, 2.0, ra, NULL);
+        marschner_eval_angles(b, 0.3, 0.1, -0.2, 2.0, rb, NULL);
+        CHECK(!memcmp(ra, rb, sizeof ra), "a 1.0 struct evaluates as the defaults");
+        marschner_params_t back;
+        back.size = MARSCHNER_PARAMS_SIZE_1_0;
+        memset((char *)&back + sizeof back.size, 0, sizeof back - sizeof back.size);
+        CHECK(marschner_model_get_params(a, &back) == MARSCHNER_SUCCESS && back.kind == 0 &&
+                  back.size == MARSCHNER_PARAMS_SIZE_1_0,
+              "get_params honours a 1.0 size");
+        marschner_model_destroy(a);
+        marschner_model_destroy(b);
     }
 
     /* +inf absorption is valid: an opaque fiber keeps R and loses TT and TRT. */
@@ -216,7 +265,7 @@ static void check_eval(void)
 
 static void check_messages(void)
 {
-    for (int a = 0; a <= MARSCHNER_ERROR_INVALID_FRAME; ++a) {
+    for (int a = 0; a <= MARSCHNER_ERROR_INVALID_KAJIYA_KAY; ++a) {
         CHECK(marschner_result_message(a) && strlen(marschner_result_message(a)) > 5, "message %d", a);
         CHECK(strncmp(marschner_result_name(a), "MARSCHNER_", 10) == 0, "name %d", a);
         for (int b = 0; b < a; ++b) {

@@ -37,10 +37,11 @@ static void random_frame(rng *r, double *u, double *v, double *w)
     w[2] = u[0] * v[1] - u[1] * v[0];
 }
 
-int main(void)
+static void check_mode(int32_t azimuthal)
 {
     marschner_params_t p;
     MARSCHNER_PARAMS_INIT(&p);
+    p.azimuthal = azimuthal;
     p.eccentricity = 0.9;
     marschner_model_t *ellip = NULL, *round = NULL;
     marschner_model_create(&p, &ellip);
@@ -116,5 +117,11 @@ int main(void)
     CHECK(same, "dirs single and batch differ");
     marschner_model_destroy(round);
     marschner_model_destroy(ellip);
+}
+
+int main(void)
+{
+    check_mode(MARSCHNER_AZIMUTHAL_CUBIC);
+    check_mode(MARSCHNER_AZIMUTHAL_EXACT);
     return check_finish("test_batch");
 }

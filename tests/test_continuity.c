@@ -15,10 +15,13 @@
 #define PI 3.14159265358979323846
 #define DEG (PI / 180.0)
 
+static int32_t azimuthal_mode; /* the checks run with the cubic and exact Snell */
+
 static marschner_model_t *model_with(double eta, double glint_scale)
 {
     marschner_params_t p;
     MARSCHNER_PARAMS_INIT(&p);
+    p.azimuthal = azimuthal_mode;
     p.eta = eta;
     p.glint_scale = glint_scale;
     marschner_model_t *m = NULL;
@@ -128,9 +131,14 @@ static void check_no_spike(void)
     const double tds[] = {0.0, 20 * DEG, 40 * DEG, 46 * DEG};
     for (int k = 0; k < 4; ++k) {
         double td_in = 0.5 * (tds[k] - (-tds[k]));
-        long double ep = ref_eta_prime(eta, td_in), c = asinl(1.0L / ep);
-        long double gc = REF_PI / 2 * sqrtl(1 - REF_PI / (6 * c));
-        long double phic = (12 * c / REF_PI - 2) * gc - 16 * c / (REF_PI * REF_PI * REF_PI) * gc * gc * gc;
+        long double ep = ref_eta_prime(eta, td_in), c = asinl(1.0L / ep), phic;
+        if (azimuthal_mode == MARSCHNER_AZIMUTHAL_CUBIC) {
+            long double gc = REF_PI / 2 * sqrtl(1 - REF_PI / (6 * c));
+            phic = (12 * c / REF_PI - 2) * gc - 16 * c / (REF_PI * REF_PI * REF_PI) * gc * gc * gc;
+        } else { /* exact Snell: h_c = sqrt((4 - eta'^2) / 3) */
+            long double hc = sqrtl((4 - ep * ep) / 3);
+            phic = 4 * asinl(hc / ep) - 2 * asinl(hc);
+        }
         /* The smooth envelope: the largest value on a coarse grid around phi_c. */
         double envelope = 0;
         for (int j = -30; j <= 30; ++j)
@@ -144,8 +152,8 @@ static void check_no_spike(void)
             }
         double at = lobe_at(m, MARSCHNER_LOBE_TRT, tds[k], (double)phic);
         CHECK(isfinite(at) && at >= 0, "TRT at the caustic: %g", at);
-        printf("theta_d %4.1f deg: eta' %.4Lf, phi_c %.5Lf rad; TRT near phi_c at most %.5g, envelope %.5g\n",
-               tds[k] / DEG, ep, phic, fmax(peak, at), envelope);
+        printf("%s theta_d %4.1f deg: eta' %.4Lf, phi_c %.5Lf rad; TRT near phi_c at most %.5g, envelope %.5g\n",
+               azimuthal_mode ? "exact" : "cubic", tds[k] / DEG, ep, phic, fmax(peak, at), envelope);
         CHECK(fmax(peak, at) <= 1.05 * envelope, "a spike survives at theta_d %g: %g vs %g",
               tds[k] / DEG, fmax(peak, at), envelope);
     }
@@ -154,7 +162,8 @@ static void check_no_spike(void)
 
 static void check_dense_grid(void)
 {
-    const double etas[] = {1.16, 1.55, 2.5, 10.0};
+    /* Near the lower limit of eta of each mode, typical, past eta' = 2, large. */
+    const double etas[] = {azimuthal_mode ? 1.01 : 1.16, 1.55, 2.5, 10.0};
     for (int e = 0; e < 4; ++e) {
         marschner_model_t *m = model_with(etas[e], 2.0);
         int n = 0;
@@ -177,9 +186,12 @@ static void check_dense_grid(void)
 
 int main(void)
 {
-    check_eta_prime_two();
-    check_phi_edges();
-    check_no_spike();
-    check_dense_grid();
+    for (int mode = 0; mode < 2; ++mode) {
+        azimuthal_mode = mode ? MARSCHNER_AZIMUTHAL_EXACT : MARSCHNER_AZIMUTHAL_CUBIC;
+        check_eta_prime_two();
+        check_phi_edges();
+        check_no_spike();
+        check_dense_grid();
+    }
     return check_finish("test_continuity");
 }

@@ -66,10 +66,13 @@ static double phi_integral(const marschner_model_t *m, const marschner_params_t 
     return sum * step / 3.0;
 }
 
+static int32_t azimuthal_mode; /* each check runs with the cubic and exact Snell */
+
 static void check_lobe(double eta, double sigma, int lobe, double td_deg)
 {
     marschner_params_t p;
     MARSCHNER_PARAMS_INIT(&p);
+    p.azimuthal = azimuthal_mode;
     p.eta = eta;
     p.sigma_a[0] = sigma;
     marschner_model_t *m = NULL;
@@ -82,8 +85,8 @@ static void check_lobe(double eta, double sigma, int lobe, double td_deg)
     const double tol = 1e-10; /* seen: <= 3e-14 */
     CHECK(err < tol, "lobe %d eta %g sigma %g theta_d %g: int N = %.12g, h-average A = %.12Lg (rel %.2g)",
           lobe, eta, sigma, td_deg, got, want, err);
-    printf("lobe %d eta %.2f sigma_a %.2f theta_d %4.1f: int N dphi %.10f  avg A %.10Lf  rel %.1e",
-           lobe, eta, sigma, td_deg, got, want, err);
+    printf("%s lobe %d eta %.2f sigma_a %.2f theta_d %4.1f: int N dphi %.10f  avg A %.10Lf  rel %.1e",
+           azimuthal_mode ? "exact" : "cubic", lobe, eta, sigma, td_deg, got, want, err);
     if (lobe > 0 && sigma > 0) {
         long double seed = h_average(A_SEED_NOTES, lobe, eta, td_in, sigma);
         long double chord = h_average(A_PAPER_CHORD, lobe, eta, td_in, sigma);
@@ -100,13 +103,16 @@ static void check_lobe(double eta, double sigma, int lobe, double td_deg)
 int main(void)
 {
     const double td[] = {0, 20, 45, 70};
-    for (int k = 0; k < 4; ++k) {
-        check_lobe(1.55, 0.0, MARSCHNER_LOBE_R, td[k]);
-        check_lobe(1.55, 0.0, MARSCHNER_LOBE_TT, td[k]);
-        check_lobe(1.55, 0.5, MARSCHNER_LOBE_TT, td[k]);
+    for (int k = 0; k < 8; ++k) {
+        azimuthal_mode = k < 4 ? MARSCHNER_AZIMUTHAL_CUBIC : MARSCHNER_AZIMUTHAL_EXACT;
+        check_lobe(1.55, 0.0, MARSCHNER_LOBE_R, td[k % 4]);
+        check_lobe(1.55, 0.0, MARSCHNER_LOBE_TT, td[k % 4]);
+        check_lobe(1.55, 0.5, MARSCHNER_LOBE_TT, td[k % 4]);
         /* eta' >= 2.5 > 2 + d_eta': no caustic, no glint, the bare N_TRT. */
-        check_lobe(2.5, 0.3, MARSCHNER_LOBE_TRT, td[k]);
-        check_lobe(2.5, 0.0, MARSCHNER_LOBE_TRT, td[k]);
+        check_lobe(2.5, 0.3, MARSCHNER_LOBE_TRT, td[k % 4]);
+        check_lobe(2.5, 0.0, MARSCHNER_LOBE_TRT, td[k % 4]);
+        /* Only exact Snell accepts eta near 1, where TT focuses hard. */
+        if (azimuthal_mode == MARSCHNER_AZIMUTHAL_EXACT) check_lobe(1.05, 0.2, MARSCHNER_LOBE_TT, td[k % 4]);
     }
     return check_finish("test_energy_integral");
 }

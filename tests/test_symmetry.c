@@ -9,10 +9,13 @@
 
 #define PI 3.14159265358979323846
 
+static int32_t azimuthal_mode; /* the checks run with the cubic and exact Snell */
+
 static marschner_model_t *make(double a)
 {
     marschner_params_t p;
     MARSCHNER_PARAMS_INIT(&p);
+    p.azimuthal = azimuthal_mode;
     p.eccentricity = a;
     marschner_model_t *m = NULL;
     CHECK(marschner_model_create(&p, &m) == MARSCHNER_SUCCESS, "create a = %g", a);
@@ -36,7 +39,7 @@ static int lobes_close(const double *a, const double *b, double tol)
     return 1;
 }
 
-int main(void)
+static void check_mode(void)
 {
     marschner_model_t *round = make(1.0), *ellip = make(0.85), *near1 = make(1.0 - 1e-12);
     rng r = {2024};
@@ -78,5 +81,13 @@ int main(void)
     marschner_model_destroy(round);
     marschner_model_destroy(ellip);
     marschner_model_destroy(near1);
+}
+
+int main(void)
+{
+    azimuthal_mode = MARSCHNER_AZIMUTHAL_CUBIC;
+    check_mode();
+    azimuthal_mode = MARSCHNER_AZIMUTHAL_EXACT;
+    check_mode();
     return check_finish("test_symmetry");
 }

@@ -13,6 +13,9 @@ void refraction_init(refraction *r, double eta, double sin_td, double cos_td)
     r->inv_eta_prime = cos_td / root;
     r->eta_pp = eta * eta * r->inv_eta_prime;
     r->cos_theta_t = root / eta;
+    double x = r->inv_eta_prime;
+    r->c = asin(x);
+    r->cos_c = sqrt((1.0 - x) * (1.0 + x));
 }
 
 void attenuation_internal(const refraction *r, int p, double cos_gi, double cos_gt,

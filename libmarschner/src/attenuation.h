@@ -13,6 +13,8 @@ typedef struct refraction {
     double eta_pp;        /* eta'' = eta^2 / eta' */
     double cos_theta_t;   /* cos of the refracted longitudinal angle (sin theta_t =
                              sin theta_d / eta), for the chords' 3D length */
+    double c;             /* asin(1/eta'), the largest projected refraction angle */
+    double cos_c;         /* cos c = sqrt(1 - 1/eta'^2) */
 } refraction;
 
 /* eta > 1; sin_td = |sin theta_d|, cos_td = cos theta_d >= 0. */

@@ -14,32 +14,63 @@ static double reduce_angle(double x)
     return r <= -MARSCHNER_PI ? r + MARSCHNER_TWO_PI : r;
 }
 
+/* The Kajiya-Kay baseline: S = K_d + K_s sin^p(T, H) (eval.h). */
+static void eval_kajiya_kay(const marschner_model_t *m, double theta_i, double theta_r,
+                            double phi, double *rgb, double *lobes)
+{
+    double si = sin(theta_i), sr = sin(theta_r), ci = cos(theta_i), cr = cos(theta_r);
+    /* (L + V) across the fiber has squared length perp, along it si + sr. */
+    double perp = fmax(ci * ci + cr * cr + 2.0 * ci * cr * cos(phi), 0.0);
+    double along = si + sr;
+    double total = perp + along * along;
+    /* L = -V leaves H undefined; its limit along the specular cone is sin = 1. */
+    double sin2 = total > 0.0 ? perp / total : 1.0;
+    double spec = pow(sin2, 0.5 * m->params.kk_exponent);
+    for (int c = 0; c < 3; ++c) {
+        double s = m->params.kk_specular[c] * spec, d = m->params.kk_diffuse[c];
+        rgb[c] = s + d;
+        if (lobes) {
+            lobes[3 * MARSCHNER_LOBE_R + c] = s;
+            lobes[3 * MARSCHNER_LOBE_TT + c] = d;
+            lobes[3 * MARSCHNER_LOBE_TRT + c] = 0.0;
+        }
+    }
+}
+
 static void eval_item(const marschner_model_t *m, double theta_i, double phi_i,
                       double theta_r, double phi_r, double *rgb, double *lobes)
 {
-    double theta_h = 0.5 * (theta_i + theta_r);
-    double theta_d = 0.5 * (theta_r - theta_i);
     double pi_r = reduce_angle(phi_i), pr_r = reduce_angle(phi_r);
     double phi = wrap_angle(pr_r - pi_r);
+    if (m->kajiya_kay) {
+        eval_kajiya_kay(m, theta_i, theta_r, phi, rgb, lobes);
+        return;
+    }
+    double theta_h = 0.5 * (theta_i + theta_r);
+    double theta_d = 0.5 * (theta_r - theta_i);
     /* |theta| <= pi/2 in double, so cos theta_d >= cos(fl(pi/2)) > 0. */
-    double cos_td = cos(theta_d);
+    double cos_td = cos(theta_d), sin_td = fabs(sin(theta_d));
     double inv_cos2 = 1.0 / (cos_td * cos_td);
 
     refraction r;
-    refraction_init(&r, m->params.eta, fabs(sin(theta_d)), cos_td);
+    refraction_init(&r, m->params.eta, sin_td, cos_td);
 
     double n[MARSCHNER_LOBE_COUNT][3];
     double nr = azimuthal_r(&r, phi);
     n[MARSCHNER_LOBE_R][0] = n[MARSCHNER_LOBE_R][1] = n[MARSCHNER_LOBE_R][2] = nr;
-    azimuthal_tt(&r, phi, m->sigma_a, n[MARSCHNER_LOBE_TT]);
+    exit_map tt, trt;
+    exit_map_init(&tt, &r, 1, m->exact);
+    azimuthal_tt(&tt, &r, phi, m->sigma_a, n[MARSCHNER_LOBE_TT]);
     if (m->elliptical) {
         /* eta*(phi_h) with cos(2 phi_h) = cos(phi_i + phi_r). */
         double eta_star = m->eta_star_mean + m->eta_star_half_diff * cos(pi_r + pr_r);
         refraction rs;
-        refraction_init(&rs, eta_star, fabs(sin(theta_d)), cos_td);
-        azimuthal_trt(&rs, phi, m->sigma_a, &m->glint, n[MARSCHNER_LOBE_TRT]);
+        refraction_init(&rs, eta_star, sin_td, cos_td);
+        exit_map_init(&trt, &rs, 2, m->exact);
+        azimuthal_trt(&trt, &rs, phi, m->sigma_a, &m->glint, n[MARSCHNER_LOBE_TRT]);
     } else {
-        azimuthal_trt(&r, phi, m->sigma_a, &m->glint, n[MARSCHNER_LOBE_TRT]);
+        exit_map_init(&trt, &r, 2, m->exact);
+        azimuthal_trt(&trt, &r, phi, m->sigma_a, &m->glint, n[MARSCHNER_LOBE_TRT]);
     }
 
     rgb[0] = rgb[1] = rgb[2] = 0.0;

@@ -4,6 +4,7 @@
 
 #include "marschner/model.h"
 #include "model_internal.h"
+#include "params_internal.h"
 
 marschner_result_t marschner_model_create(const marschner_params_t *params,
                                           marschner_model_t **out)
@@ -14,10 +15,7 @@ marschner_result_t marschner_model_create(const marschner_params_t *params,
 
     marschner_model_t *m = malloc(sizeof *m);
     if (!m) return MARSCHNER_ERROR_OUT_OF_MEMORY;
-    /* Fields beyond the caller's size keep this library's defaults. */
-    marschner_params_init(&m->params, sizeof m->params);
-    memcpy(&m->params, params, params->size);
-    m->params.size = sizeof m->params;
+    params_complete(params, &m->params); /* validated above, so it succeeds */
 
     const marschner_params_t *p = &m->params;
     for (int l = 0; l < MARSCHNER_LOBE_COUNT; ++l)
@@ -30,6 +28,8 @@ marschner_result_t marschner_model_create(const marschner_params_t *params,
     double a2 = p->eccentricity * p->eccentricity;
     double e1 = 2.0 * (p->eta - 1.0) * a2 - p->eta + 2.0;
     double e2 = 2.0 * (p->eta - 1.0) / a2 - p->eta + 2.0;
+    m->kajiya_kay = p->kind == MARSCHNER_KIND_KAJIYA_KAY;
+    m->exact = p->azimuthal == MARSCHNER_AZIMUTHAL_EXACT;
     m->elliptical = p->eccentricity < 1.0;
     m->eta_star_mean = 0.5 * (e1 + e2);
     m->eta_star_half_diff = 0.5 * (e1 - e2);

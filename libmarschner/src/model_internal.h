@@ -12,6 +12,8 @@ struct marschner_model {
     longitudinal_lobe lobe[MARSCHNER_LOBE_COUNT];
     glint_params glint;
     double sigma_a[3];
+    int kajiya_kay;                      /* the Kajiya-Kay kind */
+    int exact;                           /* exact Snell instead of the cubic */
     int elliptical;                      /* a < 1: TRT uses eta*(phi_h) */
     double eta_star_mean;                /* (eta*_1 + eta*_2) / 2 */
     double eta_star_half_diff;           /* (eta*_1 - eta*_2) / 2 */

@@ -1,18 +1,23 @@
 /* Parameter defaults and validation. */
+#include <float.h>
 #include <math.h>
 #include <stddef.h>
 #include <string.h>
 
 #include "marschner/params.h"
 #include "numeric.h"
+#include "params_internal.h"
 
 #define DEG (MARSCHNER_PI / 180.0)
 
 /* Limits, each explained in README.md's parameter table. */
-#define ETA_MIN 1.15470053837925152902 /* 2/sqrt(3): below it the cubic's TT map turns */
+#define ETA_MIN_CUBIC 1.15470053837925152902 /* 2/sqrt(3): below it the cubic's TT map turns */
+#define ETA_MIN_EXACT 1.0
 #define ETA_MAX 1e6
 #define ECCENTRICITY_MIN 0.70710678118654752440 /* 1/sqrt(2): eta*_1 > 1 above it */
 #define WIDTH_MIN 1e-8
+#define KK_EXPONENT_MIN 1.0
+#define KK_EXPONENT_MAX 1e4
 
 static int params_size_ok(size_t size)
 {
@@ -37,6 +42,13 @@ marschner_result_t marschner_params_init(marschner_params_t *params, size_t size
     d.glint_width = 15.0 * DEG;
     d.glint_fade = 0.3;
     d.glint_limit = 0.5;
+    d.kind = MARSCHNER_KIND_MARSCHNER;
+    d.azimuthal = MARSCHNER_AZIMUTHAL_CUBIC;
+    d.kk_diffuse[0] = 0.1;
+    d.kk_diffuse[1] = 0.07;
+    d.kk_diffuse[2] = 0.05;
+    d.kk_specular[0] = d.kk_specular[1] = d.kk_specular[2] = 0.3;
+    d.kk_exponent = 40.0;
     marschner_params_tie_lobes(&d);
     memcpy(params, &d, size);
     return MARSCHNER_SUCCESS;
@@ -57,11 +69,29 @@ marschner_result_t marschner_params_tie_lobes(marschner_params_t *params)
 /* x in [lo, hi], false for NaN. */
 static int in_range(double x, double lo, double hi) { return x >= lo && x <= hi; }
 
-marschner_result_t marschner_params_validate(const marschner_params_t *p)
+marschner_result_t params_complete(const marschner_params_t *in, marschner_params_t *out)
 {
-    if (!p) return MARSCHNER_ERROR_NULL_ARGUMENT;
-    if (!params_size_ok(p->size)) return MARSCHNER_ERROR_STRUCT_SIZE;
-    if (!(p->eta > ETA_MIN && p->eta <= ETA_MAX)) return MARSCHNER_ERROR_INVALID_ETA;
+    if (!in) return MARSCHNER_ERROR_NULL_ARGUMENT;
+    if (!params_size_ok(in->size)) return MARSCHNER_ERROR_STRUCT_SIZE;
+    marschner_params_init(out, sizeof *out);
+    memcpy(out, in, in->size);
+    out->size = sizeof *out;
+    return MARSCHNER_SUCCESS;
+}
+
+marschner_result_t marschner_params_validate(const marschner_params_t *params)
+{
+    marschner_params_t full;
+    marschner_result_t rc = params_complete(params, &full);
+    if (rc != MARSCHNER_SUCCESS) return rc;
+    const marschner_params_t *p = &full;
+    /* The enums first: the bounds on eta depend on the azimuthal mode. */
+    if (p->kind != MARSCHNER_KIND_MARSCHNER && p->kind != MARSCHNER_KIND_KAJIYA_KAY)
+        return MARSCHNER_ERROR_INVALID_KIND;
+    if (p->azimuthal != MARSCHNER_AZIMUTHAL_CUBIC && p->azimuthal != MARSCHNER_AZIMUTHAL_EXACT)
+        return MARSCHNER_ERROR_INVALID_AZIMUTHAL;
+    double eta_min = p->azimuthal == MARSCHNER_AZIMUTHAL_EXACT ? ETA_MIN_EXACT : ETA_MIN_CUBIC;
+    if (!(p->eta > eta_min && p->eta <= ETA_MAX)) return MARSCHNER_ERROR_INVALID_ETA;
     for (int c = 0; c < 3; ++c)
         if (!(p->sigma_a[c] >= 0.0)) return MARSCHNER_ERROR_INVALID_SIGMA_A;
     if (!(p->eccentricity > ECCENTRICITY_MIN && p->eccentricity <= 1.0))
@@ -71,7 +101,7 @@ marschner_result_t marschner_params_validate(const marschner_params_t *p)
             return MARSCHNER_ERROR_INVALID_ALPHA;
     for (int l = 0; l < MARSCHNER_LOBE_COUNT; ++l)
         if (!in_range(p->beta[l], WIDTH_MIN, MARSCHNER_PI)) return MARSCHNER_ERROR_INVALID_BETA;
-    if (!in_range(p->glint_scale, 0.0, HUGE_VAL) || isinf(p->glint_scale))
+    if (!in_range(p->glint_scale, 0.0, DBL_MAX))
         return MARSCHNER_ERROR_INVALID_GLINT_SCALE;
     if (!in_range(p->glint_width, WIDTH_MIN, MARSCHNER_PI))
         return MARSCHNER_ERROR_INVALID_GLINT_WIDTH;
@@ -79,5 +109,10 @@ marschner_result_t marschner_params_validate(const marschner_params_t *p)
         return MARSCHNER_ERROR_INVALID_GLINT_FADE;
     if (!(p->glint_limit > 0.0 && p->glint_limit <= 2.0))
         return MARSCHNER_ERROR_INVALID_GLINT_LIMIT;
+    for (int c = 0; c < 3; ++c)
+        if (!in_range(p->kk_diffuse[c], 0.0, DBL_MAX) || !in_range(p->kk_specular[c], 0.0, DBL_MAX))
+            return MARSCHNER_ERROR_INVALID_KAJIYA_KAY;
+    if (!in_range(p->kk_exponent, KK_EXPONENT_MIN, KK_EXPONENT_MAX))
+        return MARSCHNER_ERROR_INVALID_KAJIYA_KAY;
     return MARSCHNER_SUCCESS;
 }

@@ -14,7 +14,8 @@ static const result_text texts[] = {
      "params->size is smaller than the 1.0 struct or larger than this library knows"},
     {"MARSCHNER_ERROR_OUT_OF_MEMORY", "out of memory"},
     {"MARSCHNER_ERROR_INVALID_ETA",
-     "eta must be finite and in (2/sqrt(3), 1e6]: the cubic's TT map turns below 2/sqrt(3)"},
+     "eta must be finite and in (2/sqrt(3), 1e6] with the cubic (whose TT map turns below "
+     "2/sqrt(3)), or in (1, 1e6] with the exact azimuthal mode"},
     {"MARSCHNER_ERROR_INVALID_SIGMA_A",
      "sigma_a must be >= 0 in every channel (NaN and -inf rejected; +inf means opaque)"},
     {"MARSCHNER_ERROR_INVALID_ECCENTRICITY",
@@ -32,6 +33,11 @@ static const result_text texts[] = {
     {"MARSCHNER_ERROR_INVALID_FRAME",
      "the tangent is not finite or zero, v is not finite or (nearly) parallel to it, "
      "or v is NULL for an elliptical fiber"},
+    {"MARSCHNER_ERROR_INVALID_KIND", "kind must be MARSCHNER_KIND_MARSCHNER or MARSCHNER_KIND_KAJIYA_KAY"},
+    {"MARSCHNER_ERROR_INVALID_AZIMUTHAL",
+     "azimuthal must be MARSCHNER_AZIMUTHAL_CUBIC or MARSCHNER_AZIMUTHAL_EXACT"},
+    {"MARSCHNER_ERROR_INVALID_KAJIYA_KAY",
+     "Kajiya-Kay K_d and K_s must be finite and >= 0, the exponent in [1, 1e4]"},
 };
 
 #define TEXT_COUNT ((int)(sizeof texts / sizeof texts[0]))

@@ -18,6 +18,11 @@ MARSCHNER_EXTERN_C_BEGIN
  * theta in [-pi/2, pi/2] from the normal plane towards u, phi any finite value,
  * from v towards w. omega_i points to the light, omega_r to the eye.
  *
+ * The Kajiya-Kay kind writes S = K_d + K_s sin^p(T, H), its shading terms
+ * K_d sin(T, L) and K_s sin^p(T, H) sin(T, L) divided by the sin(T, L) = cos theta_i
+ * that a renderer applies (H the half vector of omega_i and omega_r, T the
+ * tangent); its specular term fills lobe R, its diffuse term lobe TT, and TRT is 0.
+ *
  * Every input is checked before anything is computed; on any error nothing is
  * written. The single-item calls are the batch calls with n = 1 and give
  * bit-identical results. */

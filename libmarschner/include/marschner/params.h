@@ -3,6 +3,7 @@
 #define MARSCHNER_PARAMS_H
 
 #include <stddef.h>
+#include <stdint.h>
 #include "export.h"
 #include "result.h"
 
@@ -14,6 +15,18 @@ enum marschner_lobe {
     MARSCHNER_LOBE_TT = 1,  /* transmission through the fiber */
     MARSCHNER_LOBE_TRT = 2, /* one internal reflection */
     MARSCHNER_LOBE_COUNT = 3
+};
+
+/* Which model a marschner_model_t evaluates (since 1.1). */
+enum marschner_kind {
+    MARSCHNER_KIND_MARSCHNER = 0,  /* Marschner et al. 2003: R, TT, TRT */
+    MARSCHNER_KIND_KAJIYA_KAY = 1  /* Kajiya and Kay 1989: the phenomenological baseline */
+};
+
+/* How the Marschner kind finds its exit paths (since 1.1). */
+enum marschner_azimuthal {
+    MARSCHNER_AZIMUTHAL_CUBIC = 0, /* the paper's cubic in gamma_i, roots in closed form */
+    MARSCHNER_AZIMUTHAL_EXACT = 1  /* exact Snell, roots by bracketed Newton */
 };
 
 /* Colour channels of every per-channel quantity. */
@@ -42,10 +55,18 @@ typedef struct marschner_params {
     double glint_width;                /* w_c, azimuthal width of the caustic, radians */
     double glint_fade;                 /* d_eta', fade range of the caustic merge */
     double glint_limit;                /* dh_M, caustic intensity limit */
+    /* Since 1.1; a 1.0-sized struct gets the defaults. */
+    int32_t kind;                      /* enum marschner_kind */
+    int32_t azimuthal;                 /* enum marschner_azimuthal */
+    double kk_diffuse[3];              /* Kajiya-Kay K_d per channel */
+    double kk_specular[3];             /* Kajiya-Kay K_s per channel */
+    double kk_exponent;                /* Kajiya-Kay specular exponent */
 } marschner_params_t;
 
 /* The size of the 1.0 struct: the smallest size the library accepts. */
 #define MARSCHNER_PARAMS_SIZE_1_0 (offsetof(marschner_params_t, glint_limit) + sizeof(double))
+/* The size of the 1.1 struct. */
+#define MARSCHNER_PARAMS_SIZE_1_1 (offsetof(marschner_params_t, kk_exponent) + sizeof(double))
 
 /* Writes the defaults into the first `size` bytes of *params and sets
  * params->size = size. `size` is sizeof(marschner_params_t) as the caller sees
@@ -53,7 +74,9 @@ typedef struct marschner_params {
  * and at most what this library knows, else MARSCHNER_ERROR_STRUCT_SIZE.
  * Defaults: eta 1.55, sigma_a (0.5, 0.8, 1.4), a 1, alpha_R -7.5 deg and
  * beta_R 7.5 deg with TT and TRT tied to them (marschner_params_tie_lobes),
- * k_G 0.5, w_c 15 deg, d_eta' 0.3, dh_M 0.5. Since 1.0. */
+ * k_G 0.5, w_c 15 deg, d_eta' 0.3, dh_M 0.5; since 1.1 also kind Marschner,
+ * azimuthal cubic, Kajiya-Kay K_d (0.1, 0.07, 0.05), K_s (0.3, 0.3, 0.3) and
+ * exponent 40. Since 1.0. */
 MARSCHNER_API marschner_result_t marschner_params_init(marschner_params_t *params, size_t size);
 
 /* Ties TT and TRT to R as the paper does: alpha_TT = -alpha_R / 2,

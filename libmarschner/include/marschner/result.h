@@ -18,7 +18,8 @@ enum marschner_result_code {
     MARSCHNER_ERROR_NULL_ARGUMENT = 1,        /* a required pointer was NULL */
     MARSCHNER_ERROR_STRUCT_SIZE = 2,          /* params->size is not one this library knows */
     MARSCHNER_ERROR_OUT_OF_MEMORY = 3,
-    MARSCHNER_ERROR_INVALID_ETA = 4,          /* eta not finite or outside (2/sqrt(3), 1e6] */
+    MARSCHNER_ERROR_INVALID_ETA = 4,          /* eta not finite or outside (2/sqrt(3), 1e6]
+                                                 (cubic) or (1, 1e6] (exact) */
     MARSCHNER_ERROR_INVALID_SIGMA_A = 5,      /* a channel NaN, negative or -inf (+inf is opaque) */
     MARSCHNER_ERROR_INVALID_ECCENTRICITY = 6, /* a not finite or outside [1/sqrt(2), 1] */
     MARSCHNER_ERROR_INVALID_ALPHA = 7,        /* a lobe shift not finite or |alpha| > pi/2 */
@@ -29,8 +30,12 @@ enum marschner_result_code {
     MARSCHNER_ERROR_INVALID_GLINT_LIMIT = 12, /* dh_M not finite or outside (0, 2] */
     MARSCHNER_ERROR_INVALID_ANGLE = 13,       /* an angle not finite, or |theta| > pi/2 */
     MARSCHNER_ERROR_INVALID_DIRECTION = 14,   /* a direction not finite or of zero length */
-    MARSCHNER_ERROR_INVALID_FRAME = 15        /* tangent zero or not finite; v along the
+    MARSCHNER_ERROR_INVALID_FRAME = 15,       /* tangent zero or not finite; v along the
                                                  tangent; v missing for an elliptical fiber */
+    MARSCHNER_ERROR_INVALID_KIND = 16,        /* kind is not an enum marschner_kind (1.1) */
+    MARSCHNER_ERROR_INVALID_AZIMUTHAL = 17,   /* azimuthal is not an enum marschner_azimuthal (1.1) */
+    MARSCHNER_ERROR_INVALID_KAJIYA_KAY = 18   /* a K_d or K_s not finite or negative, or the
+                                                 exponent not in [1, 1e4] (1.1) */
 };
 
 /* Returns a static, NUL-terminated English sentence describing `result`, never

@@ -1,4 +1,5 @@
-/* The paper's cubic phi^(p, gamma) = (6pc/pi - 2) gamma - (8pc/pi^3) gamma^3 + p pi
+/* The exit-angle maps and their roots.
+ * The paper's cubic phi^(p, gamma) = (6pc/pi - 2) gamma - (8pc/pi^3) gamma^3 + p pi
  * and its closed-form roots, over a dense grid of p, eta' and phi:
  * - every root lies in [-pi/2, pi/2] and satisfies the cubic to 1e-12 relative,
  *   with coefficients recomputed here in long double from c = asin(1/eta');
@@ -7,12 +8,26 @@
  *   scan and are counted, not compared);
  * - the TT roots lie close to exact Snell's (bisection on 2 gamma_t - 2 gamma_i + pi),
  *   which the original notes' cubic without the -2 gamma_i term does not.
+ * Exact Snell's phi(p, gamma) = 2p asin(sin gamma / eta') - 2 gamma + p pi and its
+ * bracketed roots: residual within 1e-14 rad of the long double map, counts equal
+ * to a sign-change scan, eta' from 1 + 1e-7 to 1e8.
  * Also the bare solver: random cubics, the linear limit a3 -> 0. */
-#include "azimuthal.h"
 #include "cubic.h"
+#include "exit_angle.h"
 
 #include "check.h"
 #include "reference.h"
+
+/* The cubic map of path p at a given eta' (theta_d does not enter it). */
+static exit_map cubic_map(int p, double eta_prime)
+{
+    refraction r = {1.0 / eta_prime, 0, 1, 0, 0};
+    r.c = asin(r.inv_eta_prime);
+    r.cos_c = sqrt((1 - r.inv_eta_prime) * (1 + r.inv_eta_prime));
+    exit_map q;
+    exit_cubic_init(&q, &r, p);
+    return q;
+}
 
 static long double odd_part(long double a1, long double a3, long double g)
 {
@@ -30,13 +45,11 @@ static void check_grid(int p, const double *eta_primes, int n_eta, int *compared
 {
     const int n_phi = 601, n_scan = 4001;
     for (int e = 0; e < n_eta; ++e) {
-        refraction r = {1.0 / eta_primes[e], 0, 1};
-        phi_cubic q;
-        phi_cubic_init(&q, &r, p);
+        exit_map q = cubic_map(p, eta_primes[e]);
         /* The coefficients from the same double 1/eta', in long double. The
          * reference a1 = 6pc/pi - 2 cancels where a1 -> 0, so it is compared with
          * an absolute tolerance on the scale of its terms (2). */
-        long double c = asinl((long double)r.inv_eta_prime);
+        long double c = asinl((long double)q.x);
         long double a1_ref = 6.0L * p * c / REF_PI - 2.0L;
         long double a3_ref = -8.0L * p * c / (REF_PI * REF_PI * REF_PI);
         CHECK(fabsl(q.a1 - a1_ref) <= 4e-15L && fabsl(q.a3 - a3_ref) <= 1e-15L * fabsl(a3_ref),
@@ -45,8 +58,8 @@ static void check_grid(int p, const double *eta_primes, int n_eta, int *compared
         long double a1 = q.a1, a3 = q.a3; /* the roots' own equation */
         for (int j = 0; j < n_phi; ++j) {
             double phi = -3.14159265358979323846 + (j + 0.5) * 2 * 3.14159265358979323846 / n_phi;
-            double roots[6];
-            int n = phi_cubic_roots(&q, p, phi, roots);
+            double roots[EXIT_MAX_ROOTS];
+            int n = exit_cubic_roots(&q, phi, roots);
             for (int k = 0; k < n; ++k) {
                 CHECK(fabs(roots[k]) <= 1.5707963267948966, "root %.17g out of range", roots[k]);
                 long double best = 1e300L;
@@ -108,15 +121,13 @@ static void check_against_snell(void)
     const double eps[] = {1.2, 1.55, 2.0, 3.0, 10.0};
     const double bound[] = {0.25, 0.03, 0.005, 0.01, 0.005};
     for (int e = 0; e < 5; ++e) {
-        refraction r = {1.0 / eps[e], 0, 1};
-        phi_cubic q;
-        phi_cubic_init(&q, &r, 1);
+        exit_map q = cubic_map(1, eps[e]);
         double c = asin(1.0 / eps[e]), worst = 0, worst_notes = 0;
         for (int j = 0; j < 199; ++j) {
             /* phi over the inside of TT's range [2c, 2 pi - 2c]. */
             double phi = wrap(2 * c + (j + 0.5) / 199.0 * (2 * 3.14159265358979323846 - 4 * c));
-            double roots[6];
-            int n = phi_cubic_roots(&q, 1, phi, roots);
+            double roots[EXIT_MAX_ROOTS];
+            int n = exit_cubic_roots(&q, phi, roots);
             CHECK(n == 1, "TT has one path at eta' %g phi %g, found %d", eps[e], phi, n);
             if (n != 1) continue;
             double exact = exact_tt_root(eps[e], phi);
@@ -137,6 +148,62 @@ static void check_against_snell(void)
         CHECK(worst_notes > 5 * worst, "the notes' cubic is as close (%.3g) at eta' %g", worst_notes,
               eps[e]);
     }
+}
+
+static void check_exact_grid(void)
+{
+    const int n_phi = 401, n_scan = 4001;
+    int compared = 0, ambiguous = 0;
+    for (int p = 1; p <= 2; ++p)
+        for (int e = 0; e < 28; ++e) {
+            double ep = e < 20 ? 1.0000001 * pow(1e8 / 1.0000001, e / 19.0)
+                               : 1.9 + 0.025 * (e - 20); /* dense around eta' = 2 */
+            refraction r = {1.0 / ep, 0, 1, 0, 0};
+            r.c = asin(r.inv_eta_prime);
+            r.cos_c = sqrt((1 - r.inv_eta_prime) * (1 + r.inv_eta_prime));
+            exit_map m;
+            exit_exact_init(&m, &r, p);
+            long double x = m.x;
+            for (int j = 0; j < n_phi; ++j) {
+                double phi = -3.14159265358979323846 + (j + 0.5) * 2 * 3.14159265358979323846 / n_phi;
+                double roots[EXIT_MAX_ROOTS];
+                int n = exit_exact_roots(&m, phi, roots);
+                for (int k = 0; k < n; ++k) {
+                    long double g = roots[k], best = 1e300L;
+                    long double o = 2.0L * p * asinl(sinl(g) * x) - 2.0L * g;
+                    for (int b = -2; b <= 2; ++b)
+                        best = fminl(best, fabsl(o - ((long double)phi - p * REF_PI + 2 * REF_PI * b)));
+                    /* asin(x sin g) itself is only as good as its argument,
+                     * which rounding moves by ~eps: allow that, times asin's slope. */
+                    long double xs = x * sinl(g);
+                    long double tol = 1e-14L + 8 * 1.1e-16L * p / sqrtl(1 - xs * xs);
+                    CHECK(fabs(roots[k]) <= 1.5707963267948966 && best <= tol,
+                          "exact p %d eta' %.17g phi %.17g: root %.17g residual %.3Lg", p, ep, phi,
+                          roots[k], best);
+                }
+                int count = 0, unsure = 0;
+                for (int b = -1; b <= 1; ++b) {
+                    double t = wrap(phi - p * 3.14159265358979323846) + 2 * 3.14159265358979323846 * b;
+                    double prev = 0;
+                    for (int s = 0; s < n_scan; ++s) {
+                        double g = -1.5707963267948966 + 3.14159265358979323846 * s / (n_scan - 1);
+                        double d = 2.0 * p * asin(sin(g) * m.x) - 2.0 * g - t;
+                        if (fabs(d) < 1e-5) unsure = 1;
+                        if (s > 0 && ((prev < 0) != (d < 0))) ++count;
+                        prev = d;
+                    }
+                }
+                if (unsure) {
+                    ++ambiguous;
+                    continue;
+                }
+                ++compared;
+                CHECK(n == count, "exact p %d eta' %.17g phi %.17g: %d roots, scan finds %d", p, ep,
+                      phi, n, count);
+            }
+        }
+    printf("exact root counts compared in %d cases, %d ambiguous for the scan\n", compared, ambiguous);
+    CHECK(ambiguous * 30 < compared, "too many ambiguous cases: %d of %d", ambiguous, compared);
 }
 
 static void check_solver(void)
@@ -193,6 +260,7 @@ int main(void)
     printf("root counts compared in %d cases, %d ambiguous for the scan\n", compared, ambiguous);
     CHECK(ambiguous * 30 < compared, "too many ambiguous cases: %d of %d", ambiguous, compared);
     check_against_snell();
+    check_exact_grid();
     check_solver();
-    return check_finish("test_cubic_roots");
+    return check_finish("test_exit_roots");
 }
