@@ -73,8 +73,9 @@ static void check_mode(void)
         eval(ellip, ti, pi_, tr, pr, a);
         eval(ellip, ti, pi_ + PI / 2, tr, pr + PI / 2, b);
         if (fabs(a[6] - b[6]) > 1e-3 * fmax(a[6], b[6])) ++differs_with_phi_h;
-        CHECK(close_rel(a[0], b[0], 1e-12) && close_rel(a[3], b[3], 1e-12),
-              "R and TT do not see eta*: %g %g, %g %g", a[0], b[0], a[3], b[3]);
+        double ra[9] = {a[0], a[1], a[2], a[3], a[4], a[5]}, rb[9] = {b[0], b[1], b[2], b[3], b[4], b[5]};
+        CHECK(lobes_close(ra, rb, 1e-12), "R and TT do not see eta*: %g %g, %g %g", a[0], b[0],
+              a[3], b[3]);
     }
     CHECK(differs_with_phi_h > 5000, "elliptical TRT changed with phi_h in only %d of 20000",
           differs_with_phi_h);

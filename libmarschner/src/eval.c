@@ -7,11 +7,26 @@
 #include "model_internal.h"
 #include "numeric.h"
 
-/* Reduces an angle to (-pi, pi] exactly, whatever its size. */
+/* Reduces an angle to (-pi, pi]. Past one turn, sin and cos reduce by the true pi
+ * (libm's argument reduction is exact), which a remainder by the double 2 pi,
+ * 2.4e-16 short, would not do for large angles. */
 static double reduce_angle(double x)
 {
-    double r = remainder(x, MARSCHNER_TWO_PI); /* exact, in [-pi, pi] */
+    if (fabs(x) <= MARSCHNER_PI) return x == -MARSCHNER_PI ? MARSCHNER_PI : x;
+    double r = atan2(sin(x), cos(x));
     return r <= -MARSCHNER_PI ? r + MARSCHNER_TWO_PI : r;
+}
+
+/* cos theta_d = sin(pi/2 - |theta_d|) with pi/2 - |theta_d| =
+ * ((pi/2 - hi) + (pi/2 + lo)) / 2 for hi >= lo the two thetas: near the axis each
+ * difference is exact (Sterbenz) against pi/2 split in two doubles, so cos theta_d
+ * keeps its relative accuracy where theta_d itself would round it away. */
+static double cos_theta_d(double theta_i, double theta_r)
+{
+    static const double half_pi_hi = 1.5707963267948966, half_pi_lo = 6.123233995736766e-17;
+    double hi = fmax(theta_i, theta_r), lo = fmin(theta_i, theta_r);
+    double q = 0.5 * (((half_pi_hi - hi) + half_pi_lo) + ((half_pi_hi + lo) + half_pi_lo));
+    return sin(q);
 }
 
 /* The Kajiya-Kay baseline: S = K_d + K_s sin^p(T, H) (eval.h). */
@@ -48,8 +63,8 @@ static void eval_item(const marschner_model_t *m, double theta_i, double phi_i,
     }
     double theta_h = 0.5 * (theta_i + theta_r);
     double theta_d = 0.5 * (theta_r - theta_i);
-    /* |theta| <= pi/2 in double, so cos theta_d >= cos(fl(pi/2)) > 0. */
-    double cos_td = cos(theta_d), sin_td = fabs(sin(theta_d));
+    /* |theta| <= fl(pi/2) < pi/2, so cos theta_d > 0. */
+    double cos_td = cos_theta_d(theta_i, theta_r), sin_td = fabs(sin(theta_d));
     double inv_cos2 = 1.0 / (cos_td * cos_td);
 
     refraction r;
