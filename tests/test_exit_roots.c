@@ -18,12 +18,20 @@
 #include "check.h"
 #include "reference.h"
 
-/* The cubic map of path p at a given eta' (theta_d does not enter it). */
+/* What the maps read of a refraction at a given eta' (theta_d does not enter). */
+static refraction refraction_at(double eta_prime)
+{
+    refraction r = {1.0 / eta_prime, 0, 1, 0, 0, 0, 0};
+    r.one_minus_x2 = (eta_prime - 1) * (eta_prime + 1) / (eta_prime * eta_prime);
+    r.cos_c = sqrt(r.one_minus_x2);
+    r.c = atan2(r.inv_eta_prime, r.cos_c);
+    return r;
+}
+
+/* The cubic map of path p at a given eta'. */
 static exit_map cubic_map(int p, double eta_prime)
 {
-    refraction r = {1.0 / eta_prime, 0, 1, 0, 0};
-    r.c = asin(r.inv_eta_prime);
-    r.cos_c = sqrt((1 - r.inv_eta_prime) * (1 + r.inv_eta_prime));
+    refraction r = refraction_at(eta_prime);
     exit_map q;
     exit_cubic_init(&q, &r, p);
     return q;
@@ -49,7 +57,7 @@ static void check_grid(int p, const double *eta_primes, int n_eta, int *compared
         /* The coefficients from the same double 1/eta', in long double. The
          * reference a1 = 6pc/pi - 2 cancels where a1 -> 0, so it is compared with
          * an absolute tolerance on the scale of its terms (2). */
-        long double c = asinl((long double)q.x);
+        long double c = asinl(1.0L / (long double)eta_primes[e]); /* not the rounded 1/eta' */
         long double a1_ref = 6.0L * p * c / REF_PI - 2.0L;
         long double a3_ref = -8.0L * p * c / (REF_PI * REF_PI * REF_PI);
         CHECK(fabsl(q.a1 - a1_ref) <= 4e-15L && fabsl(q.a3 - a3_ref) <= 1e-15L * fabsl(a3_ref),
@@ -158,16 +166,15 @@ static void check_exact_grid(void)
         for (int e = 0; e < 28; ++e) {
             double ep = e < 20 ? 1.0000001 * pow(1e8 / 1.0000001, e / 19.0)
                                : 1.9 + 0.025 * (e - 20); /* dense around eta' = 2 */
-            refraction r = {1.0 / ep, 0, 1, 0, 0};
-            r.c = asin(r.inv_eta_prime);
-            r.cos_c = sqrt((1 - r.inv_eta_prime) * (1 + r.inv_eta_prime));
+            refraction r = refraction_at(ep);
             exit_map m;
             exit_exact_init(&m, &r, p);
             long double x = m.x;
             for (int j = 0; j < n_phi; ++j) {
                 double phi = -3.14159265358979323846 + (j + 0.5) * 2 * 3.14159265358979323846 / n_phi;
                 double roots[EXIT_MAX_ROOTS];
-                int n = exit_exact_roots(&m, phi, roots);
+                double cos_roots[EXIT_MAX_ROOTS];
+                int n = exit_exact_roots(&m, phi, roots, cos_roots);
                 for (int k = 0; k < n; ++k) {
                     long double g = roots[k], best = 1e300L;
                     long double o = 2.0L * p * asinl(sinl(g) * x) - 2.0L * g;
@@ -177,6 +184,9 @@ static void check_exact_grid(void)
                      * which rounding moves by ~eps: allow that, times asin's slope. */
                     long double xs = x * sinl(g);
                     long double tol = 1e-14L + 8 * 1.1e-16L * p / sqrtl(1 - xs * xs);
+                    /* cosl of the rounded root is itself off by up to ~eps pi/2 absolute */
+                    CHECK(fabsl(cos_roots[k] - cosl(g)) <= 1e-15L * cosl(g) + 4e-16L,
+                          "cos of root %.17g: %.17g vs %.17Lg", roots[k], cos_roots[k], cosl(g));
                     CHECK(fabs(roots[k]) <= 1.5707963267948966 && best <= tol,
                           "exact p %d eta' %.17g phi %.17g: root %.17g residual %.3Lg", p, ep, phi,
                           roots[k], best);

@@ -13,9 +13,11 @@ void refraction_init(refraction *r, double eta, double sin_td, double cos_td)
     r->inv_eta_prime = cos_td / root;
     r->eta_pp = eta * eta * r->inv_eta_prime;
     r->cos_theta_t = root / eta;
-    double x = r->inv_eta_prime;
-    r->c = asin(x);
-    r->cos_c = sqrt((1.0 - x) * (1.0 + x));
+    r->eta2_minus_1 = (eta - 1.0) * (eta + 1.0);
+    /* 1 - x^2 = (eta^2 - 1) / (eta^2 - sin^2 theta_d). */
+    r->one_minus_x2 = r->eta2_minus_1 / (root * root);
+    r->cos_c = sqrt(r->one_minus_x2);
+    r->c = atan2(r->inv_eta_prime, r->cos_c); /* asin(x) loses accuracy as x -> 1 */
 }
 
 void attenuation_internal(const refraction *r, int p, double cos_gi, double cos_gt,

@@ -13,6 +13,10 @@ typedef struct refraction {
     double eta_pp;        /* eta'' = eta^2 / eta' */
     double cos_theta_t;   /* cos of the refracted longitudinal angle (sin theta_t =
                              sin theta_d / eta), for the chords' 3D length */
+    double one_minus_x2;  /* 1 - 1/eta'^2 = (eta^2 - 1) / (eta^2 - sin^2 theta_d), formed
+                             without cancellation: everything that vanishes as
+                             eta' -> 1 is written in it */
+    double eta2_minus_1;  /* eta^2 - 1 */
     double c;             /* asin(1/eta'), the largest projected refraction angle */
     double cos_c;         /* cos c = sqrt(1 - 1/eta'^2) */
 } refraction;
@@ -27,23 +31,30 @@ void refraction_init(refraction *r, double eta, double sin_td, double cos_td);
 static inline void fresnel(const refraction *r, double cos_gi, double cos_gt, double *f,
                            double *one_minus_f)
 {
-    double as = r->inv_eta_prime * cos_gi, bs = cos_gt; /* r_s = (as - bs)/(as + bs) */
-    double ap = r->eta_pp * cos_gi, bp = cos_gt;        /* r_p = (ap - bp)/(ap + bp) */
+    double x = r->inv_eta_prime;
+    double as = x * cos_gi, bs = cos_gt;         /* r_s = (as - bs)/(as + bs) */
+    double ap = r->eta_pp * cos_gi, bp = cos_gt; /* r_p = (ap - bp)/(ap + bp) */
     double ds = as + bs, dp = ap + bp;
+    /* The differences, with cos^2 gamma_t = (1 - x^2) + x^2 cos^2 gamma_i and
+     * eta''^2 - x^2 = x^2 (eta^4 - 1): as - bs = -(1 - x^2) / ds and
+     * ap - bp = (x^2 (eta^4 - 1) cos^2 gamma_i - (1 - x^2)) / dp, exact as eta -> 1. */
+    double ns = -r->one_minus_x2;
+    double np = x * x * r->eta2_minus_1 * (r->eta2_minus_1 + 2.0) * cos_gi * cos_gi - r->one_minus_x2;
     /* Both sums vanish only at grazing with eta' = 1 in rounding: the limit F = 1. */
-    double rs = ds > 0.0 ? (as - bs) / ds : 1.0;
-    double rp = dp > 0.0 ? (ap - bp) / dp : 1.0;
+    double rs = ds > 0.0 ? ns / (ds * ds) : 1.0;
+    double rp = dp > 0.0 ? np / (dp * dp) : 1.0;
     double ts = ds > 0.0 ? 4.0 * as * bs / (ds * ds) : 0.0; /* 1 - r_s^2 */
     double tp = dp > 0.0 ? 4.0 * ap * bp / (dp * dp) : 0.0; /* 1 - r_p^2 */
     *f = 0.5 * (rs * rs + rp * rp);
     *one_minus_f = 0.5 * (ts + tp);
 }
 
-/* cos gamma_t from h = sin gamma_i: sin gamma_t = h / eta'. */
-static inline double refraction_cos_gamma_t(const refraction *r, double h)
+/* cos gamma_t from cos gamma_i (sin gamma_t = sin gamma_i / eta'):
+ * cos^2 gamma_t = (1 - x^2) + x^2 cos^2 gamma_i, x = 1/eta', both terms >= 0. */
+static inline double refraction_cos_gamma_t(const refraction *r, double cos_gi)
 {
-    double s = h * r->inv_eta_prime;
-    return sqrt((1.0 - s) * (1.0 + s));
+    double x = r->inv_eta_prime;
+    return sqrt(r->one_minus_x2 + x * x * cos_gi * cos_gi);
 }
 
 /* The attenuation A(p, h) of MODEL.md for p >= 1, per channel:

@@ -22,30 +22,30 @@ double azimuthal_r(const refraction *r, double phi)
     double gamma = -0.5 * phi;
     double cos_gi = cos(gamma);
     double f, tf;
-    fresnel(r, cos_gi, refraction_cos_gamma_t(r, sin(gamma)), &f, &tf);
+    fresnel(r, cos_gi, refraction_cos_gamma_t(r, cos_gi), &f, &tf);
     return 0.25 * f * cos_gi;
 }
 
-/* Adds weight * A(p, h) per channel for the path at gamma. */
-static void add_path(const refraction *r, int p, double gamma, double weight,
+/* Adds weight * A(p, h) per channel for the path at gamma_i (cos_gi its cosine). */
+static void add_path(const refraction *r, int p, double cos_gi, double weight,
                      const double sigma_a[3], double out[3])
 {
     double a[3];
-    attenuation_internal(r, p, cos(gamma), refraction_cos_gamma_t(r, sin(gamma)), sigma_a, a);
+    attenuation_internal(r, p, cos_gi, refraction_cos_gamma_t(r, cos_gi), sigma_a, a);
     for (int c = 0; c < 3; ++c) out[c] += weight * a[c];
 }
 
 void azimuthal_tt(const exit_map *m, const refraction *r, double phi, const double sigma_a[3],
                   double out[3])
 {
-    double roots[EXIT_MAX_ROOTS];
-    int n = exit_map_roots(m, phi, roots);
+    double roots[EXIT_MAX_ROOTS], cos_roots[EXIT_MAX_ROOTS];
+    int n = exit_map_roots(m, phi, roots, cos_roots);
     out[0] = out[1] = out[2] = 0.0;
     for (int j = 0; j < n; ++j) {
         /* |dphi/dgamma| >= 2 - 2/eta' > 0 (exact) or >= |a1| > 0 (cubic, with
          * eta' > 2/sqrt(3)): TT never meets a caustic. */
-        double w = cos(roots[j]) / (2.0 * fabs(exit_map_slope(m, roots[j])));
-        add_path(r, 1, roots[j], w, sigma_a, out);
+        double w = cos_roots[j] / (2.0 * fabs(exit_map_slope(m, roots[j], cos_roots[j])));
+        add_path(r, 1, cos_roots[j], w, sigma_a, out);
     }
 }
 
@@ -71,14 +71,13 @@ static double suppressed_over_distance(const glint_params *g, double a3, double 
 /* cos gamma S+ S- / (2 |dphi/dgamma|) for a TRT path at gamma, S+- the glint
  * suppressions (1 - t g(w_c; phi -+ phi_c)/g(w_c; 0)). */
 static double trt_weight(const exit_map *m, const glint_params *g, double t, double phi,
-                         double gamma)
+                         double gamma, double cos_gi)
 {
-    double cos_gi = cos(gamma);
     if (!m->caustic) {
         /* eta' > 2: phi_c = 0 and |dphi/dgamma| >= |a1| > 0 (cubic) or
          * >= 2 - 4/eta' > 0 (exact). */
         double s = 1.0 - t * exp(-phi * phi * g->inv_two_var);
-        return cos_gi * s * s / (2.0 * fabs(exit_map_slope(m, gamma)));
+        return cos_gi * s * s / (2.0 * fabs(exit_map_slope(m, gamma, cos_gi)));
     }
     if (!m->exact) {
         /* The cubic: dphi/dgamma = 3 a3 (gamma - gamma_c)(gamma + gamma_c). */
@@ -89,7 +88,7 @@ static double trt_weight(const exit_map *m, const glint_params *g, double t, dou
     }
     /* Exact Snell: within rounding of a caustic the slope is noise, and there the
      * suppressed path's weight, of order |gamma - gamma_c|^3, is 0 to double. */
-    double slope = fabs(exit_map_slope(m, gamma));
+    double slope = fabs(exit_map_slope(m, gamma, cos_gi));
     if (slope <= 64.0 * DBL_EPSILON) return 0.0;
     double dp = wrap_angle(phi - m->phi_c), dm = wrap_angle(phi + m->phi_c);
     double sp = -expm1(-dp * dp * g->inv_two_var), sm = -expm1(-dm * dm * g->inv_two_var);
@@ -99,8 +98,8 @@ static double trt_weight(const exit_map *m, const glint_params *g, double t, dou
 void azimuthal_trt(const exit_map *m, const refraction *r, double phi, const double sigma_a[3],
                    const glint_params *g, double out[3])
 {
-    double roots[EXIT_MAX_ROOTS];
-    int n = exit_map_roots(m, phi, roots);
+    double roots[EXIT_MAX_ROOTS], cos_roots[EXIT_MAX_ROOTS];
+    int n = exit_map_roots(m, phi, roots, cos_roots);
     out[0] = out[1] = out[2] = 0.0;
     /* Past eta' = 2 the glint fades out: t = 1 - smoothstep(2, 2 + d_eta', eta').
      * eta' = 2 itself is the common limit of both branches and takes the caustic
@@ -111,7 +110,8 @@ void azimuthal_trt(const exit_map *m, const refraction *r, double phi, const dou
         t = 1.0 - s * s * (3.0 - 2.0 * s);
     }
     for (int j = 0; j < n; ++j)
-        add_path(r, 2, roots[j], trt_weight(m, g, t, phi, roots[j]), sigma_a, out);
+        add_path(r, 2, cos_roots[j], trt_weight(m, g, t, phi, roots[j], cos_roots[j]), sigma_a,
+                 out);
 
     if (t > 0.0 && g->scale > 0.0) {
         /* The glint: t k_G A(2, h_c) dh (g(w_c; phi - phi_c) + g(w_c; phi + phi_c))
@@ -121,6 +121,6 @@ void azimuthal_trt(const exit_map *m, const refraction *r, double phi, const dou
             dh = 2.0 * sqrt(2.0 * g->width / m->curvature);
         double dp = wrap_angle(phi - m->phi_c), dm = wrap_angle(phi + m->phi_c);
         double lobe = g->norm * (exp(-dp * dp * g->inv_two_var) + exp(-dm * dm * g->inv_two_var));
-        add_path(r, 2, m->gamma_c, t * g->scale * dh * lobe, sigma_a, out);
+        add_path(r, 2, m->cos_gamma_c, t * g->scale * dh * lobe, sigma_a, out);
     }
 }

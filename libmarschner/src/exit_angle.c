@@ -1,4 +1,6 @@
 /* Dispatch between the two exit-angle maps. */
+#include <math.h>
+
 #include "exit_angle.h"
 
 void exit_map_init(exit_map *m, const refraction *r, int p, int exact)
@@ -9,7 +11,11 @@ void exit_map_init(exit_map *m, const refraction *r, int p, int exact)
         exit_cubic_init(m, r, p);
 }
 
-int exit_map_roots(const exit_map *m, double phi, double roots[EXIT_MAX_ROOTS])
+int exit_map_roots(const exit_map *m, double phi, double roots[EXIT_MAX_ROOTS],
+                   double cos_roots[EXIT_MAX_ROOTS])
 {
-    return m->exact ? exit_exact_roots(m, phi, roots) : exit_cubic_roots(m, phi, roots);
+    if (m->exact) return exit_exact_roots(m, phi, roots, cos_roots);
+    int n = exit_cubic_roots(m, phi, roots);
+    for (int k = 0; k < n; ++k) cos_roots[k] = cos(roots[k]);
+    return n;
 }

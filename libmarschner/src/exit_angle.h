@@ -15,10 +15,12 @@ typedef struct exit_map {
     int p;             /* 1 or 2; p = 0 is exact and needs no map */
     int exact;         /* 0: the cubic; 1: exact Snell */
     double x;          /* 1/eta' */
+    double one_minus_x2; /* 1 - x^2, without cancellation (attenuation.h) */
     double c;          /* asin(1/eta') */
     double a1, a3;     /* the cubic: O(gamma) = a1 gamma + a3 gamma^3 */
     int caustic;       /* p = 2 and eta' <= 2: dphi/dgamma vanishes at +-gamma_c */
     double gamma_c;    /* >= 0 */
+    double cos_gamma_c; /* cos gamma_c, formed without cancellation */
     double phi_c;      /* O(gamma_c) wrapped to (-pi, pi] */
     double curvature;  /* |d2phi/dh2| at h_c = sin gamma_c */
     double o_end;      /* O(pi/2) */
@@ -29,11 +31,14 @@ typedef struct exit_map {
 void exit_map_init(exit_map *m, const refraction *r, int p, int exact);
 
 /* Every gamma_i in [-pi/2, pi/2] with phi(p, gamma_i) = phi (mod 2 pi), phi in
- * (-pi, pi]. Returns the count. */
-int exit_map_roots(const exit_map *m, double phi, double roots[EXIT_MAX_ROOTS]);
+ * (-pi, pi], and its cosine (the exact map forms it from the distance to the
+ * grazing edge, where cos(gamma_i) of a rounded gamma_i would lose it). Returns the
+ * count. */
+int exit_map_roots(const exit_map *m, double phi, double roots[EXIT_MAX_ROOTS],
+                   double cos_roots[EXIT_MAX_ROOTS]);
 
-/* dphi/dgamma_i at gamma. */
-double exit_map_slope(const exit_map *m, double gamma);
+/* dphi/dgamma_i at gamma (whose cosine is cos_gamma). */
+double exit_map_slope(const exit_map *m, double gamma, double cos_gamma);
 
 /* The odd part O(gamma) = phi(p, gamma) - p pi. */
 double exit_map_odd(const exit_map *m, double gamma);
@@ -42,6 +47,7 @@ double exit_map_odd(const exit_map *m, double gamma);
 void exit_cubic_init(exit_map *m, const refraction *r, int p);
 int exit_cubic_roots(const exit_map *m, double phi, double roots[EXIT_MAX_ROOTS]);
 void exit_exact_init(exit_map *m, const refraction *r, int p);
-int exit_exact_roots(const exit_map *m, double phi, double roots[EXIT_MAX_ROOTS]);
+int exit_exact_roots(const exit_map *m, double phi, double roots[EXIT_MAX_ROOTS],
+                     double cos_roots[EXIT_MAX_ROOTS]);
 
 #endif /* MARSCHNER_EXIT_ANGLE_H */

@@ -12,6 +12,7 @@ void exit_cubic_init(exit_map *m, const refraction *r, int p)
     m->p = p;
     m->exact = 0;
     m->x = x;
+    m->one_minus_x2 = r->one_minus_x2;
     m->c = r->c;
     /* a1 = (6p/pi)(c - c0) with c0 = pi/(3p), where a1 changes sign. Written as
      * asin(sin(c - c0)) = asin((x^2 - y^2) / (x cos c0 + y cos c)), y = sin c0, so
@@ -29,7 +30,8 @@ void exit_cubic_init(exit_map *m, const refraction *r, int p)
     m->o_turn = 2.0 / 3.0 * m->a1 * m->gamma_c; /* O(gamma_c) = gamma_c (a1 - a1/3) */
     m->phi_c = wrap_angle(m->o_turn);
     /* d2phi/dh2 = (d2phi/dgamma2) / cos^2 gamma where dphi/dgamma = 0. */
-    double cg = cos(m->gamma_c);
+    double cg = cos(m->gamma_c); /* gamma_c <= (pi/2) sqrt(2/3): no cancellation */
+    m->cos_gamma_c = cg;
     m->curvature = 6.0 * fabs(m->a3) * m->gamma_c / (cg * cg);
 }
 
