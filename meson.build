@@ -14,6 +14,12 @@ m_dep = cc.find_library('m', required : false)
 
 subdir('libmarschner')
 
+# The quad-precision reference model: a yardstick for the tests and the benchmark,
+# never part of the library.
+if get_option('tests') or get_option('tools').allowed()
+  subdir('reference')
+endif
+
 if get_option('tools').allowed()
   subdir('tools')
 endif

@@ -31,14 +31,7 @@ test('install_consumer', find_program('install/check-install.sh'),
   args : [meson.project_build_root(), meson.project_source_root()],
   depends : libmarschner, suite : 'install', is_parallel : false)
 
-# The stability suite, against a quad-precision reference evaluation.
-quadmath_dep = cc.find_library('quadmath')
-# __float128 and its Q constants are GNU C: this one target is gnu99, not pedantic.
-model_quad = static_library('model_quad', 'reference/model_quad.c',
-  include_directories : include_directories('../libmarschner/include'),
-  override_options : ['c_std=gnu99', 'warning_level=2'],
-  dependencies : [quadmath_dep, m_dep])
+# The stability suite, against the quad-precision reference evaluation.
 test_stability_exe = executable('test_stability', 'test_stability.c',
-  link_with : model_quad,
-  dependencies : [marschner_dep, quadmath_dep, m_dep])
+  dependencies : [marschner_dep, model_quad_dep, m_dep])
 test('test_stability', test_stability_exe, suite : 'stability', timeout : 300)

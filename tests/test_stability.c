@@ -20,7 +20,8 @@
 #include <marschner/marschner.h>
 
 #include "check.h"
-#include "reference/model_quad.h"
+#include "model_quad.h"
+#include "rng.h"
 
 #define PI 3.14159265358979323846
 #define DEG (PI / 180.0)
@@ -325,6 +326,33 @@ static void place_denormal(void)
     report();
 }
 
+/* Property checks with fixed seeds: random fibers in and beyond the typical
+ * ranges, random directions, the same bound. */
+static void place_random(void)
+{
+    rng r = {31337};
+    for (int set = 0; set < 12; ++set) {
+        begin(set < 6 ? "random typical fibers and directions" : "random wide-range fibers and directions");
+        marschner_params_t *p = &pl.params;
+        int wide = set >= 6;
+        p->eta = wide ? rng_range(&r, 1.16, 4.0) : rng_range(&r, 1.5, 1.6);
+        for (int c = 0; c < 3; ++c) p->sigma_a[c] = wide ? pow(10.0, rng_range(&r, -3, 2)) : rng_range(&r, 0.2, 3.0);
+        p->eccentricity = wide ? rng_range(&r, 0.72, 1.0) : rng_range(&r, 0.85, 1.0);
+        p->alpha[0] = rng_range(&r, -10, -5) * DEG;
+        p->beta[0] = rng_range(&r, 5, 10) * DEG;
+        marschner_params_tie_lobes(p);
+        p->glint_scale = rng_range(&r, 0.5, 5);
+        p->glint_width = rng_range(&r, 10, 25) * DEG;
+        p->glint_fade = rng_range(&r, 0.2, 0.4);
+        for (int k = 0; k < 150; ++k) {
+            /* uniform on the sphere: theta = asin(2u - 1) */
+            add(asin(rng_range(&r, -1, 1)), rng_range(&r, -PI, PI), asin(rng_range(&r, -1, 1)),
+                rng_range(&r, -PI, PI));
+        }
+        report();
+    }
+}
+
 int main(int argc, char **argv)
 {
     if (argc == 3 && !strcmp(argv[1], "--markdown")) {
@@ -336,7 +364,7 @@ int main(int argc, char **argv)
         fprintf(table, "# Stability of libmarschner at the model's stiff and extreme places\n\n"
                        "Made by `build/tests/test_stability --markdown docs/stability.md`.\n"
                        "Error: relative error of S (each channel's total) against the quad-precision\n"
-                       "evaluation of the same mode (`tests/reference/model_quad.c`). Bound at each point:\n"
+                       "evaluation of the same mode (`reference/model_quad.c`). Bound at each point:\n"
                        "1e-13 + 64 eps kappa, kappa the relative condition number of S with respect to\n"
                        "the rounding of theta_h, theta_d and phi. Every point is also checked finite and\n"
                        "non-negative; sweeps are checked for jumps.\n\n"
@@ -355,6 +383,7 @@ int main(int argc, char **argv)
     place_eccentricity();
     place_eta();
     place_denormal();
+    place_random();
     if (table) fclose(table);
     return check_finish("test_stability");
 }
