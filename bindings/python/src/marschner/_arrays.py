@@ -1,0 +1,71 @@
+"""numpy arrays to C double buffers, never by reinterpreting memory.
+
+ffi.from_buffer hands C whatever bytes an array holds: a float32 array read as
+double is garbage, and a strided view hands over the wrong elements. Every
+input is therefore converted with np.ascontiguousarray(..., dtype=np.float64),
+which copies unless the array already is C-contiguous float64, and every buffer
+is checked for dtype, contiguity and length right before the call.
+"""
+
+import numpy as np
+
+from ._native import ffi
+
+# Real dtypes converted to float64 exactly (every float16/float32 value, and
+# integers up to 2**53). longdouble would be rounded, so it is refused too.
+_ACCEPTED_KINDS = "fiu"
+
+
+def as_real_array(name, value):
+    """`value` as an ndarray of a real dtype that float64 holds; TypeError if not."""
+    if isinstance(value, np.ma.MaskedArray):
+        raise TypeError(f"{name}: masked arrays are not accepted; fill or compress it first")
+    array = np.asarray(value)
+    kind = array.dtype.kind
+    if kind not in _ACCEPTED_KINDS:
+        raise TypeError(f"{name}: dtype {array.dtype} is not accepted; give real numbers "
+                        "(floating point or integer)")
+    if kind == "f" and array.dtype.itemsize > 8:
+        raise TypeError(f"{name}: dtype {array.dtype} would be rounded to float64; "
+                        "convert it explicitly if that is intended")
+    return array
+
+
+def broadcast_shape(names, shapes):
+    """np.broadcast_shapes with an error that names the arguments."""
+    try:
+        return np.broadcast_shapes(*shapes)
+    except ValueError:
+        described = ", ".join(f"{n} {s}" for n, s in zip(names, shapes))
+        raise ValueError(f"shapes do not broadcast: {described}") from None
+
+
+def flat_float64(array, shape):
+    """`array` broadcast to `shape`, as a new or existing C-contiguous float64
+    array, flattened."""
+    return np.ascontiguousarray(np.broadcast_to(array, shape), dtype=np.float64).reshape(-1)
+
+
+def check_output(name, out, shape):
+    """Checks a caller's output array; returns it flattened (a view)."""
+    if not isinstance(out, np.ndarray):
+        raise TypeError(f"{name} must be a numpy.ndarray, got {type(out).__name__}")
+    if out.dtype != np.float64:
+        raise TypeError(f"{name} must have dtype float64, got {out.dtype}")
+    if out.shape != tuple(shape):
+        raise ValueError(f"{name} must have shape {tuple(shape)}, got {out.shape}")
+    if not out.flags.c_contiguous:
+        raise ValueError(f"{name} must be C-contiguous")
+    if not out.flags.writeable:
+        raise ValueError(f"{name} is read-only")
+    return out.reshape(-1)
+
+
+def double_buffer(name, flat, count, writable=False):
+    """A `double *` onto `flat` after checking that it holds exactly `count`
+    C-contiguous float64 values."""
+    if flat.dtype != np.float64 or not flat.flags.c_contiguous or flat.size != count:
+        raise AssertionError(f"{name}: internal buffer is {flat.dtype}, "
+                             f"contiguous={flat.flags.c_contiguous}, size {flat.size} "
+                             f"for {count}")
+    return ffi.from_buffer("double[]", flat, require_writable=writable)

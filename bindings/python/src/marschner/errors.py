@@ -1,0 +1,142 @@
+"""Exceptions: every libmarschner result code has its own class.
+
+MarschnerError is the family. Errors caused by a wrong input (a parameter, an
+angle, a direction, a frame, a NULL pointer) also derive from ValueError, so
+`except ValueError` catches them as it catches any bad value in Python. The
+message is the library's own (marschner_result_message).
+"""
+
+from ._native import ffi, lib
+
+
+class MarschnerError(Exception):
+    """An error reported by libmarschner, or raised on its behalf.
+
+    `code` is the library's result code (None for errors the library did not
+    return, such as a version mismatch) and `name` its C name."""
+
+    def __init__(self, message, code=None, name=None):
+        super().__init__(message)
+        self.code = code
+        self.name = name
+
+
+class MarschnerInputError(MarschnerError, ValueError):
+    """An argument was wrong."""
+
+
+class NullArgumentError(MarschnerInputError):
+    """A required pointer was NULL."""
+
+
+class StructSizeError(MarschnerError):
+    """The params struct's size is not one the loaded library knows."""
+
+
+class OutOfMemoryError(MarschnerError, MemoryError):
+    """The library could not allocate."""
+
+
+class InvalidParameterError(MarschnerInputError):
+    """A field of the parameters is out of its range."""
+
+
+class InvalidEtaError(InvalidParameterError):
+    """eta, the index of refraction."""
+
+
+class InvalidSigmaAError(InvalidParameterError):
+    """sigma_a, the absorption per channel."""
+
+
+class InvalidEccentricityError(InvalidParameterError):
+    """a, the eccentricity of the cross section."""
+
+
+class InvalidAlphaError(InvalidParameterError):
+    """alpha, a lobe's longitudinal shift."""
+
+
+class InvalidBetaError(InvalidParameterError):
+    """beta, a lobe's longitudinal width."""
+
+
+class InvalidGlintScaleError(InvalidParameterError):
+    """k_G, the glint scale."""
+
+
+class InvalidGlintWidthError(InvalidParameterError):
+    """w_c, the glint width."""
+
+
+class InvalidGlintFadeError(InvalidParameterError):
+    """d_eta', the glint fade range."""
+
+
+class InvalidGlintLimitError(InvalidParameterError):
+    """dh_M, the glint intensity limit."""
+
+
+class InvalidAngleError(MarschnerInputError):
+    """An angle is not finite, or a theta is outside [-pi/2, pi/2]."""
+
+
+class InvalidDirectionError(MarschnerInputError):
+    """A direction is not finite or has zero length."""
+
+
+class InvalidFrameError(MarschnerInputError):
+    """The tangent or the v axis cannot make a fiber frame."""
+
+
+class UnknownResultError(MarschnerError):
+    """A result code this package does not know (a newer library)."""
+
+
+class LibraryVersionError(MarschnerError, ImportError):
+    """The loaded library's major version differs from the header's."""
+
+
+# C name of every result code -> its class. tests/test_errors.py checks that
+# every code of the header's enum is here.
+ERROR_CLASSES = {
+    "MARSCHNER_ERROR_NULL_ARGUMENT": NullArgumentError,
+    "MARSCHNER_ERROR_STRUCT_SIZE": StructSizeError,
+    "MARSCHNER_ERROR_OUT_OF_MEMORY": OutOfMemoryError,
+    "MARSCHNER_ERROR_INVALID_ETA": InvalidEtaError,
+    "MARSCHNER_ERROR_INVALID_SIGMA_A": InvalidSigmaAError,
+    "MARSCHNER_ERROR_INVALID_ECCENTRICITY": InvalidEccentricityError,
+    "MARSCHNER_ERROR_INVALID_ALPHA": InvalidAlphaError,
+    "MARSCHNER_ERROR_INVALID_BETA": InvalidBetaError,
+    "MARSCHNER_ERROR_INVALID_GLINT_SCALE": InvalidGlintScaleError,
+    "MARSCHNER_ERROR_INVALID_GLINT_WIDTH": InvalidGlintWidthError,
+    "MARSCHNER_ERROR_INVALID_GLINT_FADE": InvalidGlintFadeError,
+    "MARSCHNER_ERROR_INVALID_GLINT_LIMIT": InvalidGlintLimitError,
+    "MARSCHNER_ERROR_INVALID_ANGLE": InvalidAngleError,
+    "MARSCHNER_ERROR_INVALID_DIRECTION": InvalidDirectionError,
+    "MARSCHNER_ERROR_INVALID_FRAME": InvalidFrameError,
+}
+
+_SUCCESS = lib.MARSCHNER_SUCCESS
+
+
+def result_codes():
+    """{C name: value} of every result code in the header the module was built with."""
+    return dict(ffi.typeof("enum marschner_result_code").relements)
+
+
+def error_for(code, context=None):
+    """The exception for a non-success result code, with the library's message
+    (prefixed by `context`, such as the call, when given)."""
+    name = ffi.string(lib.marschner_result_name(code)).decode("ascii")
+    message = ffi.string(lib.marschner_result_message(code)).decode("utf-8")
+    if context:
+        message = f"{context}: {message}"
+    cls = ERROR_CLASSES.get(name, UnknownResultError)
+    return cls(message, code=int(code), name=name)
+
+
+def check(code, context=None):
+    """Raises the exception for `code` unless it is MARSCHNER_SUCCESS."""
+    if code != _SUCCESS:
+        raise error_for(code, context)

@@ -1,0 +1,189 @@
+"""Model: an immutable libmarschner model, evaluated over numpy arrays.
+
+The C model is freed by close() (or leaving a `with` block) and, failing that,
+when the Python object is collected. Any number of threads may evaluate one
+Model at once; the C calls run without the GIL. close() while other threads
+are evaluating waits for none of them: the last call in flight frees the model.
+"""
+
+import threading
+
+import numpy as np
+
+from . import _arrays
+from ._native import ffi, lib
+from .errors import check
+from .params import Params
+
+_LOBES = lib.MARSCHNER_LOBE_COUNT
+_CHANNELS = lib.MARSCHNER_CHANNEL_COUNT
+
+
+def _destroy(model):
+    lib.marschner_model_destroy(model)
+
+
+class Model:
+    """A model made from Params (or from keyword fields over the defaults).
+
+    eval_angles and eval_dirs take numpy arrays (or anything np.asarray takes)
+    of any shapes that broadcast together and return S, the BCSDF in 1/sr, with
+    shape (..., 3) for RGB, and with lobes=True also its per-lobe shares with
+    shape (..., 3, 3): [..., lobe, channel], lobe R, TT, TRT.
+    """
+
+    def __init__(self, params=None, **fields):
+        if params is None:
+            params = Params(**fields)
+        elif not isinstance(params, Params):
+            raise TypeError(f"params must be a Params, got {type(params).__name__}")
+        elif fields:
+            params = params.replace(**fields)
+        out = ffi.new("marschner_model_t **")
+        check(lib.marschner_model_create(params._struct, out), "marschner_model_create")
+        self._handle = ffi.gc(out[0], _destroy)
+        self._lock = threading.Lock()
+        self._calls = 0
+        self._closing = False
+
+    # -- lifetime ---------------------------------------------------------
+
+    def close(self):
+        """Frees the C model now (or when the last call in flight returns).
+        Calling it again does nothing."""
+        with self._lock:
+            if self._closing:
+                return
+            self._closing = True
+            if self._calls == 0:
+                self._free_locked()
+
+    @property
+    def closed(self):
+        return self._closing
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+
+    def _free_locked(self):
+        handle, self._handle = self._handle, None
+        if handle is not None:
+            ffi.release(handle)
+
+    def _acquire(self):
+        with self._lock:
+            if self._closing:
+                raise ValueError("the Model is closed")
+            self._calls += 1
+            return self._handle
+
+    def _release(self):
+        with self._lock:
+            self._calls -= 1
+            if self._closing and self._calls == 0:
+                self._free_locked()
+
+    # -- queries ------------------------------------------------------------
+
+    @property
+    def params(self):
+        """A copy of the model's parameters, as the library stored them."""
+        struct = ffi.new("marschner_params_t *")
+        struct.size = ffi.sizeof("marschner_params_t")
+        handle = self._acquire()
+        try:
+            check(lib.marschner_model_get_params(handle, struct),
+                  "marschner_model_get_params")
+        finally:
+            self._release()
+        return Params._from_struct(struct)
+
+    def __repr__(self):
+        state = "closed" if self._closing else "open"
+        return f"<marschner.Model {state} eta={self.params.eta if not self._closing else '?'}>"
+
+    # -- evaluation ---------------------------------------------------------
+
+    def eval_angles(self, theta_i, phi_i, theta_r, phi_r, *, lobes=False, out=None,
+                    lobes_out=None):
+        """S for directions given as fiber-frame angles in radians: omega_i =
+        (theta_i, phi_i) towards the light, omega_r = (theta_r, phi_r) towards
+        the eye; theta in [-pi/2, pi/2] from the normal plane towards the tip.
+
+        The four broadcast together to a shape B; the result is rgb of shape
+        B + (3,), and with lobes=True the pair (rgb, lobes), lobes of shape
+        B + (3, 3). `out` and `lobes_out`, if given, must be C-contiguous
+        float64 arrays of exactly those shapes and are filled and returned."""
+        names = ("theta_i", "phi_i", "theta_r", "phi_r")
+        inputs = [_arrays.as_real_array(n, x)
+                  for n, x in zip(names, (theta_i, phi_i, theta_r, phi_r))]
+        shape = _arrays.broadcast_shape(names, [a.shape for a in inputs])
+        flats = [_arrays.flat_float64(a, shape) for a in inputs]
+
+        def call(handle, n, ins, rgb, lob):
+            return lib.marschner_eval_angles_batch(handle, n, *ins, rgb, lob)
+
+        return self._run(shape, names, flats, 1, lobes, out, lobes_out, call,
+                         "marschner_eval_angles_batch")
+
+    def eval_dirs(self, wi, wr, tangent, v=None, *, lobes=False, out=None, lobes_out=None):
+        """S for world-space vectors of shape (..., 3): wi towards the light, wr
+        towards the eye, the fiber tangent (root to tip) and, for an elliptical
+        fiber, v, the axis that orients its cross section (the major axis; its
+        part along the tangent is removed). None need be unit length. v may be
+        None for a circular fiber, whose S does not depend on it.
+
+        The leading shapes broadcast to B; results as for eval_angles."""
+        named = [("wi", wi), ("wr", wr), ("tangent", tangent)]
+        if v is not None:
+            named.append(("v", v))
+        names = [n for n, _ in named]
+        inputs = [_arrays.as_real_array(n, x) for n, x in named]
+        for n, a in zip(names, inputs):
+            if a.ndim == 0 or a.shape[-1] != 3:
+                raise ValueError(f"{n} must have shape (..., 3), got {a.shape}")
+        shape = _arrays.broadcast_shape(names, [a.shape[:-1] for a in inputs])
+        flats = [_arrays.flat_float64(a, shape + (3,)) for a in inputs]
+
+        def call(handle, n, ins, rgb, lob):
+            v_buffer = ins[3] if len(ins) == 4 else ffi.NULL
+            return lib.marschner_eval_dirs_batch(handle, n, ins[0], ins[1], ins[2], v_buffer,
+                                                 rgb, lob)
+
+        return self._run(shape, names, flats, 3, lobes, out, lobes_out, call,
+                         "marschner_eval_dirs_batch")
+
+    def _run(self, shape, names, flats, per_item, want_lobes, out, lobes_out, call, name):
+        n = int(np.prod(shape, dtype=np.int64))
+        rgb_shape = shape + (_CHANNELS,)
+        lobes_shape = shape + (_LOBES, _CHANNELS)
+        if lobes_out is not None and not want_lobes:
+            raise ValueError("lobes_out is given but lobes=False")
+        rgb = np.empty(rgb_shape) if out is None else out
+        rgb_flat = _arrays.check_output("out", rgb, rgb_shape)
+        outputs = [rgb_flat]
+        lobes_arr = None
+        if want_lobes:
+            lobes_arr = np.empty(lobes_shape) if lobes_out is None else lobes_out
+            outputs.append(_arrays.check_output("lobes_out", lobes_arr, lobes_shape))
+            if np.may_share_memory(outputs[0], outputs[1]):
+                raise ValueError("out and lobes_out overlap")
+        # An input that is a caller's output array would be overwritten while read.
+        flats = [f.copy() if any(np.may_share_memory(f, o) for o in outputs) else f
+                 for f in flats]
+        ins = [_arrays.double_buffer(nm, f, per_item * n) for nm, f in zip(names, flats)]
+        rgb_buffer = _arrays.double_buffer("out", rgb_flat, n * _CHANNELS, writable=True)
+        lobes_buffer = ffi.NULL
+        if want_lobes:
+            lobes_buffer = _arrays.double_buffer("lobes_out", outputs[1],
+                                                 n * _LOBES * _CHANNELS, writable=True)
+        handle = self._acquire()
+        try:
+            code = call(handle, n, ins, rgb_buffer, lobes_buffer)
+        finally:
+            self._release()
+        check(code, name)
+        return (rgb, lobes_arr) if want_lobes else rgb

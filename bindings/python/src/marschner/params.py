@@ -1,0 +1,200 @@
+"""Params: the fiber's parameters, a marschner_params_t owned by Python.
+
+The fields, their types and array lengths are read from the cffi struct type,
+which the compiler checked against the header, and the struct is filled by
+marschner_params_init with ffi.sizeof, the header's own size. A field added at
+the struct's end becomes an attribute here once ffi/declarations.h lists it; a
+field it does not list yet still gets the library's default.
+
+Angles are in radians and lengths in fiber radii, as in C.
+"""
+
+import numbers
+
+import numpy as np
+
+from ._native import ffi, lib
+from .errors import check
+
+_STRUCT = "marschner_params_t"
+
+
+class _Field:
+    """One struct field: a scalar (double or integer) or a fixed-length array."""
+
+    def __init__(self, name, ctype):
+        self.name = name
+        self.is_array = ctype.kind == "array"
+        item = ctype.item if self.is_array else ctype
+        self.length = ctype.length if self.is_array else None
+        self.is_float = item.cname in ("double", "float")
+        self.doc = f"{item.cname}[{self.length}]" if self.is_array else item.cname
+
+    def convert(self, value):
+        """The Python value to store, or TypeError/ValueError naming the field."""
+        if self.is_array:
+            array = np.asarray(value)
+            if array.dtype.kind not in ("fiu" if self.is_float else "iu"):
+                raise TypeError(f"{self.name} takes {self.length} real numbers, got dtype "
+                                f"{array.dtype}")
+            if array.shape != (self.length,):
+                raise ValueError(f"{self.name} takes {self.length} values, got shape "
+                                 f"{array.shape}")
+            return [self._scalar(x) for x in array.tolist()]
+        return self._scalar(value)
+
+    def _scalar(self, x):
+        if isinstance(x, (bool, np.bool_)):
+            raise TypeError(f"{self.name} takes a number, got a bool")
+        if self.is_float:
+            if not isinstance(x, numbers.Real):
+                raise TypeError(f"{self.name} takes a real number, got {type(x).__name__}")
+            return float(x)
+        if not isinstance(x, numbers.Integral):
+            raise TypeError(f"{self.name} takes an integer, got {type(x).__name__}")
+        return int(x)
+
+    def read(self, struct):
+        value = getattr(struct, self.name)
+        if self.is_array:
+            return tuple(value[k] for k in range(self.length))
+        return value
+
+    def write(self, struct, value):
+        try:
+            setattr(struct, self.name, value)
+        except OverflowError:
+            raise ValueError(f"{self.name}: {value!r} does not fit its C type "
+                             f"{self.doc}") from None
+
+
+def _struct_fields():
+    return {name: _Field(name, f.type) for name, f in ffi.typeof(_STRUCT).fields
+            if name != "size"}
+
+
+FIELDS = _struct_fields()
+
+
+def _new_struct():
+    struct = ffi.new(f"{_STRUCT} *")
+    check(lib.marschner_params_init(struct, ffi.sizeof(_STRUCT)), "marschner_params_init")
+    return struct
+
+
+class Params:
+    """The parameters of one fiber, with the library's defaults.
+
+    Params(eta=1.6, sigma_a=(0.3, 0.6, 1.2)) starts from the defaults and sets
+    the given fields. Every assignment is validated by the library at once: a bad
+    value raises an InvalidParameterError (a ValueError) carrying the library's
+    message, and the old value stays. Fields: see Params.field_names().
+    """
+
+    __slots__ = ("_struct",)
+
+    def __init__(self, **fields):
+        object.__setattr__(self, "_struct", _new_struct())
+        unknown = sorted(set(fields) - set(FIELDS))
+        if unknown:
+            raise TypeError(f"unknown parameter(s) {', '.join(unknown)}; the fields are "
+                            f"{', '.join(FIELDS)}")
+        for name, value in fields.items():
+            FIELDS[name].write(self._struct, FIELDS[name].convert(value))
+        self.validate()
+
+    @staticmethod
+    def field_names():
+        """The struct's fields (after `size`), in struct order."""
+        return tuple(FIELDS)
+
+    @classmethod
+    def _from_struct(cls, struct):
+        params = cls.__new__(cls)
+        object.__setattr__(params, "_struct", struct)
+        return params
+
+    def validate(self):
+        """Raises the library's error for the first wrong field, if any."""
+        check(lib.marschner_params_validate(self._struct), "marschner_params_validate")
+
+    def tie_lobes(self):
+        """Ties TT and TRT to R as the paper does (alpha_TT = -alpha_R / 2,
+        alpha_TRT = -3 alpha_R / 2, beta_TT = beta_R / 2, beta_TRT = 2 beta_R);
+        returns self."""
+        trial = self.copy()
+        check(lib.marschner_params_tie_lobes(trial._struct), "marschner_params_tie_lobes")
+        trial.validate()
+        ffi.memmove(self._struct, trial._struct, ffi.sizeof(_STRUCT))
+        return self
+
+    def copy(self):
+        struct = ffi.new(f"{_STRUCT} *")
+        ffi.memmove(struct, self._struct, ffi.sizeof(_STRUCT))
+        return Params._from_struct(struct)
+
+    def replace(self, **fields):
+        """A copy with the given fields changed."""
+        params = self.copy()
+        for name, value in fields.items():
+            setattr(params, name, value)
+        return params
+
+    def to_dict(self):
+        return {name: field.read(self._struct) for name, field in FIELDS.items()}
+
+    def __setattr__(self, name, value):
+        field = FIELDS.get(name)
+        if field is None:
+            raise AttributeError(f"Params has no field {name!r}; the fields are "
+                                 f"{', '.join(FIELDS)}")
+        converted = field.convert(value)
+        old = field.read(self._struct)
+        field.write(self._struct, converted)
+        try:
+            self.validate()
+        except Exception:
+            field.write(self._struct, list(old) if field.is_array else old)
+            raise
+
+    def __eq__(self, other):
+        if not isinstance(other, Params):
+            return NotImplemented
+        return self.to_dict() == other.to_dict()
+
+    __hash__ = None
+
+    def __repr__(self):
+        def show(v):
+            if isinstance(v, tuple):
+                return "(" + ", ".join(show(x) for x in v) + ")"
+            return repr(v)
+        inner = ", ".join(f"{k}={show(v)}" for k, v in self.to_dict().items())
+        return f"Params({inner})"
+
+    def __reduce__(self):
+        return (_params_from_dict, (self.to_dict(),))
+
+    def __copy__(self):
+        return self.copy()
+
+    def __deepcopy__(self, memo):
+        return self.copy()
+
+
+def _params_from_dict(fields):
+    return Params(**fields)
+
+
+def _field_property(field):
+    # Assignment goes through Params.__setattr__, which validates.
+    def get(self):
+        return field.read(self._struct)
+
+    return property(get, doc=f"{field.name} ({field.doc})")
+
+
+for _field in FIELDS.values():
+    setattr(Params, _field.name, _field_property(_field))
+del _field
+
