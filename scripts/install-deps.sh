@@ -6,6 +6,9 @@ set -euo pipefail
 packages=(
   # the core and its tests
   gcc meson ninja-build pkg-config
+  # the Python bindings (bindings/python), their pictures and their tests
+  python3 python3-dev python3-venv python3-setuptools python3-wheel
+  python3-cffi python3-numpy python3-pytest python3-matplotlib python3-pil
 )
 
 export DEBIAN_FRONTEND=noninteractive

@@ -6,3 +6,14 @@ bash scripts/install-deps.sh
 [ -d build-test ] || meson setup build-test -Dwerror=true
 meson compile -C build-test
 meson test -C build-test --print-errorlogs
+
+# The Python bindings, built against the library above and installed into a venv
+# that sees Debian's packages (Debian's python3 is externally managed).
+bash scripts/python-venv.sh build-test
+rc=0
+build-test/python-venv/bin/python -m pytest -p no:cacheprovider bindings/python/tests || rc=$?
+if [ "$rc" -eq 5 ]; then
+  echo "run-tests.sh: pytest collected no tests from bindings/python/tests" >&2
+  exit 1
+fi
+exit "$rc"

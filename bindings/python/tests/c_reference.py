@@ -1,0 +1,147 @@
+"""libmarschner called directly through ctypes: the independent side of the
+bit-for-bit tests. It loads the very shared library the cffi module loaded
+(found in /proc/self/maps), fills its own params struct through
+marschner_params_init, and calls the batch functions on ctypes arrays, so none
+of the package's conversion, broadcasting or struct handling is involved.
+"""
+
+import ctypes
+
+import numpy as np
+
+import marschner  # noqa: F401  (loads the library first, so its path is mapped)
+
+
+def loaded_library_path():
+    with open("/proc/self/maps", encoding="utf-8") as maps:
+        for line in maps:
+            path = line.split()[-1] if len(line.split()) >= 6 else ""
+            if "/libmarschner.so" in path:
+                return path
+    raise RuntimeError("libmarschner is not mapped in this process")
+
+
+class Params10(ctypes.Structure):
+    """marschner_params_t as of 1.0, written out from params.h by hand. The
+    library accepts this size and fills any later field with its default."""
+    _fields_ = [
+        ("size", ctypes.c_size_t),
+        ("eta", ctypes.c_double),
+        ("sigma_a", ctypes.c_double * 3),
+        ("eccentricity", ctypes.c_double),
+        ("alpha", ctypes.c_double * 3),
+        ("beta", ctypes.c_double * 3),
+        ("glint_scale", ctypes.c_double),
+        ("glint_width", ctypes.c_double),
+        ("glint_fade", ctypes.c_double),
+        ("glint_limit", ctypes.c_double),
+    ]
+
+
+_dll = ctypes.CDLL(loaded_library_path())
+_double_p = ctypes.POINTER(ctypes.c_double)
+_dll.marschner_params_init.argtypes = [ctypes.POINTER(Params10), ctypes.c_size_t]
+_dll.marschner_params_init.restype = ctypes.c_int32
+_dll.marschner_params_validate.argtypes = [ctypes.POINTER(Params10)]
+_dll.marschner_params_validate.restype = ctypes.c_int32
+_dll.marschner_model_create.argtypes = [ctypes.POINTER(Params10),
+                                        ctypes.POINTER(ctypes.c_void_p)]
+_dll.marschner_model_create.restype = ctypes.c_int32
+_dll.marschner_model_destroy.argtypes = [ctypes.c_void_p]
+_dll.marschner_model_destroy.restype = None
+_dll.marschner_eval_angles_batch.argtypes = [ctypes.c_void_p, ctypes.c_size_t] + \
+    [_double_p] * 6
+_dll.marschner_eval_angles_batch.restype = ctypes.c_int32
+_dll.marschner_eval_dirs_batch.argtypes = [ctypes.c_void_p, ctypes.c_size_t] + [_double_p] * 6
+_dll.marschner_eval_dirs_batch.restype = ctypes.c_int32
+_dll.marschner_result_message.argtypes = [ctypes.c_int32]
+_dll.marschner_result_message.restype = ctypes.c_char_p
+_dll.marschner_result_name.argtypes = [ctypes.c_int32]
+_dll.marschner_result_name.restype = ctypes.c_char_p
+_dll.marschner_version_number.restype = ctypes.c_uint
+_dll.marschner_version_string.restype = ctypes.c_char_p
+
+
+def result_message(code):
+    return _dll.marschner_result_message(code).decode()
+
+
+def result_name(code):
+    return _dll.marschner_result_name(code).decode()
+
+
+def version_number():
+    return _dll.marschner_version_number()
+
+
+def default_params():
+    """The library's defaults as a dict, read through ctypes."""
+    p = Params10()
+    assert _dll.marschner_params_init(ctypes.byref(p), ctypes.sizeof(Params10)) == 0
+    return {name: (tuple(getattr(p, name)) if isinstance(getattr(p, name), ctypes.Array)
+                   else getattr(p, name)) for name, _ in Params10._fields_ if name != "size"}
+
+
+def validate(**fields):
+    """marschner_params_validate's code for the defaults with `fields` set."""
+    p = Params10()
+    assert _dll.marschner_params_init(ctypes.byref(p), ctypes.sizeof(Params10)) == 0
+    for name, value in fields.items():
+        if isinstance(getattr(p, name), ctypes.Array):
+            for k, x in enumerate(value):
+                getattr(p, name)[k] = x
+        else:
+            setattr(p, name, value)
+    return _dll.marschner_params_validate(ctypes.byref(p))
+
+
+class CModel:
+    """A model made and evaluated through ctypes alone."""
+
+    def __init__(self, **fields):
+        p = Params10()
+        assert _dll.marschner_params_init(ctypes.byref(p), ctypes.sizeof(Params10)) == 0
+        for name, value in fields.items():
+            if isinstance(getattr(p, name), ctypes.Array):
+                for k, x in enumerate(value):
+                    getattr(p, name)[k] = x
+            else:
+                setattr(p, name, value)
+        self._handle = ctypes.c_void_p()
+        code = _dll.marschner_model_create(ctypes.byref(p), ctypes.byref(self._handle))
+        if code != 0:
+            raise ValueError(result_message(code))
+
+    def close(self):
+        _dll.marschner_model_destroy(self._handle)
+        self._handle = None
+
+    @staticmethod
+    def _doubles(values):
+        values = list(values)
+        return (ctypes.c_double * max(1, len(values)))(*values)
+
+    def eval_angles(self, theta_i, phi_i, theta_r, phi_r):
+        """Lists of floats in, (rgb, lobes) numpy arrays (n, 3), (n, 3, 3) out."""
+        n = len(theta_i)
+        rgb = (ctypes.c_double * (3 * n))()
+        lobes = (ctypes.c_double * (9 * n))()
+        code = _dll.marschner_eval_angles_batch(
+            self._handle, n, self._doubles(theta_i), self._doubles(phi_i),
+            self._doubles(theta_r), self._doubles(phi_r), rgb, lobes)
+        if code != 0:
+            raise ValueError(result_message(code))
+        return np.array(rgb[:]).reshape(n, 3), np.array(lobes[:]).reshape(n, 3, 3)
+
+    def eval_dirs(self, wi, wr, tangent, v=None):
+        """Sequences of 3-tuples in; (rgb, lobes) out."""
+        n = len(wi)
+        flat = lambda vs: self._doubles(x for vec in vs for x in vec)  # noqa: E731
+        rgb = (ctypes.c_double * (3 * n))()
+        lobes = (ctypes.c_double * (9 * n))()
+        code = _dll.marschner_eval_dirs_batch(
+            self._handle, n, flat(wi), flat(wr), flat(tangent),
+            None if v is None else flat(v), rgb, lobes)
+        if code != 0:
+            raise ValueError(result_message(code))
+        return np.array(rgb[:]).reshape(n, 3), np.array(lobes[:]).reshape(n, 3, 3)

@@ -1,0 +1,17 @@
+#!/usr/bin/env bash
+# Builds the Python package against the library in a meson build directory and
+# installs it into BUILD_DIR/python-venv, a venv that also sees Debian's
+# packages (cffi, numpy, matplotlib, pytest). Usage: scripts/python-venv.sh BUILD_DIR
+# The optional openexr package (EXR output) is added from PyPI when reachable.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build_dir=$(cd "${1:?usage: scripts/python-venv.sh BUILD_DIR}" && pwd)
+venv="$build_dir/python-venv"
+[ -x "$venv/bin/python" ] || /usr/bin/python3 -m venv --system-site-packages "$venv"
+# Build dependencies come from Debian (no build isolation), nothing from an index.
+MARSCHNER_BUILD_DIR="$build_dir" "$venv/bin/python" -m pip install --quiet \
+  --no-build-isolation --no-deps --no-index --force-reinstall ./bindings/python
+if ! "$venv/bin/python" -c 'import OpenEXR' 2>/dev/null; then
+  "$venv/bin/python" -m pip install --quiet --retries 1 --timeout 30 openexr \
+    || echo "python-venv.sh: openexr not installed; EXR output and its tests are skipped" >&2
+fi
