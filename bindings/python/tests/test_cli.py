@@ -1,0 +1,75 @@
+"""`python -m marschner plot|render` from a shell: files made, errors reported
+with the library's message and exit status 2, and no file left on failure."""
+
+import os
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+from PIL import Image
+
+
+def run(*args, cwd):
+    return subprocess.run([sys.executable, "-m", "marschner", *args], cwd=cwd,
+                          capture_output=True, text=True)
+
+
+def test_plot(tmp_path):
+    out = run("plot", "azimuthal", "-o", "n.png", "--theta-d", "20", "--eta", "1.6",
+              "--dpi", "40", cwd=tmp_path)
+    assert out.returncode == 0, out.stderr
+    with Image.open(tmp_path / "n.png") as im:
+        assert im.size == (200, 144)
+
+
+def test_render(tmp_path):
+    out = run("render", "-o", "s.png", "--size", "64x48", "--strands", "30", "--no-exr",
+              "--sigma-a", "0.9,1.6,3.0", "--alpha-r", "-6", "--set",
+              "glint_scale=2", cwd=tmp_path)
+    assert out.returncode == 0, out.stderr
+    assert os.listdir(tmp_path) == ["s.png"]
+    with Image.open(tmp_path / "s.png") as im:
+        pixels = np.asarray(im.convert("RGB"))
+    assert pixels.shape == (48, 64, 3) and pixels.max() > 100
+
+
+def test_render_writes_exr_when_openexr_is_present(tmp_path):
+    pytest.importorskip("OpenEXR", reason="the optional openexr package")
+    out = run("render", "-o", "s.png", "--size", "32x32", "--strands", "10", cwd=tmp_path)
+    assert out.returncode == 0, out.stderr
+    assert sorted(os.listdir(tmp_path)) == ["s.exr", "s.png"]
+
+
+@pytest.mark.parametrize("args,message", [
+    (["render", "-o", "x.png", "--eta", "0.5"],
+     "eta must be finite and in (2/sqrt(3), 1e6]"),
+    (["render", "-o", "x.png", "--set", "beta=0.1,0,0.1"],
+     "a lobe width beta must be in [1e-8, pi] radians"),
+    (["plot", "bcsdf", "-o", "x.png", "--glint-limit", "5"],
+     "glint_limit dh_M must be in (0, 2]"),
+    (["plot", "bcsdf", "-o", "x.png", "--theta-d", "95"], "theta_d"),
+])
+def test_library_errors(tmp_path, args, message):
+    out = run(*args, cwd=tmp_path)
+    assert out.returncode == 2
+    assert message in out.stderr
+    assert os.listdir(tmp_path) == []
+
+
+@pytest.mark.parametrize("args", [
+    ["render", "-o", "x.png", "--set", "nope=1"],
+    ["render", "-o", "x.png", "--sigma-a", "1,2"],
+    ["render", "-o", "x.png", "--size", "10by10"],
+    ["render", "-o", "x.png", "--eta", "nan"],
+    ["plot", "polar", "-o", "x.png"],
+])
+def test_usage_errors(tmp_path, args):
+    out = run(*args, cwd=tmp_path)
+    assert out.returncode == 2 and "usage:" in out.stderr
+    assert os.listdir(tmp_path) == []
+
+
+def test_version(tmp_path):
+    out = run("version", cwd=tmp_path)
+    assert out.returncode == 0 and "libmarschner 1." in out.stdout
