@@ -63,3 +63,12 @@ def test_write_into_missing_directory_fails_cleanly(tmp_path):
     with pytest.raises(OSError):
         imagefile.write_png(tmp_path / "missing" / "x.png", np.zeros((2, 2, 3), np.uint8))
     assert os.listdir(tmp_path) == []
+
+
+def test_written_files_follow_the_umask(tmp_path):
+    old = os.umask(0o022)
+    try:
+        imagefile.write_png(tmp_path / "x.png", np.zeros((2, 2, 3), np.uint8))
+    finally:
+        os.umask(old)
+    assert (tmp_path / "x.png").stat().st_mode & 0o777 == 0o644

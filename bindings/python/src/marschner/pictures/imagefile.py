@@ -4,8 +4,8 @@ write never leaves a half-written image behind.
 """
 
 import os
+import secrets
 import struct
-import tempfile
 import zlib
 
 import numpy as np
@@ -13,16 +13,28 @@ import numpy as np
 _PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
 
 
+def _create_temporary_beside(path):
+    """A new, empty file in path's directory, created with the umask's permissions
+    (tempfile.mkstemp would make it private to the user)."""
+    directory = os.path.dirname(os.path.abspath(path))
+    base = os.path.basename(path)
+    stem, dot, suffix = base.rpartition(".")
+    for _ in range(100):
+        tmp = os.path.join(directory, f".{stem or base}.{secrets.token_hex(6)}.tmp{dot}{suffix}")
+        try:
+            fd = os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o666)
+        except FileExistsError:
+            continue
+        os.close(fd)
+        return tmp
+    raise FileExistsError(f"no free temporary name beside {path}")
+
+
 def replace_atomically(path, write):
     """Calls write(temporary_path) for a file beside `path`, then renames it onto
     `path`; on any error the temporary file is removed and `path` is untouched."""
     path = os.fspath(path)
-    directory = os.path.dirname(os.path.abspath(path))
-    base = os.path.basename(path)
-    stem, dot, suffix = base.rpartition(".")
-    fd, tmp = tempfile.mkstemp(prefix=f".{stem or base}.", suffix=f".tmp{dot}{suffix}",
-                               dir=directory)
-    os.close(fd)
+    tmp = _create_temporary_beside(path)
     try:
         write(tmp)
         os.replace(tmp, path)
