@@ -30,7 +30,10 @@ enum marschner_result_code {
     MARSCHNER_ERROR_INVALID_GLINT_LIMIT = ...,
     MARSCHNER_ERROR_INVALID_ANGLE = ...,
     MARSCHNER_ERROR_INVALID_DIRECTION = ...,
-    MARSCHNER_ERROR_INVALID_FRAME = ...
+    MARSCHNER_ERROR_INVALID_FRAME = ...,
+    MARSCHNER_ERROR_INVALID_KIND = ...,
+    MARSCHNER_ERROR_INVALID_AZIMUTHAL = ...,
+    MARSCHNER_ERROR_INVALID_KAJIYA_KAY = ...
 };
 const char *marschner_result_message(marschner_result_t result);
 const char *marschner_result_name(marschner_result_t result);
@@ -41,6 +44,14 @@ enum marschner_lobe {
     MARSCHNER_LOBE_TT = ...,
     MARSCHNER_LOBE_TRT = ...,
     MARSCHNER_LOBE_COUNT = ...
+};
+enum marschner_kind {
+    MARSCHNER_KIND_MARSCHNER = ...,
+    MARSCHNER_KIND_KAJIYA_KAY = ...
+};
+enum marschner_azimuthal {
+    MARSCHNER_AZIMUTHAL_CUBIC = ...,
+    MARSCHNER_AZIMUTHAL_EXACT = ...
 };
 enum marschner_channel {
     MARSCHNER_CHANNEL_R = ...,
@@ -59,9 +70,15 @@ typedef struct marschner_params {
     double glint_width;
     double glint_fade;
     double glint_limit;
+    int32_t kind;
+    int32_t azimuthal;
+    double kk_diffuse[...];
+    double kk_specular[...];
+    double kk_exponent;
     ...;
 } marschner_params_t;
 #define MARSCHNER_PARAMS_SIZE_1_0 ...
+#define MARSCHNER_PARAMS_SIZE_1_1 ...
 marschner_result_t marschner_params_init(marschner_params_t *params, size_t size);
 marschner_result_t marschner_params_tie_lobes(marschner_params_t *params);
 marschner_result_t marschner_params_validate(const marschner_params_t *params);

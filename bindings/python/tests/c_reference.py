@@ -23,7 +23,7 @@ def loaded_library_path():
 
 class Params10(ctypes.Structure):
     """marschner_params_t as of 1.0, written out from params.h by hand. The
-    library accepts this size and fills any later field with its default."""
+    library accepts this size and gives any later field its default."""
     _fields_ = [
         ("size", ctypes.c_size_t),
         ("eta", ctypes.c_double),
@@ -38,14 +38,28 @@ class Params10(ctypes.Structure):
     ]
 
 
+class Params11(ctypes.Structure):
+    """marschner_params_t as of 1.1: the 1.0 fields, then the model kind, the
+    azimuthal mode and the Kajiya-Kay coefficients."""
+    _fields_ = Params10._fields_ + [
+        ("kind", ctypes.c_int32),
+        ("azimuthal", ctypes.c_int32),
+        ("kk_diffuse", ctypes.c_double * 3),
+        ("kk_specular", ctypes.c_double * 3),
+        ("kk_exponent", ctypes.c_double),
+    ]
+
+
+LATEST = Params11
+
 _dll = ctypes.CDLL(loaded_library_path())
 _double_p = ctypes.POINTER(ctypes.c_double)
-_dll.marschner_params_init.argtypes = [ctypes.POINTER(Params10), ctypes.c_size_t]
+# Params structs of either layout are passed as void pointers.
+_dll.marschner_params_init.argtypes = [ctypes.c_void_p, ctypes.c_size_t]
 _dll.marschner_params_init.restype = ctypes.c_int32
-_dll.marschner_params_validate.argtypes = [ctypes.POINTER(Params10)]
+_dll.marschner_params_validate.argtypes = [ctypes.c_void_p]
 _dll.marschner_params_validate.restype = ctypes.c_int32
-_dll.marschner_model_create.argtypes = [ctypes.POINTER(Params10),
-                                        ctypes.POINTER(ctypes.c_void_p)]
+_dll.marschner_model_create.argtypes = [ctypes.c_void_p, ctypes.POINTER(ctypes.c_void_p)]
 _dll.marschner_model_create.restype = ctypes.c_int32
 _dll.marschner_model_destroy.argtypes = [ctypes.c_void_p]
 _dll.marschner_model_destroy.restype = None
@@ -74,39 +88,35 @@ def version_number():
     return _dll.marschner_version_number()
 
 
-def default_params():
-    """The library's defaults as a dict, read through ctypes."""
-    p = Params10()
-    assert _dll.marschner_params_init(ctypes.byref(p), ctypes.sizeof(Params10)) == 0
-    return {name: (tuple(getattr(p, name)) if isinstance(getattr(p, name), ctypes.Array)
-                   else getattr(p, name)) for name, _ in Params10._fields_ if name != "size"}
-
-
-def validate(**fields):
-    """marschner_params_validate's code for the defaults with `fields` set."""
-    p = Params10()
-    assert _dll.marschner_params_init(ctypes.byref(p), ctypes.sizeof(Params10)) == 0
+def _filled(layout, fields):
+    p = layout()
+    assert _dll.marschner_params_init(ctypes.byref(p), ctypes.sizeof(layout)) == 0
     for name, value in fields.items():
         if isinstance(getattr(p, name), ctypes.Array):
             for k, x in enumerate(value):
                 getattr(p, name)[k] = x
         else:
             setattr(p, name, value)
-    return _dll.marschner_params_validate(ctypes.byref(p))
+    return p
+
+
+def default_params(layout=LATEST):
+    """The library's defaults as a dict, read through ctypes."""
+    p = _filled(layout, {})
+    return {name: (tuple(getattr(p, name)) if isinstance(getattr(p, name), ctypes.Array)
+                   else getattr(p, name)) for name, _ in layout._fields_ if name != "size"}
+
+
+def validate(**fields):
+    """marschner_params_validate's code for the defaults with `fields` set."""
+    return _dll.marschner_params_validate(ctypes.byref(_filled(LATEST, fields)))
 
 
 class CModel:
     """A model made and evaluated through ctypes alone."""
 
-    def __init__(self, **fields):
-        p = Params10()
-        assert _dll.marschner_params_init(ctypes.byref(p), ctypes.sizeof(Params10)) == 0
-        for name, value in fields.items():
-            if isinstance(getattr(p, name), ctypes.Array):
-                for k, x in enumerate(value):
-                    getattr(p, name)[k] = x
-            else:
-                setattr(p, name, value)
+    def __init__(self, layout=LATEST, **fields):
+        p = _filled(layout, fields)
         self._handle = ctypes.c_void_p()
         code = _dll.marschner_model_create(ctypes.byref(p), ctypes.byref(self._handle))
         if code != 0:

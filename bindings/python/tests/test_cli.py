@@ -73,3 +73,18 @@ def test_usage_errors(tmp_path, args):
 def test_version(tmp_path):
     out = run("version", cwd=tmp_path)
     assert out.returncode == 0 and "libmarschner 1." in out.stdout
+
+
+def test_modes_and_kinds(tmp_path):
+    # eta 1.1 is valid for the exact mode only: the options apply together.
+    out = run("plot", "lobes", "-o", "exact.png", "--azimuthal", "exact", "--eta", "1.1",
+              "--dpi", "30", cwd=tmp_path)
+    assert out.returncode == 0, out.stderr
+    out = run("plot", "lobes", "-o", "cubic.png", "--eta", "1.1", cwd=tmp_path)
+    assert out.returncode == 2 and "eta must be finite" in out.stderr
+    out = run("render", "-o", "kk.png", "--kind", "kajiya-kay", "--kk-exponent", "20",
+              "--size", "40x40", "--strands", "10", "--no-exr", cwd=tmp_path)
+    assert out.returncode == 0, out.stderr
+    out = run("plot", "azimuthal", "-o", "kk.svg", "--kind", "kajiya-kay", cwd=tmp_path)
+    assert out.returncode == 2 and "Marschner kind" in out.stderr
+    assert sorted(os.listdir(tmp_path)) == ["exact.png", "kk.png"]

@@ -19,7 +19,8 @@ INPUT_ERRORS = {
     "MARSCHNER_ERROR_INVALID_GLINT_SCALE", "MARSCHNER_ERROR_INVALID_GLINT_WIDTH",
     "MARSCHNER_ERROR_INVALID_GLINT_FADE", "MARSCHNER_ERROR_INVALID_GLINT_LIMIT",
     "MARSCHNER_ERROR_INVALID_ANGLE", "MARSCHNER_ERROR_INVALID_DIRECTION",
-    "MARSCHNER_ERROR_INVALID_FRAME",
+    "MARSCHNER_ERROR_INVALID_FRAME", "MARSCHNER_ERROR_INVALID_KIND",
+    "MARSCHNER_ERROR_INVALID_AZIMUTHAL", "MARSCHNER_ERROR_INVALID_KAJIYA_KAY",
 }
 
 
@@ -98,6 +99,10 @@ def test_struct_size_from_the_library():
     ({"glint_width": math.inf}, marschner.InvalidGlintWidthError),
     ({"glint_fade": 0.0}, marschner.InvalidGlintFadeError),
     ({"glint_limit": 3.0}, marschner.InvalidGlintLimitError),
+    ({"kind": 7}, marschner.InvalidKindError),
+    ({"azimuthal": -1}, marschner.InvalidAzimuthalError),
+    ({"kk_diffuse": (0.1, -0.1, 0.1)}, marschner.InvalidKajiyaKayError),
+    ({"kk_exponent": 0.5}, marschner.InvalidKajiyaKayError),
 ])
 def test_parameter_errors(fields, cls):
     code = c_reference.validate(**fields)

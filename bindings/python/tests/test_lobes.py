@@ -13,6 +13,8 @@ import pytest
 import marschner
 from marschner.pictures import lobes
 
+DEG = math.pi / 180
+
 
 def fresnel_unpolarised(eta, cos_chi):
     """Exact dielectric Fresnel reflectance for unpolarised light."""
@@ -81,3 +83,27 @@ def test_bcsdf_grid(model):
     i, j = np.unravel_index(np.argmax(tt), tt.shape)
     assert abs(abs(phi[j]) - math.pi) < 1e-12
     assert abs(theta_h[i] - p.alpha[1]) <= step
+
+
+def test_exact_mode_factors():
+    # The extraction holds for the exact mode too: same N_R closed form.
+    phi = np.linspace(-3.0, 3.0, 301)
+    with marschner.Model(azimuthal="exact") as m:
+        n_p = lobes.azimuthal(m, phi, 0.0)
+        m_p = lobes.longitudinal(m, np.array([m.params.alpha[0]]))
+    gamma = np.abs(phi) / 2
+    np.testing.assert_allclose(n_p[:, 0, 0],
+                               fresnel_unpolarised(1.55, np.cos(gamma)) * np.cos(gamma) / 4,
+                               rtol=1e-11)
+    assert m_p[0, 0] == pytest.approx(1 / (7.5 * DEG * math.sqrt(2 * math.pi)), rel=1e-12)
+
+
+def test_kajiya_kay_has_no_factors():
+    with marschner.Model(kind="kajiya_kay") as m:
+        with pytest.raises(ValueError, match="Marschner kind"):
+            lobes.azimuthal(m, np.zeros(3))
+        with pytest.raises(ValueError, match="Marschner kind"):
+            lobes.longitudinal(m, np.zeros(3))
+        _, _, rgb, lob = lobes.bcsdf_grid(m, 0.3, 19, 37)
+    assert np.all(lob[..., 2, :] == 0.0)  # TRT is 0 for Kajiya-Kay
+    assert np.all(rgb > 0)  # its diffuse term is everywhere

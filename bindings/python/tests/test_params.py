@@ -30,6 +30,50 @@ def test_defaults_are_the_librarys():
     assert p.beta[1:] == pytest.approx((3.75 * DEG, 15 * DEG), rel=1e-15)
     assert (p.glint_scale, p.glint_fade, p.glint_limit) == (0.5, 0.3, 0.5)
     assert p.glint_width == pytest.approx(15 * DEG, rel=1e-15)
+    # Since 1.1.
+    assert p.kind is marschner.Kind.MARSCHNER and p.azimuthal is marschner.Azimuthal.CUBIC
+    assert p.kk_diffuse == (0.1, 0.07, 0.05) and p.kk_specular == (0.3, 0.3, 0.3)
+    assert p.kk_exponent == 40.0
+
+
+def test_a_1_0_sized_struct_gets_the_same_defaults():
+    old = c_reference.default_params(c_reference.Params10)
+    new = marschner.Params().to_dict()
+    assert {k: new[k] for k in old} == old
+
+
+def test_enum_fields():
+    p = marschner.Params(kind="kajiya-kay", azimuthal=marschner.Azimuthal.EXACT)
+    assert p.kind is marschner.Kind.KAJIYA_KAY and p.azimuthal is marschner.Azimuthal.EXACT
+    p.kind = 0
+    assert p.kind is marschner.Kind.MARSCHNER
+    with pytest.raises(ValueError, match="kind is one of MARSCHNER, KAJIYA_KAY"):
+        p.kind = "phong"
+    with pytest.raises(marschner.InvalidKindError, match="kind must be"):
+        p.kind = 2
+    with pytest.raises(TypeError, match="kind takes an integer"):
+        p.kind = 1.0
+    with pytest.raises(ValueError, match="does not fit"):
+        p.azimuthal = 2 ** 40
+    assert p.kind is marschner.Kind.MARSCHNER
+    assert "kind=Kind.MARSCHNER" in repr(p)
+    assert pickle.loads(pickle.dumps(p)) == p
+    # The enums' values are the header's.
+    assert int(marschner.Kind.KAJIYA_KAY) == ffi.integer_const("MARSCHNER_KIND_KAJIYA_KAY")
+    assert int(marschner.Azimuthal.EXACT) == ffi.integer_const("MARSCHNER_AZIMUTHAL_EXACT")
+
+
+def test_fields_whose_bounds_depend_on_each_other():
+    # eta in (1, 2/sqrt(3)] is valid for the exact mode only.
+    p = marschner.Params()
+    with pytest.raises(marschner.InvalidEtaError):
+        p.eta = 1.1
+    q = p.replace(eta=1.1, azimuthal="exact")
+    assert (q.eta, q.azimuthal) == (1.1, marschner.Azimuthal.EXACT)
+    with pytest.raises(marschner.InvalidEtaError):
+        q.azimuthal = "cubic"
+    assert q.azimuthal is marschner.Azimuthal.EXACT
+    assert marschner.Params(azimuthal="exact", eta=1.05).eta == 1.05
 
 
 def test_struct_is_initialised_with_the_headers_size():

@@ -6,6 +6,7 @@ import math
 import numpy as np
 import pytest
 
+import c_reference
 import marschner
 from c_reference import CModel
 
@@ -29,6 +30,9 @@ FIBERS = [
     {},
     {"eta": 1.6, "sigma_a": (0.2, 0.4, 3.0), "eccentricity": 0.85},
     {"eta": 3.0, "sigma_a": (0.0, float("inf"), 1.0), "glint_scale": 4.0},
+    {"azimuthal": marschner.Azimuthal.EXACT},
+    {"azimuthal": marschner.Azimuthal.EXACT, "eta": 1.05, "eccentricity": 0.8},
+    {"kind": marschner.Kind.KAJIYA_KAY, "kk_exponent": 12.0},
 ]
 
 
@@ -71,6 +75,20 @@ def test_eval_dirs_equals_c_batch(rng, fields):
             assert np.array_equal(m.eval_dirs(wi, wr, tangent), c_rgb0)
     assert np.array_equal(rgb, c_rgb)
     assert np.array_equal(lobes, c_lobes)
+
+
+def test_defaults_equal_a_1_0_sized_c_struct(rng):
+    # The library gives a 1.0-sized struct's missing fields their defaults; the
+    # package passes the whole struct. Same model, same numbers.
+    theta_i, phi_i, theta_r, phi_r = random_angles(rng, 300)
+    reference = CModel(layout=c_reference.Params10)
+    try:
+        c_rgb, _ = reference.eval_angles(theta_i.tolist(), phi_i.tolist(), theta_r.tolist(),
+                                         phi_r.tolist())
+    finally:
+        reference.close()
+    with marschner.Model() as m:
+        assert np.array_equal(m.eval_angles(theta_i, phi_i, theta_r, phi_r), c_rgb)
 
 
 def test_lobes_add_up_to_rgb(model, rng):

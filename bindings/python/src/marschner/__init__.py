@@ -10,9 +10,11 @@ marschner.pictures; `python -m marschner plot|render --help` makes them from a s
 """
 
 from ._library import ABI_VERSION, HEADER_VERSION, LIBRARY_VERSION, LIBRARY_VERSION_STRING
+from .enums import Azimuthal, Channel, Kind, Lobe
 from .errors import (
     InvalidAlphaError,
     InvalidAngleError,
+    InvalidAzimuthalError,
     InvalidBetaError,
     InvalidDirectionError,
     InvalidEccentricityError,
@@ -22,6 +24,8 @@ from .errors import (
     InvalidGlintLimitError,
     InvalidGlintScaleError,
     InvalidGlintWidthError,
+    InvalidKajiyaKayError,
+    InvalidKindError,
     InvalidParameterError,
     InvalidSigmaAError,
     LibraryVersionError,
@@ -37,8 +41,8 @@ from .params import Params
 
 __version__ = "1.0.0"
 
-LOBES = ("R", "TT", "TRT")
-CHANNELS = ("R", "G", "B")
+LOBES = tuple(lobe.name for lobe in Lobe)
+CHANNELS = tuple(channel.name for channel in Channel)
 
 
 def library_version():
@@ -49,10 +53,12 @@ def library_version():
 __all__ = [
     "ABI_VERSION", "HEADER_VERSION", "LIBRARY_VERSION", "LIBRARY_VERSION_STRING",
     "LOBES", "CHANNELS", "Model", "Params", "library_version",
+    "Kind", "Azimuthal", "Lobe", "Channel",
     "MarschnerError", "MarschnerInputError", "NullArgumentError", "StructSizeError",
     "OutOfMemoryError", "InvalidParameterError", "InvalidEtaError", "InvalidSigmaAError",
     "InvalidEccentricityError", "InvalidAlphaError", "InvalidBetaError",
     "InvalidGlintScaleError", "InvalidGlintWidthError", "InvalidGlintFadeError",
     "InvalidGlintLimitError", "InvalidAngleError", "InvalidDirectionError",
-    "InvalidFrameError", "UnknownResultError", "LibraryVersionError",
+    "InvalidFrameError", "InvalidKindError", "InvalidAzimuthalError",
+    "InvalidKajiyaKayError", "UnknownResultError", "LibraryVersionError",
 ]

@@ -10,7 +10,7 @@ import math
 import os
 import sys
 
-from . import LIBRARY_VERSION_STRING, MarschnerError, Model, Params
+from . import Azimuthal, Kind, LIBRARY_VERSION_STRING, MarschnerError, Model, Params
 from .params import FIELDS
 
 
@@ -76,30 +76,39 @@ def _add_param_options(parser):
     group.add_argument("--glint-width", type=_number, metavar="DEG")
     group.add_argument("--glint-fade", type=_number, metavar="X")
     group.add_argument("--glint-limit", type=_number, metavar="X")
+    group.add_argument("--kind", choices=[k.name.lower().replace("_", "-") for k in Kind],
+                       help="the model (default marschner)")
+    group.add_argument("--azimuthal", choices=[a.name.lower() for a in Azimuthal],
+                       help="exit paths by the paper's cubic or exact Snell (default cubic)")
+    group.add_argument("--kk-diffuse", type=_triple, metavar="R,G,B",
+                       help="Kajiya-Kay K_d per channel")
+    group.add_argument("--kk-specular", type=_triple, metavar="R,G,B",
+                       help="Kajiya-Kay K_s per channel")
+    group.add_argument("--kk-exponent", type=_number, metavar="P",
+                       help="Kajiya-Kay specular exponent")
     group.add_argument("--set", type=_assignment, action="append", default=[],
                        metavar="FIELD=VALUE",
                        help="any field in the library's units (radians); repeatable")
 
 
 def _params(args):
-    params = Params()
-    if args.alpha_r is not None or args.beta_r is not None:
-        alpha, beta = list(params.alpha), list(params.beta)
-        if args.alpha_r is not None:
-            alpha[0] = math.radians(args.alpha_r)
-        if args.beta_r is not None:
-            beta[0] = math.radians(args.beta_r)
-        params = params.replace(alpha=alpha, beta=beta).tie_lobes()
-    named = {"eta": args.eta, "sigma_a": args.sigma_a, "eccentricity": args.eccentricity,
-             "glint_scale": args.glint_scale, "glint_fade": args.glint_fade,
-             "glint_limit": args.glint_limit,
-             "glint_width": None if args.glint_width is None else math.radians(args.glint_width)}
-    for name, value in named.items():
-        if value is not None:
-            setattr(params, name, value)
-    for name, value in args.set:
-        setattr(params, name, value)
-    return params
+    """The defaults, then the named options together, then the --set ones."""
+    defaults = Params()
+    fields = {"eta": args.eta, "sigma_a": args.sigma_a, "eccentricity": args.eccentricity,
+              "glint_scale": args.glint_scale, "glint_fade": args.glint_fade,
+              "glint_limit": args.glint_limit, "kind": args.kind,
+              "azimuthal": args.azimuthal, "kk_diffuse": args.kk_diffuse,
+              "kk_specular": args.kk_specular, "kk_exponent": args.kk_exponent,
+              "glint_width": None if args.glint_width is None else math.radians(args.glint_width)}
+    tie = args.alpha_r is not None or args.beta_r is not None
+    if args.alpha_r is not None:
+        fields["alpha"] = (math.radians(args.alpha_r),) + defaults.alpha[1:]
+    if args.beta_r is not None:
+        fields["beta"] = (math.radians(args.beta_r),) + defaults.beta[1:]
+    params = defaults.replace(**{k: v for k, v in fields.items() if v is not None})
+    if tie:
+        params.tie_lobes()
+    return params.replace(**dict(args.set))
 
 
 def _parser():
@@ -111,7 +120,7 @@ def _parser():
 
     from .pictures.plots import KINDS
     plot = commands.add_parser("plot", help="plot N_p, M_p or the BCSDF (needs matplotlib)")
-    plot.add_argument("kind", choices=KINDS,
+    plot.add_argument("plot", choices=KINDS,
                       help="azimuthal: N_p(phi); longitudinal: M_p(theta_h); bcsdf: S over "
                            "(theta_h, phi); lobes: all three")
     plot.add_argument("-o", "--output", required=True, help="image file (.png, .svg, .pdf)")
@@ -145,7 +154,7 @@ def _parser():
 def _plot(args):
     from .pictures import plots
     with Model(_params(args)) as model:
-        fig = plots.figure(args.kind, model, math.radians(args.theta_d))
+        fig = plots.figure(args.plot, model, math.radians(args.theta_d))
     plots.save_figure(fig, args.output, dpi=args.dpi)
     print(f"wrote {args.output}")
 

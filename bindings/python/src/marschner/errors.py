@@ -77,6 +77,18 @@ class InvalidGlintLimitError(InvalidParameterError):
     """dh_M, the glint intensity limit."""
 
 
+class InvalidKindError(InvalidParameterError):
+    """kind, which model to evaluate (since 1.1)."""
+
+
+class InvalidAzimuthalError(InvalidParameterError):
+    """azimuthal, how the Marschner kind finds exit paths (since 1.1)."""
+
+
+class InvalidKajiyaKayError(InvalidParameterError):
+    """A Kajiya-Kay coefficient or exponent (since 1.1)."""
+
+
 class InvalidAngleError(MarschnerInputError):
     """An angle is not finite, or a theta is outside [-pi/2, pi/2]."""
 
@@ -115,6 +127,9 @@ ERROR_CLASSES = {
     "MARSCHNER_ERROR_INVALID_ANGLE": InvalidAngleError,
     "MARSCHNER_ERROR_INVALID_DIRECTION": InvalidDirectionError,
     "MARSCHNER_ERROR_INVALID_FRAME": InvalidFrameError,
+    "MARSCHNER_ERROR_INVALID_KIND": InvalidKindError,
+    "MARSCHNER_ERROR_INVALID_AZIMUTHAL": InvalidAzimuthalError,
+    "MARSCHNER_ERROR_INVALID_KAJIYA_KAY": InvalidKajiyaKayError,
 }
 
 _SUCCESS = lib.MARSCHNER_SUCCESS

@@ -9,11 +9,13 @@ field it does not list yet still gets the library's default.
 Angles are in radians and lengths in fiber radii, as in C.
 """
 
+import enum
 import numbers
 
 import numpy as np
 
 from ._native import ffi, lib
+from .enums import FIELD_ENUMS
 from .errors import check
 
 _STRUCT = "marschner_params_t"
@@ -28,7 +30,10 @@ class _Field:
         item = ctype.item if self.is_array else ctype
         self.length = ctype.length if self.is_array else None
         self.is_float = item.cname in ("double", "float")
+        self.enum = FIELD_ENUMS.get(name)
         self.doc = f"{item.cname}[{self.length}]" if self.is_array else item.cname
+        if self.enum is not None:
+            self.doc += f", a {self.enum.__name__}: " + ", ".join(m.name for m in self.enum)
 
     def convert(self, value):
         """The Python value to store, or TypeError/ValueError naming the field."""
@@ -44,6 +49,12 @@ class _Field:
         return self._scalar(value)
 
     def _scalar(self, x):
+        if self.enum is not None and isinstance(x, str):
+            try:
+                return int(self.enum[x.upper().replace("-", "_")])
+            except KeyError:
+                raise ValueError(f"{self.name} is one of "
+                                 f"{', '.join(m.name for m in self.enum)}, got {x!r}") from None
         if isinstance(x, (bool, np.bool_)):
             raise TypeError(f"{self.name} takes a number, got a bool")
         if self.is_float:
@@ -58,6 +69,8 @@ class _Field:
         value = getattr(struct, self.name)
         if self.is_array:
             return tuple(value[k] for k in range(self.length))
+        if self.enum is not None and value in self.enum._value2member_map_:
+            return self.enum(value)
         return value
 
     def write(self, struct, value):
@@ -88,20 +101,17 @@ class Params:
     Params(eta=1.6, sigma_a=(0.3, 0.6, 1.2)) starts from the defaults and sets
     the given fields. Every assignment is validated by the library at once: a bad
     value raises an InvalidParameterError (a ValueError) carrying the library's
-    message, and the old value stays. Fields: see Params.field_names().
+    message, and the old value stays. Fields: see Params.field_names(). The
+    enum fields (kind, azimuthal) take a Kind/Azimuthal, its value, or its name
+    ("kajiya_kay", "exact"); the bounds of eta depend on azimuthal, so change
+    the two together with Params(...) or replace(...).
     """
 
     __slots__ = ("_struct",)
 
     def __init__(self, **fields):
         object.__setattr__(self, "_struct", _new_struct())
-        unknown = sorted(set(fields) - set(FIELDS))
-        if unknown:
-            raise TypeError(f"unknown parameter(s) {', '.join(unknown)}; the fields are "
-                            f"{', '.join(FIELDS)}")
-        for name, value in fields.items():
-            FIELDS[name].write(self._struct, FIELDS[name].convert(value))
-        self.validate()
+        self._set_all(fields)
 
     @staticmethod
     def field_names():
@@ -134,13 +144,24 @@ class Params:
         return Params._from_struct(struct)
 
     def replace(self, **fields):
-        """A copy with the given fields changed."""
+        """A copy with the given fields changed together (validated once, so that
+        fields whose bounds depend on each other can change at once)."""
         params = self.copy()
-        for name, value in fields.items():
-            setattr(params, name, value)
+        params._set_all(fields)
         return params
 
+    def _set_all(self, fields):
+        unknown = sorted(set(fields) - set(FIELDS))
+        if unknown:
+            raise TypeError(f"unknown parameter(s) {', '.join(unknown)}; the fields are "
+                            f"{', '.join(FIELDS)}")
+        converted = {name: FIELDS[name].convert(value) for name, value in fields.items()}
+        for name, value in converted.items():
+            FIELDS[name].write(self._struct, value)
+        self.validate()
+
     def to_dict(self):
+        """{field: value}; enum fields as their IntEnum, arrays as tuples."""
         return {name: field.read(self._struct) for name, field in FIELDS.items()}
 
     def __setattr__(self, name, value):
@@ -166,6 +187,8 @@ class Params:
 
     def __repr__(self):
         def show(v):
+            if isinstance(v, enum.Enum):
+                return f"{type(v).__name__}.{v.name}"
             if isinstance(v, tuple):
                 return "(" + ", ".join(show(x) for x in v) + ")"
             return repr(v)

@@ -12,7 +12,7 @@ import math
 
 import numpy as np
 
-from .. import Model
+from .. import Kind, Model
 
 _SQRT_TWO_PI = math.sqrt(2.0 * math.pi)
 _HALF_PI = 0.5 * math.pi
@@ -20,6 +20,12 @@ _HALF_PI = 0.5 * math.pi
 
 def _lobe_count(model):
     return len(model.params.alpha)
+
+
+def _require_marschner_kind(params):
+    if params.kind != Kind.MARSCHNER:
+        raise ValueError(f"N_p and M_p are factors of the Marschner kind; a {params.kind.name} "
+                         "model has none (its S is shown by bcsdf_grid)")
 
 
 def _check_theta(name, theta):
@@ -33,6 +39,7 @@ def azimuthal(model: Model, phi, theta_d=0.0, phi_h=0.0):
     phi.shape + (3, 3): [..., lobe, channel]. phi_h = (phi_i + phi_r) / 2 matters
     for an elliptical fiber only."""
     params = model.params
+    _require_marschner_kind(params)
     phi = np.asarray(phi, dtype=np.float64)
     n_lobes = _lobe_count(model)
     out = np.empty(phi.shape + (n_lobes, 3))
@@ -51,6 +58,7 @@ def longitudinal(model: Model, theta_h, theta_d=0.0):
     """M_p(theta_h) for each lobe (in 1/radian), as an array of shape
     theta_h.shape + (3,): [..., lobe]. theta_h and theta_d in radians."""
     params = model.params
+    _require_marschner_kind(params)
     theta_h = np.asarray(theta_h, dtype=np.float64)
     _check_theta("theta_i", theta_h - theta_d)
     _check_theta("theta_r", theta_h + theta_d)

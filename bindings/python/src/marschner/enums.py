@@ -1,0 +1,28 @@
+"""The header's enums as IntEnums, their values taken from the compiled module
+(so from the header), never written out here."""
+
+import enum
+
+from ._native import ffi
+
+
+def _from_header(name, c_enum, prefix):
+    members = {key[len(prefix):]: value
+               for key, value in sorted(ffi.typeof(c_enum).relements.items(),
+                                        key=lambda item: item[1])
+               if key.startswith(prefix) and not key.endswith("_COUNT")}
+    return enum.IntEnum(name, members, module=__name__)
+
+
+Kind = _from_header("Kind", "enum marschner_kind", "MARSCHNER_KIND_")
+Kind.__doc__ = "Which model to evaluate: MARSCHNER (2003) or KAJIYA_KAY (1989)."
+Azimuthal = _from_header("Azimuthal", "enum marschner_azimuthal", "MARSCHNER_AZIMUTHAL_")
+Azimuthal.__doc__ = ("How the Marschner kind finds exit paths: CUBIC (the paper's "
+                     "cubic, closed form) or EXACT (exact Snell, numerical roots).")
+Lobe = _from_header("Lobe", "enum marschner_lobe", "MARSCHNER_LOBE_")
+Lobe.__doc__ = "Lobe indices of the per-lobe arrays: R, TT, TRT."
+Channel = _from_header("Channel", "enum marschner_channel", "MARSCHNER_CHANNEL_")
+Channel.__doc__ = "Colour channels: R, G, B."
+
+# Params fields that hold one of these enums (int32_t in the struct).
+FIELD_ENUMS = {"kind": Kind, "azimuthal": Azimuthal}
