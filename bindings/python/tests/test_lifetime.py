@@ -111,3 +111,12 @@ def test_close_while_threads_evaluate(destroyed):
         t.join()
     assert wrong == [] and len(counts) == 4
     assert len(destroyed) == 1
+
+
+def test_pickled_model_is_a_new_model_with_the_same_parameters():
+    import pickle
+    with marschner.Model(eta=1.6, sigma_a=(0.2, 0.3, 0.4)) as m:
+        with pickle.loads(pickle.dumps(m)) as copy:
+            assert copy.params == m.params
+            assert np.array_equal(copy.eval_angles(0.1, 0.2, 0.3, 0.4),
+                                  m.eval_angles(0.1, 0.2, 0.3, 0.4))

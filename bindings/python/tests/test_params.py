@@ -93,6 +93,18 @@ def test_field_names_come_from_the_struct():
         assert hasattr(marschner.Params, name)
 
 
+def test_every_field_of_the_header_is_declared():
+    # The cdef's struct ends in `...;`, so the compiler gives the real size; a
+    # field the header has and ffi/declarations.h lacks leaves a gap at the end
+    # larger than the struct's alignment padding.
+    struct = ffi.typeof("marschner_params_t")
+    last_name, last = struct.fields[-1]
+    end = last.offset + ffi.sizeof(last.type)
+    assert ffi.sizeof(struct) - end < ffi.alignof(struct), \
+        f"fields after {last_name} are missing from ffi/declarations.h"
+    assert end == ffi.integer_const("MARSCHNER_PARAMS_SIZE_1_1")
+
+
 def test_keywords_and_assignment():
     p = marschner.Params(eta=1.6, sigma_a=[0.1, 0.2, 0.3], eccentricity=np.float32(0.875))
     assert (p.eta, p.sigma_a, p.eccentricity) == (1.6, (0.1, 0.2, 0.3), 0.875)

@@ -43,7 +43,9 @@ def broadcast_shape(names, shapes):
 def flat_float64(array, shape):
     """`array` broadcast to `shape`, as a new or existing C-contiguous float64
     array, flattened."""
-    return np.ascontiguousarray(np.broadcast_to(array, shape), dtype=np.float64).reshape(-1)
+    if array.shape != tuple(shape):
+        array = np.broadcast_to(array, shape)
+    return np.ascontiguousarray(array, dtype=np.float64).reshape(-1)
 
 
 def check_output(name, out, shape):

@@ -101,6 +101,10 @@ class Model:
             self._release()
         return Params._from_struct(struct)
 
+    def __reduce__(self):
+        # A copy for another process is a new model with the same parameters.
+        return (Model, (self.params,))
+
     def __repr__(self):
         state = "closed" if self._closing else "open"
         return f"<marschner.Model {state} eta={self.params.eta if not self._closing else '?'}>"
@@ -172,8 +176,9 @@ class Model:
             if np.may_share_memory(outputs[0], outputs[1]):
                 raise ValueError("out and lobes_out overlap")
         # An input that is a caller's output array would be overwritten while read.
-        flats = [f.copy() if any(np.may_share_memory(f, o) for o in outputs) else f
-                 for f in flats]
+        if out is not None or lobes_out is not None:
+            flats = [f.copy() if any(np.may_share_memory(f, o) for o in outputs) else f
+                     for f in flats]
         ins = [_arrays.double_buffer(nm, f, per_item * n) for nm, f in zip(names, flats)]
         rgb_buffer = _arrays.double_buffer("out", rgb_flat, n * _CHANNELS, writable=True)
         lobes_buffer = ffi.NULL
