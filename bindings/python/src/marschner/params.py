@@ -69,8 +69,11 @@ class _Field:
         value = getattr(struct, self.name)
         if self.is_array:
             return tuple(value[k] for k in range(self.length))
-        if self.enum is not None and value in self.enum._value2member_map_:
-            return self.enum(value)
+        if self.enum is not None:
+            try:
+                return self.enum(value)
+            except ValueError:  # not a member: validation will refuse it
+                return value
         return value
 
     def write(self, struct, value):
