@@ -1,0 +1,64 @@
+"""libmarschner from Python: the Marschner et al. 2003 hair BCSDF over numpy arrays.
+
+    import numpy as np, marschner
+    with marschner.Model(eta=1.55, sigma_a=(0.4, 0.7, 1.3)) as model:
+        rgb = model.eval_angles(np.radians(20), 0.0, np.radians(-10),
+                                np.radians(np.linspace(-180, 180, 361)))
+
+Pictures (plots of the lobes, a preview render of a hair swatch) are in
+marschner.pictures; `python -m marschner plot|render --help` makes them from a shell.
+"""
+
+from ._library import ABI_VERSION, HEADER_VERSION, LIBRARY_VERSION, LIBRARY_VERSION_STRING
+from .enums import Azimuthal, Channel, Kind, Lobe
+from .errors import (
+    InvalidAlphaError,
+    InvalidAngleError,
+    InvalidAzimuthalError,
+    InvalidBetaError,
+    InvalidDirectionError,
+    InvalidEccentricityError,
+    InvalidEtaError,
+    InvalidFrameError,
+    InvalidGlintFadeError,
+    InvalidGlintLimitError,
+    InvalidGlintScaleError,
+    InvalidGlintWidthError,
+    InvalidKajiyaKayError,
+    InvalidKindError,
+    InvalidParameterError,
+    InvalidSigmaAError,
+    LibraryVersionError,
+    MarschnerError,
+    MarschnerInputError,
+    NullArgumentError,
+    OutOfMemoryError,
+    StructSizeError,
+    UnknownResultError,
+)
+from .model import Model
+from .params import Params
+
+__version__ = "1.0.0"
+
+LOBES = tuple(lobe.name for lobe in Lobe)
+CHANNELS = tuple(channel.name for channel in Channel)
+
+
+def library_version():
+    """The loaded library's version string, such as "1.0.0"."""
+    return LIBRARY_VERSION_STRING
+
+
+__all__ = [
+    "ABI_VERSION", "HEADER_VERSION", "LIBRARY_VERSION", "LIBRARY_VERSION_STRING",
+    "LOBES", "CHANNELS", "Model", "Params", "library_version",
+    "Kind", "Azimuthal", "Lobe", "Channel",
+    "MarschnerError", "MarschnerInputError", "NullArgumentError", "StructSizeError",
+    "OutOfMemoryError", "InvalidParameterError", "InvalidEtaError", "InvalidSigmaAError",
+    "InvalidEccentricityError", "InvalidAlphaError", "InvalidBetaError",
+    "InvalidGlintScaleError", "InvalidGlintWidthError", "InvalidGlintFadeError",
+    "InvalidGlintLimitError", "InvalidAngleError", "InvalidDirectionError",
+    "InvalidFrameError", "InvalidKindError", "InvalidAzimuthalError",
+    "InvalidKajiyaKayError", "UnknownResultError", "LibraryVersionError",
+]
