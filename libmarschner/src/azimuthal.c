@@ -16,11 +16,11 @@ void glint_params_init(glint_params *g, double scale, double width, double fade,
     g->limit = limit;
 }
 
-double azimuthal_r(const refraction *r, double phi)
+double azimuthal_r(const refraction *r, double gap)
 {
-    /* phi = -2 gamma_i, |dphi/dh| = 2 / cos gamma_i: N_R = F cos(phi/2) / 4. */
-    double gamma = -0.5 * phi;
-    double cos_gi = cos(gamma);
+    /* phi = -2 gamma_i, |dphi/dh| = 2 / cos gamma_i: N_R = F cos(phi/2) / 4, with
+     * cos(phi/2) = sin((pi - |phi|)/2). */
+    double cos_gi = sin(0.5 * gap);
     double f, tf;
     fresnel(r, cos_gi, refraction_cos_gamma_t(r, cos_gi), &f, &tf);
     return 0.25 * f * cos_gi;

@@ -19,8 +19,9 @@ typedef struct glint_params {
 void glint_params_init(glint_params *g, double scale, double width, double fade,
                        double limit);
 
-/* N_R(phi): exact, gamma_i = -phi/2. phi in (-pi, pi]. */
-double azimuthal_r(const refraction *r, double phi);
+/* N_R(phi): exact, gamma_i = -phi/2; given gap = pi - |phi|, which keeps its
+ * accuracy where N_R vanishes. */
+double azimuthal_r(const refraction *r, double gap);
 
 /* N_TT(phi) per channel, from the TT map (p = 1) of the same refraction. */
 void azimuthal_tt(const exit_map *m, const refraction *r, double phi, const double sigma_a[3],

@@ -29,14 +29,47 @@ static double cos_theta_d(double theta_i, double theta_r)
     return sin(q);
 }
 
+/* The relative azimuth phi = phi_r - phi_i in (-pi, pi] and its distance to the
+ * backward direction, pi - |phi|, both from a double-double difference so that
+ * the distance keeps its relative accuracy where |phi| -> pi (N_R -> 0 there). */
+typedef struct azimuth {
+    double phi;
+    double gap; /* pi - |phi| >= 0 */
+} azimuth;
+
+static azimuth relative_azimuth(double phi_i, double phi_r)
+{
+    static const double pi_hi = 3.141592653589793, pi_lo = 1.2246467991473532e-16;
+    double hi = phi_r - phi_i;
+    double bv = hi - phi_r, lo = (phi_r - (hi - bv)) + (-phi_i - bv); /* TwoSum */
+    /* Wrap by 2 pi = 2 pi_hi + 2 pi_lo; hi -+ 2 pi_hi is exact (Sterbenz). */
+    if (hi > pi_hi) hi -= 2.0 * pi_hi, lo -= 2.0 * pi_lo;
+    else if (hi <= -pi_hi) hi += 2.0 * pi_hi, lo += 2.0 * pi_lo;
+    azimuth a;
+    a.phi = hi + lo;
+    double gap = hi >= 0.0 ? (pi_hi - hi) + (pi_lo - lo) : (pi_hi + hi) + (pi_lo + lo);
+    if (gap < 0.0) { /* within rounding of pi: pi itself */
+        a.phi = pi_hi;
+        gap = 0.0;
+    }
+    if (a.phi <= -pi_hi) a.phi = pi_hi;
+    a.gap = gap;
+    return a;
+}
+
 /* The Kajiya-Kay baseline: S = K_d + K_s sin^p(T, H) (eval.h). */
 static void eval_kajiya_kay(const marschner_model_t *m, double theta_i, double theta_r,
-                            double phi, double *rgb, double *lobes)
+                            azimuth az, double *rgb, double *lobes)
 {
-    double si = sin(theta_i), sr = sin(theta_r), ci = cos(theta_i), cr = cos(theta_r);
-    /* (L + V) across the fiber has squared length perp, along it si + sr. */
-    double perp = fmax(ci * ci + cr * cr + 2.0 * ci * cr * cos(phi), 0.0);
-    double along = si + sr;
+    /* (L + V) across the fiber has squared length perp, along it `along`:
+     * perp = (cos ti - cos tr)^2 + 2 cos ti cos tr (1 + cos phi) and
+     * along = sin ti + sin tr, written in theta_h, theta_d and pi - |phi| so that
+     * nothing cancels where L -> -V. */
+    double sh = sin(0.5 * (theta_i + theta_r)), sd = sin(0.5 * (theta_r - theta_i));
+    double cd = cos(0.5 * (theta_r - theta_i)), sg = sin(0.5 * az.gap);
+    double ci = cos(theta_i), cr = cos(theta_r);
+    double perp = 4.0 * (sh * sh * sd * sd + ci * cr * sg * sg);
+    double along = 2.0 * sh * cd;
     double total = perp + along * along;
     /* L = -V leaves H undefined; its limit along the specular cone is sin = 1. */
     double sin2 = total > 0.0 ? perp / total : 1.0;
@@ -56,9 +89,10 @@ static void eval_item(const marschner_model_t *m, double theta_i, double phi_i,
                       double theta_r, double phi_r, double *rgb, double *lobes)
 {
     double pi_r = reduce_angle(phi_i), pr_r = reduce_angle(phi_r);
-    double phi = wrap_angle(pr_r - pi_r);
+    azimuth az = relative_azimuth(pi_r, pr_r);
+    double phi = az.phi;
     if (m->kajiya_kay) {
-        eval_kajiya_kay(m, theta_i, theta_r, phi, rgb, lobes);
+        eval_kajiya_kay(m, theta_i, theta_r, az, rgb, lobes);
         return;
     }
     double theta_h = 0.5 * (theta_i + theta_r);
@@ -71,7 +105,7 @@ static void eval_item(const marschner_model_t *m, double theta_i, double phi_i,
     refraction_init(&r, m->params.eta, sin_td, cos_td);
 
     double n[MARSCHNER_LOBE_COUNT][3];
-    double nr = azimuthal_r(&r, phi);
+    double nr = azimuthal_r(&r, az.gap);
     n[MARSCHNER_LOBE_R][0] = n[MARSCHNER_LOBE_R][1] = n[MARSCHNER_LOBE_R][2] = nr;
     exit_map tt, trt;
     exit_map_init(&tt, &r, 1, m->exact);
