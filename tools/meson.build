@@ -1,2 +1,9 @@
 # Command-line tools. Each lives in a folder of its own.
 subdir('marschner-eval')
+
+# The ray tracer, the report and the table module they share are C++17.
+if add_languages('cpp', required : get_option('tools'), native : false)
+  subdir('tables')
+  subdir('marschner-trace')
+  subdir('marschner-compare')
+endif

@@ -1,0 +1,28 @@
+# The table reader and writer every tool links (docs/tables.md).
+openexr_dep = dependency('OpenEXR', version : '>= 3.1', required : get_option('openexr'))
+
+tables_sources = files('table.cpp', 'csv.cpp')
+tables_args = ['-DMARSCHNER_TABLES_HAVE_OPENEXR=' + (openexr_dep.found() ? '1' : '0')]
+if openexr_dep.found()
+  tables_sources += files('exr.cpp')
+endif
+
+tables_lib = static_library('marschner_tables', tables_sources,
+  cpp_args : tables_args,
+  dependencies : openexr_dep,
+  override_options : ['cpp_std=c++17'],
+  install : false)
+
+tables_dep = declare_dependency(
+  link_with : tables_lib,
+  include_directories : include_directories('.'),
+  dependencies : openexr_dep)
+
+if get_option('tests')
+  test_tables_exe = executable('test-tables', 'test_tables.cpp',
+    dependencies : tables_dep,
+    cpp_args : tables_args,
+    override_options : ['cpp_std=c++17'])
+  test('tables', test_tables_exe, suite : 'tables', timeout : 60,
+    workdir : meson.current_build_dir())
+endif
