@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <set>
+#include <sys/stat.h>
 #include <unistd.h>
 
 namespace marschner_tables {
@@ -130,6 +131,10 @@ void write_table(const std::string &path, const Table &table, const WriteOptions
     int fd = mkstemp(name.data());
     if (fd < 0)
         throw TableError(path + ": cannot create a temporary file: " + std::strerror(errno));
+    // mkstemp makes the file private; give it the mode a plain create would.
+    mode_t mask = umask(0);
+    umask(mask);
+    fchmod(fd, 0666 & ~mask);
     close(fd);
     std::string tmp(name.data());
     try {

@@ -1,0 +1,293 @@
+// marschner-trace: the virtual gonio-photometer. Traces one fiber for a set of
+// incident directions and writes the measured table (docs/tracer.md).
+#include "table.h"
+#include "tracer.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+using namespace marschner_trace;
+namespace tables = marschner_tables;
+
+namespace {
+
+constexpr double deg = 3.14159265358979323846 / 180.0;
+
+const char *const usage =
+    "usage: marschner-trace [options] OUTPUT.csv|OUTPUT.exr\n"
+    "Traces one dielectric fiber and writes S (or N on the specular cone) per\n"
+    "incident direction. Angles in degrees.\n"
+    "  --eta X             index of refraction (1.55)\n"
+    "  --sigma-a R,G,B     absorption per channel, 1/radius; 'inf' is opaque (0.5,0.8,1.4)\n"
+    "  --axis-ratio A      minor over major axis of the cross section (1)\n"
+    "  --rotation DEG      major axis angle from v towards w (0)\n"
+    "  --tilt DEG          cuticle tilt alpha, negative towards the root (0)\n"
+    "  --roughness DEG     Gaussian deviation beta of the surface normal (0)\n"
+    "  --theta-i LIST      incident theta: a,b,c or start:stop:count (0)\n"
+    "  --phi-i LIST        incident phi, same forms (0)\n"
+    "  --quantity S|N      S over the sphere, or N(phi) on the cone (smooth fibers) (S)\n"
+    "  --theta-bins N      theta_r bins over [-90, 90] (90)\n"
+    "  --phi-bins N        phi_r bins over (-180, 180] (180)\n"
+    "  --rays N            rays per incident direction (100000)\n"
+    "  --seed N            random seed (1)\n"
+    "  --max-paths N       internal chords followed before the rest is residual (256)\n"
+    "  --batches N         independent batches for the standard errors (16)\n"
+    "  --threads N         worker threads, 0 for all cores; results do not depend on it (0)\n"
+    "  --lobes             also write OUTPUT-R, -TT, -TRT, -P3 (p >= 3) beside OUTPUT\n"
+    "  --digits N          significant digits of CSV values (9)\n"
+    "  --quiet             no energy summary on stdout\n";
+
+[[noreturn]] void fail(const std::string &msg)
+{
+    std::fprintf(stderr, "marschner-trace: %s\n", msg.c_str());
+    std::exit(2);
+}
+
+double parse_number(const std::string &option, const std::string &text)
+{
+    char *end = nullptr;
+    errno = 0;
+    double v = std::strtod(text.c_str(), &end);
+    if (text.empty() || *end != '\0' || errno == ERANGE || std::isnan(v))
+        fail(option + ": '" + text + "' is not a number");
+    return v;
+}
+
+double parse_finite(const std::string &option, const std::string &text)
+{
+    double v = parse_number(option, text);
+    if (!std::isfinite(v)) fail(option + ": '" + text + "' is not finite");
+    return v;
+}
+
+uint64_t parse_count(const std::string &option, const std::string &text, uint64_t lo, uint64_t hi)
+{
+    char *end = nullptr;
+    errno = 0;
+    unsigned long long v = std::strtoull(text.c_str(), &end, 10);
+    if (text.empty() || text[0] == '-' || *end != '\0' || errno == ERANGE || v < lo || v > hi)
+        fail(option + ": '" + text + "' is not a whole number in [" + std::to_string(lo) + ", " +
+             std::to_string(hi) + "]");
+    return v;
+}
+
+std::vector<std::string> split(const std::string &s, char sep)
+{
+    std::vector<std::string> out;
+    std::string part;
+    std::istringstream in(s);
+    while (std::getline(in, part, sep)) out.push_back(part);
+    if (!s.empty() && s.back() == sep) out.push_back("");
+    return out;
+}
+
+// "a,b,c" or "start:stop:count" (count values evenly spaced, both ends kept).
+std::vector<double> parse_angle_list(const std::string &option, const std::string &text)
+{
+    std::vector<double> out;
+    if (text.find(':') != std::string::npos) {
+        auto p = split(text, ':');
+        if (p.size() != 3) fail(option + ": a range is start:stop:count");
+        double a = parse_finite(option, p[0]), b = parse_finite(option, p[1]);
+        int n = static_cast<int>(parse_count(option, p[2], 1, 10000));
+        if (n == 1 && a != b) fail(option + ": a range of one value needs start = stop");
+        for (int k = 0; k < n; ++k) out.push_back(n == 1 ? a : a + (b - a) * k / (n - 1));
+    } else {
+        for (const auto &p : split(text, ',')) out.push_back(parse_finite(option, p));
+    }
+    return out;
+}
+
+std::string format_number(double v)
+{
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.17g", v);
+    return buf;
+}
+
+std::string join(const double *v, int n)
+{
+    std::string s;
+    for (int k = 0; k < n; ++k) s += (k ? "," : "") + format_number(v[k]);
+    return s;
+}
+
+std::string with_suffix(const std::string &path, const std::string &suffix)
+{
+    auto dot = path.find_last_of('.');
+    return path.substr(0, dot) + "-" + suffix + path.substr(dot);
+}
+
+} // namespace
+
+int main(int argc, char **argv)
+{
+    Fiber fiber;
+    TraceSettings settings;
+    Binning binning;
+    std::vector<double> theta_i_deg{0.0}, phi_i_deg{0.0};
+    bool lobes = false, quiet = false;
+    int digits = 9;
+    std::string output;
+
+    for (int k = 1; k < argc; ++k) {
+        std::string a = argv[k];
+        auto value = [&]() -> std::string {
+            if (k + 1 >= argc) fail(a + " needs a value");
+            return argv[++k];
+        };
+        if (a == "-h" || a == "--help") {
+            std::fputs(usage, stdout);
+            return 0;
+        } else if (a == "--eta") {
+            fiber.eta = parse_finite(a, value());
+        } else if (a == "--sigma-a") {
+            auto p = split(value(), ',');
+            if (p.size() != 3) fail(a + " needs three values R,G,B");
+            for (int c = 0; c < 3; ++c) fiber.sigma_a[c] = parse_number(a, p[c]);
+        } else if (a == "--axis-ratio") {
+            fiber.axis_ratio = parse_finite(a, value());
+        } else if (a == "--rotation") {
+            fiber.rotation = parse_finite(a, value()) * deg;
+        } else if (a == "--tilt") {
+            fiber.tilt = parse_finite(a, value()) * deg;
+        } else if (a == "--roughness") {
+            fiber.roughness = parse_finite(a, value()) * deg;
+        } else if (a == "--theta-i") {
+            theta_i_deg = parse_angle_list(a, value());
+        } else if (a == "--phi-i") {
+            phi_i_deg = parse_angle_list(a, value());
+        } else if (a == "--quantity") {
+            std::string q = value();
+            if (q == "S") binning.kind = Binning::sphere;
+            else if (q == "N") binning.kind = Binning::cone;
+            else fail(a + ": '" + q + "' is neither S nor N");
+        } else if (a == "--theta-bins") {
+            binning.theta_bins = static_cast<int>(parse_count(a, value(), 1, 100000));
+        } else if (a == "--phi-bins") {
+            binning.phi_bins = static_cast<int>(parse_count(a, value(), 1, 100000));
+        } else if (a == "--rays") {
+            settings.rays = parse_count(a, value(), 1, 1ULL << 40);
+        } else if (a == "--seed") {
+            settings.seed = parse_count(a, value(), 0, UINT64_MAX);
+        } else if (a == "--max-paths") {
+            settings.max_paths = static_cast<int>(parse_count(a, value(), 2, 100000));
+        } else if (a == "--batches") {
+            settings.batches = static_cast<int>(parse_count(a, value(), 2, 1024));
+        } else if (a == "--threads") {
+            settings.threads = static_cast<int>(parse_count(a, value(), 0, 256));
+        } else if (a == "--lobes") {
+            lobes = true;
+        } else if (a == "--digits") {
+            digits = static_cast<int>(parse_count(a, value(), 1, 17));
+        } else if (a == "--quiet") {
+            quiet = true;
+        } else if (!a.empty() && a[0] == '-') {
+            fail("unknown option " + a + "\n" + usage);
+        } else if (output.empty()) {
+            output = a;
+        } else {
+            fail("more than one output file given");
+        }
+    }
+    if (output.empty()) fail(std::string("no output file given\n") + usage);
+    try {
+        tables::format_of(output);
+    } catch (const tables::TableError &e) {
+        fail(e.what());
+    }
+    std::string why = check_fiber(fiber);
+    if (why.empty()) why = check_settings(settings);
+    if (!why.empty()) fail(why);
+    for (double t : theta_i_deg)
+        if (!(std::fabs(t) < 90.0)) fail("--theta-i: every value must be inside (-90, 90)");
+    for (double p : phi_i_deg)
+        if (!(std::fabs(p) <= 180.0)) fail("--phi-i: every value must be in [-180, 180]");
+
+    // One table per class and the total; rows ordered theta_i, phi_i, theta_r, phi_r.
+    std::vector<tables::Table> out(class_all + 1);
+    double residual_max = 0.0;
+    uint64_t fallbacks = 0;
+    if (!quiet)
+        std::printf("# energy per incident direction, fractions of the intercepted power, "
+                    "per channel R G B\n");
+    for (double ti : theta_i_deg)
+        for (double pi_ : phi_i_deg) {
+            TraceResult r;
+            try {
+                r = trace(fiber, ti * deg, pi_ * deg, settings, binning);
+            } catch (const std::invalid_argument &e) {
+                fail(e.what());
+            }
+            if (binning.kind == Binning::cone && r.off_cone_max > 1e-9)
+                fail("internal error: a smooth fiber's exit left the specular cone by " +
+                     format_number(r.off_cone_max) + " rad");
+            const EnergyBudget &b = r.budget;
+            for (int c = 0; c < 3; ++c) residual_max = std::max(residual_max, b.residual[c]);
+            fallbacks += b.normal_fallbacks;
+            if (!quiet) {
+                std::printf("theta_i %g phi_i %g:", ti, pi_);
+                for (int cls = 0; cls < path_class_count; ++cls)
+                    std::printf("  %s %.6f %.6f %.6f", path_class_name(cls), b.exited[cls][0],
+                                b.exited[cls][1], b.exited[cls][2]);
+                std::printf("  residual %.3g %.3g %.3g  interactions/ray %.1f  fallbacks %llu\n", b.residual[0], b.residual[1], b.residual[2], double(b.interactions) / double(settings.rays), static_cast<unsigned long long>(b.normal_fallbacks));
+            }
+            for (int cls = 0; cls <= class_all; ++cls)
+                for (int tb = 0; tb < r.binning.theta_bins; ++tb)
+                    for (int pb = 0; pb < r.binning.phi_bins; ++pb) {
+                        tables::Sample s;
+                        s.theta_i = ti;
+                        s.phi_i = pi_;
+                        s.theta_r = binning.kind == Binning::cone
+                                        ? 0.0 - ti
+                                        : -90.0 + (tb + 0.5) * 180.0 / r.binning.theta_bins;
+                        s.phi_r = -180.0 + (pb + 0.5) * 360.0 / r.binning.phi_bins;
+                        for (int c = 0; c < 3; ++c) {
+                            s.value[c] = r.value[r.index(cls, tb, pb, c)];
+                            s.sigma[c] = r.sigma[r.index(cls, tb, pb, c)];
+                        }
+                        out[cls].samples.push_back(s);
+                    }
+        }
+
+    for (int cls = 0; cls <= class_all; ++cls) {
+        tables::Table &t = out[cls];
+        t.has_sigma = true;
+        t.set("source", "marschner-trace");
+        t.set("quantity", binning.kind == Binning::cone ? "N" : "S");
+        t.set("units", binning.kind == Binning::cone ? "1/rad" : "1/sr");
+        t.set("lobe", path_class_name(cls));
+        t.set("eta", format_number(fiber.eta));
+        t.set("sigma_a", join(fiber.sigma_a, 3));
+        t.set("axis_ratio", format_number(fiber.axis_ratio));
+        t.set("rotation_deg", format_number(fiber.rotation / deg));
+        t.set("tilt_deg", format_number(fiber.tilt / deg));
+        t.set("roughness_deg", format_number(fiber.roughness / deg));
+        t.set("rays", std::to_string(settings.rays));
+        t.set("seed", std::to_string(settings.seed));
+        t.set("max_paths", std::to_string(settings.max_paths));
+        t.set("batches", std::to_string(settings.batches));
+        t.set("theta_bins", std::to_string(binning.kind == Binning::cone ? 1 : binning.theta_bins));
+        t.set("phi_bins", std::to_string(binning.phi_bins));
+        t.set("residual_max", format_number(residual_max));
+        t.set("normal_fallbacks", std::to_string(fallbacks));
+    }
+    tables::WriteOptions wo;
+    wo.significant_digits = digits;
+    try {
+        tables::write_table(output, out[class_all], wo);
+        if (lobes)
+            for (int cls = 0; cls < path_class_count; ++cls)
+                tables::write_table(with_suffix(output, path_class_name(cls)), out[cls], wo);
+    } catch (const tables::TableError &e) {
+        fail(e.what());
+    }
+    return 0;
+}
