@@ -1,1 +1,5 @@
-
+# The model against the traced fiber: links libmarschner through its public header.
+marschner_compare_exe = executable('marschner-compare', 'main.cpp',
+  dependencies : [marschner_dep, trace_dep, tables_dep],
+  override_options : ['cpp_std=c++17'],
+  install : true)

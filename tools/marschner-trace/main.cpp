@@ -105,10 +105,14 @@ std::vector<double> parse_angle_list(const std::string &option, const std::strin
     return out;
 }
 
+// The shortest of 15, 16, 17 significant digits that reads back as v.
 std::string format_number(double v)
 {
     char buf[64];
-    std::snprintf(buf, sizeof buf, "%.17g", v);
+    for (int digits = 15; digits <= 17; ++digits) {
+        std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+        if (std::strtod(buf, nullptr) == v) break;
+    }
     return buf;
 }
 
