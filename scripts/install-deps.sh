@@ -6,6 +6,10 @@ set -euo pipefail
 packages=(
   # the core and its tests
   gcc meson ninja-build pkg-config
+  # the tracer, the report and the table module (C++17, OpenEXR tables)
+  g++ libopenexr-dev
+  # plots of the report (scripts/plot-compare.py)
+  python3-numpy python3-matplotlib
 )
 
 export DEBIAN_FRONTEND=noninteractive

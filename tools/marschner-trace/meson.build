@@ -26,3 +26,15 @@ if get_option('tests')
       workdir : meson.current_build_dir(), is_parallel : false)
   endforeach
 endif
+
+if get_option('tests')
+  # data/README.md's recipe must give the bundled table again, byte for byte.
+  bundled = meson.project_source_root() / 'data' / 'brown-fiber.csv'
+  test('trace-bundled-table', find_program('sh'),
+    args : ['-c', '"$1" --eta 1.55 --sigma-a 0.5,0.8,1.4 --axis-ratio 0.9 --tilt -3 ' +
+            '--roughness 5 --theta-i -30,0,30 --phi-i 0 --theta-bins 36 --phi-bins 36 ' +
+            '--rays 40000 --seed 2003 --digits 6 --quiet bundled-table.csv && ' +
+            'cmp bundled-table.csv "$2"', 'sh', marschner_trace_exe.full_path(), bundled],
+    depends : marschner_trace_exe,
+    suite : 'trace', timeout : 120, workdir : meson.current_build_dir())
+endif
