@@ -27,8 +27,8 @@ constexpr int lobe_count = MARSCHNER_LOBE_COUNT;
 const char *const lobe_names[lobe_count] = {"R", "TT", "TRT"};
 constexpr double beta_r = 5.0 * deg; // any width: M is divided out again
 
-// Ways of evaluating the model, one column each in the error tables. A later
-// model mode (another azimuthal solver) is one more entry here.
+// Ways of evaluating the model, one row each in the error tables: the
+// azimuthal modes, with and without the glint. Another mode is one more entry.
 struct ModelMode {
     const char *name;
     std::function<void(marschner_params_t &)> configure;
@@ -41,6 +41,12 @@ const std::vector<ModelMode> &model_modes()
         // The glint's lobe removed and its suppression narrowed to nothing:
         // the cubic's own TRT with its caustic left in.
         {"cubic, no glint", [](marschner_params_t &p) {
+             p.glint_scale = 0.0;
+             p.glint_width = 1e-6;
+         }},
+        {"exact", [](marschner_params_t &p) { p.azimuthal = MARSCHNER_AZIMUTHAL_EXACT; }},
+        {"exact, no glint", [](marschner_params_t &p) {
+             p.azimuthal = MARSCHNER_AZIMUTHAL_EXACT;
              p.glint_scale = 0.0;
              p.glint_width = 1e-6;
          }},
