@@ -9,6 +9,8 @@ packages=(
   # the Python bindings (bindings/python), their pictures and their tests
   python3 python3-dev python3-venv python3-setuptools python3-wheel
   python3-cffi python3-numpy python3-pytest python3-matplotlib python3-pil
+  # the tracer, the report and the table module (C++17, OpenEXR tables)
+  g++ libopenexr-dev
 )
 
 export DEBIAN_FRONTEND=noninteractive
