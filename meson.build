@@ -1,5 +1,5 @@
 project('libmarschner', 'c',
-  version : '1.0.0',
+  version : '1.1.0',
   license : 'MIT',
   meson_version : '>= 1.0.1',
   default_options : [
@@ -13,6 +13,12 @@ cc = meson.get_compiler('c')
 m_dep = cc.find_library('m', required : false)
 
 subdir('libmarschner')
+
+# The quad-precision reference model: a yardstick for the tests and the benchmark,
+# never part of the library.
+if get_option('tests') or get_option('tools').allowed()
+  subdir('reference')
+endif
 
 if get_option('tools').allowed()
   subdir('tools')

@@ -6,8 +6,13 @@ set -euo pipefail
 packages=(
   # the core and its tests
   gcc meson ninja-build pkg-config
-  # the ABI baseline test, the C++17 header test, sanitizers, valgrind and fuzzing
-  abigail-tools g++ clang libclang-rt-14-dev valgrind
+  # the Python bindings (bindings/python), their pictures and their tests
+  python3 python3-dev python3-venv python3-setuptools python3-wheel
+  python3-cffi python3-numpy python3-pytest python3-matplotlib python3-pil
+  # the tracer, the report and the table module (C++17, OpenEXR tables)
+  g++ libopenexr-dev
+  # the ABI baseline test, sanitizers, valgrind and fuzzing
+  abigail-tools clang libclang-rt-14-dev valgrind
 )
 # The Rust consumer needs only rustc; Debian's (1.63 on bookworm) builds it. A
 # toolchain already on PATH (rustup's, say) is used as it is.

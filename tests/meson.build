@@ -1,3 +1,42 @@
+# The core's tests: each an executable that prints its checks and exits non-zero
+# on any failure. Public-API tests link the shared library; tests of internal
+# pieces link the same objects statically.
+public_tests = [
+  'test_r_lobe',
+  'test_energy_integral',
+  'test_symmetry',
+  'test_continuity',
+  'test_bad_input',
+  'test_batch',
+  'test_version',
+  'test_kajiya_kay',
+]
+
+foreach t : public_tests
+  exe = executable(t, t + '.c', dependencies : [marschner_dep, m_dep])
+  test(t, exe, suite : 'core')
+endforeach
+
+internal_tests = [
+  'test_exit_roots',
+]
+
+foreach t : internal_tests
+  exe = executable(t, t + '.c', dependencies : [marschner_internal_dep])
+  test(t, exe, suite : 'core', timeout : 120)
+endforeach
+
+# A program built against the installed header and .pc reproduces the numbers.
+test('install_consumer', find_program('install/check-install.sh'),
+  args : [meson.project_build_root(), meson.project_source_root()],
+  depends : libmarschner, suite : 'install', is_parallel : false)
+
+# The stability suite, against the quad-precision reference evaluation.
+test_stability_exe = executable('test_stability', 'test_stability.c',
+  dependencies : [marschner_dep, model_quad_dep, m_dep])
+test('test_stability', test_stability_exe, suite : 'stability', timeout : 300)
+
+# Proving the ABI and hardening: one folder each.
 subdir('abi')
 subdir('headers')
 subdir('vectors')
