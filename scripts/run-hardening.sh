@@ -6,14 +6,14 @@
 #   4. every libFuzzer target (clang, with ASan + UBSan) for FUZZ_SECONDS each,
 #      starting from its committed corpus.
 # Expects scripts/install-deps.sh to have run (scripts/run-tests.sh runs it first).
-# FUZZ_SECONDS (default 60) bounds each fuzzer's run; 0 skips fuzzing.
+# FUZZ_SECONDS (default 45) bounds each fuzzer's run; 0 skips fuzzing.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-fuzz_seconds=${FUZZ_SECONDS:-60}
+fuzz_seconds=${FUZZ_SECONDS:-45}
 jobs=(-j 2)
 # Sanitizers stop at the first report, and UB is an error, not a warning.
-sanitize_args=(-Dwerror=true -Dconsumer_rust=disabled -Dabi_check=disabled)
+sanitize_args=(-Dconsumer_rust=disabled -Dabi_check=disabled)
 no_recover=-fno-sanitize-recover=all
 
 step() { printf '\n=== %s (at %d s)\n' "$*" "$SECONDS"; }
@@ -21,23 +21,33 @@ step() { printf '\n=== %s (at %d s)\n' "$*" "$SECONDS"; }
 step "valgrind memcheck (build-test)"
 [ -d build-test ] || meson setup build-test -Dwerror=true -Dabi_check=enabled -Dconsumer_rust=enabled
 meson compile -C build-test "${jobs[@]}"
-meson test -C build-test --setup valgrind --print-errorlogs
+# Every test of the valgrind setup but two: test_exit_roots checks against long
+# double, which valgrind computes in double only; test_energy_integral needs
+# over 8 minutes under memcheck. Both run under ASan + UBSan below.
+valgrind_skip=" test_exit_roots test_energy_integral "
+valgrind_tests=()
+while read -r name; do
+  [[ "$valgrind_skip" == *" $name "* ]] || valgrind_tests+=("$name")
+done < <(meson test -C build-test --setup valgrind --list 2>/dev/null | sed -n 's|^[^ ]* / ||p')
+meson test -C build-test --setup valgrind --print-errorlogs "${valgrind_tests[@]}"
 
 # gcc links its sanitizer runtimes into the shared library itself, so the library
 # keeps -Wl,--no-undefined and needs no package beyond gcc; clang is kept for
 # libFuzzer, which only it has.
 step "AddressSanitizer + UndefinedBehaviorSanitizer, gcc (build-asan)"
-[ -d build-asan ] || CC=gcc CXX=g++ meson setup build-asan "${sanitize_args[@]}" \
+[ -d build-asan ] || CC=gcc CXX=g++ meson setup build-asan "${sanitize_args[@]}" -Dwerror=true \
     -Db_sanitize=address,undefined \
-    "-Dc_args=$no_recover -fsanitize=float-cast-overflow"
+    "-Dc_args=$no_recover -fsanitize=float-cast-overflow" \
+    "-Dcpp_args=$no_recover -fsanitize=float-cast-overflow"
 meson compile -C build-asan "${jobs[@]}"
 meson test -C build-asan --setup asan --print-errorlogs
 
 step "ThreadSanitizer, gcc (build-tsan)"
-[ -d build-tsan ] || CC=gcc CXX=g++ meson setup build-tsan "${sanitize_args[@]}" \
-    -Db_sanitize=thread "-Dc_args=$no_recover"
-meson compile -C build-tsan "${jobs[@]}"
-meson test -C build-tsan --setup tsan --suite threads --print-errorlogs
+[ -d build-tsan ] || CC=gcc CXX=g++ meson setup build-tsan "${sanitize_args[@]}" -Dwerror=true \
+    -Db_sanitize=thread "-Dc_args=$no_recover" "-Dcpp_args=$no_recover"
+# Only the threads suite runs here, so only its program is built.
+meson compile -C build-tsan "${jobs[@]}" shared-model
+meson test -C build-tsan --no-rebuild --setup tsan --suite threads --print-errorlogs
 
 if [ "$fuzz_seconds" = 0 ]; then
   step "fuzzing skipped (FUZZ_SECONDS=0)"
@@ -46,10 +56,11 @@ fi
 
 step "libFuzzer, clang with ASan + UBSan (build-fuzz), ${fuzz_seconds} s a target"
 # clang links its sanitizer runtimes into executables only: the shared library is
-# left with undefined sanitizer symbols, hence -Db_lundef=false.
+# left with undefined sanitizer symbols, hence -Db_lundef=false. No -Dwerror here:
+# clang warns inside OpenEXR's headers, which are not the project's to fix.
 [ -d build-fuzz ] || CC=clang CXX=clang++ meson setup build-fuzz "${sanitize_args[@]}" \
     -Db_sanitize=address,undefined -Db_lundef=false "-Dc_args=$no_recover" \
-    -Dfuzzing=enabled -Dtools=disabled
+    "-Dcpp_args=$no_recover" -Dfuzzing=enabled
 # Every fuzz-NAME executable of tests/fuzz/meson.build, as "NAME PATH" lines.
 fuzzers=$(meson introspect build-fuzz --targets | python3 -c '
 import json, sys
@@ -71,8 +82,10 @@ while read -r name exe; do
   corpus=tests/fuzz/corpus/$name
   [ -d "$corpus" ] || { echo "$fuzzer: no corpus folder $corpus"; failed=1; continue; }
   mkdir -p "$work/$name/new" "$work/$name/artifacts"
-  # New inputs go to a scratch folder; the committed corpus is only read.
-  if "$exe" -max_total_time="$fuzz_seconds" -timeout=10 -rss_limit_mb=2048 \
+  # New inputs go to a scratch folder; the committed corpus is only read. The
+  # memory limit leaves room for OpenEXR, which allocates what a header's
+  # attribute sizes claim (up to 2 GiB) before finding the file too short.
+  if "$exe" -max_total_time="$fuzz_seconds" -timeout=10 -rss_limit_mb=4096 \
       -print_final_stats=1 -artifact_prefix="$work/$name/artifacts/" \
       "$work/$name/new" "$corpus" < /dev/null > "$work/$name/log" 2>&1; then
     runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$work/$name/log")

@@ -1,6 +1,7 @@
 /* Parameters from fuzzer bytes, and the result result.h documents for them.
- * Only the 1.0 fields are touched: later fields keep marschner_params_init's
- * defaults, so the targets stay valid as the struct grows. */
+ * Only the fields of 1.0 and 1.1 are touched: later fields keep
+ * marschner_params_init's defaults, so the targets stay valid as the struct
+ * grows. */
 #ifndef MARSCHNER_FUZZ_PARAMS_H
 #define MARSCHNER_FUZZ_PARAMS_H
 
@@ -13,32 +14,44 @@
 #define FUZZ_ETA_MAX 1e6
 #define FUZZ_ECC_MIN 0.70710678118654752440  /* 1/sqrt(2) */
 #define FUZZ_WIDTH_MIN 1e-8
+#define FUZZ_KK_EXPONENT_MIN 1.0
+#define FUZZ_KK_EXPONENT_MAX 1e4
 
 /* Where every S is asserted finite. Validation accepts more than this:
- * - S is linear in k_G and any finite k_G is accepted, so k_G near DBL_MAX
- *   overflows S to inf; checked up to 1e6, far beyond the paper's 0.5 to 5.
- * - N_TT(pi) = A / (2 |6c/pi - 2|) diverges as eta' falls to 2/sqrt(3), the
- *   excluded lower limit of eta: at theta_d = 0 and eta within an ulp or two of
- *   it, 6c/pi - 2 rounds to 0 and S is inf (or NaN where M underflows to 0);
- *   checked from eta = 1.1547006 up, where N_TT(pi) is still about 1e7. */
-#define FUZZ_GLINT_SCALE_EVAL_MAX 1e6
-#define FUZZ_ETA_EVAL_MIN 1.1547006
+ * - S is linear in k_G, K_d and K_s, and any finite value is accepted, so one
+ *   near DBL_MAX overflows S to inf; checked up to 1e6, far beyond their
+ *   physical range (k_G 0.5 to 5 in the paper).
+ * - N_TT(pi) = A / (2 |6c/pi - 2|) of the paper's cubic diverges as eta' falls
+ *   to 2/sqrt(3), the excluded lower limit of eta: at theta_d = 0 and eta within
+ *   an ulp or two of it, 6c/pi - 2 rounds to 0 and S is inf (or NaN where M
+ *   underflows to 0); checked from eta = 1.1547006 up, where N_TT(pi) is still
+ *   about 1e7. */
+#define FUZZ_LINEAR_SCALE_EVAL_MAX 1e6
+#define FUZZ_ETA_CUBIC_EVAL_MIN 1.1547006
 
 static inline int fuzz_evaluation_checked(const marschner_params_t *p)
 {
-    return p->glint_scale <= FUZZ_GLINT_SCALE_EVAL_MAX && p->eta >= FUZZ_ETA_EVAL_MIN;
+    int ok = p->glint_scale <= FUZZ_LINEAR_SCALE_EVAL_MAX;
+    for (int c = 0; c < 3; ++c)
+        ok &= p->kk_diffuse[c] <= FUZZ_LINEAR_SCALE_EVAL_MAX &&
+              p->kk_specular[c] <= FUZZ_LINEAR_SCALE_EVAL_MAX;
+    if (p->kind == MARSCHNER_KIND_MARSCHNER && p->azimuthal == MARSCHNER_AZIMUTHAL_CUBIC)
+        ok &= p->eta >= FUZZ_ETA_CUBIC_EVAL_MIN;
+    return ok;
 }
 
 #define FUZZ_COUNT(a) (sizeof(a) / sizeof((a)[0]))
 
-/* The 1.0 fields in struct order, as pointers into one struct. */
-#define FUZZ_FIELD_COUNT 15
+/* The double fields of 1.0 and 1.1 in struct order, as pointers into one struct. */
+#define FUZZ_FIELD_COUNT 22
 static inline void fuzz_param_fields(marschner_params_t *p, double *f[FUZZ_FIELD_COUNT])
 {
     double *list[FUZZ_FIELD_COUNT] = {
         &p->eta,      &p->sigma_a[0],  &p->sigma_a[1], &p->sigma_a[2], &p->eccentricity,
         &p->alpha[0], &p->alpha[1],    &p->alpha[2],   &p->beta[0],    &p->beta[1],
-        &p->beta[2],  &p->glint_scale, &p->glint_width, &p->glint_fade, &p->glint_limit};
+        &p->beta[2],  &p->glint_scale, &p->glint_width, &p->glint_fade, &p->glint_limit,
+        &p->kk_diffuse[0], &p->kk_diffuse[1], &p->kk_diffuse[2], &p->kk_specular[0],
+        &p->kk_specular[1], &p->kk_specular[2], &p->kk_exponent};
     memcpy(f, list, sizeof list);
 }
 
@@ -55,6 +68,11 @@ static void fuzz_print_watched_params(void)
             p->size, p->eta, p->sigma_a[0], p->sigma_a[1], p->sigma_a[2], p->eccentricity,
             p->alpha[0], p->alpha[1], p->alpha[2], p->beta[0], p->beta[1], p->beta[2],
             p->glint_scale, p->glint_width, p->glint_fade, p->glint_limit);
+    fprintf(stderr, "  kind %d azimuthal %d kk_diffuse (%.17g, %.17g, %.17g) kk_specular "
+                    "(%.17g, %.17g, %.17g) kk_exponent %.17g\n",
+            (int)p->kind, (int)p->azimuthal, p->kk_diffuse[0], p->kk_diffuse[1],
+            p->kk_diffuse[2], p->kk_specular[0], p->kk_specular[1], p->kk_specular[2],
+            p->kk_exponent);
 }
 
 /* Makes every failure report print *p. */
@@ -66,20 +84,29 @@ static inline void fuzz_watch_params(const marschner_params_t *p)
 
 /* A value inside field k's documented range, and inside the domain where S is
  * asserted finite: spread over it, or one of its edges and stiff places. */
-static inline double fuzz_valid_field(fuzz_bytes *in, int k)
+static inline double fuzz_valid_field(fuzz_bytes *in, int k, int exact)
 {
-    static const double eta[] = {FUZZ_ETA_EVAL_MIN, 1.2, 1.55, 2.0, 2.3, 10.0, 1e6};
+    static const double eta_cubic[] = {FUZZ_ETA_CUBIC_EVAL_MIN, 1.2, 1.55, 2.0, 2.3, 10.0, 1e6};
+    static const double eta_exact[] = {1.0000000000000002, 1.000001, 1.01, 1.1547005383792517,
+                                       1.55, 2.0, 1e6};
+    static const double kk[] = {0.0, 4.9e-324, 0.3, 1.0, FUZZ_LINEAR_SCALE_EVAL_MAX};
+    static const double exponent[] = {FUZZ_KK_EXPONENT_MIN, 1.0000000000000002, 40.0,
+                                      FUZZ_KK_EXPONENT_MAX};
     static const double sigma[] = {0.0, INFINITY, 4.9e-324, 1e-300, 0.5, 1e300, DBL_MAX};
     static const double ecc[] = {0.70710678118654768, 0.7072, 0.85, 0.9999999999, 1.0};
     static const double alpha[] = {-FUZZ_HALF_PI, FUZZ_HALF_PI, 0.0, -0.1308996938995747};
     static const double width[] = {FUZZ_WIDTH_MIN, 1e-7, 0.13, 1.0, FUZZ_PI};
-    static const double scale[] = {0.0, 0.5, 5.0, 100.0, FUZZ_GLINT_SCALE_EVAL_MAX};
+    static const double scale[] = {0.0, 0.5, 5.0, 100.0, FUZZ_LINEAR_SCALE_EVAL_MAX};
     static const double fade[] = {4.9e-324, 1e-300, 0.3, 1e300, DBL_MAX};
     static const double limit[] = {4.9e-324, 1e-12, 0.5, 2.0};
     int pick = fuzz_u8(in) & 1;
     switch (k) {
-    case 0: return pick ? fuzz_pick(in, eta, FUZZ_COUNT(eta))
-                        : fuzz_log_range(in, FUZZ_ETA_EVAL_MIN, FUZZ_ETA_MAX);
+    case 0:
+        if (exact)
+            return pick ? fuzz_pick(in, eta_exact, FUZZ_COUNT(eta_exact))
+                        : 1.0 + fuzz_log_range(in, 1e-12, FUZZ_ETA_MAX - 1.0);
+        return pick ? fuzz_pick(in, eta_cubic, FUZZ_COUNT(eta_cubic))
+                    : fuzz_log_range(in, FUZZ_ETA_CUBIC_EVAL_MIN, FUZZ_ETA_MAX);
     case 1: case 2: case 3:
         return pick ? fuzz_pick(in, sigma, FUZZ_COUNT(sigma)) : fuzz_log_range(in, 1e-6, 1e3);
     case 4: return pick ? fuzz_pick(in, ecc, FUZZ_COUNT(ecc))
@@ -92,7 +119,11 @@ static inline double fuzz_valid_field(fuzz_bytes *in, int k)
                     : fuzz_log_range(in, FUZZ_WIDTH_MIN, FUZZ_PI);
     case 11: return pick ? fuzz_pick(in, scale, FUZZ_COUNT(scale)) : fuzz_in_range(in, 0, 10);
     case 13: return pick ? fuzz_pick(in, fade, FUZZ_COUNT(fade)) : fuzz_log_range(in, 1e-6, 10);
-    default: return pick ? fuzz_pick(in, limit, FUZZ_COUNT(limit)) : fuzz_log_range(in, 1e-6, 2);
+    case 14: return pick ? fuzz_pick(in, limit, FUZZ_COUNT(limit)) : fuzz_log_range(in, 1e-6, 2);
+    case 21:
+        return pick ? fuzz_pick(in, exponent, FUZZ_COUNT(exponent))
+                    : fuzz_log_range(in, FUZZ_KK_EXPONENT_MIN, FUZZ_KK_EXPONENT_MAX);
+    default: return pick ? fuzz_pick(in, kk, FUZZ_COUNT(kk)) : fuzz_in_range(in, 0.0, 2.0);
     }
 }
 
@@ -104,33 +135,52 @@ static inline double fuzz_special(fuzz_bytes *in)
                                FUZZ_ETA_MIN, 1.1547005383792517, FUZZ_ETA_MAX,
                                1000000.0000000001, FUZZ_ECC_MIN, 0.70710678118654768,
                                FUZZ_HALF_PI, -FUZZ_HALF_PI, 1.5707963267948968, FUZZ_PI,
-                               3.1415926535897936, FUZZ_WIDTH_MIN, 9.999999999999998e-9};
+                               3.1415926535897936, FUZZ_WIDTH_MIN, 9.999999999999998e-9,
+                               FUZZ_KK_EXPONENT_MAX, 10000.000000000002, 0.9999999999999999};
     return fuzz_pick(in, v, FUZZ_COUNT(v));
+}
+
+/* An enum field: one of its values, any int32, or the default. */
+static inline void fuzz_enum_field(fuzz_bytes *in, int32_t *field, int32_t count)
+{
+    switch (fuzz_u8(in) % 4) {
+    case 0: *field = (int32_t)fuzz_u32(in); break;
+    case 1: *field = (int32_t)(fuzz_u8(in) % count); break;
+    case 2: *field = count; break; /* the first value past the enum */
+    default: break;
+    }
 }
 
 /* Fills *p from the bytes: each field raw, in range, special or default. */
 static inline void fuzz_any_params(fuzz_bytes *in, marschner_params_t *p)
 {
+    fuzz_enum_field(in, &p->kind, 2);
+    fuzz_enum_field(in, &p->azimuthal, 2);
     double *f[FUZZ_FIELD_COUNT];
     fuzz_param_fields(p, f);
     for (int k = 0; k < FUZZ_FIELD_COUNT; ++k) {
         switch (fuzz_u8(in) & 3) {
         case 0: *f[k] = fuzz_raw_double(in); break;
-        case 1: *f[k] = fuzz_valid_field(in, k); break;
+        case 1: *f[k] = fuzz_valid_field(in, k, p->azimuthal == MARSCHNER_AZIMUTHAL_EXACT); break;
         case 2: *f[k] = fuzz_special(in); break;
         default: break; /* keep the default */
         }
     }
 }
 
-/* Fills *p with values that are all inside their documented ranges. */
+/* Fills *p with values that are all inside their documented ranges, and
+ * inside the domain where S is asserted finite. */
 static inline void fuzz_valid_params(fuzz_bytes *in, marschner_params_t *p)
 {
+    uint8_t mode = fuzz_u8(in);
+    p->kind = mode & 4 ? MARSCHNER_KIND_KAJIYA_KAY : MARSCHNER_KIND_MARSCHNER;
+    p->azimuthal = mode & 2 ? MARSCHNER_AZIMUTHAL_EXACT : MARSCHNER_AZIMUTHAL_CUBIC;
+    int exact = p->azimuthal == MARSCHNER_AZIMUTHAL_EXACT;
     double *f[FUZZ_FIELD_COUNT];
     fuzz_param_fields(p, f);
     uint8_t tie = fuzz_u8(in);
     for (int k = 0; k < FUZZ_FIELD_COUNT; ++k)
-        if (fuzz_u8(in) & 1) *f[k] = fuzz_valid_field(in, k);
+        if (fuzz_u8(in) & 1) *f[k] = fuzz_valid_field(in, k, exact);
     /* Often the paper's tied lobes, which keep alpha and beta in range only when
      * alpha_R is within pi/3 and beta_R within pi/2. */
     if ((tie & 1) && fabs(p->alpha[0]) <= FUZZ_PI / 3.0 && p->beta[0] <= FUZZ_HALF_PI &&
@@ -146,13 +196,25 @@ static inline int fuzz_in(double x, double lo, double hi, int open_lo, int *fuzz
     return (open_lo ? x > lo : x >= lo) && x <= hi;
 }
 
-/* The code result.h documents for *p, checking fields in struct order. */
-static inline marschner_result_t fuzz_expected_params(const marschner_params_t *p, int *fuzzy)
+/* The code result.h documents for *given: the enums first (eta's limit depends
+ * on the azimuthal mode), then the rest in struct order. Fields past
+ * given->size count as marschner_params_init's defaults. */
+static inline marschner_result_t fuzz_expected_params(const marschner_params_t *given,
+                                                      int *fuzzy)
 {
     *fuzzy = 0;
-    if (p->size < MARSCHNER_PARAMS_SIZE_1_0 || p->size > sizeof *p)
+    if (given->size < MARSCHNER_PARAMS_SIZE_1_0 || given->size > sizeof *given)
         return MARSCHNER_ERROR_STRUCT_SIZE;
-    if (!fuzz_in(p->eta, FUZZ_ETA_MIN, FUZZ_ETA_MAX, 1, fuzzy)) return MARSCHNER_ERROR_INVALID_ETA;
+    marschner_params_t full;
+    MARSCHNER_PARAMS_INIT(&full);
+    memcpy(&full, given, given->size);
+    const marschner_params_t *p = &full;
+    if (p->kind != MARSCHNER_KIND_MARSCHNER && p->kind != MARSCHNER_KIND_KAJIYA_KAY)
+        return MARSCHNER_ERROR_INVALID_KIND;
+    if (p->azimuthal != MARSCHNER_AZIMUTHAL_CUBIC && p->azimuthal != MARSCHNER_AZIMUTHAL_EXACT)
+        return MARSCHNER_ERROR_INVALID_AZIMUTHAL;
+    double eta_min = p->azimuthal == MARSCHNER_AZIMUTHAL_EXACT ? 1.0 : FUZZ_ETA_MIN;
+    if (!fuzz_in(p->eta, eta_min, FUZZ_ETA_MAX, 1, fuzzy)) return MARSCHNER_ERROR_INVALID_ETA;
     for (int c = 0; c < 3; ++c)
         if (!(p->sigma_a[c] >= 0.0)) return MARSCHNER_ERROR_INVALID_SIGMA_A;
     if (!fuzz_in(p->eccentricity, FUZZ_ECC_MIN, 1.0, 1, fuzzy))
@@ -169,6 +231,12 @@ static inline marschner_result_t fuzz_expected_params(const marschner_params_t *
         return MARSCHNER_ERROR_INVALID_GLINT_WIDTH;
     if (!(isfinite(p->glint_fade) && p->glint_fade > 0.0)) return MARSCHNER_ERROR_INVALID_GLINT_FADE;
     if (!fuzz_in(p->glint_limit, 0.0, 2.0, 1, fuzzy)) return MARSCHNER_ERROR_INVALID_GLINT_LIMIT;
+    for (int c = 0; c < 3; ++c)
+        if (!(isfinite(p->kk_diffuse[c]) && p->kk_diffuse[c] >= 0.0 &&
+              isfinite(p->kk_specular[c]) && p->kk_specular[c] >= 0.0))
+            return MARSCHNER_ERROR_INVALID_KAJIYA_KAY;
+    if (!fuzz_in(p->kk_exponent, FUZZ_KK_EXPONENT_MIN, FUZZ_KK_EXPONENT_MAX, 0, fuzzy))
+        return MARSCHNER_ERROR_INVALID_KAJIYA_KAY;
     return MARSCHNER_SUCCESS;
 }
 

@@ -4,10 +4,9 @@
 # libFuzzer also builds fuzz-<name>, the fuzzer itself, which
 # scripts/run-hardening.sh runs for a bounded time.
 #
-# To add a target (a table reader, say): put targets/<name>.c and corpus/<name>/
-# beside these, and add an entry below with the dependencies it links, e.g.
-#   'table-csv' : {'sources' : files('targets/table_csv.c'), 'dependencies' : [tables_dep]},
-# run-hardening.sh fuzzes every target listed here.
+# To add a target: put targets/<name>.c (or .cpp) and corpus/<name>/ beside
+# these, and add an entry to fuzz_targets with the dependencies it links (see
+# README.md). run-hardening.sh fuzzes every target listed here.
 fuzz_targets = {
   'params' : {'sources' : files('targets/params.c'), 'dependencies' : [marschner_dep, m_dep]},
   'eval-angles' : {'sources' : files('targets/eval_angles.c'),
@@ -15,6 +14,17 @@ fuzz_targets = {
   'eval-dirs' : {'sources' : files('targets/eval_dirs.c'),
                  'dependencies' : [marschner_dep, m_dep]},
 }
+# The table readers of tools/tables, when the tools are built.
+if is_variable('tables_dep')
+  fuzz_targets += {
+    'table-csv' : {'sources' : files('targets/table_csv.cpp'), 'dependencies' : [tables_dep]},
+  }
+  if openexr_dep.found()
+    fuzz_targets += {
+      'table-exr' : {'sources' : files('targets/table_exr.cpp'), 'dependencies' : [tables_dep]},
+    }
+  endif
+endif
 
 fuzz_with_libfuzzer = false
 if not get_option('fuzzing').disabled()
@@ -31,12 +41,15 @@ endif
 fuzz_corpus_dir = meson.current_source_dir() / 'corpus'
 foreach name, target : fuzz_targets
   replay = executable('fuzz-replay-' + name, target['sources'], 'replay_main.c',
-    dependencies : target['dependencies'])
+    dependencies : target['dependencies'],
+    override_options : ['cpp_std=c++17'])
   test('fuzz-corpus-' + name, replay, args : [fuzz_corpus_dir / name], suite : 'fuzz')
   if fuzz_with_libfuzzer
     executable('fuzz-' + name, target['sources'],
       dependencies : target['dependencies'],
       c_args : ['-fsanitize=fuzzer'],
-      link_args : ['-fsanitize=fuzzer'])
+      cpp_args : ['-fsanitize=fuzzer'],
+      link_args : ['-fsanitize=fuzzer'],
+      override_options : ['cpp_std=c++17'])
   endif
 endforeach

@@ -4,7 +4,12 @@
 #   meson test --setup tsan       in a build configured with -Db_sanitize=thread
 # Suites of tests that are scripts, not compiled programs, are left out: wrapping
 # an interpreter checks the interpreter, not the library.
-hardening_script_suites = ['abi', 'headers', 'scripts', 'consumer', 'python']
+hardening_script_suites = ['abi', 'headers', 'scripts', 'consumer', 'python', 'install']
+
+# Under memcheck a program runs 30 to 50 times slower: the tracer's Monte Carlo
+# tests and the stability suite would take most of CI's time there, so they run
+# under the sanitizers only.
+valgrind_excluded_suites = hardening_script_suites + ['trace', 'stability']
 
 valgrind = find_program('valgrind', required : false)
 if valgrind.found()
@@ -13,7 +18,7 @@ if valgrind.found()
                    '--errors-for-leak-kinds=definite,indirect', '--show-leak-kinds=definite,indirect',
                    '--track-fds=no', '--quiet'],
     timeout_multiplier : 20,
-    exclude_suites : hardening_script_suites)
+    exclude_suites : valgrind_excluded_suites)
 endif
 
 add_test_setup('asan',
