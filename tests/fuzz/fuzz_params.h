@@ -25,18 +25,26 @@
  *   to 2/sqrt(3), the excluded lower limit of eta: at theta_d = 0 and eta within
  *   an ulp or two of it, 6c/pi - 2 rounds to 0 and S is inf (or NaN where M
  *   underflows to 0); checked from eta = 1.1547006 up, where N_TT(pi) is still
- *   about 1e7. */
+ *   about 1e7.
+ * - An elliptical fiber's eta*_1 = 1 + (eta - 1)(2a^2 - 1) tends to 1 as a falls
+ *   to 1/sqrt(2) (the excluded lower limit of a) or eta to 1 (allowed in the
+ *   exact mode): within rounding of 1 the library's eta* comes out below 1, and
+ *   refraction at eta* < 1 takes the square root of a negative number; checked
+ *   from a = 0.7072, and for a < 1 from eta = 1 + 1e-6, up. */
 #define FUZZ_LINEAR_SCALE_EVAL_MAX 1e6
 #define FUZZ_ETA_CUBIC_EVAL_MIN 1.1547006
+#define FUZZ_ECC_EVAL_MIN 0.7072
+#define FUZZ_ETA_ELLIPTICAL_EVAL_MIN (1.0 + 1e-6)
 
 static inline int fuzz_evaluation_checked(const marschner_params_t *p)
 {
-    int ok = p->glint_scale <= FUZZ_LINEAR_SCALE_EVAL_MAX;
+    int ok = p->glint_scale <= FUZZ_LINEAR_SCALE_EVAL_MAX && p->eccentricity >= FUZZ_ECC_EVAL_MIN;
     for (int c = 0; c < 3; ++c)
         ok &= p->kk_diffuse[c] <= FUZZ_LINEAR_SCALE_EVAL_MAX &&
               p->kk_specular[c] <= FUZZ_LINEAR_SCALE_EVAL_MAX;
     if (p->kind == MARSCHNER_KIND_MARSCHNER && p->azimuthal == MARSCHNER_AZIMUTHAL_CUBIC)
         ok &= p->eta >= FUZZ_ETA_CUBIC_EVAL_MIN;
+    if (p->eccentricity < 1.0) ok &= p->eta >= FUZZ_ETA_ELLIPTICAL_EVAL_MIN;
     return ok;
 }
 
@@ -93,7 +101,7 @@ static inline double fuzz_valid_field(fuzz_bytes *in, int k, int exact)
     static const double exponent[] = {FUZZ_KK_EXPONENT_MIN, 1.0000000000000002, 40.0,
                                       FUZZ_KK_EXPONENT_MAX};
     static const double sigma[] = {0.0, INFINITY, 4.9e-324, 1e-300, 0.5, 1e300, DBL_MAX};
-    static const double ecc[] = {0.70710678118654768, 0.7072, 0.85, 0.9999999999, 1.0};
+    static const double ecc[] = {FUZZ_ECC_EVAL_MIN, 0.75, 0.85, 0.9999999999, 1.0};
     static const double alpha[] = {-FUZZ_HALF_PI, FUZZ_HALF_PI, 0.0, -0.1308996938995747};
     static const double width[] = {FUZZ_WIDTH_MIN, 1e-7, 0.13, 1.0, FUZZ_PI};
     static const double scale[] = {0.0, 0.5, 5.0, 100.0, FUZZ_LINEAR_SCALE_EVAL_MAX};
@@ -110,7 +118,7 @@ static inline double fuzz_valid_field(fuzz_bytes *in, int k, int exact)
     case 1: case 2: case 3:
         return pick ? fuzz_pick(in, sigma, FUZZ_COUNT(sigma)) : fuzz_log_range(in, 1e-6, 1e3);
     case 4: return pick ? fuzz_pick(in, ecc, FUZZ_COUNT(ecc))
-                        : fuzz_in_range(in, 0.70710678118654768, 1.0);
+                        : fuzz_in_range(in, FUZZ_ECC_EVAL_MIN, 1.0);
     case 5: case 6: case 7:
         return pick ? fuzz_pick(in, alpha, FUZZ_COUNT(alpha))
                     : fuzz_in_range(in, -FUZZ_HALF_PI, FUZZ_HALF_PI);

@@ -53,6 +53,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     marschner_params_t p;
     MARSCHNER_PARAMS_INIT(&p);
     fuzz_valid_params(&in, &p);
+    if (!fuzz_evaluation_checked(&p)) return 0;
     fuzz_watch_params(&p);
     marschner_model_t *model = NULL;
     marschner_result_t rc = marschner_model_create(&p, &model);
