@@ -7,14 +7,14 @@
 #include "model_internal.h"
 #include "numeric.h"
 
-/* Reduces an angle to (-pi, pi]. Past one turn, sin and cos reduce by the true pi
- * (libm's argument reduction is exact), which a remainder by the double 2 pi,
- * 2.4e-16 short, would not do for large angles. */
+/* Brings an azimuth within one turn of 0, leaving it untouched when it already
+ * is (relative_azimuth wraps the difference exactly). Past a turn, sin and cos
+ * reduce by the true pi (libm's argument reduction is exact), which a remainder by
+ * the double 2 pi, 2.4e-16 short, would not do for large angles. */
 static double reduce_angle(double x)
 {
-    if (fabs(x) <= MARSCHNER_PI) return x == -MARSCHNER_PI ? MARSCHNER_PI : x;
-    double r = atan2(sin(x), cos(x));
-    return r <= -MARSCHNER_PI ? r + MARSCHNER_TWO_PI : r;
+    if (fabs(x) <= MARSCHNER_TWO_PI) return x;
+    return atan2(sin(x), cos(x));
 }
 
 /* cos theta_d = sin(pi/2 - |theta_d|) with pi/2 - |theta_d| =
@@ -42,9 +42,10 @@ static azimuth relative_azimuth(double phi_i, double phi_r)
     static const double pi_hi = 3.141592653589793, pi_lo = 1.2246467991473532e-16;
     double hi = phi_r - phi_i;
     double bv = hi - phi_r, lo = (phi_r - (hi - bv)) + (-phi_i - bv); /* TwoSum */
-    /* Wrap by 2 pi = 2 pi_hi + 2 pi_lo; hi -+ 2 pi_hi is exact (Sterbenz). */
-    if (hi > pi_hi) hi -= 2.0 * pi_hi, lo -= 2.0 * pi_lo;
-    else if (hi <= -pi_hi) hi += 2.0 * pi_hi, lo += 2.0 * pi_lo;
+    /* Wrap by 2 pi = 2 pi_hi + 2 pi_lo; |hi| <= 4 pi, and hi -+ 2 pi_hi is exact
+     * (Sterbenz) for pi <= |hi| <= 4 pi. */
+    while (hi > pi_hi) hi -= 2.0 * pi_hi, lo -= 2.0 * pi_lo;
+    while (hi <= -pi_hi) hi += 2.0 * pi_hi, lo += 2.0 * pi_lo;
     azimuth a;
     a.phi = hi + lo;
     double gap = hi >= 0.0 ? (pi_hi - hi) + (pi_lo - lo) : (pi_hi + hi) + (pi_lo + lo);
