@@ -30,6 +30,7 @@ core_static = static_library('marschner_core', core_sources,
 
 libmarschner = library('marschner',
   link_whole : core_static,
+  include_directories : core_inc, # also puts include/ into the uninstalled .pc
   dependencies : m_dep,
   version : meson.project_version(),
   soversion : '1',
