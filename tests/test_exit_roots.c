@@ -18,13 +18,11 @@
 #include "check.h"
 #include "reference.h"
 
-/* What the maps read of a refraction at a given eta' (theta_d does not enter). */
+/* A refraction at a given eta': at theta_d = 0, eta' = eta. */
 static refraction refraction_at(double eta_prime)
 {
-    refraction r = {1.0 / eta_prime, 0, 1, 0, 0, 0, 0};
-    r.one_minus_x2 = (eta_prime - 1) * (eta_prime + 1) / (eta_prime * eta_prime);
-    r.cos_c = sqrt(r.one_minus_x2);
-    r.c = atan2(r.inv_eta_prime, r.cos_c);
+    refraction r;
+    refraction_init(&r, eta_prime, 0.0, 1.0);
     return r;
 }
 

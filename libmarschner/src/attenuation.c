@@ -17,7 +17,13 @@ void refraction_init(refraction *r, double eta, double sin_td, double cos_td)
     /* 1 - x^2 = (eta^2 - 1) / (eta^2 - sin^2 theta_d). */
     r->one_minus_x2 = r->eta2_minus_1 / (root * root);
     r->cos_c = sqrt(r->one_minus_x2);
-    r->c = atan2(r->inv_eta_prime, r->cos_c); /* asin(x) loses accuracy as x -> 1 */
+    /* c - pi/6 as asin(sin(c - pi/6)) = asin((x^2 - 1/4) / (x sqrt(3)/2 + cos(c)/2)),
+     * accurate where TRT's a1 = (12/pi)(c - pi/6) vanishes (eta' = 2). For x >= 1/2
+     * it also gives c = pi/6 + (c - pi/6) without cancellation, and accurate as
+     * x -> 1 where asin(x) is not; below, asin(x) itself is well conditioned. */
+    double x = r->inv_eta_prime;
+    r->c_minus_pi6 = asin((x - 0.5) * (x + 0.5) / (0.86602540378443864676 * x + 0.5 * r->cos_c));
+    r->c = x >= 0.5 ? 0.52359877559829887308 + r->c_minus_pi6 : asin(x);
 }
 
 void attenuation_internal(const refraction *r, int p, double cos_gi, double cos_gt,

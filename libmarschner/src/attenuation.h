@@ -18,6 +18,7 @@ typedef struct refraction {
                              eta' -> 1 is written in it */
     double eta2_minus_1;  /* eta^2 - 1 */
     double c;             /* asin(1/eta'), the largest projected refraction angle */
+    double c_minus_pi6;   /* c - pi/6, without cancellation */
     double cos_c;         /* cos c = sqrt(1 - 1/eta'^2) */
 } refraction;
 

@@ -17,9 +17,9 @@ void exit_cubic_init(exit_map *m, const refraction *r, int p)
     /* a1 = (6p/pi)(c - c0) with c0 = pi/(3p), where a1 changes sign. Written as
      * asin(sin(c - c0)) = asin((x^2 - y^2) / (x cos c0 + y cos c)), y = sin c0, so
      * a1 keeps its relative accuracy where it vanishes (eta' = 2 for TRT). */
-    double y = p == 1 ? 0.86602540378443864676 : 0.5;
-    double yc = p == 1 ? 0.5 : 0.86602540378443864676;
-    double d = asin((x - y) * (x + y) / (x * yc + y * r->cos_c));
+    double d = p == 2 ? r->c_minus_pi6
+                      : asin((x - 0.86602540378443864676) * (x + 0.86602540378443864676) /
+                             (0.5 * x + 0.86602540378443864676 * r->cos_c));
     m->a1 = 6.0 * p / MARSCHNER_PI * d;
     m->a3 = -8.0 * p * r->c / (MARSCHNER_PI * MARSCHNER_PI * MARSCHNER_PI);
     m->o_end = 2.0 * p * r->c - MARSCHNER_PI; /* O(pi/2) = 3pc - pi - pc */
