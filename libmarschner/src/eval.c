@@ -175,8 +175,11 @@ typedef struct frame {
  * underflow; 0 for a zero or non-finite vector. */
 static int normalize(const double *x, double out[3])
 {
+    /* Each component on its own: fmax drops NaN, and a sum of finite ones can
+     * overflow. */
+    if (!isfinite(x[0]) || !isfinite(x[1]) || !isfinite(x[2])) return 0;
     double m = fmax(fabs(x[0]), fmax(fabs(x[1]), fabs(x[2])));
-    if (!(m > 0.0) || !isfinite(m) || !isfinite(x[0] + x[1] + x[2])) return 0;
+    if (!(m > 0.0)) return 0;
     double y[3] = {x[0] / m, x[1] / m, x[2] / m};
     double len = sqrt(y[0] * y[0] + y[1] * y[1] + y[2] * y[2]);
     for (int k = 0; k < 3; ++k) out[k] = y[k] / len;
