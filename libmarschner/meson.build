@@ -6,6 +6,7 @@ core_sources = files(
   'src/azimuthal.c',
   'src/cubic.c',
   'src/eval.c',
+  'src/gradient.c',
   'src/exit_angle.c',
   'src/exit_cubic.c',
   'src/exit_exact.c',
@@ -46,6 +47,7 @@ install_headers(
   'include/marschner/params.h',
   'include/marschner/model.h',
   'include/marschner/eval.h',
+  'include/marschner/gradient.h',
   subdir : 'marschner')
 
 marschner_dep = declare_dependency(

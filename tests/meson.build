@@ -10,6 +10,7 @@ public_tests = [
   'test_batch',
   'test_version',
   'test_kajiya_kay',
+  'test_gradient',
 ]
 
 foreach t : public_tests

@@ -1,6 +1,7 @@
 /* N_p from an exit-angle map, and the TRT glints (docs/model.md). */
 #include <float.h>
 #include <math.h>
+#include <stddef.h>
 
 #include "azimuthal.h"
 #include "numeric.h"
@@ -26,26 +27,39 @@ double azimuthal_r(const refraction *r, double gap)
     return 0.25 * f * cos_gi;
 }
 
-/* Adds weight * A(p, h) per channel for the path at gamma_i (cos_gi its cosine). */
+/* Adds weight * A(p, h) per channel for the path at gamma_i (cos_gi its cosine),
+ * and to d_sigma (or NULL) its derivative: A = surface exp(-sigma_a L) with L the
+ * path's total chord length p 2 cos gamma_t / cos theta_t, so dA/dsigma_a = -L A. */
 static void add_path(const refraction *r, int p, double cos_gi, double weight,
-                     const double sigma_a[3], double out[3])
+                     const double sigma_a[3], double out[3], double d_sigma[3])
 {
-    double a[3];
-    attenuation_internal(r, p, cos_gi, refraction_cos_gamma_t(r, cos_gi), sigma_a, a);
+    double a[3], cos_gt = refraction_cos_gamma_t(r, cos_gi);
+    attenuation_internal(r, p, cos_gi, cos_gt, sigma_a, a);
     for (int c = 0; c < 3; ++c) out[c] += weight * a[c];
+    if (d_sigma) {
+        double length = (double)p * 2.0 * cos_gt / r->cos_theta_t;
+        for (int c = 0; c < 3; ++c) d_sigma[c] -= length * weight * a[c];
+    }
+}
+
+static void derivatives_clear(azimuthal_derivatives *d)
+{
+    if (!d) return;
+    for (int c = 0; c < 3; ++c) d->sigma_a[c] = d->glint_scale[c] = 0.0;
 }
 
 void azimuthal_tt(const exit_map *m, const refraction *r, double phi, const double sigma_a[3],
-                  double out[3])
+                  double out[3], azimuthal_derivatives *d)
 {
     double roots[EXIT_MAX_ROOTS], cos_roots[EXIT_MAX_ROOTS];
     int n = exit_map_roots(m, phi, roots, cos_roots);
     out[0] = out[1] = out[2] = 0.0;
+    derivatives_clear(d);
     for (int j = 0; j < n; ++j) {
         /* |dphi/dgamma| >= 2 - 2/eta' > 0 (exact) or >= |a1| > 0 (cubic, with
          * eta' > 2/sqrt(3)): TT never meets a caustic. */
         double w = cos_roots[j] / (2.0 * fabs(exit_map_slope(m, roots[j], cos_roots[j])));
-        add_path(r, 1, cos_roots[j], w, sigma_a, out);
+        add_path(r, 1, cos_roots[j], w, sigma_a, out, d ? d->sigma_a : NULL);
     }
 }
 
@@ -96,11 +110,12 @@ static double trt_weight(const exit_map *m, const glint_params *g, double t, dou
 }
 
 void azimuthal_trt(const exit_map *m, const refraction *r, double phi, const double sigma_a[3],
-                   const glint_params *g, double out[3])
+                   const glint_params *g, double out[3], azimuthal_derivatives *d)
 {
     double roots[EXIT_MAX_ROOTS], cos_roots[EXIT_MAX_ROOTS];
     int n = exit_map_roots(m, phi, roots, cos_roots);
     out[0] = out[1] = out[2] = 0.0;
+    derivatives_clear(d);
     /* Past eta' = 2 the glint fades out: t = 1 - smoothstep(2, 2 + d_eta', eta').
      * eta' = 2 itself is the common limit of both branches and takes the caustic
      * one, with gamma_c = 0. */
@@ -111,9 +126,10 @@ void azimuthal_trt(const exit_map *m, const refraction *r, double phi, const dou
     }
     for (int j = 0; j < n; ++j)
         add_path(r, 2, cos_roots[j], trt_weight(m, g, t, phi, roots[j], cos_roots[j]), sigma_a,
-                 out);
+                 out, d ? d->sigma_a : NULL);
 
-    if (t > 0.0 && g->scale > 0.0) {
+    /* The glint is linear in k_G: with derivatives wanted it is formed at k_G = 0 too. */
+    if (t > 0.0 && (g->scale > 0.0 || d)) {
         /* The glint: t k_G A(2, h_c) dh (g(w_c; phi - phi_c) + g(w_c; phi + phi_c))
          * with dh = min(dh_M, 2 sqrt(2 w_c / |d2phi/dh2(h_c)|)). */
         double dh = g->limit;
@@ -121,6 +137,12 @@ void azimuthal_trt(const exit_map *m, const refraction *r, double phi, const dou
             dh = 2.0 * sqrt(2.0 * g->width / m->curvature);
         double dp = wrap_angle(phi - m->phi_c), dm = wrap_angle(phi + m->phi_c);
         double lobe = g->norm * (exp(-dp * dp * g->inv_two_var) + exp(-dm * dm * g->inv_two_var));
-        add_path(r, 2, m->cos_gamma_c, t * g->scale * dh * lobe, sigma_a, out);
+        add_path(r, 2, m->cos_gamma_c, t * g->scale * dh * lobe, sigma_a, out,
+                 d ? d->sigma_a : NULL);
+        if (d) {
+            double unit[3] = {0.0, 0.0, 0.0};
+            add_path(r, 2, m->cos_gamma_c, t * dh * lobe, sigma_a, unit, NULL);
+            for (int c = 0; c < 3; ++c) d->glint_scale[c] = unit[c];
+        }
     }
 }

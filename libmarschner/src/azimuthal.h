@@ -23,12 +23,20 @@ void glint_params_init(glint_params *g, double scale, double width, double fade,
  * accuracy where N_R vanishes. */
 double azimuthal_r(const refraction *r, double gap);
 
-/* N_TT(phi) per channel, from the TT map (p = 1) of the same refraction. */
-void azimuthal_tt(const exit_map *m, const refraction *r, double phi, const double sigma_a[3],
-                  double out[3]);
+/* Derivatives of N_p per channel beside its value, for the gradient (gradient.c). */
+typedef struct azimuthal_derivatives {
+    double sigma_a[3];     /* dN_p,c / d sigma_a,c: each path's A times -(its chord length) */
+    double glint_scale[3]; /* dN_TRT,c / dk_G: the glint term at k_G = 1 (0 for TT) */
+} azimuthal_derivatives;
 
-/* N_TRT(phi) per channel with the caustic replaced by glints, from the TRT map. */
+/* N_TT(phi) per channel, from the TT map (p = 1) of the same refraction; d (or
+ * NULL) receives its derivatives. */
+void azimuthal_tt(const exit_map *m, const refraction *r, double phi, const double sigma_a[3],
+                  double out[3], azimuthal_derivatives *d);
+
+/* N_TRT(phi) per channel with the caustic replaced by glints, from the TRT map;
+ * d (or NULL) receives its derivatives. */
 void azimuthal_trt(const exit_map *m, const refraction *r, double phi, const double sigma_a[3],
-                   const glint_params *g, double out[3]);
+                   const glint_params *g, double out[3], azimuthal_derivatives *d);
 
 #endif /* MARSCHNER_AZIMUTHAL_H */

@@ -4,6 +4,7 @@
 #include <stddef.h>
 
 #include "marschner/eval.h"
+#include "eval_internal.h"
 #include "model_internal.h"
 #include "numeric.h"
 
@@ -86,12 +87,16 @@ static void eval_kajiya_kay(const marschner_model_t *m, double theta_i, double t
     }
 }
 
-static void eval_item(const marschner_model_t *m, double theta_i, double phi_i,
-                      double theta_r, double phi_r, double *rgb, double *lobes)
+void eval_item(const marschner_model_t *m, double theta_i, double phi_i, double theta_r,
+               double phi_r, double *rgb, double *lobes, eval_derivatives *d)
 {
     double pi_r = reduce_angle(phi_i), pr_r = reduce_angle(phi_r);
     azimuth az = relative_azimuth(pi_r, pr_r);
     double phi = az.phi;
+    if (d) { /* R does not depend on sigma_a or k_G, nor does Kajiya-Kay */
+        for (int k = 0; k < 9; ++k) d->sigma_a[k] = 0.0;
+        for (int c = 0; c < 3; ++c) d->glint_scale[c] = 0.0;
+    }
     if (m->kajiya_kay) {
         eval_kajiya_kay(m, theta_i, theta_r, az, rgb, lobes);
         return;
@@ -109,18 +114,22 @@ static void eval_item(const marschner_model_t *m, double theta_i, double phi_i,
     double nr = azimuthal_r(&r, az.gap);
     n[MARSCHNER_LOBE_R][0] = n[MARSCHNER_LOBE_R][1] = n[MARSCHNER_LOBE_R][2] = nr;
     exit_map tt, trt;
+    azimuthal_derivatives dn[MARSCHNER_LOBE_COUNT];
     exit_map_init(&tt, &r, 1, m->exact);
-    azimuthal_tt(&tt, &r, phi, m->sigma_a, n[MARSCHNER_LOBE_TT]);
+    azimuthal_tt(&tt, &r, phi, m->sigma_a, n[MARSCHNER_LOBE_TT],
+                 d ? &dn[MARSCHNER_LOBE_TT] : NULL);
     if (m->elliptical) {
         /* eta*(phi_h) with cos(2 phi_h) = cos(phi_i + phi_r). */
         double eta_star = m->eta_star_mean + m->eta_star_half_diff * cos(pi_r + pr_r);
         refraction rs;
         refraction_init(&rs, eta_star, sin_td, cos_td);
         exit_map_init(&trt, &rs, 2, m->exact);
-        azimuthal_trt(&trt, &rs, phi, m->sigma_a, &m->glint, n[MARSCHNER_LOBE_TRT]);
+        azimuthal_trt(&trt, &rs, phi, m->sigma_a, &m->glint, n[MARSCHNER_LOBE_TRT],
+                      d ? &dn[MARSCHNER_LOBE_TRT] : NULL);
     } else {
         exit_map_init(&trt, &r, 2, m->exact);
-        azimuthal_trt(&trt, &r, phi, m->sigma_a, &m->glint, n[MARSCHNER_LOBE_TRT]);
+        azimuthal_trt(&trt, &r, phi, m->sigma_a, &m->glint, n[MARSCHNER_LOBE_TRT],
+                      d ? &dn[MARSCHNER_LOBE_TRT] : NULL);
     }
 
     rgb[0] = rgb[1] = rgb[2] = 0.0;
@@ -130,11 +139,13 @@ static void eval_item(const marschner_model_t *m, double theta_i, double phi_i,
             double s = mp * n[p][c];
             rgb[c] += s;
             if (lobes) lobes[3 * p + c] = s;
+            if (d && p != MARSCHNER_LOBE_R) d->sigma_a[3 * p + c] = mp * dn[p].sigma_a[c];
+            if (d && p == MARSCHNER_LOBE_TRT) d->glint_scale[c] = mp * dn[p].glint_scale[c];
         }
     }
 }
 
-static int angles_ok(double theta_i, double phi_i, double theta_r, double phi_r)
+int eval_angles_ok(double theta_i, double phi_i, double theta_r, double phi_r)
 {
     return fabs(theta_i) <= MARSCHNER_HALF_PI && fabs(theta_r) <= MARSCHNER_HALF_PI &&
            isfinite(phi_i) && isfinite(phi_r);
@@ -149,11 +160,11 @@ marschner_result_t marschner_eval_angles_batch(const marschner_model_t *model, s
     if (n == 0) return MARSCHNER_SUCCESS;
     if (!theta_i || !phi_i || !theta_r || !phi_r || !rgb) return MARSCHNER_ERROR_NULL_ARGUMENT;
     for (size_t i = 0; i < n; ++i)
-        if (!angles_ok(theta_i[i], phi_i[i], theta_r[i], phi_r[i]))
+        if (!eval_angles_ok(theta_i[i], phi_i[i], theta_r[i], phi_r[i]))
             return MARSCHNER_ERROR_INVALID_ANGLE;
     for (size_t i = 0; i < n; ++i)
         eval_item(model, theta_i[i], phi_i[i], theta_r[i], phi_r[i], rgb + 3 * i,
-                  lobes ? lobes + 9 * i : NULL);
+                  lobes ? lobes + 9 * i : NULL, NULL);
     return MARSCHNER_SUCCESS;
 }
 
@@ -260,7 +271,7 @@ marschner_result_t marschner_eval_dirs_batch(const marschner_model_t *model, siz
         frame_make(tangent + 3 * i, v ? v + 3 * i : NULL, &f);
         to_angles(&f, wi + 3 * i, &ti, &pi_);
         to_angles(&f, wr + 3 * i, &tr, &pr);
-        eval_item(model, ti, pi_, tr, pr, rgb + 3 * i, lobes ? lobes + 9 * i : NULL);
+        eval_item(model, ti, pi_, tr, pr, rgb + 3 * i, lobes ? lobes + 9 * i : NULL, NULL);
     }
     return MARSCHNER_SUCCESS;
 }
