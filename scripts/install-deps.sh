@@ -11,6 +11,8 @@ packages=(
   python3-cffi python3-numpy python3-pytest python3-matplotlib python3-pil
   # the tracer, the report and the table module (C++17, OpenEXR tables)
   g++ libopenexr-dev
+  # the fit (tools/marschner-fit): Ceres Solver, found as a library beside glog and Eigen
+  libceres-dev libgoogle-glog-dev libeigen3-dev
 )
 
 export DEBIAN_FRONTEND=noninteractive

@@ -1,9 +1,16 @@
 #!/usr/bin/env bash
-# The main job on the bundled defaults: installs what is needed, builds, and prints
-# S and its lobes for the default fiber.
+# The main job: installs what is needed, builds, fits the model to the bundled
+# measured table (data/brown-fiber.csv) and prints the fit's report, then S and
+# its lobes for the default fiber. Arguments go to marschner-eval.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 [ -d build ] || meson setup build
 meson compile -C build
+# Unweighted: the model's own error against the traced fiber is far above the
+# table's Monte Carlo sigma, which would make the fit chase the smallest values
+# (docs/fit.md, "The bundled table").
+./build/tools/marschner-fit/marschner-fit data/brown-fiber.csv --weights none \
+    --output build/brown-fiber-fit.json --plot build/brown-fiber-fit.png
+echo
 ./build/tools/marschner-eval/marschner-eval "$@"

@@ -7,4 +7,5 @@ if add_languages('cpp', required : get_option('tools'), native : false)
   subdir('tables')
   subdir('marschner-trace')
   subdir('marschner-compare')
+  subdir('marschner-fit')
 endif

@@ -1,0 +1,298 @@
+#include "fit.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <sstream>
+
+#include <ceres/ceres.h>
+
+#include "table.h"
+
+namespace marschner_fit {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+std::string sample_place(const std::string &path, size_t k, const marschner_tables::Sample &s)
+{
+    std::ostringstream o;
+    o << path << ": sample " << k + 1 << " (theta_i " << s.theta_i << ", phi_i " << s.phi_i
+      << ", theta_r " << s.theta_r << ", phi_r " << s.phi_r << ")";
+    return o.str();
+}
+
+double radians(double deg)
+{
+    // The table's +-90 deg is the library's +-fl(pi/2) exactly.
+    return std::clamp(deg * (kPi / 180.0), -kPi / 2, kPi / 2);
+}
+
+} // namespace
+
+Data load_tables(const std::vector<std::string> &paths, Weights weights, double sigma_floor)
+{
+    if (paths.empty()) throw UsageError("no table given");
+    std::vector<marschner_tables::Table> tables;
+    for (const std::string &path : paths) {
+        tables.push_back(marschner_tables::read_table(path));
+        const std::string *quantity = tables.back().find("quantity");
+        if (quantity && *quantity != "S")
+            throw UsageError(path + ": quantity is '" + *quantity +
+                             "'; the fit needs S (1/sr) over all four angles");
+    }
+    bool use_sigma = false;
+    if (weights != Weights::none) {
+        size_t with = 0;
+        for (const auto &t : tables) with += t.has_sigma;
+        if (weights == Weights::sigma && with < tables.size())
+            for (size_t j = 0; j < tables.size(); ++j)
+                if (!tables[j].has_sigma)
+                    throw UsageError(paths[j] + ": --weights sigma, but the table has no sigma columns");
+        if (with > 0 && with < tables.size())
+            for (size_t j = 0; j < tables.size(); ++j)
+                if (!tables[j].has_sigma)
+                    throw UsageError(paths[j] + ": has no sigma columns while " + paths[0] +
+                                     " and others do; weights must be all or none (--weights none)");
+        use_sigma = with == tables.size();
+    }
+    Data d;
+    d.weighted = use_sigma;
+    for (size_t j = 0; j < tables.size(); ++j) {
+        const auto &t = tables[j];
+        double floor[3];
+        for (int c = 0; c < 3; ++c) {
+            std::vector<double> positive;
+            for (const auto &s : t.samples)
+                if (s.sigma[c] > 0) positive.push_back(s.sigma[c]);
+            std::nth_element(positive.begin(), positive.begin() + positive.size() / 2, positive.end());
+            floor[c] = positive.empty() ? std::numeric_limits<double>::infinity()
+                                        : sigma_floor * positive[positive.size() / 2];
+            if (use_sigma && !std::isfinite(floor[c]))
+                throw UsageError(paths[j] + ": every sigma of channel " + "RGB"[c] +
+                                 " is 0; nothing to weigh by (--weights none)");
+        }
+        for (size_t k = 0; k < t.samples.size(); ++k) {
+            const auto &s = t.samples[k];
+            for (int c = 0; c < 3; ++c)
+                if (!(s.value[c] >= 0.0))
+                    throw UsageError(sample_place(paths[j], k, s) + ": negative " + "RGB"[c] +
+                                     " value " + std::to_string(s.value[c]) + "; S is >= 0");
+            d.theta_i.push_back(radians(s.theta_i));
+            d.phi_i.push_back(s.phi_i * (kPi / 180.0));
+            d.theta_r.push_back(radians(s.theta_r));
+            d.phi_r.push_back(s.phi_r * (kPi / 180.0));
+            for (int c = 0; c < 3; ++c) {
+                d.value.push_back(s.value[c]);
+                d.sigma.push_back(use_sigma ? std::max(s.sigma[c], floor[c]) : 1.0);
+            }
+        }
+    }
+    return d;
+}
+
+namespace {
+
+// The parameters whose gradient a block needs: the free ones and what is tied to them.
+uint32_t wanted_mask(const ParameterSet &s)
+{
+    uint32_t mask = 0;
+    for (int k = 0; k < kParamCount; ++k)
+        if (s.state[k] == State::free ||
+            (s.state[k] == State::tied && s.state[param_info(k).tied_to] == State::free))
+            mask |= MARSCHNER_PARAM_BIT(k);
+    return mask;
+}
+
+// Residuals (S_model - S) / sigma of a run of samples, three channels each, and
+// their Jacobian over the fifteen parameters from marschner_eval_gradient_batch,
+// with the chain rule through the ties.
+class ChunkCost final : public ceres::CostFunction {
+public:
+    ChunkCost(const Data &data, size_t begin, size_t count, const ParameterSet &layout,
+              int32_t azimuthal)
+        : data_(data), begin_(begin), count_(count), layout_(layout), azimuthal_(azimuthal),
+          wanted_(wanted_mask(layout))
+    {
+        set_num_residuals(static_cast<int>(3 * count));
+        mutable_parameter_block_sizes()->push_back(kParamCount);
+    }
+
+    bool Evaluate(double const *const *parameters, double *residuals,
+                  double **jacobians) const override
+    {
+        ParameterSet s = layout_;
+        for (int k = 0; k < kParamCount; ++k) s.value[k] = parameters[0][k];
+        s.apply_ties();
+        marschner_params_t p = s.to_params(azimuthal_);
+        marschner_model_t *model = nullptr;
+        if (marschner_model_create(&p, &model) != MARSCHNER_SUCCESS) return false;
+        bool want_jacobian = jacobians && jacobians[0];
+        std::vector<double> rgb(3 * count_), grad(want_jacobian ? 3 * count_ * kParamCount : 0);
+        marschner_result_t rc = marschner_eval_gradient_batch(
+            model, count_, &data_.theta_i[begin_], &data_.phi_i[begin_], &data_.theta_r[begin_],
+            &data_.phi_r[begin_], want_jacobian ? wanted_ : 0, rgb.data(),
+            want_jacobian ? grad.data() : nullptr);
+        marschner_model_destroy(model);
+        if (rc != MARSCHNER_SUCCESS) return false;
+        for (size_t r = 0; r < 3 * count_; ++r) {
+            double inv = 1.0 / data_.sigma[3 * begin_ + r];
+            residuals[r] = (rgb[r] - data_.value[3 * begin_ + r]) * inv;
+            if (!std::isfinite(residuals[r])) return false;
+            if (!want_jacobian) continue;
+            const double *g = &grad[r * kParamCount];
+            double *row = jacobians[0] + r * kParamCount;
+            for (int k = 0; k < kParamCount; ++k) {
+                if (s.state[k] != State::free) {
+                    row[k] = 0.0;
+                    continue;
+                }
+                double d = g[k];
+                for (int t = 0; t < kParamCount; ++t)
+                    if (s.state[t] == State::tied && param_info(t).tied_to == k)
+                        d += param_info(t).tie_factor * g[t];
+                row[k] = d * inv;
+            }
+        }
+        return true;
+    }
+
+private:
+    const Data &data_;
+    size_t begin_, count_;
+    ParameterSet layout_;
+    int32_t azimuthal_;
+    uint32_t wanted_;
+};
+
+std::unique_ptr<ceres::LossFunction> make_loss(const FitOptions &o)
+{
+    if (o.loss == "huber") return std::make_unique<ceres::HuberLoss>(o.loss_scale);
+    if (o.loss == "cauchy") return std::make_unique<ceres::CauchyLoss>(o.loss_scale);
+    if (o.loss == "none") return nullptr;
+    throw UsageError("--loss is huber, cauchy or none, got '" + o.loss + "'");
+}
+
+// One problem over a parameter vector x: a residual block per chunk, the
+// non-free entries held by a SubsetManifold, bounds on the free ones.
+struct Built {
+    std::unique_ptr<ceres::LossFunction> loss;
+    std::unique_ptr<ceres::Problem> problem;
+};
+
+Built build(const Data &data, const ParameterSet &start, const FitOptions &o, double *x)
+{
+    Built b;
+    b.loss = make_loss(o);
+    ceres::Problem::Options po;
+    po.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+    b.problem = std::make_unique<ceres::Problem>(po);
+    for (int k = 0; k < kParamCount; ++k) x[k] = start.value[k];
+    std::vector<int> constant;
+    for (int k = 0; k < kParamCount; ++k)
+        if (start.state[k] != State::free) constant.push_back(k);
+    b.problem->AddParameterBlock(x, kParamCount,
+                                 constant.empty() ? nullptr
+                                                  : new ceres::SubsetManifold(kParamCount, constant));
+    for (size_t begin = 0; begin < data.size(); begin += o.chunk) {
+        size_t count = std::min(o.chunk, data.size() - begin);
+        b.problem->AddResidualBlock(new ChunkCost(data, begin, count, start, o.azimuthal),
+                                    b.loss.get(), x);
+    }
+    for (int k = 0; k < kParamCount; ++k) {
+        if (start.state[k] != State::free) continue;
+        b.problem->SetParameterLowerBound(x, k, lower_bound(k, o.azimuthal));
+        b.problem->SetParameterUpperBound(x, k, param_info(k).upper);
+    }
+    return b;
+}
+
+} // namespace
+
+FitResult fit(const Data &data, const std::vector<ParameterSet> &starts, const FitOptions &o)
+{
+    auto t0 = std::chrono::steady_clock::now();
+    FitResult result;
+    result.free = starts.at(0).free_indices();
+    if (result.free.empty()) throw UsageError("no parameter is free: nothing to fit");
+    result.residuals = 3 * data.size();
+    if (result.residuals <= result.free.size())
+        throw UsageError("the tables have " + std::to_string(result.residuals) +
+                         " residuals for " + std::to_string(result.free.size()) +
+                         " free parameters: too few to fit");
+
+    double best_cost = std::numeric_limits<double>::infinity();
+    for (const ParameterSet &start : starts) {
+        StartResult sr;
+        sr.start = start;
+        double x[kParamCount];
+        Built b = build(data, start, o, x);
+        ceres::Solver::Options so;
+        so.linear_solver_type = ceres::DENSE_QR;
+        so.max_num_iterations = o.max_iterations;
+        so.num_threads = o.threads;
+        so.function_tolerance = 1e-10;
+        so.parameter_tolerance = 1e-10;
+        so.logging_type = ceres::SILENT;
+        ceres::Solver::Summary summary;
+        ceres::Solve(so, b.problem.get(), &summary);
+        sr.end = start;
+        for (int k = 0; k < kParamCount; ++k) sr.end.value[k] = x[k];
+        sr.end.apply_ties();
+        sr.initial_cost = summary.initial_cost;
+        sr.final_cost = summary.final_cost;
+        sr.iterations = static_cast<int>(summary.iterations.size()) - 1;
+        sr.usable = summary.IsSolutionUsable() && std::isfinite(summary.final_cost);
+        sr.termination = ceres::TerminationTypeToString(summary.termination_type);
+        if (!sr.usable && !summary.message.empty()) sr.termination += ": " + summary.message;
+        if (sr.usable && sr.final_cost < best_cost) {
+            best_cost = sr.final_cost;
+            result.best = result.starts.size();
+        }
+        result.starts.push_back(sr);
+    }
+    if (!std::isfinite(best_cost))
+        throw UsageError("no start gave a usable fit (first: " + result.starts[0].termination +
+                         "); check the start values and the data");
+    result.params = result.starts[result.best].end;
+    size_t dof = result.residuals - result.free.size();
+    result.residual_variance = 2.0 * best_cost / static_cast<double>(dof);
+
+    result.stddev.fill(std::numeric_limits<double>::quiet_NaN());
+    if (o.covariance) {
+        double x[kParamCount];
+        Built b = build(data, result.params, o, x);
+        ceres::Covariance::Options co;
+        co.algorithm_type = ceres::DENSE_SVD;
+        co.num_threads = o.threads;
+        ceres::Covariance covariance(co);
+        std::vector<std::pair<const double *, const double *>> blocks{{x, x}};
+        size_t n = result.free.size();
+        std::vector<double> c(n * n);
+        if (covariance.Compute(blocks, b.problem.get()) &&
+            covariance.GetCovarianceBlockInTangentSpace(x, x, c.data())) {
+            // Ceres takes the residuals as unit variance; scale by the estimate.
+            result.covariance_ok = true;
+            result.correlation.assign(n, std::vector<double>(n));
+            for (size_t a = 0; a < n; ++a) {
+                result.stddev[result.free[a]] = std::sqrt(c[a * n + a] * result.residual_variance);
+                for (size_t q = 0; q < n; ++q)
+                    result.correlation[a][q] =
+                        c[a * n + q] / std::sqrt(c[a * n + a] * c[q * n + q]);
+            }
+        } else {
+            result.covariance_note = "the Jacobian is rank deficient at the fit: some free "
+                                     "parameters are not determined by these data";
+        }
+    } else {
+        result.covariance_note = "not computed (--no-covariance)";
+    }
+    result.seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return result;
+}
+
+} // namespace marschner_fit

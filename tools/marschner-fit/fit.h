@@ -1,0 +1,73 @@
+// The fit: samples from tables, a Ceres problem over the model's parameters with
+// the library's analytic gradient, several starts, and uncertainties.
+#ifndef MARSCHNER_FIT_FIT_H
+#define MARSCHNER_FIT_FIT_H
+
+#include <array>
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "parameters.h"
+
+namespace marschner_fit {
+
+// Every sample of every table, in radians, with a weight per channel.
+struct Data {
+    std::vector<double> theta_i, phi_i, theta_r, phi_r;
+    std::vector<double> value;  // 3 per sample, S in 1/sr
+    std::vector<double> sigma;  // 3 per sample: the deviation each residual is divided by
+    bool weighted = false;      // sigma from the tables (else 1: residuals in 1/sr)
+    size_t size() const { return theta_i.size(); }
+};
+
+enum class Weights { automatic, sigma, none };
+
+// Reads the tables (through tools/tables) and checks them for fitting: quantity S,
+// non-negative values, sigma in all or none. A sample's sigma is raised to at
+// least sigma_floor times the median positive sigma of its table and channel: the
+// standard error of a bin that few rays reached is itself unknown (0 where none
+// did), and 1/sigma would weigh it without limit. Throws TableError or UsageError
+// naming the file and the sample.
+Data load_tables(const std::vector<std::string> &paths, Weights weights, double sigma_floor);
+
+struct FitOptions {
+    int32_t azimuthal = MARSCHNER_AZIMUTHAL_CUBIC;
+    std::string loss = "huber"; // huber, cauchy or none
+    double loss_scale = 3.0;    // in units of the residual (sigma)
+    int max_iterations = 100;
+    int threads = 1;
+    bool covariance = true;
+    size_t chunk = 256; // samples per residual block
+};
+
+struct StartResult {
+    ParameterSet start, end;
+    double initial_cost = 0, final_cost = 0;
+    int iterations = 0;
+    bool usable = false;
+    std::string termination;
+};
+
+struct FitResult {
+    ParameterSet params;          // the best start's result, ties applied
+    std::vector<StartResult> starts;
+    size_t best = 0;
+    double seconds = 0;           // wall time of every start and the covariance
+    size_t residuals = 0;
+    double residual_variance = 0; // 2 cost / (residuals - free parameters)
+    bool covariance_ok = false;
+    std::string covariance_note;
+    std::array<double, kParamCount> stddev{}; // one sigma, scaled; NaN if not free
+    std::vector<int> free;                     // indices of the free parameters
+    std::vector<std::vector<double>> correlation; // over `free`
+};
+
+// Fits from each start (all with the same free, fixed and tied states) and keeps
+// the lowest final cost. Throws UsageError if no parameter is free or no start
+// gives a valid model.
+FitResult fit(const Data &data, const std::vector<ParameterSet> &starts, const FitOptions &options);
+
+} // namespace marschner_fit
+
+#endif

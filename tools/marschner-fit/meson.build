@@ -1,0 +1,23 @@
+# The fitting tool: Ceres Solver through the library's analytic gradient. Debian's
+# Ceres CMake config names a static library and meson drops its SuiteSparse link
+# entries, so Ceres is found as a plain library beside glog and eigen3.
+cxx = meson.get_compiler('cpp')
+ceres_lib = cxx.find_library('ceres', required : get_option('fit'),
+  has_headers : ['ceres/ceres.h'],
+  header_include_directories : include_directories('/usr/include/eigen3'))
+glog_dep = dependency('libglog', required : get_option('fit'))
+eigen_dep = dependency('eigen3', required : get_option('fit'))
+
+if ceres_lib.found() and glog_dep.found() and eigen_dep.found()
+  fit_deps = [marschner_dep, tables_dep, ceres_lib, glog_dep, eigen_dep]
+  fit_lib = static_library('marschner_fit', 'fit.cpp', 'parameters.cpp', 'report.cpp',
+    'synthetic.cpp',
+    dependencies : fit_deps,
+    override_options : ['cpp_std=c++17'],
+    install : false)
+  marschner_fit_exe = executable('marschner-fit', 'main.cpp',
+    link_with : fit_lib,
+    dependencies : fit_deps,
+    override_options : ['cpp_std=c++17'],
+    install : true)
+endif

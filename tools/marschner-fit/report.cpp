@@ -1,0 +1,326 @@
+#include "report.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iomanip>
+#include <map>
+#include <sstream>
+#include <tuple>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "table.h"
+
+namespace marschner_fit {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+const char *const kLobeNames[3] = {"R", "TT", "TRT"};
+
+struct Evaluation {
+    std::vector<double> rgb, lobes;
+};
+
+Evaluation evaluate(const Data &data, const FitResult &fit, int32_t azimuthal)
+{
+    marschner_params_t p = fit.params.to_params(azimuthal);
+    marschner_model_t *model = nullptr;
+    if (marschner_model_create(&p, &model) != MARSCHNER_SUCCESS)
+        throw UsageError("the fitted parameters do not make a model");
+    Evaluation e;
+    e.rgb.resize(3 * data.size());
+    e.lobes.resize(9 * data.size());
+    marschner_result_t rc = marschner_eval_angles_batch(
+        model, data.size(), data.theta_i.data(), data.phi_i.data(), data.theta_r.data(),
+        data.phi_r.data(), e.rgb.data(), e.lobes.data());
+    marschner_model_destroy(model);
+    if (rc != MARSCHNER_SUCCESS) throw UsageError(marschner_result_message(rc));
+    return e;
+}
+
+// Writes through a temporary file beside path, renamed into place once complete.
+void write_atomically(const std::string &path, const std::string &text)
+{
+    std::string tmp = path + ".tmp" + std::to_string(getpid());
+    {
+        std::ofstream f(tmp, std::ios::binary);
+        f << text;
+        f.close();
+        if (!f) {
+            std::remove(tmp.c_str());
+            throw marschner_tables::TableError(path + ": cannot write");
+        }
+    }
+    if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+        std::remove(tmp.c_str());
+        throw marschner_tables::TableError(path + ": cannot rename the temporary file into place");
+    }
+}
+
+std::string number(double x)
+{
+    std::ostringstream o;
+    o << std::setprecision(17) << x;
+    return o.str();
+}
+
+} // namespace
+
+ResidualSummary summarize_residuals(const Data &data, const FitResult &fit, int32_t azimuthal)
+{
+    Evaluation e = evaluate(data, fit, azimuthal);
+    ResidualSummary s;
+    double sum_all = 0, sum[3] = {0, 0, 0};
+    for (size_t i = 0; i < data.size(); ++i) {
+        int dominant = 0;
+        double best = -1;
+        for (int p = 0; p < 3; ++p) {
+            double v = e.lobes[9 * i + 3 * p] + e.lobes[9 * i + 3 * p + 1] + e.lobes[9 * i + 3 * p + 2];
+            if (v > best) best = v, dominant = p;
+        }
+        for (int c = 0; c < 3; ++c) {
+            double r = (e.rgb[3 * i + c] - data.value[3 * i + c]) / data.sigma[3 * i + c];
+            sum_all += r * r;
+            sum[dominant] += r * r;
+            s.all.max = std::max(s.all.max, std::fabs(r));
+            s.lobe[dominant].max = std::max(s.lobe[dominant].max, std::fabs(r));
+            ++s.all.count;
+            ++s.lobe[dominant].count;
+        }
+    }
+    s.all.rms = std::sqrt(sum_all / static_cast<double>(s.all.count));
+    for (int p = 0; p < 3; ++p)
+        s.lobe[p].rms = s.lobe[p].count ? std::sqrt(sum[p] / static_cast<double>(s.lobe[p].count)) : 0;
+    return s;
+}
+
+void print_report(std::ostream &out, const RunInfo &run, const Data &data, const FitResult &fit,
+                  const ResidualSummary &res)
+{
+    const StartResult &best = fit.starts[fit.best];
+    out << "marschner-fit: " << data.size() << " samples from";
+    for (const auto &t : run.tables) out << " " << t;
+    out << "\n  " << fit.residuals << " residuals (3 channels a sample), "
+        << (data.weighted ? "each divided by its table sigma" : "unweighted (1/sr)") << "; "
+        << fit.free.size() << " free parameters; azimuthal "
+        << (run.azimuthal == MARSCHNER_AZIMUTHAL_EXACT ? "exact" : "cubic") << "; loss " << run.loss;
+    if (run.loss != "none") out << " (scale " << run.loss_scale << ")";
+    out << "\n\n";
+    out << "  parameter        value         +- 1 sigma      start          state\n";
+    for (int k = 0; k < kParamCount; ++k) {
+        const ParamInfo &info = param_info(k);
+        char line[256];
+        double v = to_display(k, fit.params.value[k]);
+        double s0 = to_display(k, best.start.value[k]);
+        std::string state = fit.params.state[k] == State::free   ? "free"
+                            : fit.params.state[k] == State::fixed ? "fixed"
+                                                                  : std::string("tied to ") +
+                                                                        param_info(info.tied_to).name;
+        if (fit.params.state[k] == State::free) {
+            bool at_bound = fit.params.value[k] <= lower_bound(k, run.azimuthal) ||
+                            fit.params.value[k] >= info.upper;
+            if (at_bound) state += " (at its bound)";
+            std::string sd = std::isfinite(fit.stddev[k])
+                                 ? (std::ostringstream() << std::setprecision(3) << to_display(k, fit.stddev[k])).str()
+                                 : std::string("-");
+            std::snprintf(line, sizeof line, "  %-14s %12.6g%-4s %-14s %12.6g   %s\n", info.name, v,
+                          display_unit(k), sd.c_str(), s0, state.c_str());
+        } else {
+            std::snprintf(line, sizeof line, "  %-14s %12.6g%-4s %-14s %12s   %s\n", info.name, v,
+                          display_unit(k), "", "", state.c_str());
+        }
+        out << line;
+    }
+    if (!fit.covariance_ok) out << "  uncertainties: " << fit.covariance_note << "\n";
+    out << "  (one sigma from Ceres' covariance times the residual variance "
+        << std::setprecision(4) << fit.residual_variance << ", the cost per degree of freedom)\n";
+    bool any = false;
+    for (size_t a = 0; a < fit.correlation.size(); ++a)
+        for (size_t b = a + 1; b < fit.correlation.size(); ++b)
+            if (std::fabs(fit.correlation[a][b]) >= 0.5) {
+                if (!any) out << "  strongly correlated pairs (|r| >= 0.5):";
+                any = true;
+                out << " " << param_info(fit.free[a]).name << "/" << param_info(fit.free[b]).name
+                    << " " << std::setprecision(3) << fit.correlation[a][b] << ";";
+            }
+    out << (any ? "\n" : "  no pair correlated beyond |r| = 0.5\n");
+
+    out << "\n  cost (1/2 sum of robustified squared residuals): initial " << std::setprecision(6)
+        << best.initial_cost << ", final " << best.final_cost << "\n";
+    if (fit.starts.size() > 1) {
+        double lo = 1e300, hi = 0;
+        for (const auto &s : fit.starts)
+            if (s.usable) lo = std::min(lo, s.final_cost), hi = std::max(hi, s.final_cost);
+        out << "  starts: " << fit.starts.size() << ", best is start " << fit.best + 1
+            << "; final costs from " << lo << " to " << hi << "\n";
+    }
+    int total_iterations = 0;
+    for (const auto &s : fit.starts) total_iterations += s.iterations;
+    out << "  iterations: " << best.iterations << " (best start; " << total_iterations
+        << " over all starts); termination " << best.termination << "\n";
+    out << "  residuals" << (data.weighted ? " in sigma" : " in 1/sr") << ": rms "
+        << std::setprecision(4) << res.all.rms << ", max " << res.all.max << " over "
+        << res.all.count << "\n";
+    for (int p = 0; p < 3; ++p)
+        out << "    where " << std::left << std::setw(3) << kLobeNames[p] << std::right
+            << " dominates: rms " << std::setprecision(4) << res.lobe[p].rms << ", max "
+            << res.lobe[p].max << " over " << res.lobe[p].count << "\n";
+    out << "  wall time: " << std::setprecision(3) << fit.seconds << " s\n";
+}
+
+void write_params_json(const std::string &path, const RunInfo &run, const FitResult &fit)
+{
+    marschner_params_t p = fit.params.to_params(run.azimuthal);
+    std::ostringstream o;
+    auto triple = [](const double *v) {
+        return "[" + number(v[0]) + ", " + number(v[1]) + ", " + number(v[2]) + "]";
+    };
+    o << "{\n  \"format\": \"marschner-params\",\n  \"format_version\": 1,\n"
+      << "  \"azimuthal\": \"" << (run.azimuthal == MARSCHNER_AZIMUTHAL_EXACT ? "exact" : "cubic")
+      << "\",\n  \"eta\": " << number(p.eta) << ",\n  \"sigma_a\": " << triple(p.sigma_a)
+      << ",\n  \"eccentricity\": " << number(p.eccentricity) << ",\n  \"alpha\": " << triple(p.alpha)
+      << ",\n  \"beta\": " << triple(p.beta) << ",\n  \"glint_scale\": " << number(p.glint_scale)
+      << ",\n  \"glint_width\": " << number(p.glint_width) << ",\n  \"glint_fade\": "
+      << number(p.glint_fade) << ",\n  \"glint_limit\": " << number(p.glint_limit);
+    for (int k : fit.free)
+        if (std::isfinite(fit.stddev[k]))
+            o << ",\n  \"stddev_" << param_info(k).name << "\": " << number(fit.stddev[k]);
+    o << ",\n  \"fit_final_cost\": " << number(fit.starts[fit.best].final_cost)
+      << ",\n  \"fit_residual_variance\": " << number(fit.residual_variance)
+      << ",\n  \"fit_residuals\": " << fit.residuals << "\n}\n";
+    write_atomically(path, o.str());
+}
+
+namespace {
+
+struct CurvePoint {
+    std::string incident, panel;
+    double x;
+    size_t sample;
+};
+
+std::vector<CurvePoint> curve_points(const Data &data)
+{
+    // Group by incident direction (degrees, rounded to 1e-6 for the key).
+    std::map<std::pair<long long, long long>, std::vector<size_t>> groups;
+    auto key = [](double rad) { return std::llround(rad * 180.0 / kPi * 1e6); };
+    for (size_t i = 0; i < data.size(); ++i)
+        groups[{key(data.theta_i[i]), key(data.phi_i[i])}].push_back(i);
+    std::vector<CurvePoint> out;
+    for (const auto &g : groups) {
+        double ti = data.theta_i[g.second[0]], pi = data.phi_i[g.second[0]];
+        std::ostringstream name;
+        name << "theta_i " << std::setprecision(4) << ti * 180 / kPi << " phi_i " << pi * 180 / kPi;
+        // The theta_r nearest the specular cone and the phi_r nearest phi_i.
+        double best_t = 1e9, best_p = 1e9, tr0 = 0, pr0 = 0;
+        for (size_t i : g.second) {
+            if (std::fabs(data.theta_r[i] + ti) < best_t) best_t = std::fabs(data.theta_r[i] + ti), tr0 = data.theta_r[i];
+            double dp = std::remainder(data.phi_r[i] - pi, 2 * kPi);
+            if (std::fabs(dp) < best_p) best_p = std::fabs(dp), pr0 = data.phi_r[i];
+        }
+        std::ostringstream pa, pb;
+        pa << "phi_r at theta_r " << std::setprecision(4) << tr0 * 180 / kPi;
+        pb << "theta_r at phi_r " << std::setprecision(4) << pr0 * 180 / kPi;
+        for (size_t i : g.second) {
+            if (data.theta_r[i] == tr0) out.push_back({name.str(), pa.str(), data.phi_r[i] * 180 / kPi, i});
+            if (data.phi_r[i] == pr0) out.push_back({name.str(), pb.str(), data.theta_r[i] * 180 / kPi, i});
+        }
+    }
+    std::stable_sort(out.begin(), out.end(), [](const CurvePoint &a, const CurvePoint &b) {
+        return std::tie(a.incident, a.panel, a.x) < std::tie(b.incident, b.panel, b.x);
+    });
+    return out;
+}
+
+std::string curves_text(const Data &data, const FitResult &fit, int32_t azimuthal)
+{
+    Evaluation e = evaluate(data, fit, azimuthal);
+    std::ostringstream o;
+    o << "incident,panel,x_deg,data_R,data_G,data_B,sigma_R,sigma_G,sigma_B,fit_R,fit_G,fit_B\n";
+    o << std::setprecision(9);
+    for (const CurvePoint &c : curve_points(data)) {
+        o << c.incident << "," << c.panel << "," << c.x;
+        for (int c3 = 0; c3 < 3; ++c3) o << "," << data.value[3 * c.sample + c3];
+        for (int c3 = 0; c3 < 3; ++c3) o << "," << (data.weighted ? data.sigma[3 * c.sample + c3] : 0.0);
+        for (int c3 = 0; c3 < 3; ++c3) o << "," << e.rgb[3 * c.sample + c3];
+        o << "\n";
+    }
+    return o.str();
+}
+
+// The plotting script, run by /usr/bin/python3 from its standard input:
+// argv[1] the curves CSV, argv[2] the PNG to write. Exit code 3: no matplotlib.
+const char *const kPlotScript = R"PY(
+import csv, sys
+try:
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+except ImportError:
+    sys.exit(3)
+rows = list(csv.DictReader(open(sys.argv[1])))
+incidents = list(dict.fromkeys(r["incident"] for r in rows))
+fig, axes = plt.subplots(len(incidents), 2, figsize=(11, 3.2 * len(incidents)), squeeze=False)
+for i, inc in enumerate(incidents):
+    panels = sorted(dict.fromkeys(r["panel"] for r in rows if r["incident"] == inc))
+    for j, panel in enumerate(panels[:2]):
+        ax = axes[i][j]
+        pts = [r for r in rows if r["incident"] == inc and r["panel"] == panel]
+        x = [float(r["x_deg"]) for r in pts]
+        for ch, colour in zip("RGB", ("tab:red", "tab:green", "tab:blue")):
+            ax.errorbar(x, [float(r["data_" + ch]) for r in pts],
+                        yerr=[float(r["sigma_" + ch]) for r in pts], fmt="o", ms=3,
+                        color=colour, alpha=0.6, label="data " + ch)
+            ax.plot(x, [float(r["fit_" + ch]) for r in pts], "-", color=colour, label="fit " + ch)
+        ax.set_title(inc + ": S against " + panel, fontsize=9)
+        ax.set_xlabel(panel.split()[0] + " (deg)")
+        ax.set_ylabel("S (1/sr)")
+axes[0][0].legend(fontsize=7, ncol=2)
+fig.tight_layout()
+fig.savefig(sys.argv[2], dpi=90, format="png")
+)PY";
+
+} // namespace
+
+void write_curves_csv(const std::string &path, const Data &data, const FitResult &fit,
+                      int32_t azimuthal)
+{
+    write_atomically(path, curves_text(data, fit, azimuthal));
+}
+
+bool write_curves_png(const std::string &png_path, const Data &data, const FitResult &fit,
+                      int32_t azimuthal)
+{
+    const char *python = "/usr/bin/python3";
+    if (access(python, X_OK) != 0) return false;
+    if (png_path.find('\'') != std::string::npos)
+        throw UsageError(png_path + ": a plot path may not contain a single quote");
+    std::string tag = ".tmp" + std::to_string(getpid());
+    std::string csv = png_path + tag + ".csv", png = png_path + tag + ".png";
+    write_atomically(csv, curves_text(data, fit, azimuthal));
+    std::string command = std::string(python) + " - '" + csv + "' '" + png + "'";
+    FILE *pipe = popen(command.c_str(), "w");
+    if (!pipe) {
+        std::remove(csv.c_str());
+        throw marschner_tables::TableError(png_path + ": cannot run " + python);
+    }
+    std::fputs(kPlotScript, pipe);
+    int status = pclose(pipe);
+    std::remove(csv.c_str());
+    int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    if (code == 3) {
+        std::remove(png.c_str());
+        return false;
+    }
+    if (code != 0 || std::rename(png.c_str(), png_path.c_str()) != 0) {
+        std::remove(png.c_str());
+        throw marschner_tables::TableError(png_path + ": the plot failed (python exit " +
+                                           std::to_string(code) + ")");
+    }
+    return true;
+}
+
+} // namespace marschner_fit

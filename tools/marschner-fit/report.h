@@ -1,0 +1,53 @@
+// What a fit is reported as: the text on stdout, the JSON parameter file
+// (docs/fit.md) and the curves of data against fit, as CSV or a PNG.
+#ifndef MARSCHNER_FIT_REPORT_H
+#define MARSCHNER_FIT_REPORT_H
+
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "fit.h"
+
+namespace marschner_fit {
+
+struct RunInfo {
+    std::vector<std::string> tables;
+    std::string loss;
+    double loss_scale = 0;
+    int32_t azimuthal = MARSCHNER_AZIMUTHAL_CUBIC;
+};
+
+// Residual statistics per lobe region: each sample belongs to the lobe that
+// dominates the fitted model there (summed over channels).
+struct RegionStats {
+    size_t count = 0;
+    double rms = 0, max = 0;
+};
+
+struct ResidualSummary {
+    RegionStats all, lobe[3];
+};
+
+ResidualSummary summarize_residuals(const Data &data, const FitResult &fit, int32_t azimuthal);
+
+void print_report(std::ostream &out, const RunInfo &run, const Data &data, const FitResult &fit,
+                  const ResidualSummary &residuals);
+
+// The parameter file, written to a temporary file and renamed over path.
+void write_params_json(const std::string &path, const RunInfo &run, const FitResult &fit);
+
+// Curves of data and fit through each incident direction: S against phi_r on the
+// specular cone (theta_r nearest -theta_i) and against theta_r at the phi_r
+// nearest phi_i. Written to a temporary file and renamed over path.
+void write_curves_csv(const std::string &path, const Data &data, const FitResult &fit,
+                      int32_t azimuthal);
+
+// A PNG of the curves through /usr/bin/python3 and matplotlib. Returns false,
+// writing nothing, when either is missing; throws on any other failure.
+bool write_curves_png(const std::string &png_path, const Data &data, const FitResult &fit,
+                      int32_t azimuthal);
+
+} // namespace marschner_fit
+
+#endif
