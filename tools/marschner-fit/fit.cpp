@@ -6,6 +6,7 @@
 #include <limits>
 #include <memory>
 #include <sstream>
+#include <thread>
 
 #include <ceres/ceres.h>
 
@@ -107,65 +108,108 @@ uint32_t wanted_mask(const ParameterSet &s)
     return mask;
 }
 
-// Residuals (S_model - S) / sigma of a run of samples, three channels each, and
-// their Jacobian over the fifteen parameters from marschner_eval_gradient_batch,
-// with the chain rule through the ties.
-class ChunkCost final : public ceres::CostFunction {
+// The model over every sample at once, before Ceres evaluates the residual blocks:
+// one model per evaluation point and one marschner_eval_gradient_batch call per
+// thread's share of the samples. Holds each residual (S_model - S) / sigma and its
+// row of the Jacobian over the fifteen parameters, the chain rule through the
+// ties applied and the non-free columns 0.
+class BatchEvaluation final : public ceres::EvaluationCallback {
 public:
-    ChunkCost(const Data &data, size_t begin, size_t count, const ParameterSet &layout,
-              int32_t azimuthal)
-        : data_(data), begin_(begin), count_(count), layout_(layout), azimuthal_(azimuthal),
-          wanted_(wanted_mask(layout))
+    BatchEvaluation(const Data &data, const ParameterSet &layout, int32_t azimuthal,
+                    const double *x, int threads)
+        : data_(data), layout_(layout), azimuthal_(azimuthal), x_(x),
+          threads_(std::max(1, threads)), wanted_(wanted_mask(layout))
     {
-        set_num_residuals(static_cast<int>(3 * count));
-        mutable_parameter_block_sizes()->push_back(kParamCount);
     }
 
-    bool Evaluate(double const *const *parameters, double *residuals,
-                  double **jacobians) const override
+    void PrepareForEvaluation(bool jacobians, bool new_point) override
     {
+        if (!new_point && (!jacobians || have_jacobian_)) return;
         ParameterSet s = layout_;
-        for (int k = 0; k < kParamCount; ++k) s.value[k] = parameters[0][k];
+        for (int k = 0; k < kParamCount; ++k) s.value[k] = x_[k];
         s.apply_ties();
         marschner_params_t p = s.to_params(azimuthal_);
         marschner_model_t *model = nullptr;
-        if (marschner_model_create(&p, &model) != MARSCHNER_SUCCESS) return false;
-        bool want_jacobian = jacobians && jacobians[0];
-        std::vector<double> rgb(3 * count_), grad(want_jacobian ? 3 * count_ * kParamCount : 0);
-        marschner_result_t rc = marschner_eval_gradient_batch(
-            model, count_, &data_.theta_i[begin_], &data_.phi_i[begin_], &data_.theta_r[begin_],
-            &data_.phi_r[begin_], want_jacobian ? wanted_ : 0, rgb.data(),
-            want_jacobian ? grad.data() : nullptr);
+        ok_ = marschner_model_create(&p, &model) == MARSCHNER_SUCCESS;
+        have_jacobian_ = false;
+        if (!ok_) return;
+        size_t n = data_.size();
+        residual_.resize(3 * n);
+        grad_.resize(jacobians ? 3 * n * kParamCount : 0);
+        std::vector<marschner_result_t> rc(static_cast<size_t>(threads_), MARSCHNER_SUCCESS);
+        auto work = [&](int t) {
+            size_t begin = n * static_cast<size_t>(t) / static_cast<size_t>(threads_);
+            size_t end = n * static_cast<size_t>(t + 1) / static_cast<size_t>(threads_);
+            if (end > begin)
+                rc[static_cast<size_t>(t)] = marschner_eval_gradient_batch(
+                    model, end - begin, &data_.theta_i[begin], &data_.phi_i[begin],
+                    &data_.theta_r[begin], &data_.phi_r[begin], jacobians ? wanted_ : 0,
+                    &residual_[3 * begin], jacobians ? &grad_[3 * begin * kParamCount] : nullptr);
+            for (size_t r = 3 * begin; r < 3 * end; ++r) finish_row(s, r, jacobians);
+        };
+        std::vector<std::thread> pool;
+        for (int t = 1; t < threads_; ++t) pool.emplace_back(work, t);
+        work(0);
+        for (auto &t : pool) t.join();
         marschner_model_destroy(model);
-        if (rc != MARSCHNER_SUCCESS) return false;
-        for (size_t r = 0; r < 3 * count_; ++r) {
-            double inv = 1.0 / data_.sigma[3 * begin_ + r];
-            residuals[r] = (rgb[r] - data_.value[3 * begin_ + r]) * inv;
-            if (!std::isfinite(residuals[r])) return false;
-            if (!want_jacobian) continue;
-            const double *g = &grad[r * kParamCount];
-            double *row = jacobians[0] + r * kParamCount;
-            for (int k = 0; k < kParamCount; ++k) {
-                if (s.state[k] != State::free) {
-                    row[k] = 0.0;
-                    continue;
-                }
-                double d = g[k];
-                for (int t = 0; t < kParamCount; ++t)
-                    if (s.state[t] == State::tied && param_info(t).tied_to == k)
-                        d += param_info(t).tie_factor * g[t];
-                row[k] = d * inv;
-            }
+        for (marschner_result_t r : rc) ok_ = ok_ && r == MARSCHNER_SUCCESS;
+        for (double r : residual_) ok_ = ok_ && std::isfinite(r);
+        have_jacobian_ = ok_ && jacobians;
+    }
+
+    bool ok() const { return ok_; }
+    const double *residual(size_t i) const { return &residual_[3 * i]; }
+    const double *jacobian(size_t i) const { return &grad_[3 * i * kParamCount]; }
+
+private:
+    // S into a weighted residual, and the gradient row into its Jacobian row.
+    void finish_row(const ParameterSet &s, size_t r, bool jacobians)
+    {
+        double inv = 1.0 / data_.sigma[r];
+        residual_[r] = (residual_[r] - data_.value[r]) * inv;
+        if (!jacobians) return;
+        double *g = &grad_[r * kParamCount];
+        double row[kParamCount];
+        for (int k = 0; k < kParamCount; ++k) {
+            row[k] = 0.0;
+            if (s.state[k] != State::free) continue;
+            double d = g[k];
+            for (int t = 0; t < kParamCount; ++t)
+                if (s.state[t] == State::tied && param_info(t).tied_to == k)
+                    d += param_info(t).tie_factor * g[t];
+            row[k] = d * inv;
         }
+        std::copy(row, row + kParamCount, g);
+    }
+
+    const Data &data_;
+    ParameterSet layout_;
+    int32_t azimuthal_;
+    const double *x_;
+    int threads_;
+    uint32_t wanted_;
+    bool ok_ = false, have_jacobian_ = false;
+    std::vector<double> residual_, grad_;
+};
+
+// One sample's three channel residuals, read from the batch evaluation; a
+// block per sample so that the robust loss weighs each sample on its own.
+class SampleCost final : public ceres::SizedCostFunction<3, kParamCount> {
+public:
+    SampleCost(const BatchEvaluation &batch, size_t i) : batch_(batch), i_(i) {}
+
+    bool Evaluate(double const *const *, double *residuals, double **jacobians) const override
+    {
+        if (!batch_.ok()) return false;
+        std::copy(batch_.residual(i_), batch_.residual(i_) + 3, residuals);
+        if (jacobians && jacobians[0])
+            std::copy(batch_.jacobian(i_), batch_.jacobian(i_) + 3 * kParamCount, jacobians[0]);
         return true;
     }
 
 private:
-    const Data &data_;
-    size_t begin_, count_;
-    ParameterSet layout_;
-    int32_t azimuthal_;
-    uint32_t wanted_;
+    const BatchEvaluation &batch_;
+    size_t i_;
 };
 
 std::unique_ptr<ceres::LossFunction> make_loss(const FitOptions &o)
@@ -180,6 +224,7 @@ std::unique_ptr<ceres::LossFunction> make_loss(const FitOptions &o)
 // non-free entries held by a SubsetManifold, bounds on the free ones.
 struct Built {
     std::unique_ptr<ceres::LossFunction> loss;
+    std::unique_ptr<BatchEvaluation> batch;
     std::unique_ptr<ceres::Problem> problem;
 };
 
@@ -187,8 +232,10 @@ Built build(const Data &data, const ParameterSet &start, const FitOptions &o, do
 {
     Built b;
     b.loss = make_loss(o);
+    b.batch = std::make_unique<BatchEvaluation>(data, start, o.azimuthal, x, o.threads);
     ceres::Problem::Options po;
     po.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+    po.evaluation_callback = b.batch.get();
     b.problem = std::make_unique<ceres::Problem>(po);
     for (int k = 0; k < kParamCount; ++k) x[k] = start.value[k];
     std::vector<int> constant;
@@ -197,11 +244,8 @@ Built build(const Data &data, const ParameterSet &start, const FitOptions &o, do
     b.problem->AddParameterBlock(x, kParamCount,
                                  constant.empty() ? nullptr
                                                   : new ceres::SubsetManifold(kParamCount, constant));
-    for (size_t begin = 0; begin < data.size(); begin += o.chunk) {
-        size_t count = std::min(o.chunk, data.size() - begin);
-        b.problem->AddResidualBlock(new ChunkCost(data, begin, count, start, o.azimuthal),
-                                    b.loss.get(), x);
-    }
+    for (size_t i = 0; i < data.size(); ++i)
+        b.problem->AddResidualBlock(new SampleCost(*b.batch, i), b.loss.get(), x);
     for (int k = 0; k < kParamCount; ++k) {
         if (start.state[k] != State::free) continue;
         b.problem->SetParameterLowerBound(x, k, lower_bound(k, o.azimuthal));
@@ -233,7 +277,7 @@ FitResult fit(const Data &data, const std::vector<ParameterSet> &starts, const F
         ceres::Solver::Options so;
         so.linear_solver_type = ceres::DENSE_QR;
         so.max_num_iterations = o.max_iterations;
-        so.num_threads = o.threads;
+        so.num_threads = o.threads; // Ceres' own linear algebra; the model has its threads
         so.function_tolerance = 1e-10;
         so.parameter_tolerance = 1e-10;
         so.logging_type = ceres::SILENT;

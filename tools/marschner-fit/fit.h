@@ -33,12 +33,11 @@ Data load_tables(const std::vector<std::string> &paths, Weights weights, double 
 
 struct FitOptions {
     int32_t azimuthal = MARSCHNER_AZIMUTHAL_CUBIC;
-    std::string loss = "huber"; // huber, cauchy or none
+    std::string loss = "huber"; // huber, cauchy or none, on each sample's three residuals
     double loss_scale = 3.0;    // in units of the residual (sigma)
     int max_iterations = 100;
     int threads = 1;
     bool covariance = true;
-    size_t chunk = 256; // samples per residual block
 };
 
 struct StartResult {

@@ -21,3 +21,12 @@ if ceres_lib.found() and glog_dep.found() and eigen_dep.found()
     override_options : ['cpp_std=c++17'],
     install : true)
 endif
+
+if get_option('tests') and ceres_lib.found() and glog_dep.found() and eigen_dep.found()
+  test_fit_exe = executable('test-fit', 'test_fit.cpp',
+    link_with : fit_lib,
+    dependencies : fit_deps,
+    override_options : ['cpp_std=c++17'])
+  test('fit_statistics', test_fit_exe, args : [meson.project_source_root() / 'data/brown-fiber.csv'],
+    suite : 'fit', timeout : 120)
+endif
