@@ -8,6 +8,8 @@
 
 #include <marschner/marschner.h>
 
+#include "params_json.h"
+
 #define DEG (3.14159265358979323846 / 180.0)
 
 static void usage(FILE *out)
@@ -21,7 +23,9 @@ static void usage(FILE *out)
             "                               (default 13; 0 for none)\n"
             "  --eta X  --eccentricity A  --sigma-a R,G,B\n"
             "  --alpha-r DEG --beta-r DEG   R lobe shift and width; TT and TRT tied\n"
-            "  --glint-scale K --glint-width DEG --glint-fade X --glint-limit X\n");
+            "  --glint-scale K --glint-width DEG --glint-fade X --glint-limit X\n"
+            "  --params FILE.json           parameters from marschner-fit's file (docs/fit.md);\n"
+            "                               flags after it change them\n");
 }
 
 static int parse_number(const char *flag, const char *text, double *out)
@@ -88,6 +92,14 @@ int main(int argc, char **argv)
         const char *val = argv[++k];
         double x = 0;
         int ok = 1;
+        if (!strcmp(flag, "--params")) {
+            char error[512];
+            if (!params_json_read(val, &p, error, sizeof error)) {
+                fprintf(stderr, "marschner-eval: %s\n", error);
+                return 2;
+            }
+            continue;
+        }
         if (!strcmp(flag, "--sigma-a")) ok = parse_rgb(flag, val, p.sigma_a);
         else if (!(ok = parse_number(flag, val, &x))) ok = 0;
         else if (!strcmp(flag, "--theta-i")) theta_i = x;

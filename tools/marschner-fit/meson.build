@@ -30,3 +30,11 @@ if get_option('tests') and ceres_lib.found() and glog_dep.found() and eigen_dep.
   test('fit_statistics', test_fit_exe, args : [meson.project_source_root() / 'data/brown-fiber.csv'],
     suite : 'fit', timeout : 120)
 endif
+
+if get_option('tests') and ceres_lib.found() and glog_dep.found() and eigen_dep.found()
+  test('fit_cli', find_program('python3'),
+    args : [files('test_cli.py'), marschner_fit_exe, marschner_eval_exe, marschner_trace_exe,
+            meson.project_source_root() / 'data/brown-fiber.csv',
+            meson.current_build_dir() / 'test-cli-work'],
+    suite : 'fit', timeout : 120)
+endif

@@ -1,0 +1,174 @@
+/* A reader for one flat JSON object whose values are numbers, strings or arrays
+ * of numbers: the parameter file of docs/fit.md, not JSON at large. */
+#include "params_json.h"
+
+#include <ctype.h>
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+typedef struct reader {
+    const char *path, *p;
+    int line;
+    char *error;
+    size_t error_size;
+} reader;
+
+static int fail(reader *r, const char *format, ...)
+{
+    int n = snprintf(r->error, r->error_size, "%s:%d: ", r->path, r->line);
+    va_list args;
+    va_start(args, format);
+    if (n >= 0 && (size_t)n < r->error_size) vsnprintf(r->error + n, r->error_size - (size_t)n, format, args);
+    va_end(args);
+    return 0;
+}
+
+static void skip_space(reader *r)
+{
+    while (*r->p && isspace((unsigned char)*r->p)) {
+        if (*r->p == '\n') ++r->line;
+        ++r->p;
+    }
+}
+
+static int expect(reader *r, char c)
+{
+    skip_space(r);
+    if (*r->p != c) return fail(r, "expected '%c', found %s", c, *r->p ? "other text" : "the end");
+    ++r->p;
+    return 1;
+}
+
+/* A string without escapes (the file's keys and values need none). */
+static int read_string(reader *r, char *out, size_t size)
+{
+    if (!expect(r, '"')) return 0;
+    size_t n = 0;
+    while (*r->p && *r->p != '"') {
+        if (*r->p == '\\' || *r->p == '\n') return fail(r, "escapes and line breaks are not allowed in strings");
+        if (n + 1 >= size) return fail(r, "string too long");
+        out[n++] = *r->p++;
+    }
+    if (*r->p != '"') return fail(r, "unterminated string");
+    ++r->p;
+    out[n] = '\0';
+    return 1;
+}
+
+static int read_number(reader *r, const char *key, double *out)
+{
+    skip_space(r);
+    char *end;
+    errno = 0;
+    double x = strtod(r->p, &end);
+    if (end == r->p || errno == ERANGE || !isfinite(x))
+        return fail(r, "%s: expected a finite number", key);
+    /* strtod also takes inf, nan and hex, which JSON has not */
+    for (const char *q = r->p; q < end; ++q)
+        if (!strchr("0123456789+-.eE", *q)) return fail(r, "%s: not a JSON number", key);
+    r->p = end;
+    *out = x;
+    return 1;
+}
+
+static int read_triple(reader *r, const char *key, double out[3])
+{
+    if (!expect(r, '[')) return 0;
+    for (int c = 0; c < 3; ++c) {
+        if (c > 0 && !expect(r, ',')) return 0;
+        if (!read_number(r, key, &out[c])) return 0;
+    }
+    skip_space(r);
+    if (*r->p != ']') return fail(r, "%s: expected three numbers", key);
+    ++r->p;
+    return 1;
+}
+
+static int read_value(reader *r, const char *key, marschner_params_t *p, int *seen_format)
+{
+    double x;
+    char text[64];
+    if (!strcmp(key, "format")) {
+        if (!read_string(r, text, sizeof text)) return 0;
+        if (strcmp(text, "marschner-params")) return fail(r, "format is '%s', not marschner-params", text);
+        *seen_format = 1;
+        return 1;
+    }
+    if (!strcmp(key, "format_version")) {
+        if (!read_number(r, key, &x)) return 0;
+        if (x != 1) return fail(r, "format_version %g; this reader knows 1", x);
+        return 1;
+    }
+    if (!strcmp(key, "azimuthal")) {
+        if (!read_string(r, text, sizeof text)) return 0;
+        if (!strcmp(text, "cubic")) p->azimuthal = MARSCHNER_AZIMUTHAL_CUBIC;
+        else if (!strcmp(text, "exact")) p->azimuthal = MARSCHNER_AZIMUTHAL_EXACT;
+        else return fail(r, "azimuthal is cubic or exact, not '%s'", text);
+        return 1;
+    }
+    if (!strcmp(key, "sigma_a")) return read_triple(r, key, p->sigma_a);
+    if (!strcmp(key, "alpha")) return read_triple(r, key, p->alpha);
+    if (!strcmp(key, "beta")) return read_triple(r, key, p->beta);
+    static const struct { const char *name; size_t offset; } scalars[] = {
+        {"eta", offsetof(marschner_params_t, eta)},
+        {"eccentricity", offsetof(marschner_params_t, eccentricity)},
+        {"glint_scale", offsetof(marschner_params_t, glint_scale)},
+        {"glint_width", offsetof(marschner_params_t, glint_width)},
+        {"glint_fade", offsetof(marschner_params_t, glint_fade)},
+        {"glint_limit", offsetof(marschner_params_t, glint_limit)},
+    };
+    for (size_t k = 0; k < sizeof scalars / sizeof scalars[0]; ++k)
+        if (!strcmp(key, scalars[k].name))
+            return read_number(r, key, (double *)((char *)p + scalars[k].offset));
+    /* The fit's record of itself: numbers, read and left aside. */
+    if (!strncmp(key, "stddev_", 7) || !strncmp(key, "fit_", 4)) return read_number(r, key, &x);
+    return fail(r, "unknown key '%s'", key);
+}
+
+int params_json_read(const char *path, marschner_params_t *params, char *error, size_t error_size)
+{
+    reader r = {path, NULL, 1, error, error_size};
+    FILE *f = fopen(path, "rb");
+    if (!f) {
+        snprintf(error, error_size, "%s: cannot open: %s", path, strerror(errno));
+        return 0;
+    }
+    char buf[1 << 16];
+    size_t n = fread(buf, 1, sizeof buf - 1, f);
+    int too_long = !feof(f);
+    fclose(f);
+    if (too_long) {
+        snprintf(error, error_size, "%s: larger than a parameter file can be (64 KiB)", path);
+        return 0;
+    }
+    buf[n] = '\0';
+    if (strlen(buf) != n) {
+        snprintf(error, error_size, "%s: contains a NUL byte: not a parameter file", path);
+        return 0;
+    }
+    r.p = buf;
+    marschner_params_t p = *params;
+    int seen_format = 0;
+    if (!expect(&r, '{')) return 0;
+    skip_space(&r);
+    if (*r.p != '}') {
+        for (;;) {
+            char key[64];
+            if (!read_string(&r, key, sizeof key) || !expect(&r, ':')) return 0;
+            if (!read_value(&r, key, &p, &seen_format)) return 0;
+            skip_space(&r);
+            if (*r.p == ',') { ++r.p; continue; }
+            break;
+        }
+    }
+    if (!expect(&r, '}')) return 0;
+    skip_space(&r);
+    if (*r.p) return fail(&r, "text after the closing brace");
+    if (!seen_format) return fail(&r, "no \"format\": \"marschner-params\" entry");
+    *params = p;
+    return 1;
+}

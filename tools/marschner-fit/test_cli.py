@@ -1,0 +1,112 @@
+"""marschner-fit's bad input: each case exits non-zero with a message naming the
+file and the line, pixel or parameter, and writes no output file. Also a good
+run: the JSON it writes loads into marschner-eval with the fitted values.
+
+usage: test_cli.py MARSCHNER_FIT MARSCHNER_EVAL MARSCHNER_TRACE DATA_CSV WORKDIR
+"""
+import json
+import os
+import shutil
+import subprocess
+import sys
+
+fit, evaluate, trace, data, work = sys.argv[1:6]
+os.makedirs(work, exist_ok=True)
+failures = 0
+
+
+def check(ok, what):
+    global failures
+    print(("ok: " if ok else "FAILED: ") + what)
+    failures += not ok
+
+
+def path(name):
+    return os.path.join(work, name)
+
+
+def write(name, text):
+    with open(path(name), "w") as f:
+        f.write(text)
+    return path(name)
+
+
+HEADER = "theta_i,phi_i,theta_r,phi_r,R,G,B\n"
+ROWS = "".join(f"0,0,{t},{p},0.1,0.1,0.1\n" for t in (-10, 0, 10) for p in (-90, 0, 90))
+
+
+def refuses(name, args, *needles):
+    out = path("out.json")
+    if os.path.exists(out):
+        os.remove(out)
+    r = subprocess.run([fit, *args, "--output", out], capture_output=True, text=True)
+    message = r.stderr.strip()
+    ok = r.returncode != 0 and all(n in message for n in needles) and not os.path.exists(out)
+    leftovers = [f for f in os.listdir(work) if ".tmp" in f]
+    check(ok and not leftovers, f"{name}: exit {r.returncode}, '{message}'")
+
+
+refuses("missing column", [write("missing.csv", "theta_i,phi_i,theta_r,R,G,B\n0,0,0,1,1,1\n")],
+        "missing.csv", "phi_r")
+refuses("unknown column", [write("unknown.csv", HEADER.strip() + ",X\n" + "0,0,0,0,1,1,1,1\n")],
+        "unknown.csv", "X")
+refuses("NaN value", [write("nan.csv", HEADER + ROWS + "0,0,5,5,nan,1,1\n")], "nan.csv:11")
+refuses("negative value", [write("negative.csv", HEADER + ROWS + "0,0,5,5,0.1,-0.2,0.1\n")],
+        "negative.csv", "sample 10", "negative G")
+refuses("empty table", [write("empty.csv", HEADER)], "empty.csv")
+refuses("no such file", [path("absent.csv")], "absent.csv")
+refuses("N table", [write("n.csv", "# quantity = N\n" + HEADER + ROWS)], "n.csv", "quantity")
+good = write("good.csv", HEADER + ROWS)
+refuses("unknown parameter", [good, "--free", "eta,gamma"], "gamma")
+refuses("unknown start parameter", [good, "--start", "zeta=1"], "zeta")
+refuses("free and fixed", [good, "--free", "eta", "--fix", "eta"], "contradictory", "eta")
+refuses("start of a tied lobe", [good, "--start", "alpha_TT=2"], "contradictory", "alpha_TT")
+refuses("tie a non-lobe", [good, "--tie", "eta"], "eta")
+refuses("start out of bounds", [good, "--start", "eccentricity=1.2"], "eccentricity")
+refuses("bench with tables", [good, "--bench", "1000"], "contradictory")
+refuses("output over input", [good, "--plot", good], "overwrite")
+refuses("nothing free", [good, "--fix", "sigma_a,alpha_R,beta_R"], "no parameter is free")
+
+# EXR: a small traced table, then truncated and corrupted copies.
+exr = path("small.exr")
+r = subprocess.run([trace, "--rays", "2000", "--theta-bins", "6", "--phi-bins", "8", "--quiet",
+                    "--threads", "1", exr], capture_output=True, text=True)
+if r.returncode == 0:
+    blob = open(exr, "rb").read()
+    with open(path("truncated.exr"), "wb") as f:
+        f.write(blob[: len(blob) // 2])
+    refuses("truncated EXR", [path("truncated.exr")], "truncated.exr")
+    corrupt = bytearray(blob)
+    for k in range(len(corrupt) - 48, len(corrupt)):  # inside the last compressed chunk
+        corrupt[k] ^= 0x5A
+    with open(path("corrupt.exr"), "wb") as f:
+        f.write(bytes(corrupt))
+    refuses("corrupt EXR", [path("corrupt.exr")], "corrupt.exr")
+    header_only = bytearray(blob)
+    header_only[0:4] = b"XXXX"
+    with open(path("notexr.exr"), "wb") as f:
+        f.write(bytes(header_only))
+    refuses("not an EXR", [path("notexr.exr")], "notexr.exr")
+else:
+    check("OpenEXR" in r.stderr or "exr" in r.stderr.lower(),
+          "this build writes no EXR; the tracer says so: " + r.stderr.strip())
+
+# A good run: the JSON loads into marschner-eval and gives the fitted fiber.
+out = path("fit.json")
+r = subprocess.run([fit, data, "--weights", "none", "--output", out, "--curves",
+                    path("curves.csv")], capture_output=True, text=True)
+check(r.returncode == 0 and os.path.exists(out), f"bundled fit: exit {r.returncode} {r.stderr.strip()}")
+if r.returncode == 0:
+    params = json.load(open(out))
+    check(params["format"] == "marschner-params" and "stddev_alpha_R" in params,
+          "the JSON names its format and the sigma of each free parameter")
+    e = subprocess.run([evaluate, "--params", out, "--sweep", "0"], capture_output=True, text=True)
+    first = e.stdout.splitlines()[0] if e.stdout else ""
+    want = "sigma_a (%.6g, %.6g, %.6g)" % tuple(params["sigma_a"])
+    check(e.returncode == 0 and want in first, f"marschner-eval --params reads it: '{first}'")
+    lines = open(path("curves.csv")).read().splitlines()
+    check(lines[0].startswith("incident,panel,x_deg,data_R") and len(lines) > 100,
+          f"curves CSV: {len(lines)} lines")
+shutil.rmtree(work)
+print(f"test_cli: {failures} failed")
+sys.exit(1 if failures else 0)
