@@ -127,6 +127,32 @@ class Params:
         object.__setattr__(params, "_struct", struct)
         return params
 
+    @classmethod
+    def from_json(cls, path):
+        """The parameters in a file written by marschner-fit (docs/fit.md): the
+        model's fields in library units; its stddev_* and fit_* entries, the fit's
+        record, are left aside. ValueError names the file and the problem."""
+        import json
+
+        with open(path, encoding="utf-8") as f:
+            try:
+                entries = json.load(f)
+            except json.JSONDecodeError as e:
+                raise ValueError(f"{path}: not JSON: {e}") from None
+        if not isinstance(entries, dict) or entries.get("format") != "marschner-params":
+            raise ValueError(f"{path}: not a marschner-params file (no \"format\": "
+                             f"\"marschner-params\")")
+        if entries.get("format_version") != 1:
+            raise ValueError(f"{path}: format_version {entries.get('format_version')!r}; "
+                             f"this reader knows 1")
+        fields = {k: v for k, v in entries.items()
+                  if k not in ("format", "format_version")
+                  and not k.startswith(("stddev_", "fit_"))}
+        try:
+            return cls(**fields)
+        except (TypeError, ValueError) as e:
+            raise ValueError(f"{path}: {e}") from None
+
     def validate(self):
         """Raises the library's error for the first wrong field, if any."""
         check(lib.marschner_params_validate(self._struct), "marschner_params_validate")
