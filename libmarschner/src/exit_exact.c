@@ -16,10 +16,22 @@ static double cos_gamma_t(const exit_map *m, double cos_g)
 /* O(gamma) for gamma = pi/2 - u >= 0, u in [0, pi/2]: the exact map works in the
  * distance u from the grazing edge, so that cos gamma = sin u keeps its relative
  * accuracy where paths graze (|h| -> 1, and the caustic as eta' -> 1). */
+static double odd_from_edge_slope(const exit_map *m, double u, double *slope);
+
 static double odd_from_edge(const exit_map *m, double u)
 {
+    double slope;
+    return odd_from_edge_slope(m, u, &slope);
+}
+
+/* O(pi/2 - u) and, in *slope, dO/dgamma there: one sin, cos and sqrt for both. */
+static double odd_from_edge_slope(const exit_map *m, double u, double *slope)
+{
     double s = cos(u), cg = sin(u), ct = cos_gamma_t(m, cg); /* sin, cos gamma; cos gamma_t */
+    double xs = s * m->x;                                   /* sin gamma_t */
     if (m->p == 1) {
+        /* 2 (x cos gamma - cos gamma_t) / cos gamma_t, the difference formed exactly */
+        *slope = -2.0 * m->one_minus_x2 / (ct * (m->x * cg + ct));
         /* 2 (gamma_t - gamma) = 2 asin(sin(gamma_t - gamma)) with
          * sin(gamma_t - gamma) = -sin gamma (1 - x^2) / (x cos gamma + cos gamma_t):
          * the difference of two nearly equal angles as eta' -> 1, formed directly.
@@ -27,10 +39,13 @@ static double odd_from_edge(const exit_map *m, double u)
          * would lose accuracy: subtract instead. */
         double d = -s * m->one_minus_x2 / (m->x * cg + ct);
         if (fabs(d) <= 0.5) return 2.0 * asin(d);
+    } else {
+        *slope = 4.0 * m->x * cg / ct - 2.0;
     }
-    /* gamma_t = atan2(sin gamma_t, cos gamma_t): asin(x sin gamma) would amplify the
-     * rounding of its argument near 1, where paths graze with eta' -> 1. */
-    return 2.0 * m->p * atan2(s * m->x, ct) - MARSCHNER_PI + 2.0 * u;
+    /* gamma_t: asin(x sin gamma) amplifies the rounding of its argument near 1, where
+     * paths graze with eta' -> 1; atan2(sin, cos) does not, at a higher cost. */
+    double gt = xs <= 0.75 ? asin(xs) : atan2(xs, ct);
+    return 2.0 * m->p * gt - MARSCHNER_PI + 2.0 * u;
 }
 
 double exit_map_odd(const exit_map *m, double gamma)
@@ -90,7 +105,8 @@ static double solve_piece(const exit_map *m, double ulo, double uhi, double olo,
     double a = ulo, b = uhi, fa = olo - target;
     double u = ulo + (uhi - ulo) * (target - olo) / (ohi - olo); /* the chord's crossing */
     for (int iter = 0; iter < 60; ++iter) {
-        double f = odd_from_edge(m, u) - target;
+        double slope;
+        double f = odd_from_edge_slope(m, u, &slope) - target;
         if (f == 0.0) return u;
         if ((f < 0.0) == (fa < 0.0)) {
             a = u;
@@ -98,12 +114,13 @@ static double solve_piece(const exit_map *m, double ulo, double uhi, double olo,
         } else {
             b = u;
         }
-        /* dO/du = -dO/dgamma, with cos gamma = sin u. */
-        double next = u + f / exit_map_slope(m, MARSCHNER_HALF_PI - u, sin(u));
-        if (!(next > a && next < b)) next = 0.5 * (a + b);
+        double next = u + f / slope; /* dO/du = -dO/dgamma */
+        int newton = next > a && next < b;
+        if (!newton) next = 0.5 * (a + b);
         double step = fabs(next - u);
         u = next;
-        if (step <= 2.0 * DBL_EPSILON * u || b - a <= 2.0 * DBL_EPSILON * a) break;
+        /* A Newton step of 1e-9 relative leaves an error of order its square. */
+        if ((newton && step <= 1e-9 * u) || b - a <= 2.0 * DBL_EPSILON * a) break;
     }
     return u;
 }
