@@ -111,17 +111,16 @@ static void eval_item(const marschner_model_t *m, double theta_i, double phi_i,
     exit_map tt, trt;
     exit_map_init(&tt, &r, 1, m->exact);
     azimuthal_tt(&tt, &r, phi, m->sigma_a, n[MARSCHNER_LOBE_TT]);
+    const refraction *r_trt = &r;
+    refraction r_star;
     if (m->elliptical) {
-        /* eta*(phi_h) with cos(2 phi_h) = cos(phi_i + phi_r). */
+        /* TRT sees eta*(phi_h), with cos(2 phi_h) = cos(phi_i + phi_r). */
         double eta_star = m->eta_star_mean + m->eta_star_half_diff * cos(pi_r + pr_r);
-        refraction rs;
-        refraction_init(&rs, eta_star, sin_td, cos_td);
-        exit_map_init(&trt, &rs, 2, m->exact);
-        azimuthal_trt(&trt, &rs, phi, m->sigma_a, &m->glint, n[MARSCHNER_LOBE_TRT]);
-    } else {
-        exit_map_init(&trt, &r, 2, m->exact);
-        azimuthal_trt(&trt, &r, phi, m->sigma_a, &m->glint, n[MARSCHNER_LOBE_TRT]);
+        refraction_init(&r_star, eta_star, sin_td, cos_td);
+        r_trt = &r_star;
     }
+    exit_map_init(&trt, r_trt, 2, m->exact);
+    azimuthal_trt(&trt, r_trt, phi, m->sigma_a, &m->glint, n[MARSCHNER_LOBE_TRT]);
 
     rgb[0] = rgb[1] = rgb[2] = 0.0;
     for (int p = 0; p < MARSCHNER_LOBE_COUNT; ++p) {
