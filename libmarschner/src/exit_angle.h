@@ -21,6 +21,7 @@ typedef struct exit_map {
     int caustic;       /* p = 2 and eta' <= 2: dphi/dgamma vanishes at +-gamma_c */
     double gamma_c;    /* >= 0 */
     double cos_gamma_c; /* cos gamma_c, formed without cancellation */
+    double u_c;        /* pi/2 - gamma_c, formed without cancellation (exact map) */
     double phi_c;      /* O(gamma_c) wrapped to (-pi, pi] */
     double curvature;  /* |d2phi/dh2| at h_c = sin gamma_c */
     double o_end;      /* O(pi/2) */

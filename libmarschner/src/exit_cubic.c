@@ -32,6 +32,7 @@ void exit_cubic_init(exit_map *m, const refraction *r, int p)
     /* d2phi/dh2 = (d2phi/dgamma2) / cos^2 gamma where dphi/dgamma = 0. */
     double cg = cos(m->gamma_c); /* gamma_c <= (pi/2) sqrt(2/3): no cancellation */
     m->cos_gamma_c = cg;
+    m->u_c = MARSCHNER_HALF_PI - m->gamma_c;
     m->curvature = 6.0 * fabs(m->a3) * m->gamma_c / (cg * cg);
 }
 

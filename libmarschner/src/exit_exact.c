@@ -79,6 +79,7 @@ void exit_exact_init(exit_map *m, const refraction *r, int p)
     if (!m->caustic) {
         m->gamma_c = m->o_turn = m->phi_c = m->curvature = 0.0;
         m->cos_gamma_c = 1.0;
+        m->u_c = MARSCHNER_HALF_PI;
         return;
     }
     /* cos^2 gamma_c = 1 - h_c^2 = (1 - x^2) / (3 x^2): exact where gamma_c -> pi/2
@@ -86,7 +87,8 @@ void exit_exact_init(exit_map *m, const refraction *r, int p)
     double hc = sqrt((2.0 * x - 1.0) * (2.0 * x + 1.0) / 3.0) / x;
     m->cos_gamma_c = sqrt(m->one_minus_x2 / 3.0) / x;
     m->gamma_c = atan2(hc, m->cos_gamma_c);
-    m->o_turn = odd_from_edge(m, atan2(m->cos_gamma_c, hc)); /* u_c = pi/2 - gamma_c */
+    m->u_c = atan2(m->cos_gamma_c, hc);
+    m->o_turn = odd_from_edge(m, m->u_c);
     m->phi_c = wrap_angle(m->o_turn);
     /* d2phi/dh2 = 4 x^3 h / (1 - x^2 h^2)^(3/2) - 2 h / (1 - h^2)^(3/2) at h_c, where
      * 1 - x^2 h_c^2 = 4 (1 - x^2) / 3 and 1 - h_c^2 = (1 - x^2) / (3 x^2):
@@ -132,8 +134,7 @@ int exit_exact_roots(const exit_map *m, double phi, double roots[EXIT_MAX_ROOTS]
      * its negative. On gamma in [0, pi/2], in u = pi/2 - gamma: one monotone piece
      * u in [0, pi/2] from O(pi/2) to O(0) = 0, or with a caustic two, split at
      * u_c = pi/2 - gamma_c. */
-    double u_c = atan2(m->cos_gamma_c, sin(m->gamma_c)); /* pi/2 - gamma_c, exact */
-    double ends[3] = {0.0, u_c, MARSCHNER_HALF_PI};
+    double ends[3] = {0.0, m->u_c, MARSCHNER_HALF_PI};
     double vals[3] = {m->o_end, m->o_turn, 0.0};
     int pieces = 2;
     if (!m->caustic) {

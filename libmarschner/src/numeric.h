@@ -9,20 +9,6 @@
 #define MARSCHNER_HALF_PI 1.57079632679489661923
 #define MARSCHNER_INV_SQRT_TWO_PI 0.39894228040143267794
 
-/* sqrt of a quantity that is >= 0 in exact arithmetic but may round below. */
-static inline double safe_sqrt(double x) { return sqrt(x > 0.0 ? x : 0.0); }
-
-/* asin of a quantity that is in [-1, 1] in exact arithmetic. */
-static inline double safe_asin(double x)
-{
-    return asin(x < -1.0 ? -1.0 : (x > 1.0 ? 1.0 : x));
-}
-
-static inline double safe_acos(double x)
-{
-    return acos(x < -1.0 ? -1.0 : (x > 1.0 ? 1.0 : x));
-}
-
 static inline double clamp01(double x) { return x < 0.0 ? 0.0 : (x > 1.0 ? 1.0 : x); }
 
 /* Wraps an angle into (-pi, pi]. Exact for |x| <= 3 pi, which covers every
