@@ -176,6 +176,17 @@ typedef struct row {
     int worst_fiber, worst_point;   /* where impl_max was seen */
 } row;
 
+/* Kajiya-Kay's sin^p(T, H), written independently of the library: H = L + V from
+ * the direction vectors in the fiber frame (T along the first axis), in long double. */
+static double kk_specular(double theta_i, double phi_i, double theta_r, double phi_r, double p)
+{
+    long double h[3] = {sinl(theta_i) + sinl(theta_r),
+                        cosl(theta_i) * cosl(phi_i) + cosl(theta_r) * cosl(phi_r),
+                        cosl(theta_i) * sinl(phi_i) + cosl(theta_r) * sinl(phi_r)};
+    long double across = h[1] * h[1] + h[2] * h[2], total = across + h[0] * h[0];
+    return (double)powl(total > 0 ? across / total : 1.0L, 0.5L * p);
+}
+
 /* Kajiya-Kay's K_d, K_s per channel and exponent, fitted to the exact model by
  * least squares on the floored relative error, over a grid of exponents. */
 static void fit_kajiya_kay(const workload *w, int f, marschner_params_t *p)
@@ -190,11 +201,7 @@ static void fit_kajiya_kay(const workload *w, int f, marschner_params_t *p)
             /* minimise sum wt (kd + ks s - S)^2, wt = 1/max(S, floor)^2 */
             double a11 = 0, a12 = 0, a22 = 0, b1 = 0, b2 = 0;
             for (int k = 0; k < w->n[f]; ++k) {
-                double si = sin(w->ti[f][k]), sr = sin(w->tr[f][k]);
-                double ci = cos(w->ti[f][k]), cr = cos(w->tr[f][k]);
-                double perp = fmax(ci * ci + cr * cr + 2 * ci * cr * cos(w->pr[f][k] - w->pi_[f][k]), 0);
-                double tot = perp + (si + sr) * (si + sr);
-                double sp = pow(tot > 0 ? perp / tot : 1, 0.5 * e);
+                double sp = kk_specular(w->ti[f][k], w->pi_[f][k], w->tr[f][k], w->pr[f][k], e);
                 double S = w->ref_exact[f][3 * k + c], wt = 1 / pow(fmax(S, w->floor_scale), 2);
                 a11 += wt, a12 += wt * sp, a22 += wt * sp * sp, b1 += wt * S, b2 += wt * sp * S;
             }
@@ -204,11 +211,7 @@ static void fit_kajiya_kay(const workload *w, int f, marschner_params_t *p)
             if (kd[c] < 0) kd[c] = 0, ks[c] = a22 > 0 ? b2 / a22 : 0;
             if (ks[c] < 0) ks[c] = 0, kd[c] = b1 / a11;
             for (int k = 0; k < w->n[f]; ++k) {
-                double si = sin(w->ti[f][k]), sr = sin(w->tr[f][k]);
-                double ci = cos(w->ti[f][k]), cr = cos(w->tr[f][k]);
-                double perp = fmax(ci * ci + cr * cr + 2 * ci * cr * cos(w->pr[f][k] - w->pi_[f][k]), 0);
-                double tot = perp + (si + sr) * (si + sr);
-                double sp = pow(tot > 0 ? perp / tot : 1, 0.5 * e);
+                double sp = kk_specular(w->ti[f][k], w->pi_[f][k], w->tr[f][k], w->pr[f][k], e);
                 double S = w->ref_exact[f][3 * k + c];
                 double r = (kd[c] + ks[c] * sp - S) / fmax(S, w->floor_scale);
                 cost += r * r;
@@ -276,12 +279,8 @@ static row measure(const workload *w, int mode, int batch, int repeats)
                     marschner_params_t p;
                     p.size = sizeof p;
                     marschner_model_get_params(models[f], &p);
-                    long double si = sinl(w->ti[f][k]), sr = sinl(w->tr[f][k]);
-                    long double ci = cosl(w->ti[f][k]), cr = cosl(w->tr[f][k]);
-                    long double perp = ci * ci + cr * cr + 2 * ci * cr * cosl((long double)w->pr[f][k] - w->pi_[f][k]);
-                    if (perp < 0) perp = 0;
-                    long double tot = perp + (si + sr) * (si + sr);
-                    own = (double)(p.kk_diffuse[c] + p.kk_specular[c] * powl(tot > 0 ? perp / tot : 1, 0.5L * p.kk_exponent));
+                    own = p.kk_diffuse[c] + p.kk_specular[c] * kk_specular(w->ti[f][k], w->pi_[f][k], w->tr[f][k],
+                                                                           w->pr[f][k], p.kk_exponent);
                 } else {
                     own = mode == MODE_EXACT ? ex : w->ref_cubic[f][3 * k + c];
                 }
