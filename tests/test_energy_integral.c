@@ -3,15 +3,27 @@
  * since N_p sums A / |2 dphi/dh| over every path h exiting at phi. The left side
  * integrates the library's N_p (from S_p through the public API) by Simpson's
  * rule; the right side integrates reference.h's independent A(p, h) in gamma_i.
- * The same right side with the original notes' A, and with the paper's absorption
- * 2(1 + cos 2 gamma_t), is shown to differ by far more than the tolerance, so the
- * test tells the corrected forms from those. */
+ * The same right side with each of the original notes' slips alone (1 - F for the
+ * internal reflection, T once instead of T^p, the chord 2 cos 2 gamma_i), with all
+ * three, and with the paper's absorption 2(1 + cos 2 gamma_t), is shown to differ by
+ * far more than the tolerance, so the test tells the corrected forms from each. */
 #include <marschner/marschner.h>
 
 #include "check.h"
 #include "reference.h"
 
-typedef enum { A_CORRECTED, A_SEED_NOTES, A_PAPER_CHORD } a_variant;
+typedef enum {
+    A_CORRECTED,
+    A_NOTES_ONE_MINUS_F, /* (1 - F)^(p-1) for the internal reflections, alone */
+    A_NOTES_T_ONCE,      /* T instead of T^p, alone */
+    A_NOTES_CHORD,       /* the chord 2 cos 2 gamma_i, alone */
+    A_SEED_NOTES,        /* all three */
+    A_PAPER_CHORD,       /* the paper's 2 (1 + cos 2 gamma_t) */
+    A_VARIANTS
+} a_variant;
+
+static const char *variant_names[A_VARIANTS] = {
+    "corrected", "notes' (1-F)^(p-1)", "notes' T once", "notes' chord", "notes' A", "paper's chord"};
 
 /* The attenuation in one of its three published forms, one channel. */
 static long double attenuation(a_variant v, int p, long double eta, long double td,
@@ -21,15 +33,14 @@ static long double attenuation(a_variant v, int p, long double eta, long double 
     if (v == A_CORRECTED) return ref_attenuation(p, eta, td, sigma, h);
     long double ep = ref_eta_prime(eta, td), gi = asinl(h), gt = asinl(h / ep);
     long double f = ref_fresnel(eta, ref_incidence(td, gi));
-    if (v == A_SEED_NOTES) {
-        /* (1 - F)^2 (1 - F)^(p-1) T with T = exp(-sigma 2 cos 2 gamma_i). */
-        long double a = (1 - f) * (1 - f) * powl(1 - f, p - 1);
-        return a * expl(-sigma * 2.0L * cosl(2.0L * gi));
-    }
-    /* The paper's chord 2(1 + cos 2 gamma_t) in otherwise corrected A. */
     long double st = sinl(td) / eta, ctt = sqrtl(1 - st * st);
-    long double t = expl(-sigma * 2.0L * (1.0L + cosl(2.0L * gt)) / ctt);
-    return (1 - f) * (1 - f) * powl(f, p - 1) * powl(t, p);
+    long double internal = v == A_NOTES_ONE_MINUS_F || v == A_SEED_NOTES ? 1 - f : f;
+    long double chord = 2.0L * cosl(gt) / ctt; /* the corrected chord, in 3D */
+    if (v == A_NOTES_CHORD) chord = 2.0L * cosl(2.0L * gi) / ctt;
+    if (v == A_SEED_NOTES) chord = 2.0L * cosl(2.0L * gi); /* as the notes print it */
+    if (v == A_PAPER_CHORD) chord = 2.0L * (1.0L + cosl(2.0L * gt)) / ctt;
+    int chords = v == A_NOTES_T_ONCE || v == A_SEED_NOTES ? 1 : p;
+    return (1 - f) * (1 - f) * powl(internal, p - 1) * expl(-sigma * chord * chords);
 }
 
 /* 1/2 int A dh = 1/2 int A(sin g) cos g dg over [-pi/2, pi/2], Simpson. */
@@ -87,14 +98,17 @@ static void check_lobe(double eta, double sigma, int lobe, double td_deg)
           lobe, eta, sigma, td_deg, got, want, err);
     printf("%s lobe %d eta %.2f sigma_a %.2f theta_d %4.1f: int N dphi %.10f  avg A %.10Lf  rel %.1e",
            azimuthal_mode ? "exact" : "cubic", lobe, eta, sigma, td_deg, got, want, err);
-    if (lobe > 0 && sigma > 0) {
-        long double seed = h_average(A_SEED_NOTES, lobe, eta, td_in, sigma);
-        long double chord = h_average(A_PAPER_CHORD, lobe, eta, td_in, sigma);
-        double ds = fabs(got - (double)seed) / (double)want;
-        double dc = fabs(got - (double)chord) / (double)want;
-        printf("  | notes' A off by %.1e, paper's chord by %.1e", ds, dc);
-        CHECK(ds > 100 * tol, "the notes' A is indistinguishable here (%.2g)", ds);
-        CHECK(dc > 100 * tol, "the paper's chord is indistinguishable here (%.2g)", dc);
+    for (int v = A_NOTES_ONE_MINUS_F; v < A_VARIANTS; ++v) {
+        /* 1 - F and F differ only with an internal reflection (TRT); the absorption
+         * slips only with absorption. */
+        if (lobe == 0 || (v == A_NOTES_ONE_MINUS_F && lobe < 2)) continue;
+        if (sigma == 0 && (v == A_NOTES_T_ONCE || v == A_NOTES_CHORD || v == A_PAPER_CHORD)) continue;
+        if (v == A_NOTES_T_ONCE && lobe < 2) continue; /* T^1 = T for TT */
+        if (v == A_SEED_NOTES && lobe < 2 && sigma == 0) continue; /* no slip shows */
+        long double other = h_average((a_variant)v, lobe, eta, td_in, sigma);
+        double d = fabs(got - (double)other) / (double)want;
+        printf("  | %s off by %.1e", variant_names[v], d);
+        CHECK(d > 100 * tol, "%s is indistinguishable here (%.2g)", variant_names[v], d);
     }
     printf("\n");
     marschner_model_destroy(m);
