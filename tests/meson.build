@@ -10,6 +10,7 @@ public_tests = [
   'test_batch',
   'test_version',
   'test_kajiya_kay',
+  'test_features',
 ]
 
 foreach t : public_tests

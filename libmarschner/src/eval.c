@@ -105,26 +105,37 @@ static void eval_item(const marschner_model_t *m, double theta_i, double phi_i,
     refraction r;
     refraction_init(&r, m->params.eta, sin_td, cos_td);
 
-    double n[MARSCHNER_LOBE_COUNT][3];
-    double nr = azimuthal_r(&r, az.gap);
-    n[MARSCHNER_LOBE_R][0] = n[MARSCHNER_LOBE_R][1] = n[MARSCHNER_LOBE_R][2] = nr;
-    exit_map tt, trt;
-    exit_map_init(&tt, &r, 1, m->exact);
-    azimuthal_tt(&tt, &r, phi, m->sigma_a, n[MARSCHNER_LOBE_TT]);
-    if (m->elliptical) {
-        /* eta*(phi_h) with cos(2 phi_h) = cos(phi_i + phi_r). */
-        double eta_star = m->eta_star_mean + m->eta_star_half_diff * cos(pi_r + pr_r);
-        refraction rs;
-        refraction_init(&rs, eta_star, sin_td, cos_td);
-        exit_map_init(&trt, &rs, 2, m->exact);
-        azimuthal_trt(&trt, &rs, phi, m->sigma_a, &m->glint, n[MARSCHNER_LOBE_TRT]);
-    } else {
-        exit_map_init(&trt, &r, 2, m->exact);
-        azimuthal_trt(&trt, &r, phi, m->sigma_a, &m->glint, n[MARSCHNER_LOBE_TRT]);
+    /* Only the lobes the model computes (params.features); the others stay 0. */
+    double n[MARSCHNER_LOBE_COUNT][3] = {{0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}};
+    if (m->lobe_on[MARSCHNER_LOBE_R]) {
+        double nr = azimuthal_r(&r, az.gap);
+        n[MARSCHNER_LOBE_R][0] = n[MARSCHNER_LOBE_R][1] = n[MARSCHNER_LOBE_R][2] = nr;
+    }
+    if (m->lobe_on[MARSCHNER_LOBE_TT]) {
+        exit_map tt;
+        exit_map_init(&tt, &r, 1, m->exact);
+        azimuthal_tt(&tt, &r, phi, m->sigma_a, n[MARSCHNER_LOBE_TT]);
+    }
+    if (m->lobe_on[MARSCHNER_LOBE_TRT]) {
+        exit_map trt;
+        if (m->elliptical) {
+            /* eta*(phi_h) with cos(2 phi_h) = cos(phi_i + phi_r). */
+            double eta_star = m->eta_star_mean + m->eta_star_half_diff * cos(pi_r + pr_r);
+            refraction rs;
+            refraction_init(&rs, eta_star, sin_td, cos_td);
+            exit_map_init(&trt, &rs, 2, m->exact);
+            azimuthal_trt(&trt, &rs, phi, m->sigma_a, &m->glint, n[MARSCHNER_LOBE_TRT]);
+        } else {
+            exit_map_init(&trt, &r, 2, m->exact);
+            azimuthal_trt(&trt, &r, phi, m->sigma_a, &m->glint, n[MARSCHNER_LOBE_TRT]);
+        }
     }
 
     rgb[0] = rgb[1] = rgb[2] = 0.0;
+    if (lobes)
+        for (int k = 0; k < 9; ++k) lobes[k] = 0.0;
     for (int p = 0; p < MARSCHNER_LOBE_COUNT; ++p) {
+        if (!m->lobe_on[p]) continue;
         double mp = longitudinal_eval(&m->lobe[p], theta_h) * inv_cos2;
         for (int c = 0; c < 3; ++c) {
             double s = mp * n[p][c];

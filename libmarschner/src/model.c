@@ -20,8 +20,13 @@ marschner_result_t marschner_model_create(const marschner_params_t *params,
     const marschner_params_t *p = &m->params;
     for (int l = 0; l < MARSCHNER_LOBE_COUNT; ++l)
         longitudinal_lobe_init(&m->lobe[l], p->alpha[l], p->beta[l]);
-    glint_params_init(&m->glint, p->glint_scale, p->glint_width, p->glint_fade,
-                      p->glint_limit);
+    /* Glints off: no added lobe, the same as k_G = 0 (the suppression stays). */
+    uint32_t features = p->features;
+    double glint_scale = features & MARSCHNER_FEATURE_GLINTS ? p->glint_scale : 0.0;
+    glint_params_init(&m->glint, glint_scale, p->glint_width, p->glint_fade, p->glint_limit);
+    m->lobe_on[MARSCHNER_LOBE_R] = (features & MARSCHNER_FEATURE_R) != 0;
+    m->lobe_on[MARSCHNER_LOBE_TT] = (features & MARSCHNER_FEATURE_TT) != 0;
+    m->lobe_on[MARSCHNER_LOBE_TRT] = (features & MARSCHNER_FEATURE_TRT) != 0;
     for (int c = 0; c < 3; ++c) m->sigma_a[c] = p->sigma_a[c];
 
     /* eta*_1 = 2(eta-1)a^2 - eta + 2, eta*_2 = 2(eta-1)/a^2 - eta + 2 (MODEL.md). */
@@ -30,7 +35,8 @@ marschner_result_t marschner_model_create(const marschner_params_t *params,
     double e2 = 2.0 * (p->eta - 1.0) / a2 - p->eta + 2.0;
     m->kajiya_kay = p->kind == MARSCHNER_KIND_KAJIYA_KAY;
     m->exact = p->azimuthal == MARSCHNER_AZIMUTHAL_EXACT;
-    m->elliptical = p->eccentricity < 1.0;
+    /* Eccentricity off evaluates as a = 1. */
+    m->elliptical = p->eccentricity < 1.0 && (features & MARSCHNER_FEATURE_ECCENTRICITY);
     m->eta_star_mean = 0.5 * (e1 + e2);
     m->eta_star_half_diff = 0.5 * (e1 - e2);
 

@@ -17,6 +17,7 @@ struct marschner_model {
     int elliptical;                      /* a < 1: TRT uses eta*(phi_h) */
     double eta_star_mean;                /* (eta*_1 + eta*_2) / 2 */
     double eta_star_half_diff;           /* (eta*_1 - eta*_2) / 2 */
+    int lobe_on[MARSCHNER_LOBE_COUNT];   /* params.features' lobe bits: a lobe off is skipped */
 };
 
 #endif /* MARSCHNER_MODEL_INTERNAL_H */

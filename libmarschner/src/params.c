@@ -49,6 +49,7 @@ marschner_result_t marschner_params_init(marschner_params_t *params, size_t size
     d.kk_diffuse[2] = 0.05;
     d.kk_specular[0] = d.kk_specular[1] = d.kk_specular[2] = 0.3;
     d.kk_exponent = 40.0;
+    d.features = MARSCHNER_FEATURE_ALL;
     marschner_params_tie_lobes(&d);
     memcpy(params, &d, size);
     return MARSCHNER_SUCCESS;
@@ -114,5 +115,6 @@ marschner_result_t marschner_params_validate(const marschner_params_t *params)
             return MARSCHNER_ERROR_INVALID_KAJIYA_KAY;
     if (!in_range(p->kk_exponent, KK_EXPONENT_MIN, KK_EXPONENT_MAX))
         return MARSCHNER_ERROR_INVALID_KAJIYA_KAY;
+    if (p->features & ~(uint32_t)MARSCHNER_FEATURE_ALL) return MARSCHNER_ERROR_INVALID_FEATURES;
     return MARSCHNER_SUCCESS;
 }

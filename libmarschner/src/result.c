@@ -38,6 +38,8 @@ static const result_text texts[] = {
      "azimuthal must be MARSCHNER_AZIMUTHAL_CUBIC or MARSCHNER_AZIMUTHAL_EXACT"},
     {"MARSCHNER_ERROR_INVALID_KAJIYA_KAY",
      "Kajiya-Kay K_d and K_s must be finite and >= 0, the exponent in [1, 1e4]"},
+    {"MARSCHNER_ERROR_INVALID_FEATURES",
+     "features must be a combination of the MARSCHNER_FEATURE_* bits (MARSCHNER_FEATURE_ALL)"},
 };
 
 #define TEXT_COUNT ((int)(sizeof texts / sizeof texts[0]))

@@ -18,6 +18,7 @@
 
 #include <marschner/marschner.h>
 
+#include "bench.h"
 #include "model_quad.h"
 
 #define PI 3.14159265358979323846
@@ -321,10 +322,11 @@ static int close_out(FILE *f, const char *tmp, const char *final)
 int main(int argc, char **argv)
 {
     const char *out_dir = NULL;
-    int repeats = 11, worst = 0;
+    int repeats = 11, worst = 0, features = 0;
     for (int k = 1; k < argc; ++k) {
         if (!strcmp(argv[k], "--out") && k + 1 < argc) out_dir = argv[++k];
         else if (!strcmp(argv[k], "--worst")) worst = 1;
+        else if (!strcmp(argv[k], "--features")) features = 1;
         else if (!strcmp(argv[k], "--repeats") && k + 1 < argc) {
             repeats = atoi(argv[++k]);
             if (repeats < 1 || repeats > 64) {
@@ -332,11 +334,13 @@ int main(int argc, char **argv)
                 return 2;
             }
         } else {
-            fprintf(stderr, "usage: marschner-bench [--out DIR] [--repeats N (1-64, default 11)] [--worst]\n"
-                            "  --worst  also print where each row's largest implementation error was seen\n");
+            fprintf(stderr, "usage: marschner-bench [--out DIR] [--repeats N (1-64, default 11)] [--worst] [--features]\n"
+                            "  --worst     also print where each row's largest implementation error was seen\n"
+                            "  --features  only ns per evaluation for every combination of params.features\n");
             return 2;
         }
     }
+    if (features) return bench_features(repeats);
     static workload loads[2];
     make_typical(&loads[0]);
     make_stiff(&loads[1]);

@@ -33,7 +33,8 @@ enum marschner_result_code {
     MARSCHNER_ERROR_INVALID_FRAME = ...,
     MARSCHNER_ERROR_INVALID_KIND = ...,
     MARSCHNER_ERROR_INVALID_AZIMUTHAL = ...,
-    MARSCHNER_ERROR_INVALID_KAJIYA_KAY = ...
+    MARSCHNER_ERROR_INVALID_KAJIYA_KAY = ...,
+    MARSCHNER_ERROR_INVALID_FEATURES = ...
 };
 const char *marschner_result_message(marschner_result_t result);
 const char *marschner_result_name(marschner_result_t result);
@@ -52,6 +53,14 @@ enum marschner_kind {
 enum marschner_azimuthal {
     MARSCHNER_AZIMUTHAL_CUBIC = ...,
     MARSCHNER_AZIMUTHAL_EXACT = ...
+};
+enum marschner_feature {
+    MARSCHNER_FEATURE_R = ...,
+    MARSCHNER_FEATURE_TT = ...,
+    MARSCHNER_FEATURE_TRT = ...,
+    MARSCHNER_FEATURE_GLINTS = ...,
+    MARSCHNER_FEATURE_ECCENTRICITY = ...,
+    MARSCHNER_FEATURE_ALL = ...
 };
 enum marschner_channel {
     MARSCHNER_CHANNEL_R = ...,
@@ -75,10 +84,12 @@ typedef struct marschner_params {
     double kk_diffuse[...];
     double kk_specular[...];
     double kk_exponent;
+    uint32_t features;
     ...;
 } marschner_params_t;
 #define MARSCHNER_PARAMS_SIZE_1_0 ...
 #define MARSCHNER_PARAMS_SIZE_1_1 ...
+#define MARSCHNER_PARAMS_SIZE_1_2 ...
 marschner_result_t marschner_params_init(marschner_params_t *params, size_t size);
 marschner_result_t marschner_params_tie_lobes(marschner_params_t *params);
 marschner_result_t marschner_params_validate(const marschner_params_t *params);

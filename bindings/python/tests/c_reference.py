@@ -50,7 +50,14 @@ class Params11(ctypes.Structure):
     ]
 
 
-LATEST = Params11
+class Params12(ctypes.Structure):
+    """marschner_params_t as of 1.2: the 1.1 fields, then the feature bits."""
+    _fields_ = Params11._fields_ + [
+        ("features", ctypes.c_uint32),
+    ]
+
+
+LATEST = Params12
 
 _dll = ctypes.CDLL(loaded_library_path())
 _double_p = ctypes.POINTER(ctypes.c_double)

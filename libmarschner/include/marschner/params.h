@@ -29,6 +29,24 @@ enum marschner_azimuthal {
     MARSCHNER_AZIMUTHAL_EXACT = 1  /* exact Snell, roots by bracketed Newton */
 };
 
+/* What a Marschner-kind model computes, as bits of params->features (since 1.2).
+ * What is off is left out when the model is made and costs nothing per
+ * evaluation. A lobe that is off is exactly 0 in S and in its `lobes` share; the
+ * others are bit-identical to the full model's. GLINTS off drops the added glint
+ * lobe and keeps the caustic's suppression, so TRT equals the full model's with
+ * glint_scale = 0 (without the suppression N_TRT is infinite at the caustic).
+ * ECCENTRICITY off evaluates as a = 1 (circular, TRT with eta itself); such a
+ * model accepts v = NULL in marschner_eval_dirs. The Kajiya-Kay kind ignores the
+ * bits. */
+enum marschner_feature {
+    MARSCHNER_FEATURE_R = 1,            /* lobe R */
+    MARSCHNER_FEATURE_TT = 2,           /* lobe TT */
+    MARSCHNER_FEATURE_TRT = 4,          /* lobe TRT */
+    MARSCHNER_FEATURE_GLINTS = 8,       /* the added TRT glint lobe */
+    MARSCHNER_FEATURE_ECCENTRICITY = 16, /* eta*(phi_h) of an elliptical fiber in TRT */
+    MARSCHNER_FEATURE_ALL = 31          /* every bit this version defines */
+};
+
 /* Colour channels of every per-channel quantity. */
 enum marschner_channel {
     MARSCHNER_CHANNEL_R = 0,
@@ -61,12 +79,16 @@ typedef struct marschner_params {
     double kk_diffuse[3];              /* Kajiya-Kay K_d per channel */
     double kk_specular[3];             /* Kajiya-Kay K_s per channel */
     double kk_exponent;                /* Kajiya-Kay specular exponent */
+    /* Since 1.2; a smaller struct gets MARSCHNER_FEATURE_ALL. */
+    uint32_t features;                 /* enum marschner_feature bits: what the model computes */
 } marschner_params_t;
 
 /* The size of the 1.0 struct: the smallest size the library accepts. */
 #define MARSCHNER_PARAMS_SIZE_1_0 (offsetof(marschner_params_t, glint_limit) + sizeof(double))
 /* The size of the 1.1 struct. */
 #define MARSCHNER_PARAMS_SIZE_1_1 (offsetof(marschner_params_t, kk_exponent) + sizeof(double))
+/* The size of the 1.2 struct. */
+#define MARSCHNER_PARAMS_SIZE_1_2 (offsetof(marschner_params_t, features) + sizeof(uint32_t))
 
 /* Writes the defaults into the first `size` bytes of *params and sets
  * params->size = size. `size` is sizeof(marschner_params_t) as the caller sees
@@ -76,7 +98,7 @@ typedef struct marschner_params {
  * beta_R 7.5 deg with TT and TRT tied to them (marschner_params_tie_lobes),
  * k_G 0.5, w_c 15 deg, d_eta' 0.3, dh_M 0.5; since 1.1 also kind Marschner,
  * azimuthal cubic, Kajiya-Kay K_d (0.1, 0.07, 0.05), K_s (0.3, 0.3, 0.3) and
- * exponent 40. Since 1.0. */
+ * exponent 40; since 1.2 features MARSCHNER_FEATURE_ALL. Since 1.0. */
 MARSCHNER_API marschner_result_t marschner_params_init(marschner_params_t *params, size_t size);
 
 /* Ties TT and TRT to R as the paper does: alpha_TT = -alpha_R / 2,

@@ -34,8 +34,10 @@ enum marschner_result_code {
                                                  tangent; v missing for an elliptical fiber */
     MARSCHNER_ERROR_INVALID_KIND = 16,        /* kind is not an enum marschner_kind (1.1) */
     MARSCHNER_ERROR_INVALID_AZIMUTHAL = 17,   /* azimuthal is not an enum marschner_azimuthal (1.1) */
-    MARSCHNER_ERROR_INVALID_KAJIYA_KAY = 18   /* a K_d or K_s not finite or negative, or the
+    MARSCHNER_ERROR_INVALID_KAJIYA_KAY = 18,  /* a K_d or K_s not finite or negative, or the
                                                  exponent not in [1, 1e4] (1.1) */
+    MARSCHNER_ERROR_INVALID_FEATURES = 19     /* features has a bit outside
+                                                 MARSCHNER_FEATURE_ALL (1.2) */
 };
 
 /* Returns a static, NUL-terminated English sentence describing `result`, never

@@ -19,6 +19,7 @@ from .errors import (
     InvalidDirectionError,
     InvalidEccentricityError,
     InvalidEtaError,
+    InvalidFeaturesError,
     InvalidFrameError,
     InvalidGlintFadeError,
     InvalidGlintLimitError,
@@ -60,5 +61,5 @@ __all__ = [
     "InvalidGlintScaleError", "InvalidGlintWidthError", "InvalidGlintFadeError",
     "InvalidGlintLimitError", "InvalidAngleError", "InvalidDirectionError",
     "InvalidFrameError", "InvalidKindError", "InvalidAzimuthalError",
-    "InvalidKajiyaKayError", "UnknownResultError", "LibraryVersionError",
+    "InvalidKajiyaKayError", "InvalidFeaturesError", "UnknownResultError", "LibraryVersionError",
 ]

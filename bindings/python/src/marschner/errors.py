@@ -89,6 +89,10 @@ class InvalidKajiyaKayError(InvalidParameterError):
     """A Kajiya-Kay coefficient or exponent (since 1.1)."""
 
 
+class InvalidFeaturesError(InvalidParameterError):
+    """features has a bit outside MARSCHNER_FEATURE_ALL (since 1.2)."""
+
+
 class InvalidAngleError(MarschnerInputError):
     """An angle is not finite, or a theta is outside [-pi/2, pi/2]."""
 
@@ -130,6 +134,7 @@ ERROR_CLASSES = {
     "MARSCHNER_ERROR_INVALID_KIND": InvalidKindError,
     "MARSCHNER_ERROR_INVALID_AZIMUTHAL": InvalidAzimuthalError,
     "MARSCHNER_ERROR_INVALID_KAJIYA_KAY": InvalidKajiyaKayError,
+    "MARSCHNER_ERROR_INVALID_FEATURES": InvalidFeaturesError,
 }
 
 _SUCCESS = lib.MARSCHNER_SUCCESS

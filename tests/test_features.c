@@ -1,0 +1,181 @@
+/* Feature selection (params.features, since 1.2): a lobe that is off is exactly 0
+ * and every lobe that is on is bit-identical to the full model's; GLINTS off is
+ * the full model with glint_scale = 0; ECCENTRICITY off is the full model with
+ * a = 1. The references are full models (every bit on) made with those
+ * parameters, so each check compares two differently configured models. */
+#include <math.h>
+#include <stdint.h>
+#include <string.h>
+
+#include <marschner/marschner.h>
+
+#include "check.h"
+#include "rng.h"
+
+#define PI 3.14159265358979323846
+#define N_DIRS 400
+
+static double ti[N_DIRS], pi_[N_DIRS], tr[N_DIRS], pr[N_DIRS];
+
+static marschner_model_t *make(const marschner_params_t *p)
+{
+    marschner_model_t *m = NULL;
+    marschner_result_t rc = marschner_model_create(p, &m);
+    CHECK(rc == MARSCHNER_SUCCESS, "model_create: %s", marschner_result_message(rc));
+    return m;
+}
+
+static void eval_all(const marschner_model_t *m, double *rgb, double *lobes)
+{
+    marschner_result_t rc = marschner_eval_angles_batch(m, N_DIRS, ti, pi_, tr, pr, rgb, lobes);
+    CHECK(rc == MARSCHNER_SUCCESS, "eval: %s", marschner_result_message(rc));
+}
+
+static int same_bits(double a, double b) { return memcmp(&a, &b, sizeof a) == 0; }
+
+/* Every combination of the five bits on one fiber. */
+static void check_fiber(const marschner_params_t *base, const char *name)
+{
+    static double full[9 * N_DIRS], no_glint[9 * N_DIRS], circular[9 * N_DIRS],
+        circular_no_glint[9 * N_DIRS], lobes[9 * N_DIRS], rgb[3 * N_DIRS];
+    marschner_params_t p = *base;
+    marschner_model_t *m = make(&p);
+    eval_all(m, rgb, full);
+    marschner_model_destroy(m);
+    p.glint_scale = 0.0;
+    m = make(&p);
+    eval_all(m, rgb, no_glint);
+    marschner_model_destroy(m);
+    p.eccentricity = 1.0;
+    m = make(&p);
+    eval_all(m, rgb, circular_no_glint);
+    marschner_model_destroy(m);
+    p.glint_scale = base->glint_scale;
+    m = make(&p);
+    eval_all(m, rgb, circular);
+    marschner_model_destroy(m);
+
+    int mismatches = 0, nonzero_off = 0, bad_sum = 0;
+    for (uint32_t f = 0; f <= MARSCHNER_FEATURE_ALL; ++f) {
+        p = *base;
+        p.features = f;
+        m = make(&p);
+        eval_all(m, rgb, lobes);
+        marschner_model_destroy(m);
+        int glints = (f & MARSCHNER_FEATURE_GLINTS) != 0, ecc = (f & MARSCHNER_FEATURE_ECCENTRICITY) != 0;
+        const double *ref = ecc ? (glints ? full : no_glint) : (glints ? circular : circular_no_glint);
+        for (int i = 0; i < N_DIRS; ++i)
+            for (int c = 0; c < 3; ++c) {
+                double sum = 0.0;
+                for (int l = 0; l < 3; ++l) {
+                    double v = lobes[9 * i + 3 * l + c];
+                    if (f & (1u << l)) {
+                        mismatches += !same_bits(v, ref[9 * i + 3 * l + c]);
+                        sum += v;
+                    } else {
+                        nonzero_off += !same_bits(v, 0.0);
+                    }
+                }
+                /* S is the lobes' sum in the order R, TT, TRT, as the full model adds them. */
+                bad_sum += !same_bits(rgb[3 * i + c], sum);
+            }
+    }
+    CHECK(mismatches == 0, "%s: %d lobe values differ from the full model's", name, mismatches);
+    CHECK(nonzero_off == 0, "%s: %d values of lobes that are off are not 0", name, nonzero_off);
+    CHECK(bad_sum == 0, "%s: %d S values are not the sum of the lobes that are on", name, bad_sum);
+
+    /* The glint lobe adds power: TRT with glints is never below TRT without. */
+    int below = 0, differs = 0;
+    for (int i = 0; i < N_DIRS; ++i)
+        for (int c = 0; c < 3; ++c) {
+            below += full[9 * i + 6 + c] < no_glint[9 * i + 6 + c];
+            differs += full[9 * i + 6 + c] != no_glint[9 * i + 6 + c];
+        }
+    CHECK(below == 0, "%s: %d TRT values with glints below those without", name, below);
+    CHECK(base->glint_scale == 0.0 || differs > 0, "%s: glints on and off never differ", name);
+}
+
+/* The struct's new field: its default, a 1.1-sized struct, and bad bits. */
+static void check_field(void)
+{
+    marschner_params_t p;
+    MARSCHNER_PARAMS_INIT(&p);
+    CHECK(p.features == MARSCHNER_FEATURE_ALL, "default features %u", (unsigned)p.features);
+    CHECK(MARSCHNER_FEATURE_ALL == (MARSCHNER_FEATURE_R | MARSCHNER_FEATURE_TT | MARSCHNER_FEATURE_TRT |
+                                    MARSCHNER_FEATURE_GLINTS | MARSCHNER_FEATURE_ECCENTRICITY),
+          "ALL is the union of the bits");
+
+    /* A 1.1 caller's struct ends before `features`: the model gets every bit. */
+    marschner_params_t old;
+    memset(&old, 0xff, sizeof old); /* whatever lies past the 1.1 size is not read */
+    CHECK(marschner_params_init(&old, MARSCHNER_PARAMS_SIZE_1_1) == MARSCHNER_SUCCESS, "1.1 init");
+    marschner_model_t *m = make(&old);
+    marschner_params_t got;
+    got.size = sizeof got;
+    CHECK(marschner_model_get_params(m, &got) == MARSCHNER_SUCCESS, "get_params");
+    CHECK(got.features == MARSCHNER_FEATURE_ALL, "1.1 struct: features %u", (unsigned)got.features);
+    marschner_model_destroy(m);
+
+    for (int bit = 5; bit < 32; ++bit) {
+        p.features = MARSCHNER_FEATURE_ALL | (uint32_t)1u << bit;
+        marschner_result_t rc = marschner_params_validate(&p);
+        CHECK(rc == MARSCHNER_ERROR_INVALID_FEATURES, "bit %d: %s", bit, marschner_result_name(rc));
+        m = (marschner_model_t *)&p; /* must stay untouched on error */
+        CHECK(marschner_model_create(&p, &m) == MARSCHNER_ERROR_INVALID_FEATURES &&
+                  m == (marschner_model_t *)&p,
+              "bit %d: create refuses and writes nothing", bit);
+    }
+    CHECK(strcmp(marschner_result_name(MARSCHNER_ERROR_INVALID_FEATURES),
+                 "MARSCHNER_ERROR_INVALID_FEATURES") == 0,
+          "name");
+    CHECK(strstr(marschner_result_message(MARSCHNER_ERROR_INVALID_FEATURES), "features") != NULL,
+          "message names the field");
+}
+
+/* ECCENTRICITY off evaluates as a circular fiber, so directions need no v. */
+static void check_dirs_without_v(void)
+{
+    marschner_params_t p;
+    MARSCHNER_PARAMS_INIT(&p);
+    p.eccentricity = 0.85;
+    const double wi[3] = {0.3, 0.2, 1.0}, wr[3] = {0.1, -0.4, 0.8}, t[3] = {0.0, 1.0, 0.0};
+    double rgb[3];
+    marschner_model_t *m = make(&p);
+    CHECK(marschner_eval_dirs(m, wi, wr, t, NULL, rgb, NULL) == MARSCHNER_ERROR_INVALID_FRAME,
+          "elliptical fiber without v is refused");
+    marschner_model_destroy(m);
+    p.features &= ~(uint32_t)MARSCHNER_FEATURE_ECCENTRICITY;
+    m = make(&p);
+    CHECK(marschner_eval_dirs(m, wi, wr, t, NULL, rgb, NULL) == MARSCHNER_SUCCESS,
+          "eccentricity off: v may be NULL");
+    marschner_model_destroy(m);
+}
+
+int main(void)
+{
+    rng r = {20260702};
+    for (int i = 0; i < N_DIRS; ++i) {
+        /* Uniform on the sphere, plus a quarter near the specular cone. */
+        ti[i] = asin(rng_range(&r, -1.0, 1.0));
+        tr[i] = i % 4 == 0 ? -ti[i] + rng_range(&r, -0.2, 0.2) : asin(rng_range(&r, -1.0, 1.0));
+        if (fabs(tr[i]) > PI / 2) tr[i] = copysign(PI / 2, tr[i]);
+        pi_[i] = rng_range(&r, -PI, PI);
+        pr[i] = rng_range(&r, -PI, PI);
+    }
+    check_field();
+    check_dirs_without_v();
+
+    marschner_params_t p;
+    MARSCHNER_PARAMS_INIT(&p);
+    p.glint_scale = 2.0;
+    check_fiber(&p, "circular, cubic");
+    p.eccentricity = 0.85;
+    check_fiber(&p, "elliptical, cubic");
+    p.azimuthal = MARSCHNER_AZIMUTHAL_EXACT;
+    check_fiber(&p, "elliptical, exact");
+    p.eccentricity = 1.0;
+    p.sigma_a[0] = 0.0;
+    p.sigma_a[2] = INFINITY;
+    check_fiber(&p, "circular, exact, clear and opaque channels");
+    return check_finish("test_features");
+}
