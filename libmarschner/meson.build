@@ -12,6 +12,7 @@ core_sources = files(
   'src/longitudinal.c',
   'src/model.c',
   'src/params.c',
+  'src/plan.c',
   'src/result.c',
   'src/version.c',
 )
@@ -46,6 +47,7 @@ install_headers(
   'include/marschner/params.h',
   'include/marschner/model.h',
   'include/marschner/eval.h',
+  'include/marschner/plan.h',
   subdir : 'marschner')
 
 marschner_dep = declare_dependency(

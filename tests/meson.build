@@ -11,6 +11,7 @@ public_tests = [
   'test_version',
   'test_kajiya_kay',
   'test_features',
+  'test_plan',
 ]
 
 foreach t : public_tests

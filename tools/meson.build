@@ -1,6 +1,7 @@
 # Command-line tools. Each lives in a folder of its own.
 subdir('marschner-eval')
 subdir('marschner-bench')
+subdir('marschner-plan')
 
 # The ray tracer, the report and the table module they share are C++17.
 if add_languages('cpp', required : get_option('tools'), native : false)

@@ -40,6 +40,11 @@ static const result_text texts[] = {
      "Kajiya-Kay K_d and K_s must be finite and >= 0, the exponent in [1, 1e4]"},
     {"MARSCHNER_ERROR_INVALID_FEATURES",
      "features must be a combination of the MARSCHNER_FEATURE_* bits (MARSCHNER_FEATURE_ALL)"},
+    {"MARSCHNER_ERROR_INVALID_SCENE",
+     "a scene range is NaN, has min > max or lies outside the accepted values, or the "
+     "tolerance is not > 0 or the floor not >= 0"},
+    {"MARSCHNER_ERROR_OUTSIDE_SCENE",
+     "the parameters lie outside the plan's scene (or use another azimuthal mode)"},
 };
 
 #define TEXT_COUNT ((int)(sizeof texts / sizeof texts[0]))

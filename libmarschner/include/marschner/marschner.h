@@ -8,5 +8,6 @@
 #include "params.h"
 #include "model.h"
 #include "eval.h"
+#include "plan.h"
 
 #endif /* MARSCHNER_H */

@@ -36,8 +36,11 @@ enum marschner_result_code {
     MARSCHNER_ERROR_INVALID_AZIMUTHAL = 17,   /* azimuthal is not an enum marschner_azimuthal (1.1) */
     MARSCHNER_ERROR_INVALID_KAJIYA_KAY = 18,  /* a K_d or K_s not finite or negative, or the
                                                  exponent not in [1, 1e4] (1.1) */
-    MARSCHNER_ERROR_INVALID_FEATURES = 19     /* features has a bit outside
+    MARSCHNER_ERROR_INVALID_FEATURES = 19,    /* features has a bit outside
                                                  MARSCHNER_FEATURE_ALL (1.2) */
+    MARSCHNER_ERROR_INVALID_SCENE = 20,       /* a scene range NaN, reversed or outside the
+                                                 accepted values; tolerance or floor wrong (1.2) */
+    MARSCHNER_ERROR_OUTSIDE_SCENE = 21        /* parameters outside the plan's scene (1.2) */
 };
 
 /* Returns a static, NUL-terminated English sentence describing `result`, never

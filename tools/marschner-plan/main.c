@@ -1,0 +1,125 @@
+/* marschner-plan SCENE...: prints the plan of each scene file (docs/plan.md);
+ * --verify N also samples N direction pairs per material in each scene's domain,
+ * measures the plan's error against the full model and its speed-up, and fails
+ * if an error exceeds the stated bound. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <marschner/marschner.h>
+
+#include "scene_file.h"
+#include "verify.h"
+
+#define PI 3.14159265358979323846
+
+static void print_features(uint32_t f)
+{
+    static const char *names[5] = {"R", "TT", "TRT", "glints", "eccentricity"};
+    int any = 0;
+    for (int b = 0; b < 5; ++b)
+        if (f & (1u << b)) printf("%s%s", any++ ? " " : "", names[b]);
+    if (!any) printf("(none)");
+}
+
+static void print_range(const char *label, marschner_range_t r, double scale, const char *unit)
+{
+    if (r.min == r.max)
+        printf("  %-13s %g%s\n", label, r.min * scale, unit);
+    else
+        printf("  %-13s %g .. %g%s\n", label, r.min * scale, r.max * scale, unit);
+}
+
+static void print_plan(const char *name, const marschner_scene_t *s, const marschner_plan_info_t *info)
+{
+    static const char *names[5] = {"R", "TT", "TRT", "glints", "eccentricity"};
+    double deg = 180.0 / PI;
+    printf("scene %s (%s mode, tolerance %g, floor %g)\n", name,
+           s->azimuthal == MARSCHNER_AZIMUTHAL_EXACT ? "exact" : "cubic", s->tolerance, s->floor);
+    print_range("eta", s->eta, 1, "");
+    for (int c = 0; c < 3; ++c) {
+        char label[32];
+        snprintf(label, sizeof label, "sigma_a[%d]", c);
+        print_range(label, s->sigma_a[c], 1, "");
+    }
+    print_range("eccentricity", s->eccentricity, 1, "");
+    print_range("alpha_R", s->alpha_r, deg, " deg");
+    print_range("beta_R", s->beta_r, deg, " deg");
+    print_range("glint_scale", s->glint_scale, 1, "");
+    print_range("theta_i", s->theta_i, deg, " deg");
+    print_range("theta_r", s->theta_r, deg, " deg");
+    print_range("phi", s->phi, deg, " deg");
+    printf("  keeps:        ");
+    print_features(info->features);
+    printf("\n  leaves out:   ");
+    print_features(MARSCHNER_FEATURE_ALL & ~info->features);
+    printf("\n  error bound:  %.3g (over %u cells; tolerance %g)\n", info->error_bound,
+           (unsigned)info->cells, s->tolerance);
+    printf("  bound if one were left out:");
+    for (int b = 0; b < 5; ++b) printf(" %s %.3g%s", names[b], info->omit_bound[b], b < 4 ? "," : "\n");
+    printf("  cost model:   %.0f ns full, %.0f ns planned: expected speed-up %.2f\n", info->cost_full,
+           info->cost_plan, info->cost_full / info->cost_plan);
+    printf("  memory:       %zu bytes beyond the full model (no tables)\n", info->memory);
+}
+
+int main(int argc, char **argv)
+{
+    long verify = 0;
+    int first = 1;
+    if (argc > 2 && !strcmp(argv[1], "--verify")) {
+        char *end;
+        verify = strtol(argv[2], &end, 10);
+        if (*end || verify < 1 || verify > 10000000) {
+            fprintf(stderr, "marschner-plan: --verify takes a count from 1 to 1e7, not `%s`\n", argv[2]);
+            return 2;
+        }
+        first = 3;
+    }
+    if (first >= argc || !strcmp(argv[1], "--help")) {
+        fprintf(stderr, "usage: marschner-plan [--verify N] SCENE...\n"
+                        "  prints each scene's plan (docs/plan.md describes the file format);\n"
+                        "  --verify N  also measures the plan's error and speed-up on N direction pairs per\n"
+                        "              material, and fails if an error exceeds the stated bound\n");
+        return 2;
+    }
+    int failed = 0;
+    for (int k = first; k < argc; ++k) {
+        marschner_scene_t scene;
+        char name[256], error[512];
+        if (scene_file_read(argv[k], &scene, name, sizeof name, error, sizeof error)) {
+            fprintf(stderr, "marschner-plan: %s\n", error);
+            failed = 1;
+            continue;
+        }
+        marschner_plan_t *plan;
+        marschner_result_t rc = marschner_plan_create(&scene, &plan);
+        if (rc != MARSCHNER_SUCCESS) {
+            fprintf(stderr, "marschner-plan: %s: %s\n", argv[k], marschner_result_message(rc));
+            failed = 1;
+            continue;
+        }
+        marschner_plan_info_t info;
+        info.size = sizeof info;
+        marschner_plan_get_info(plan, &info);
+        print_plan(name, &scene, &info);
+        if (verify) {
+            verify_result v;
+            if (verify_plan(&scene, plan, (size_t)verify, &v)) {
+                failed = 1;
+            } else {
+                printf("  verified:     %zu evaluations over %d materials: measured error %.3g, bound %.3g "
+                       "(ratio %.3g)%s\n",
+                       v.evaluations, v.materials, v.max_error, info.error_bound,
+                       info.error_bound > 0 ? v.max_error / info.error_bound : 0.0,
+                       v.max_error <= info.error_bound ? "" : "  BOUND EXCEEDED");
+                printf("  measured:     %.1f ns full, %.1f ns planned (batch, median): speed-up %.2f\n",
+                       v.ns_full, v.ns_plan, v.ns_full / v.ns_plan);
+                if (!(v.max_error <= info.error_bound)) failed = 1;
+            }
+        }
+        printf("\n");
+        marschner_plan_destroy(plan);
+    }
+    return failed;
+}
