@@ -28,12 +28,17 @@ foreach t : internal_tests
   test(t, exe, suite : 'core', timeout : 120)
 endforeach
 
-# A program built against the installed header and .pc reproduces the numbers.
-test('install_consumer', find_program('install/check-install.sh'),
-  args : [meson.project_build_root(), meson.project_source_root()],
-  depends : libmarschner, suite : 'install', is_parallel : false)
+# A program built against the installed header and .pc reproduces the numbers
+# (where pkg-config and bash are there to build it).
+if find_program('pkg-config', required : false).found() and find_program('bash', required : false).found()
+  test('install_consumer', find_program('install/check-install.sh'),
+    args : [meson.project_build_root(), meson.project_source_root()],
+    depends : libmarschner, suite : 'install', is_parallel : false)
+endif
 
 # The stability suite, against the quad-precision reference evaluation.
-test_stability_exe = executable('test_stability', 'test_stability.c',
-  dependencies : [marschner_dep, model_quad_dep, m_dep])
-test('test_stability', test_stability_exe, suite : 'stability', timeout : 300)
+if have_model_quad
+  test_stability_exe = executable('test_stability', 'test_stability.c',
+    dependencies : [marschner_dep, model_quad_dep, m_dep])
+  test('test_stability', test_stability_exe, suite : 'stability', timeout : 300)
+endif

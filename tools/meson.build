@@ -1,6 +1,8 @@
 # Command-line tools. Each lives in a folder of its own.
 subdir('marschner-eval')
-subdir('marschner-bench')
+if have_model_quad
+  subdir('marschner-bench')
+endif
 subdir('marschner-plan')
 
 # The ray tracer, the report and the table module they share are C++17.

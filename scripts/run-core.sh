@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# The core alone: builds and tests with -Dauto_features=disabled (a C compiler,
+# meson and libm; no tools, no Python, no C++), then checks that installing it
+# installs only the library, its headers and its .pc.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build=build-core
+[ -d "$build" ] || meson setup "$build" -Dauto_features=disabled -Dwerror=true
+meson compile -C "$build" -j 2
+meson test -C "$build" --num-processes 2 --print-errorlogs
+
+root=$(mktemp -d)
+trap 'rm -rf "$root"' EXIT
+meson install -C "$build" --destdir "$root" --quiet
+unexpected=$(cd "$root" && find . \( -type f -o -type l \) | grep -Ev \
+  '/lib/([^/]+/)?(libmarschner\.so(\.[0-9]+)*|pkgconfig/marschner\.pc)$|/include/marschner/[a-z_]+\.h$' || true)
+if [ -n "$unexpected" ]; then
+  echo "run-core.sh: the core install holds more than the library, headers and .pc:" >&2
+  echo "$unexpected" >&2
+  exit 1
+fi
+echo "run-core.sh: core-only build, tests and install are fine"
