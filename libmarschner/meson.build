@@ -13,6 +13,7 @@ core_sources = files(
   'src/longitudinal.c',
   'src/model.c',
   'src/params.c',
+  'src/plan.c',
   'src/result.c',
   'src/version.c',
 )
@@ -48,6 +49,7 @@ install_headers(
   'include/marschner/model.h',
   'include/marschner/eval.h',
   'include/marschner/gradient.h',
+  'include/marschner/plan.h',
   subdir : 'marschner')
 
 marschner_dep = declare_dependency(

@@ -110,28 +110,45 @@ void eval_item(const marschner_model_t *m, double theta_i, double phi_i, double 
     refraction r;
     refraction_init(&r, m->params.eta, sin_td, cos_td);
 
-    double n[MARSCHNER_LOBE_COUNT][3];
-    double nr = azimuthal_r(&r, az.gap);
-    n[MARSCHNER_LOBE_R][0] = n[MARSCHNER_LOBE_R][1] = n[MARSCHNER_LOBE_R][2] = nr;
-    exit_map tt, trt;
-    azimuthal_derivatives dn[MARSCHNER_LOBE_COUNT];
-    exit_map_init(&tt, &r, 1, m->exact);
-    azimuthal_tt(&tt, &r, phi, m->sigma_a, n[MARSCHNER_LOBE_TT],
-                 d ? &dn[MARSCHNER_LOBE_TT] : NULL);
-    const refraction *r_trt = &r;
-    refraction r_star;
-    if (m->elliptical) {
-        /* TRT sees eta*(phi_h), with cos(2 phi_h) = cos(phi_i + phi_r). */
-        double eta_star = m->eta_star_mean + m->eta_star_half_diff * cos(pi_r + pr_r);
-        refraction_init(&r_star, eta_star, sin_td, cos_td);
-        r_trt = &r_star;
+    /* Only the lobes the model computes (params.features); the others stay 0, as do
+     * their derivatives. */
+    double n[MARSCHNER_LOBE_COUNT][3] = {{0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}};
+    azimuthal_derivatives dn[MARSCHNER_LOBE_COUNT] = {{{0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}},
+                                                      {{0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}},
+                                                      {{0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}}};
+    if (m->lobe_on[MARSCHNER_LOBE_R]) {
+        double nr = azimuthal_r(&r, az.gap);
+        n[MARSCHNER_LOBE_R][0] = n[MARSCHNER_LOBE_R][1] = n[MARSCHNER_LOBE_R][2] = nr;
     }
-    exit_map_init(&trt, r_trt, 2, m->exact);
-    azimuthal_trt(&trt, r_trt, phi, m->sigma_a, &m->glint, n[MARSCHNER_LOBE_TRT],
-                  d ? &dn[MARSCHNER_LOBE_TRT] : NULL);
+    if (m->lobe_on[MARSCHNER_LOBE_TT]) {
+        exit_map tt;
+        exit_map_init(&tt, &r, 1, m->exact);
+        azimuthal_tt(&tt, &r, phi, m->sigma_a, n[MARSCHNER_LOBE_TT],
+                     d ? &dn[MARSCHNER_LOBE_TT] : NULL);
+    }
+    if (m->lobe_on[MARSCHNER_LOBE_TRT]) {
+        const refraction *r_trt = &r;
+        refraction r_star;
+        if (m->elliptical) {
+            /* TRT sees eta*(phi_h), with cos(2 phi_h) = cos(phi_i + phi_r). */
+            double eta_star = m->eta_star_mean + m->eta_star_half_diff * cos(pi_r + pr_r);
+            refraction_init(&r_star, eta_star, sin_td, cos_td);
+            r_trt = &r_star;
+        }
+        exit_map trt;
+        exit_map_init(&trt, r_trt, 2, m->exact);
+        azimuthal_trt(&trt, r_trt, phi, m->sigma_a, &m->glint, n[MARSCHNER_LOBE_TRT],
+                      d ? &dn[MARSCHNER_LOBE_TRT] : NULL);
+    }
 
     rgb[0] = rgb[1] = rgb[2] = 0.0;
+    if (lobes)
+        for (int k = 0; k < 9; ++k) lobes[k] = 0.0;
+    if (d)
+        for (int k = 0; k < 9; ++k) d->sigma_a[k] = 0.0;
+    if (d) d->glint_scale[0] = d->glint_scale[1] = d->glint_scale[2] = 0.0;
     for (int p = 0; p < MARSCHNER_LOBE_COUNT; ++p) {
+        if (!m->lobe_on[p]) continue;
         double mp = longitudinal_eval(&m->lobe[p], theta_h) * inv_cos2;
         for (int c = 0; c < 3; ++c) {
             double s = mp * n[p][c];

@@ -9,5 +9,6 @@
 #include "model.h"
 #include "eval.h"
 #include "gradient.h"
+#include "plan.h"
 
 #endif /* MARSCHNER_H */
