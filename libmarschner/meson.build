@@ -6,12 +6,14 @@ core_sources = files(
   'src/azimuthal.c',
   'src/cubic.c',
   'src/eval.c',
+  'src/gradient.c',
   'src/exit_angle.c',
   'src/exit_cubic.c',
   'src/exit_exact.c',
   'src/longitudinal.c',
   'src/model.c',
   'src/params.c',
+  'src/plan.c',
   'src/result.c',
   'src/version.c',
 )
@@ -30,6 +32,7 @@ core_static = static_library('marschner_core', core_sources,
 
 libmarschner = library('marschner',
   link_whole : core_static,
+  include_directories : core_inc, # also puts include/ into the uninstalled .pc
   dependencies : m_dep,
   version : meson.project_version(),
   soversion : '1',
@@ -45,6 +48,8 @@ install_headers(
   'include/marschner/params.h',
   'include/marschner/model.h',
   'include/marschner/eval.h',
+  'include/marschner/gradient.h',
+  'include/marschner/plan.h',
   subdir : 'marschner')
 
 marschner_dep = declare_dependency(

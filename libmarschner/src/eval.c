@@ -4,17 +4,18 @@
 #include <stddef.h>
 
 #include "marschner/eval.h"
+#include "eval_internal.h"
 #include "model_internal.h"
 #include "numeric.h"
 
-/* Reduces an angle to (-pi, pi]. Past one turn, sin and cos reduce by the true pi
- * (libm's argument reduction is exact), which a remainder by the double 2 pi,
- * 2.4e-16 short, would not do for large angles. */
+/* Brings an azimuth within one turn of 0, leaving it untouched when it already
+ * is (relative_azimuth wraps the difference exactly). Past a turn, sin and cos
+ * reduce by the true pi (libm's argument reduction is exact), which a remainder by
+ * the double 2 pi, 2.4e-16 short, would not do for large angles. */
 static double reduce_angle(double x)
 {
-    if (fabs(x) <= MARSCHNER_PI) return x == -MARSCHNER_PI ? MARSCHNER_PI : x;
-    double r = atan2(sin(x), cos(x));
-    return r <= -MARSCHNER_PI ? r + MARSCHNER_TWO_PI : r;
+    if (fabs(x) <= MARSCHNER_TWO_PI) return x;
+    return atan2(sin(x), cos(x));
 }
 
 /* cos theta_d = sin(pi/2 - |theta_d|) with pi/2 - |theta_d| =
@@ -42,9 +43,10 @@ static azimuth relative_azimuth(double phi_i, double phi_r)
     static const double pi_hi = 3.141592653589793, pi_lo = 1.2246467991473532e-16;
     double hi = phi_r - phi_i;
     double bv = hi - phi_r, lo = (phi_r - (hi - bv)) + (-phi_i - bv); /* TwoSum */
-    /* Wrap by 2 pi = 2 pi_hi + 2 pi_lo; hi -+ 2 pi_hi is exact (Sterbenz). */
-    if (hi > pi_hi) hi -= 2.0 * pi_hi, lo -= 2.0 * pi_lo;
-    else if (hi <= -pi_hi) hi += 2.0 * pi_hi, lo += 2.0 * pi_lo;
+    /* Wrap by 2 pi = 2 pi_hi + 2 pi_lo; |hi| <= 4 pi, and hi -+ 2 pi_hi is exact
+     * (Sterbenz) for pi <= |hi| <= 4 pi. */
+    while (hi > pi_hi) hi -= 2.0 * pi_hi, lo -= 2.0 * pi_lo;
+    while (hi <= -pi_hi) hi += 2.0 * pi_hi, lo += 2.0 * pi_lo;
     azimuth a;
     a.phi = hi + lo;
     double gap = hi >= 0.0 ? (pi_hi - hi) + (pi_lo - lo) : (pi_hi + hi) + (pi_lo + lo);
@@ -85,12 +87,16 @@ static void eval_kajiya_kay(const marschner_model_t *m, double theta_i, double t
     }
 }
 
-static void eval_item(const marschner_model_t *m, double theta_i, double phi_i,
-                      double theta_r, double phi_r, double *rgb, double *lobes)
+void eval_item(const marschner_model_t *m, double theta_i, double phi_i, double theta_r,
+               double phi_r, double *rgb, double *lobes, eval_derivatives *d)
 {
     double pi_r = reduce_angle(phi_i), pr_r = reduce_angle(phi_r);
     azimuth az = relative_azimuth(pi_r, pr_r);
     double phi = az.phi;
+    if (d) { /* R does not depend on sigma_a or k_G, nor does Kajiya-Kay */
+        for (int k = 0; k < 9; ++k) d->sigma_a[k] = 0.0;
+        for (int c = 0; c < 3; ++c) d->glint_scale[c] = 0.0;
+    }
     if (m->kajiya_kay) {
         eval_kajiya_kay(m, theta_i, theta_r, az, rgb, lobes);
         return;
@@ -104,36 +110,57 @@ static void eval_item(const marschner_model_t *m, double theta_i, double phi_i,
     refraction r;
     refraction_init(&r, m->params.eta, sin_td, cos_td);
 
-    double n[MARSCHNER_LOBE_COUNT][3];
-    double nr = azimuthal_r(&r, az.gap);
-    n[MARSCHNER_LOBE_R][0] = n[MARSCHNER_LOBE_R][1] = n[MARSCHNER_LOBE_R][2] = nr;
-    exit_map tt, trt;
-    exit_map_init(&tt, &r, 1, m->exact);
-    azimuthal_tt(&tt, &r, phi, m->sigma_a, n[MARSCHNER_LOBE_TT]);
-    if (m->elliptical) {
-        /* eta*(phi_h) with cos(2 phi_h) = cos(phi_i + phi_r). */
-        double eta_star = m->eta_star_mean + m->eta_star_half_diff * cos(pi_r + pr_r);
-        refraction rs;
-        refraction_init(&rs, eta_star, sin_td, cos_td);
-        exit_map_init(&trt, &rs, 2, m->exact);
-        azimuthal_trt(&trt, &rs, phi, m->sigma_a, &m->glint, n[MARSCHNER_LOBE_TRT]);
-    } else {
-        exit_map_init(&trt, &r, 2, m->exact);
-        azimuthal_trt(&trt, &r, phi, m->sigma_a, &m->glint, n[MARSCHNER_LOBE_TRT]);
+    /* Only the lobes the model computes (params.features); the others stay 0, as do
+     * their derivatives. */
+    double n[MARSCHNER_LOBE_COUNT][3] = {{0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}};
+    azimuthal_derivatives dn[MARSCHNER_LOBE_COUNT] = {{{0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}},
+                                                      {{0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}},
+                                                      {{0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}}};
+    if (m->lobe_on[MARSCHNER_LOBE_R]) {
+        double nr = azimuthal_r(&r, az.gap);
+        n[MARSCHNER_LOBE_R][0] = n[MARSCHNER_LOBE_R][1] = n[MARSCHNER_LOBE_R][2] = nr;
+    }
+    if (m->lobe_on[MARSCHNER_LOBE_TT]) {
+        exit_map tt;
+        exit_map_init(&tt, &r, 1, m->exact);
+        azimuthal_tt(&tt, &r, phi, m->sigma_a, n[MARSCHNER_LOBE_TT],
+                     d ? &dn[MARSCHNER_LOBE_TT] : NULL);
+    }
+    if (m->lobe_on[MARSCHNER_LOBE_TRT]) {
+        const refraction *r_trt = &r;
+        refraction r_star;
+        if (m->elliptical) {
+            /* TRT sees eta*(phi_h), with cos(2 phi_h) = cos(phi_i + phi_r). */
+            double eta_star = m->eta_star_mean + m->eta_star_half_diff * cos(pi_r + pr_r);
+            refraction_init(&r_star, eta_star, sin_td, cos_td);
+            r_trt = &r_star;
+        }
+        exit_map trt;
+        exit_map_init(&trt, r_trt, 2, m->exact);
+        azimuthal_trt(&trt, r_trt, phi, m->sigma_a, &m->glint, n[MARSCHNER_LOBE_TRT],
+                      d ? &dn[MARSCHNER_LOBE_TRT] : NULL);
     }
 
     rgb[0] = rgb[1] = rgb[2] = 0.0;
+    if (lobes)
+        for (int k = 0; k < 9; ++k) lobes[k] = 0.0;
+    if (d)
+        for (int k = 0; k < 9; ++k) d->sigma_a[k] = 0.0;
+    if (d) d->glint_scale[0] = d->glint_scale[1] = d->glint_scale[2] = 0.0;
     for (int p = 0; p < MARSCHNER_LOBE_COUNT; ++p) {
+        if (!m->lobe_on[p]) continue;
         double mp = longitudinal_eval(&m->lobe[p], theta_h) * inv_cos2;
         for (int c = 0; c < 3; ++c) {
             double s = mp * n[p][c];
             rgb[c] += s;
             if (lobes) lobes[3 * p + c] = s;
+            if (d && p != MARSCHNER_LOBE_R) d->sigma_a[3 * p + c] = mp * dn[p].sigma_a[c];
+            if (d && p == MARSCHNER_LOBE_TRT) d->glint_scale[c] = mp * dn[p].glint_scale[c];
         }
     }
 }
 
-static int angles_ok(double theta_i, double phi_i, double theta_r, double phi_r)
+int eval_angles_ok(double theta_i, double phi_i, double theta_r, double phi_r)
 {
     return fabs(theta_i) <= MARSCHNER_HALF_PI && fabs(theta_r) <= MARSCHNER_HALF_PI &&
            isfinite(phi_i) && isfinite(phi_r);
@@ -148,11 +175,11 @@ marschner_result_t marschner_eval_angles_batch(const marschner_model_t *model, s
     if (n == 0) return MARSCHNER_SUCCESS;
     if (!theta_i || !phi_i || !theta_r || !phi_r || !rgb) return MARSCHNER_ERROR_NULL_ARGUMENT;
     for (size_t i = 0; i < n; ++i)
-        if (!angles_ok(theta_i[i], phi_i[i], theta_r[i], phi_r[i]))
+        if (!eval_angles_ok(theta_i[i], phi_i[i], theta_r[i], phi_r[i]))
             return MARSCHNER_ERROR_INVALID_ANGLE;
     for (size_t i = 0; i < n; ++i)
         eval_item(model, theta_i[i], phi_i[i], theta_r[i], phi_r[i], rgb + 3 * i,
-                  lobes ? lobes + 9 * i : NULL);
+                  lobes ? lobes + 9 * i : NULL, NULL);
     return MARSCHNER_SUCCESS;
 }
 
@@ -174,8 +201,11 @@ typedef struct frame {
  * underflow; 0 for a zero or non-finite vector. */
 static int normalize(const double *x, double out[3])
 {
+    /* Each component on its own: fmax drops NaN, and a sum of finite ones can
+     * overflow. */
+    if (!isfinite(x[0]) || !isfinite(x[1]) || !isfinite(x[2])) return 0;
     double m = fmax(fabs(x[0]), fmax(fabs(x[1]), fabs(x[2])));
-    if (!(m > 0.0) || !isfinite(m) || !isfinite(x[0] + x[1] + x[2])) return 0;
+    if (!(m > 0.0)) return 0;
     double y[3] = {x[0] / m, x[1] / m, x[2] / m};
     double len = sqrt(y[0] * y[0] + y[1] * y[1] + y[2] * y[2]);
     for (int k = 0; k < 3; ++k) out[k] = y[k] / len;
@@ -256,7 +286,7 @@ marschner_result_t marschner_eval_dirs_batch(const marschner_model_t *model, siz
         frame_make(tangent + 3 * i, v ? v + 3 * i : NULL, &f);
         to_angles(&f, wi + 3 * i, &ti, &pi_);
         to_angles(&f, wr + 3 * i, &tr, &pr);
-        eval_item(model, ti, pi_, tr, pr, rgb + 3 * i, lobes ? lobes + 9 * i : NULL);
+        eval_item(model, ti, pi_, tr, pr, rgb + 3 * i, lobes ? lobes + 9 * i : NULL, NULL);
     }
     return MARSCHNER_SUCCESS;
 }

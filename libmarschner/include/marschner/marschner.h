@@ -8,5 +8,7 @@
 #include "params.h"
 #include "model.h"
 #include "eval.h"
+#include "gradient.h"
+#include "plan.h"
 
 #endif /* MARSCHNER_H */

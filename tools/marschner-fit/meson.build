@@ -1,0 +1,40 @@
+# The fitting tool: Ceres Solver through the library's analytic gradient. Debian's
+# Ceres CMake config names a static library and meson drops its SuiteSparse link
+# entries, so Ceres is found as a plain library beside glog and eigen3.
+cxx = meson.get_compiler('cpp')
+ceres_lib = cxx.find_library('ceres', required : get_option('fit'),
+  has_headers : ['ceres/ceres.h'],
+  header_include_directories : include_directories('/usr/include/eigen3'))
+glog_dep = dependency('libglog', required : get_option('fit'))
+eigen_dep = dependency('eigen3', required : get_option('fit'))
+
+if ceres_lib.found() and glog_dep.found() and eigen_dep.found()
+  fit_deps = [marschner_dep, tables_dep, ceres_lib, glog_dep, eigen_dep]
+  fit_lib = static_library('marschner_fit', 'fit.cpp', 'parameters.cpp', 'report.cpp',
+    'synthetic.cpp',
+    dependencies : fit_deps,
+    override_options : ['cpp_std=c++17'],
+    install : false)
+  marschner_fit_exe = executable('marschner-fit', 'main.cpp',
+    link_with : fit_lib,
+    dependencies : fit_deps,
+    override_options : ['cpp_std=c++17'],
+    install : true)
+endif
+
+if get_option('tests') and ceres_lib.found() and glog_dep.found() and eigen_dep.found()
+  test_fit_exe = executable('test-fit', 'test_fit.cpp',
+    link_with : fit_lib,
+    dependencies : fit_deps,
+    override_options : ['cpp_std=c++17'])
+  test('fit_statistics', test_fit_exe, args : [meson.project_source_root() / 'data/brown-fiber.csv'],
+    suite : 'fit', timeout : 120)
+endif
+
+if get_option('tests') and ceres_lib.found() and glog_dep.found() and eigen_dep.found()
+  test('fit_cli', find_program('python3'),
+    args : [files('test_cli.py'), marschner_fit_exe, marschner_eval_exe, marschner_trace_exe,
+            meson.project_source_root() / 'data/brown-fiber.csv',
+            meson.current_build_dir() / 'test-cli-work'],
+    suite : 'fit', timeout : 120)
+endif
