@@ -7,7 +7,11 @@ cd "$(dirname "$0")/.."
 build=build-abi
 [ -d "$build" ] || meson setup "$build" --buildtype=debugoptimized -Ddebug=true \
     -Dauto_features=disabled -Dtests=false >/dev/null
-meson compile -C "$build" -j 2 marschner >/dev/null
-library=$(ls "$build"/libmarschner/libmarschner.so.*.*.* | head -n 1)
+meson compile -C "$build" -j 2 marschner > "$build/compile.log" 2>&1 ||
+  { cat "$build/compile.log"; echo "update-abi-baseline.sh: the library did not build" >&2; exit 1; }
+library=$(meson introspect "$build" --targets | python3 -c '
+import json, sys
+print(next(t["filename"][0] for t in json.load(sys.stdin)
+           if t["name"] == "marschner" and t["type"] == "shared library"))')
 python3 tests/abi/abi_baseline.py update --library "$library" \
     --headers libmarschner/include/marschner --baseline-dir abi

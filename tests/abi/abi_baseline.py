@@ -18,8 +18,8 @@ abidiff's exit code is a bit field (1 error, 2 usage error, 4 ABI change, 8
 incompatible change), and its idea of "incompatible" is narrow: it reports a field
 inserted in the middle of a struct as a mere change. So compatibility is decided
 here by a stricter rule: the only compatible changes are added functions, added
-enumerators, and fields appended to marschner_params_t (which callers size with
-its `size` member; abi/compatible-changes.abignore says so to abidiff). Anything
+enumerators, and fields appended to a struct that callers size with its leading
+`size` member (abi/compatible-changes.abignore names them to abidiff). Anything
 else abidiff still reports, and any enumerator removed or renumbered, is
 incompatible.
 """
