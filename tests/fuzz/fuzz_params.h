@@ -1,5 +1,5 @@
 /* Parameters from fuzzer bytes, and the result result.h documents for them.
- * Only the fields of 1.0 and 1.1 are touched: later fields keep
+ * Only the fields up to 1.2 are touched: later fields keep
  * marschner_params_init's defaults, so the targets stay valid as the struct
  * grows. */
 #ifndef MARSCHNER_FUZZ_PARAMS_H
@@ -81,6 +81,7 @@ static void fuzz_print_watched_params(void)
             (int)p->kind, (int)p->azimuthal, p->kk_diffuse[0], p->kk_diffuse[1],
             p->kk_diffuse[2], p->kk_specular[0], p->kk_specular[1], p->kk_specular[2],
             p->kk_exponent);
+    fprintf(stderr, "  features 0x%x\n", (unsigned)p->features);
 }
 
 /* Makes every failure report print *p. */
@@ -159,11 +160,21 @@ static inline void fuzz_enum_field(fuzz_bytes *in, int32_t *field, int32_t count
     }
 }
 
+/* Feature bits: every bit, a subset of the defined ones, or any 32 bits. */
+static inline uint32_t fuzz_features(fuzz_bytes *in, int any)
+{
+    uint8_t mode = fuzz_u8(in);
+    if (any && mode % 3 == 0) return fuzz_u32(in);
+    if (mode % 3 == 1) return (uint32_t)MARSCHNER_FEATURE_ALL;
+    return fuzz_u8(in) & (uint32_t)MARSCHNER_FEATURE_ALL;
+}
+
 /* Fills *p from the bytes: each field raw, in range, special or default. */
 static inline void fuzz_any_params(fuzz_bytes *in, marschner_params_t *p)
 {
     fuzz_enum_field(in, &p->kind, 2);
     fuzz_enum_field(in, &p->azimuthal, 2);
+    p->features = fuzz_features(in, 1);
     double *f[FUZZ_FIELD_COUNT];
     fuzz_param_fields(p, f);
     for (int k = 0; k < FUZZ_FIELD_COUNT; ++k) {
@@ -183,6 +194,7 @@ static inline void fuzz_valid_params(fuzz_bytes *in, marschner_params_t *p)
     uint8_t mode = fuzz_u8(in);
     p->kind = mode & 4 ? MARSCHNER_KIND_KAJIYA_KAY : MARSCHNER_KIND_MARSCHNER;
     p->azimuthal = mode & 2 ? MARSCHNER_AZIMUTHAL_EXACT : MARSCHNER_AZIMUTHAL_CUBIC;
+    p->features = fuzz_features(in, 0);
     int exact = p->azimuthal == MARSCHNER_AZIMUTHAL_EXACT;
     double *f[FUZZ_FIELD_COUNT];
     fuzz_param_fields(p, f);
@@ -245,6 +257,7 @@ static inline marschner_result_t fuzz_expected_params(const marschner_params_t *
             return MARSCHNER_ERROR_INVALID_KAJIYA_KAY;
     if (!fuzz_in(p->kk_exponent, FUZZ_KK_EXPONENT_MIN, FUZZ_KK_EXPONENT_MAX, 0, fuzzy))
         return MARSCHNER_ERROR_INVALID_KAJIYA_KAY;
+    if (p->features & ~(uint32_t)MARSCHNER_FEATURE_ALL) return MARSCHNER_ERROR_INVALID_FEATURES;
     return MARSCHNER_SUCCESS;
 }
 

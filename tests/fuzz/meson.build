@@ -13,6 +13,8 @@ fuzz_targets = {
                    'dependencies' : [marschner_dep, m_dep]},
   'eval-dirs' : {'sources' : files('targets/eval_dirs.c'),
                  'dependencies' : [marschner_dep, m_dep]},
+  'eval-gradient' : {'sources' : files('targets/eval_gradient.c'),
+                     'dependencies' : [marschner_dep, m_dep]},
 }
 # The table readers of tools/tables, when the tools are built.
 if is_variable('tables_dep')

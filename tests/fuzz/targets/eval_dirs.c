@@ -4,8 +4,9 @@
  * Requires: MARSCHNER_ERROR_INVALID_DIRECTION for a direction that is not finite
  * or zero, MARSCHNER_ERROR_INVALID_FRAME for a tangent that is, for a v that is
  * not finite, zero or parallel to the tangent, or for no v with an elliptical
- * fiber (the first error in item order), nothing written on error; otherwise
- * success with every S finite and non-negative. */
+ * fiber whose eccentricity feature is on (the first error in item order),
+ * nothing written on error; otherwise success with every S finite and
+ * non-negative. */
 #include "../fuzz_params.h"
 
 #define MAX_ITEMS 4
@@ -73,7 +74,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     /* Allowed results: v's test is "parallel within 1e-9 rad", so a sine between
      * 1e-10 and 1e-8 may go either way. */
     int allow_success = 1, allow_dir = 0, allow_frame = 0;
-    if (!with_v && p.eccentricity < 1.0) {
+    /* v is needed for an elliptical fiber, unless the eccentricity feature is off. */
+    int needs_v = p.eccentricity < 1.0 && (p.features & MARSCHNER_FEATURE_ECCENTRICITY);
+    if (!with_v && needs_v) {
         allow_success = 0, allow_frame = 1;
     } else {
         for (size_t i = 0; i < n && allow_success; ++i) {
