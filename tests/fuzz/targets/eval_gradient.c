@@ -9,6 +9,11 @@
 
 #include "../fuzz_params.h"
 
+/* The numerical derivatives step by h = 2^-17 |x|, which underflows to 0 for an
+ * x below about 1e-300, and 0/0 is NaN: d_eta' and dh_M, accepted down to the
+ * smallest subnormal, are drawn from this up here. */
+#define GRADIENT_STEP_MIN_X 1e-290
+
 #define MAX_ITEMS 4
 #define GRAD_COUNT (3 * MAX_ITEMS * MARSCHNER_PARAM_COUNT)
 
@@ -32,6 +37,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     MARSCHNER_PARAMS_INIT(&p);
     fuzz_valid_params(&in, &p);
     if (!fuzz_evaluation_checked(&p)) return 0;
+    if (p.glint_fade < GRADIENT_STEP_MIN_X || p.glint_limit < GRADIENT_STEP_MIN_X) return 0;
     fuzz_watch_params(&p);
     marschner_model_t *model = NULL;
     marschner_result_t rc = marschner_model_create(&p, &model);
