@@ -24,6 +24,8 @@ static void usage(FILE *out)
             "  --eta X  --eccentricity A  --sigma-a R,G,B\n"
             "  --alpha-r DEG --beta-r DEG   R lobe shift and width; TT and TRT tied\n"
             "  --glint-scale K --glint-width DEG --glint-fade X --glint-limit X\n"
+            "  --azimuthal cubic|exact      the paper's cubic (default) or exact Snell\n"
+            "  --kind marschner|kajiya-kay  the model (Kajiya-Kay with its default K_d, K_s, p)\n"
             "  --params FILE.json           parameters from marschner-fit's file (docs/fit.md);\n"
             "                               flags after it change them\n");
 }
@@ -98,6 +100,18 @@ int main(int argc, char **argv)
                 fprintf(stderr, "marschner-eval: %s\n", error);
                 return 2;
             }
+            continue;
+        }
+        if (!strcmp(flag, "--azimuthal") || !strcmp(flag, "--kind")) {
+            int azimuthal = !strcmp(flag, "--azimuthal");
+            const char *a = azimuthal ? "cubic" : "marschner", *b = azimuthal ? "exact" : "kajiya-kay";
+            if (strcmp(val, a) && strcmp(val, b)) {
+                fprintf(stderr, "marschner-eval: %s takes %s or %s, got '%s'\n", flag, a, b, val);
+                return 2;
+            }
+            int second = !strcmp(val, b);
+            if (azimuthal) p.azimuthal = second ? MARSCHNER_AZIMUTHAL_EXACT : MARSCHNER_AZIMUTHAL_CUBIC;
+            else p.kind = second ? MARSCHNER_KIND_KAJIYA_KAY : MARSCHNER_KIND_MARSCHNER;
             continue;
         }
         if (!strcmp(flag, "--sigma-a")) ok = parse_rgb(flag, val, p.sigma_a);
