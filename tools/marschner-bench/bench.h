@@ -2,7 +2,7 @@
 #ifndef MARSCHNER_BENCH_H
 #define MARSCHNER_BENCH_H
 
-/* A fixed-seed generator (LCG, top 53 bits), the same as main.c's. */
+/* A fixed-seed generator (LCG, top 53 bits) for the workloads. */
 static unsigned long long bench_state;
 static inline void bench_seed(unsigned long long seed) { bench_state = seed; }
 static inline double bench_uniform(double lo, double hi)

@@ -7,6 +7,8 @@
 #include <string.h>
 #include <time.h>
 
+#include "timing.h"
+
 #include <marschner/marschner.h>
 
 #include "bench.h"
@@ -15,19 +17,6 @@
 #define DEG (PI / 180.0)
 #define FIBERS 4
 #define PER_FIBER 2000
-
-static double now_ns(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return 1e9 * (double)t.tv_sec + (double)t.tv_nsec;
-}
-
-static int cmp_double(const void *a, const void *b)
-{
-    double x = *(const double *)a, y = *(const double *)b;
-    return (x > y) - (x < y);
-}
 
 /* The feature bits as a name: "R+TT+TRT+glints+ecc". */
 static void feature_name(uint32_t f, char *out, size_t size)
@@ -97,13 +86,13 @@ int bench_features(int repeats)
                 }
                 double times[64];
                 for (int rep = 0; rep < repeats; ++rep) {
-                    double t0 = now_ns();
+                    double t0 = timing_now_ns();
                     for (int k = 0; k < FIBERS; ++k)
                         marschner_eval_angles_batch(models[k], PER_FIBER, ti[k], pi_[k], tr[k], pr[k],
                                                     out, NULL);
-                    times[rep] = (now_ns() - t0) / (FIBERS * PER_FIBER);
+                    times[rep] = (timing_now_ns() - t0) / (FIBERS * PER_FIBER);
                 }
-                qsort(times, repeats, sizeof times[0], cmp_double);
+                qsort(times, repeats, sizeof times[0], timing_cmp_double);
                 ns[mode] = times[repeats / 2];
                 for (int k = 0; k < FIBERS; ++k) marschner_model_destroy(models[k]);
             }

@@ -16,6 +16,8 @@
 #include <string.h>
 #include <time.h>
 
+#include "timing.h"
+
 #include <marschner/marschner.h>
 
 #include "bench.h"
@@ -37,21 +39,6 @@ typedef struct workload {
     double *ref_cubic[FIBERS];      /* 3 per point: the quad cubic model */
     double floor_scale;             /* errors below this S are measured at this scale */
 } workload;
-
-/* A fixed-seed generator (LCG, top 53 bits). */
-static unsigned long long seed_state;
-static double uniform(double lo, double hi)
-{
-    seed_state = seed_state * 6364136223846793005ULL + 1442695040888963407ULL;
-    return lo + (hi - lo) * (double)(seed_state >> 11) / 9007199254740992.0;
-}
-
-static double now_ns(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return 1e9 * (double)t.tv_sec + (double)t.tv_nsec;
-}
 
 static void *xmalloc(size_t n)
 {
@@ -78,25 +65,25 @@ static void make_typical(workload *w)
 {
     w->name = "typical";
     w->fibers = FIBERS;
-    seed_state = 20261214;
+    bench_seed(20261214);
     for (int f = 0; f < FIBERS; ++f) {
         marschner_params_t *p = &w->params[f];
         MARSCHNER_PARAMS_INIT(p);
-        p->eta = uniform(1.5, 1.6);
-        for (int c = 0; c < 3; ++c) p->sigma_a[c] = uniform(0.2, 3.0);
-        p->eccentricity = uniform(0.85, 1.0);
-        p->alpha[0] = uniform(-10, -5) * DEG;
-        p->beta[0] = uniform(5, 10) * DEG;
+        p->eta = bench_uniform(1.5, 1.6);
+        for (int c = 0; c < 3; ++c) p->sigma_a[c] = bench_uniform(0.2, 3.0);
+        p->eccentricity = bench_uniform(0.85, 1.0);
+        p->alpha[0] = bench_uniform(-10, -5) * DEG;
+        p->beta[0] = bench_uniform(5, 10) * DEG;
         marschner_params_tie_lobes(p);
-        p->glint_scale = uniform(0.5, 5);
-        p->glint_width = uniform(10, 25) * DEG;
-        p->glint_fade = uniform(0.2, 0.4);
+        p->glint_scale = bench_uniform(0.5, 5);
+        p->glint_width = bench_uniform(10, 25) * DEG;
+        p->glint_fade = bench_uniform(0.2, 0.4);
         alloc_fiber(w, f, PER_FIBER);
         for (int k = 0; k < PER_FIBER; ++k) { /* uniform on the sphere */
-            w->ti[f][k] = asin(uniform(-1, 1));
-            w->tr[f][k] = asin(uniform(-1, 1));
-            w->pi_[f][k] = uniform(-PI, PI);
-            w->pr[f][k] = uniform(-PI, PI);
+            w->ti[f][k] = asin(bench_uniform(-1, 1));
+            w->tr[f][k] = asin(bench_uniform(-1, 1));
+            w->pi_[f][k] = bench_uniform(-PI, PI);
+            w->pr[f][k] = bench_uniform(-PI, PI);
         }
     }
 }
@@ -106,7 +93,7 @@ static void make_stiff(workload *w)
 {
     w->name = "stiff";
     w->fibers = 3;
-    seed_state = 424242;
+    bench_seed(424242);
     for (int f = 0; f < 3; ++f) {
         marschner_params_t *p = &w->params[f];
         MARSCHNER_PARAMS_INIT(p);
@@ -117,17 +104,17 @@ static void make_stiff(workload *w)
         double eta = p->eta;
         while (n < PER_FIBER) {
             int kind = n % 6;
-            double e = pow(10.0, -uniform(1, 15)) * (uniform(0, 1) < 0.5 ? -1 : 1);
+            double e = pow(10.0, -bench_uniform(1, 15)) * (bench_uniform(0, 1) < 0.5 ? -1 : 1);
             double ti, tr, pr;
-            double td = uniform(0, 80) * DEG;
+            double td = bench_uniform(0, 80) * DEG;
             double s = sin(td), ep = sqrt(eta * eta - s * s) / cos(td), c = asin(1 / ep);
             if (kind == 0) { /* theta_d -> 90 deg */
                 ti = -(PI / 2 - fabs(e));
-                tr = PI / 2 - fabs(e) * uniform(0.5, 2);
-                pr = uniform(-PI, PI);
+                tr = PI / 2 - fabs(e) * bench_uniform(0.5, 2);
+                pr = bench_uniform(-PI, PI);
             } else if (kind == 1) { /* along the fiber */
-                ti = tr = (uniform(0, 1) < 0.5 ? 1 : -1) * (PI / 2 - fabs(e));
-                pr = uniform(-PI, PI);
+                ti = tr = (bench_uniform(0, 1) < 0.5 ? 1 : -1) * (PI / 2 - fabs(e));
+                pr = bench_uniform(-PI, PI);
             } else if (kind == 2 && ep < 2) { /* merging roots at the cubic caustic */
                 double gc = PI / 2 * sqrt(1 - PI / (6 * c));
                 double phic = (12 * c / PI - 2) * gc - 16 * c / (PI * PI * PI) * gc * gc * gc;
@@ -135,11 +122,11 @@ static void make_stiff(workload *w)
             } else if (kind == 3) { /* eta' = 2 */
                 double s2 = (4 - eta * eta) / 3;
                 double t2 = s2 > 0 ? asin(sqrt(s2)) : 0.7;
-                ti = -(t2 + e * 1e-3), tr = t2 + e * 1e-3, pr = uniform(-0.5, 0.5);
+                ti = -(t2 + e * 1e-3), tr = t2 + e * 1e-3, pr = bench_uniform(-0.5, 0.5);
             } else if (kind == 4) { /* |h| -> 1: the TT and TRT range ends */
-                ti = -td, tr = td, pr = (uniform(0, 1) < 0.5 ? 2 * c : fabs(4 * c - PI)) + e;
+                ti = -td, tr = td, pr = (bench_uniform(0, 1) < 0.5 ? 2 * c : fabs(4 * c - PI)) + e;
             } else { /* phi at 0 and +-pi */
-                ti = -td, tr = td * uniform(-1, 1), pr = (uniform(0, 1) < 0.5 ? 0 : PI) + e;
+                ti = -td, tr = td * bench_uniform(-1, 1), pr = (bench_uniform(0, 1) < 0.5 ? 0 : PI) + e;
             }
             w->ti[f][n] = ti, w->tr[f][n] = tr, w->pi_[f][n] = 0.0, w->pr[f][n] = pr;
             ++n;
@@ -227,12 +214,6 @@ static void fit_kajiya_kay(const workload *w, int f, marschner_params_t *p)
     *p = trial;
 }
 
-static int cmp_double(const void *a, const void *b)
-{
-    double x = *(const double *)a, y = *(const double *)b;
-    return (x > y) - (x < y);
-}
-
 static row measure(const workload *w, int mode, int batch, int repeats)
 {
     row r = {w->name, mode_names[mode], batch ? "batch" : "single", 0, 0, 0, 0, 0, 0, 0, 0, 0};
@@ -253,7 +234,7 @@ static row measure(const workload *w, int mode, int batch, int repeats)
     }
     double times[64];
     for (int rep = 0; rep < repeats; ++rep) {
-        double t0 = now_ns();
+        double t0 = timing_now_ns();
         for (int f = 0; f < w->fibers; ++f) {
             if (batch) {
                 marschner_eval_angles_batch(models[f], w->n[f], w->ti[f], w->pi_[f], w->tr[f], w->pr[f], out[f], NULL);
@@ -263,9 +244,9 @@ static row measure(const workload *w, int mode, int batch, int repeats)
                                           out[f] + 3 * k, NULL);
             }
         }
-        times[rep] = (now_ns() - t0) / total;
+        times[rep] = (timing_now_ns() - t0) / total;
     }
-    qsort(times, repeats, sizeof times[0], cmp_double);
+    qsort(times, repeats, sizeof times[0], timing_cmp_double);
     r.median = times[repeats / 2], r.min = times[0], r.max = times[repeats - 1];
 
     double sum_t = 0, sum_i = 0;

@@ -7,6 +7,8 @@
 #include <stdlib.h>
 #include <time.h>
 
+#include "timing.h"
+
 #include "verify.h"
 
 #define PI 3.14159265358979323846
@@ -26,19 +28,6 @@ static double draw(marschner_range_t r, int worst_low)
     if (worst_low > 0) return r.max;
     if (isinf(r.max)) return uniform(0, 1) < 0.1 ? r.max : r.min + uniform(0, 10.0);
     return uniform(r.min, r.max);
-}
-
-static double now_ns(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return 1e9 * (double)t.tv_sec + (double)t.tv_nsec;
-}
-
-static int cmp_double(const void *a, const void *b)
-{
-    double x = *(const double *)a, y = *(const double *)b;
-    return (x > y) - (x < y);
 }
 
 int verify_plan(const marschner_scene_t *s, const marschner_plan_t *plan, size_t n,
@@ -101,13 +90,13 @@ int verify_plan(const marschner_scene_t *s, const marschner_plan_t *plan, size_t
     double t_full[REPEATS], t_plan[REPEATS];
     for (int rep = 0; rep < REPEATS; ++rep)
         for (int which = 0; which < 2; ++which) {
-            double t0 = now_ns();
+            double t0 = timing_now_ns();
             for (int m = 0; m < MATERIALS; ++m)
                 marschner_eval_angles_batch(which ? m_plan[m] : m_full[m], n, ti, pi_, tr, pr, full, NULL);
-            (which ? t_plan : t_full)[rep] = (now_ns() - t0) / (double)(MATERIALS * n);
+            (which ? t_plan : t_full)[rep] = (timing_now_ns() - t0) / (double)(MATERIALS * n);
         }
-    qsort(t_full, REPEATS, sizeof t_full[0], cmp_double);
-    qsort(t_plan, REPEATS, sizeof t_plan[0], cmp_double);
+    qsort(t_full, REPEATS, sizeof t_full[0], timing_cmp_double);
+    qsort(t_plan, REPEATS, sizeof t_plan[0], timing_cmp_double);
     out->ns_full = t_full[REPEATS / 2];
     out->ns_plan = t_plan[REPEATS / 2];
 done:
