@@ -17,19 +17,24 @@ sanitize_args=(-Dconsumer_rust=disabled -Dabi_check=disabled)
 no_recover=-fno-sanitize-recover=all
 
 step() { printf '\n=== %s (at %d s)\n' "$*" "$SECONDS"; }
+# A failing configuration is reported and the others still run; the script
+# fails at the end if any did.
+failed=()
 
 step "valgrind memcheck (build-test)"
 [ -d build-test ] || meson setup build-test -Dwerror=true -Dabi_check=enabled -Dconsumer_rust=enabled
 meson compile -C build-test "${jobs[@]}"
-# Every test of the valgrind setup but two: test_exit_roots checks against long
-# double, which valgrind computes in double only; test_energy_integral needs
-# over 8 minutes under memcheck. Both run under ASan + UBSan below.
-valgrind_skip=" test_exit_roots test_energy_integral "
+# Every test of the valgrind setup but these: test_exit_roots checks against long
+# double, which valgrind computes in double only; test_energy_integral and
+# fit_statistics need 3 to 8 minutes each under memcheck. All run under ASan +
+# UBSan below.
+valgrind_skip=" test_exit_roots test_energy_integral fit_statistics "
 valgrind_tests=()
 while read -r name; do
   [[ "$valgrind_skip" == *" $name "* ]] || valgrind_tests+=("$name")
 done < <(meson test -C build-test --setup valgrind --list 2>/dev/null | sed -n 's|^[^ ]* / ||p')
-meson test -C build-test --setup valgrind --print-errorlogs "${valgrind_tests[@]}"
+meson test -C build-test --setup valgrind --print-errorlogs "${valgrind_tests[@]}" ||
+  failed+=(valgrind)
 
 # gcc links its sanitizer runtimes into the shared library itself, so the library
 # keeps -Wl,--no-undefined and needs no package beyond gcc; clang is kept for
@@ -40,18 +45,29 @@ step "AddressSanitizer + UndefinedBehaviorSanitizer, gcc (build-asan)"
     "-Dc_args=$no_recover -fsanitize=float-cast-overflow" \
     "-Dcpp_args=$no_recover -fsanitize=float-cast-overflow"
 meson compile -C build-asan "${jobs[@]}"
-meson test -C build-asan --setup asan --print-errorlogs
+meson test -C build-asan --setup asan --print-errorlogs || failed+=(asan)
 
 step "ThreadSanitizer, gcc (build-tsan)"
 [ -d build-tsan ] || CC=gcc CXX=g++ meson setup build-tsan "${sanitize_args[@]}" -Dwerror=true \
     -Db_sanitize=thread "-Dc_args=$no_recover" "-Dcpp_args=$no_recover"
 # Only the threads suite runs here, so only its program is built.
 meson compile -C build-tsan "${jobs[@]}" shared-model
-meson test -C build-tsan --no-rebuild --setup tsan --suite threads --print-errorlogs
+meson test -C build-tsan --no-rebuild --setup tsan --suite threads --print-errorlogs ||
+  failed+=(tsan)
+
+finish() {
+  echo "hardening finished in $SECONDS s"
+  if [ ${#failed[@]} -gt 0 ]; then
+    echo "hardening: FAILED: ${failed[*]}" >&2
+    exit 1
+  fi
+  echo "hardening: every configuration passed"
+  exit 0
+}
 
 if [ "$fuzz_seconds" = 0 ]; then
   step "fuzzing skipped (FUZZ_SECONDS=0)"
-  exit 0
+  finish
 fi
 
 step "libFuzzer, clang with ASan + UBSan (build-fuzz), ${fuzz_seconds} s a target"
@@ -76,11 +92,10 @@ meson compile -C build-fuzz "${jobs[@]}" $(echo "$fuzzers" | sed 's/^\([^ ]*\) .
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-failed=0
 while read -r name exe; do
   fuzzer=fuzz-$name
   corpus=tests/fuzz/corpus/$name
-  [ -d "$corpus" ] || { echo "$fuzzer: no corpus folder $corpus"; failed=1; continue; }
+  [ -d "$corpus" ] || { echo "$fuzzer: no corpus folder $corpus"; failed+=("$fuzzer"); continue; }
   mkdir -p "$work/$name/new" "$work/$name/artifacts"
   # New inputs go to a scratch folder; the committed corpus is only read. The
   # memory limit leaves room for OpenEXR, which allocates what a header's
@@ -91,7 +106,7 @@ while read -r name exe; do
     runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$work/$name/log")
     echo "$fuzzer: ${runs:-?} inputs in ${fuzz_seconds} s, no finding"
   else
-    failed=1
+    failed+=("$fuzzer")
     echo "$fuzzer: FINDING"
     grep -v '^#[0-9]' "$work/$name/log" | head -n 40
     for artifact in "$work/$name/artifacts"/*; do
@@ -101,5 +116,4 @@ while read -r name exe; do
     done
   fi
 done <<< "$fuzzers"
-echo "hardening finished in $SECONDS s"
-exit "$failed"
+finish
