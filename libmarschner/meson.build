@@ -15,6 +15,7 @@ core_sources = files(
   'src/params.c',
   'src/plan.c',
   'src/result.c',
+  'src/table.c',
   'src/version.c',
 )
 
@@ -50,6 +51,7 @@ install_headers(
   'include/marschner/eval.h',
   'include/marschner/gradient.h',
   'include/marschner/plan.h',
+  'include/marschner/table.h',
   subdir : 'marschner')
 
 marschner_dep = declare_dependency(

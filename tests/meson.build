@@ -13,6 +13,7 @@ public_tests = [
   'test_gradient',
   'test_features',
   'test_plan',
+  'test_table',
 ]
 
 foreach t : public_tests

@@ -45,6 +45,16 @@ static const result_text texts[] = {
      "tolerance is not > 0 or the floor not >= 0"},
     {"MARSCHNER_ERROR_OUTSIDE_SCENE",
      "the parameters lie outside the plan's scene (or use another azimuthal mode)"},
+    {"MARSCHNER_ERROR_INVALID_TABLE",
+     "a table desc has counts, a theta_d range, a tolerance, a floor, max_count or lobes "
+     "that are NaN, infinite, out of range or off in the model, or the table has no such "
+     "lobe or the buffer is too small"},
+    {"MARSCHNER_ERROR_TABLE_UNSUPPORTED",
+     "tables are made of circular fibers of the Marschner kind only (a = 1 or "
+     "eccentricity off)"},
+    {"MARSCHNER_ERROR_TABLE_TOLERANCE",
+     "the table's tolerance needs more nodes than max_count per axis allows"},
+    {"MARSCHNER_ERROR_OUTSIDE_TABLE", "a direction pair's |theta_d| lies outside the table's range"},
 };
 
 #define TEXT_COUNT ((int)(sizeof texts / sizeof texts[0]))

@@ -34,7 +34,13 @@ enum marschner_result_code {
     MARSCHNER_ERROR_INVALID_KIND = ...,
     MARSCHNER_ERROR_INVALID_AZIMUTHAL = ...,
     MARSCHNER_ERROR_INVALID_KAJIYA_KAY = ...,
-    MARSCHNER_ERROR_INVALID_FEATURES = ...
+    MARSCHNER_ERROR_INVALID_FEATURES = ...,
+    MARSCHNER_ERROR_INVALID_SCENE = ...,
+    MARSCHNER_ERROR_OUTSIDE_SCENE = ...,
+    MARSCHNER_ERROR_INVALID_TABLE = ...,
+    MARSCHNER_ERROR_TABLE_UNSUPPORTED = ...,
+    MARSCHNER_ERROR_TABLE_TOLERANCE = ...,
+    MARSCHNER_ERROR_OUTSIDE_TABLE = ...
 };
 const char *marschner_result_message(marschner_result_t result);
 const char *marschner_result_name(marschner_result_t result);

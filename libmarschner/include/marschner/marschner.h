@@ -10,5 +10,6 @@
 #include "eval.h"
 #include "gradient.h"
 #include "plan.h"
+#include "table.h"
 
 #endif /* MARSCHNER_H */

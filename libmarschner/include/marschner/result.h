@@ -40,7 +40,13 @@ enum marschner_result_code {
                                                  MARSCHNER_FEATURE_ALL (1.2) */
     MARSCHNER_ERROR_INVALID_SCENE = 20,       /* a scene range NaN, reversed or outside the
                                                  accepted values; tolerance or floor wrong (1.2) */
-    MARSCHNER_ERROR_OUTSIDE_SCENE = 21        /* parameters outside the plan's scene (1.2) */
+    MARSCHNER_ERROR_OUTSIDE_SCENE = 21,       /* parameters outside the plan's scene (1.2) */
+    MARSCHNER_ERROR_INVALID_TABLE = 22,       /* a table desc's counts, range, tolerance,
+                                                 floor or lobes wrong, or a lobe or buffer
+                                                 the table does not have (1.2) */
+    MARSCHNER_ERROR_TABLE_UNSUPPORTED = 23,   /* a table of a Kajiya-Kay or elliptical model (1.2) */
+    MARSCHNER_ERROR_TABLE_TOLERANCE = 24,     /* the tolerance needs more than max_count nodes (1.2) */
+    MARSCHNER_ERROR_OUTSIDE_TABLE = 25        /* |theta_d| outside the table's range (1.2) */
 };
 
 /* Returns a static, NUL-terminated English sentence describing `result`, never

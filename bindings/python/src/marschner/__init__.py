@@ -27,6 +27,8 @@ from .errors import (
     InvalidGlintWidthError,
     InvalidKajiyaKayError,
     InvalidKindError,
+    InvalidSceneError,
+    InvalidTableError,
     InvalidParameterError,
     InvalidSigmaAError,
     LibraryVersionError,
@@ -34,7 +36,11 @@ from .errors import (
     MarschnerInputError,
     NullArgumentError,
     OutOfMemoryError,
+    OutsideSceneError,
+    OutsideTableError,
     StructSizeError,
+    TableToleranceError,
+    TableUnsupportedError,
     UnknownResultError,
 )
 from .model import Model
@@ -61,5 +67,7 @@ __all__ = [
     "InvalidGlintScaleError", "InvalidGlintWidthError", "InvalidGlintFadeError",
     "InvalidGlintLimitError", "InvalidAngleError", "InvalidDirectionError",
     "InvalidFrameError", "InvalidKindError", "InvalidAzimuthalError",
-    "InvalidKajiyaKayError", "InvalidFeaturesError", "UnknownResultError", "LibraryVersionError",
+    "InvalidKajiyaKayError", "InvalidFeaturesError", "InvalidSceneError",
+    "OutsideSceneError", "InvalidTableError", "TableUnsupportedError", "TableToleranceError",
+    "OutsideTableError", "UnknownResultError", "LibraryVersionError",
 ]

@@ -93,6 +93,31 @@ class InvalidFeaturesError(InvalidParameterError):
     """features has a bit outside MARSCHNER_FEATURE_ALL (since 1.2)."""
 
 
+class InvalidSceneError(MarschnerInputError):
+    """A scene range is NaN, reversed or out of range, or its tolerance or floor
+    is wrong (since 1.2)."""
+
+
+class OutsideSceneError(MarschnerInputError):
+    """Parameters outside a plan's scene (since 1.2)."""
+
+
+class InvalidTableError(MarschnerInputError):
+    """A table description is wrong, or a table has no such lobe (since 1.2)."""
+
+
+class TableUnsupportedError(MarschnerInputError):
+    """Tables are made of circular fibers of the Marschner kind only (since 1.2)."""
+
+
+class TableToleranceError(MarschnerError):
+    """A table's tolerance needs more nodes than its max_count allows (since 1.2)."""
+
+
+class OutsideTableError(MarschnerInputError):
+    """A direction pair's |theta_d| lies outside a table's range (since 1.2)."""
+
+
 class InvalidAngleError(MarschnerInputError):
     """An angle is not finite, or a theta is outside [-pi/2, pi/2]."""
 
@@ -135,6 +160,12 @@ ERROR_CLASSES = {
     "MARSCHNER_ERROR_INVALID_AZIMUTHAL": InvalidAzimuthalError,
     "MARSCHNER_ERROR_INVALID_KAJIYA_KAY": InvalidKajiyaKayError,
     "MARSCHNER_ERROR_INVALID_FEATURES": InvalidFeaturesError,
+    "MARSCHNER_ERROR_INVALID_SCENE": InvalidSceneError,
+    "MARSCHNER_ERROR_OUTSIDE_SCENE": OutsideSceneError,
+    "MARSCHNER_ERROR_INVALID_TABLE": InvalidTableError,
+    "MARSCHNER_ERROR_TABLE_UNSUPPORTED": TableUnsupportedError,
+    "MARSCHNER_ERROR_TABLE_TOLERANCE": TableToleranceError,
+    "MARSCHNER_ERROR_OUTSIDE_TABLE": OutsideTableError,
 }
 
 _SUCCESS = lib.MARSCHNER_SUCCESS

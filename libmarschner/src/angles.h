@@ -1,0 +1,62 @@
+/* The angles every evaluation forms from theta_i, phi_i, theta_r, phi_r: cos theta_d
+ * and the relative azimuth, each kept accurate where it matters (eval.c, table.c).
+ * Internal. */
+#ifndef MARSCHNER_ANGLES_H
+#define MARSCHNER_ANGLES_H
+
+#include <math.h>
+
+#include "numeric.h"
+
+/* Brings an azimuth within one turn of 0, leaving it untouched when it already
+ * is (relative_azimuth wraps the difference exactly). Past a turn, sin and cos
+ * reduce by the true pi (libm's argument reduction is exact), which a remainder by
+ * the double 2 pi, 2.4e-16 short, would not do for large angles. */
+static inline double reduce_angle(double x)
+{
+    if (fabs(x) <= MARSCHNER_TWO_PI) return x;
+    return atan2(sin(x), cos(x));
+}
+
+/* cos theta_d = sin(pi/2 - |theta_d|) with pi/2 - |theta_d| =
+ * ((pi/2 - hi) + (pi/2 + lo)) / 2 for hi >= lo the two thetas: near the axis each
+ * difference is exact (Sterbenz) against pi/2 split in two doubles, so cos theta_d
+ * keeps its relative accuracy where theta_d itself would round it away. */
+static inline double cos_theta_d(double theta_i, double theta_r)
+{
+    static const double half_pi_hi = 1.5707963267948966, half_pi_lo = 6.123233995736766e-17;
+    double hi = fmax(theta_i, theta_r), lo = fmin(theta_i, theta_r);
+    double q = 0.5 * (((half_pi_hi - hi) + half_pi_lo) + ((half_pi_hi + lo) + half_pi_lo));
+    return sin(q);
+}
+
+/* The relative azimuth phi = phi_r - phi_i in (-pi, pi] and its distance to the
+ * backward direction, pi - |phi|, both from a double-double difference so that
+ * the distance keeps its relative accuracy where |phi| -> pi (N_R -> 0 there). */
+typedef struct azimuth {
+    double phi;
+    double gap; /* pi - |phi| >= 0 */
+} azimuth;
+
+static inline azimuth relative_azimuth(double phi_i, double phi_r)
+{
+    static const double pi_hi = 3.141592653589793, pi_lo = 1.2246467991473532e-16;
+    double hi = phi_r - phi_i;
+    double bv = hi - phi_r, lo = (phi_r - (hi - bv)) + (-phi_i - bv); /* TwoSum */
+    /* Wrap by 2 pi = 2 pi_hi + 2 pi_lo; |hi| <= 4 pi, and hi -+ 2 pi_hi is exact
+     * (Sterbenz) for pi <= |hi| <= 4 pi. */
+    while (hi > pi_hi) hi -= 2.0 * pi_hi, lo -= 2.0 * pi_lo;
+    while (hi <= -pi_hi) hi += 2.0 * pi_hi, lo += 2.0 * pi_lo;
+    azimuth a;
+    a.phi = hi + lo;
+    double gap = hi >= 0.0 ? (pi_hi - hi) + (pi_lo - lo) : (pi_hi + hi) + (pi_lo + lo);
+    if (gap < 0.0) { /* within rounding of pi: pi itself */
+        a.phi = pi_hi;
+        gap = 0.0;
+    }
+    if (a.phi <= -pi_hi) a.phi = pi_hi;
+    a.gap = gap;
+    return a;
+}
+
+#endif /* MARSCHNER_ANGLES_H */
