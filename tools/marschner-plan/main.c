@@ -60,7 +60,7 @@ static void print_plan(const char *name, const marschner_scene_t *s, const marsc
     for (int b = 0; b < 5; ++b) printf(" %s %.3g%s", names[b], info->omit_bound[b], b < 4 ? "," : "\n");
     printf("  cost model:   %.0f ns full, %.0f ns planned: expected speed-up %.2f\n", info->cost_full,
            info->cost_plan, info->cost_full / info->cost_plan);
-    printf("  memory:       %zu bytes beyond the full model (no tables)\n", info->memory);
+    printf("  memory:       %zu bytes beyond the full model (tables, with --verify, are apart)\n", info->memory);
 }
 
 int main(int argc, char **argv)
@@ -115,6 +115,14 @@ int main(int argc, char **argv)
                        v.max_error <= info.error_bound ? "" : "  BOUND EXCEEDED");
                 printf("  measured:     %.1f ns full, %.1f ns planned (batch, median): speed-up %.2f\n",
                        v.ns_full, v.ns_plan, v.ns_full / v.ns_plan);
+                if (v.table_materials)
+                    printf("  tables:       %d circular materials, up to %zu bytes, built in %.0f ms: error %.3g "
+                           "against the full model, %.3g against the plan's; %.1f ns full, %.1f ns "
+                           "tabulated: speed-up %.2f\n",
+                           v.table_materials, v.table_memory, v.table_build_ms, v.table_error,
+                           v.table_vs_plan, v.ns_table_full, v.ns_table, v.ns_table_full / v.ns_table);
+                else
+                    printf("  tables:       none (%s)\n", v.table_note ? v.table_note : "no material");
                 if (!(v.max_error <= info.error_bound)) failed = 1;
             }
         }

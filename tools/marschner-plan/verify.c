@@ -49,6 +49,8 @@ int verify_plan(const marschner_scene_t *s, const marschner_plan_t *plan, size_t
     double *tr = malloc(n * sizeof *tr), *pr = malloc(n * sizeof *pr);
     double *full = malloc(3 * n * sizeof *full), *planned = malloc(3 * n * sizeof *planned);
     marschner_model_t *m_full[MATERIALS] = {NULL}, *m_plan[MATERIALS] = {NULL};
+    marschner_table_t *tables[MATERIALS] = {NULL};
+    double build_ms[MATERIALS], *tabled = NULL;
     int rc = 0;
     if (!ti || !pi_ || !tr || !pr || !full || !planned) {
         fprintf(stderr, "marschner-plan: out of memory\n");
@@ -65,6 +67,30 @@ int verify_plan(const marschner_scene_t *s, const marschner_plan_t *plan, size_t
     out->materials = MATERIALS;
     out->evaluations = MATERIALS * n;
     out->max_error = 0.0;
+    out->table_materials = 0;
+    out->table_note = NULL;
+    out->table_error = out->table_vs_plan = 0.0;
+    out->table_memory = 0;
+    out->table_build_ms = out->ns_table_full = out->ns_table = 0.0;
+    marschner_table_desc_t desc;
+    MARSCHNER_TABLE_DESC_INIT(&desc);
+    desc.tolerance = s->tolerance;
+    /* |theta_d| = |theta_r - theta_i| / 2 over the scene's ranges. */
+    double d_lo = 0.5 * (s->theta_r.min - s->theta_i.max), d_hi = 0.5 * (s->theta_r.max - s->theta_i.min);
+    desc.theta_d_max = fmin(fmax(fabs(d_lo), fabs(d_hi)), 0.5 * PI);
+    desc.theta_d_min = d_lo <= 0.0 && d_hi >= 0.0 ? 0.0 : fmin(fabs(d_lo), fabs(d_hi));
+    if (!(desc.theta_d_min < desc.theta_d_max)) desc.theta_d_min = fmax(0.0, desc.theta_d_max - 1e-3);
+    if (!(desc.theta_d_min < desc.theta_d_max)) desc.theta_d_max = 1e-3;
+    marschner_plan_info_t plan_info;
+    plan_info.size = sizeof plan_info;
+    marschner_plan_get_info(plan, &plan_info);
+    desc.lobes = plan_info.features & (MARSCHNER_FEATURE_R | MARSCHNER_FEATURE_TT | MARSCHNER_FEATURE_TRT);
+    tabled = malloc(3 * n * sizeof *tabled);
+    if (!tabled) {
+        fprintf(stderr, "marschner-plan: out of memory\n");
+        rc = 1;
+        goto done;
+    }
     for (int m = 0; m < MATERIALS; ++m) {
         /* Material 0: least absorption, the widest and strongest glints, the
          * lowest eta; the others drawn uniformly. */
@@ -97,6 +123,39 @@ int verify_plan(const marschner_scene_t *s, const marschner_plan_t *plan, size_t
             if (full[k] == 0.0 && s->floor == 0.0) e = planned[k] == 0.0 ? 0.0 : HUGE_VAL;
             if (!(e <= out->max_error)) out->max_error = e; /* NaN propagates */
         }
+        if (!desc.lobes) {
+            out->table_note = "the plan keeps no lobe";
+            continue;
+        }
+        double t0 = now_ns();
+        marschner_result_t rt = marschner_table_create(m_plan[m], &desc, &tables[m]);
+        build_ms[out->table_materials] = (now_ns() - t0) * 1e-6;
+        if (rt == MARSCHNER_ERROR_TABLE_UNSUPPORTED) {
+            out->table_note = "elliptical materials are not tabulated";
+            continue;
+        }
+        if (rt != MARSCHNER_SUCCESS) {
+            out->table_note = marschner_result_message(rt);
+            continue;
+        }
+        marschner_table_info_t ti_info;
+        ti_info.size = sizeof ti_info;
+        marschner_table_get_info(tables[m], &ti_info);
+        if (ti_info.memory > out->table_memory) out->table_memory = ti_info.memory;
+        ++out->table_materials;
+        marschner_table_eval_angles_batch(tables[m], n, ti, pi_, tr, pr, tabled, NULL);
+        for (size_t k = 0; k < 3 * n; ++k) {
+            double e = fabs(tabled[k] - full[k]) / fmax(full[k], s->floor);
+            double ep = fabs(tabled[k] - planned[k]) / fmax(planned[k], s->floor);
+            if (full[k] == 0.0 && s->floor == 0.0) e = tabled[k] == 0.0 ? 0.0 : HUGE_VAL;
+            if (planned[k] == 0.0 && s->floor == 0.0) ep = tabled[k] == 0.0 ? 0.0 : HUGE_VAL;
+            if (!(e <= out->table_error)) out->table_error = e;
+            if (!(ep <= out->table_vs_plan)) out->table_vs_plan = ep;
+        }
+    }
+    if (out->table_materials) {
+        qsort(build_ms, (size_t)out->table_materials, sizeof build_ms[0], cmp_double);
+        out->table_build_ms = build_ms[out->table_materials / 2];
     }
     double t_full[REPEATS], t_plan[REPEATS];
     for (int rep = 0; rep < REPEATS; ++rep)
@@ -110,11 +169,33 @@ int verify_plan(const marschner_scene_t *s, const marschner_plan_t *plan, size_t
     qsort(t_plan, REPEATS, sizeof t_plan[0], cmp_double);
     out->ns_full = t_full[REPEATS / 2];
     out->ns_plan = t_plan[REPEATS / 2];
+    if (out->table_materials) {
+        double t_tf[REPEATS], t_tab[REPEATS];
+        size_t items = (size_t)out->table_materials * n;
+        for (int rep = 0; rep < REPEATS; ++rep)
+            for (int which = 0; which < 2; ++which) {
+                double t0 = now_ns();
+                for (int m = 0; m < MATERIALS; ++m) {
+                    if (!tables[m]) continue;
+                    if (which)
+                        marschner_table_eval_angles_batch(tables[m], n, ti, pi_, tr, pr, full, NULL);
+                    else
+                        marschner_eval_angles_batch(m_full[m], n, ti, pi_, tr, pr, full, NULL);
+                }
+                (which ? t_tab : t_tf)[rep] = (now_ns() - t0) / (double)items;
+            }
+        qsort(t_tf, REPEATS, sizeof t_tf[0], cmp_double);
+        qsort(t_tab, REPEATS, sizeof t_tab[0], cmp_double);
+        out->ns_table_full = t_tf[REPEATS / 2];
+        out->ns_table = t_tab[REPEATS / 2];
+    }
 done:
     for (int m = 0; m < MATERIALS; ++m) {
         marschner_model_destroy(m_full[m]);
         marschner_model_destroy(m_plan[m]);
+        marschner_table_destroy(tables[m]);
     }
+    free(tabled);
     free(ti), free(pi_), free(tr), free(pr), free(full), free(planned);
     return rc;
 }
