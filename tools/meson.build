@@ -11,4 +11,5 @@ if add_languages('cpp', required : get_option('tools'), native : false)
   subdir('marschner-trace')
   subdir('marschner-compare')
   subdir('marschner-fit')
+  subdir('marschner-bake')
 endif
