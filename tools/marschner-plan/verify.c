@@ -7,6 +7,8 @@
 #include <stdlib.h>
 #include <time.h>
 
+#include "timing.h"
+
 #include "verify.h"
 
 #define PI 3.14159265358979323846
@@ -26,19 +28,6 @@ static double draw(marschner_range_t r, int worst_low)
     if (worst_low > 0) return r.max;
     if (isinf(r.max)) return uniform(0, 1) < 0.1 ? r.max : r.min + uniform(0, 10.0);
     return uniform(r.min, r.max);
-}
-
-static double now_ns(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return 1e9 * (double)t.tv_sec + (double)t.tv_nsec;
-}
-
-static int cmp_double(const void *a, const void *b)
-{
-    double x = *(const double *)a, y = *(const double *)b;
-    return (x > y) - (x < y);
 }
 
 int verify_plan(const marschner_scene_t *s, const marschner_plan_t *plan, size_t n,
@@ -127,9 +116,9 @@ int verify_plan(const marschner_scene_t *s, const marschner_plan_t *plan, size_t
             out->table_note = "the plan keeps no lobe";
             continue;
         }
-        double t0 = now_ns();
+        double t0 = timing_now_ns();
         marschner_result_t rt = marschner_table_create(m_plan[m], &desc, &tables[m]);
-        build_ms[out->table_materials] = (now_ns() - t0) * 1e-6;
+        build_ms[out->table_materials] = (timing_now_ns() - t0) * 1e-6;
         if (rt == MARSCHNER_ERROR_TABLE_UNSUPPORTED) {
             out->table_note = "elliptical materials are not tabulated";
             continue;
@@ -154,19 +143,19 @@ int verify_plan(const marschner_scene_t *s, const marschner_plan_t *plan, size_t
         }
     }
     if (out->table_materials) {
-        qsort(build_ms, (size_t)out->table_materials, sizeof build_ms[0], cmp_double);
+        qsort(build_ms, (size_t)out->table_materials, sizeof build_ms[0], timing_cmp_double);
         out->table_build_ms = build_ms[out->table_materials / 2];
     }
     double t_full[REPEATS], t_plan[REPEATS];
     for (int rep = 0; rep < REPEATS; ++rep)
         for (int which = 0; which < 2; ++which) {
-            double t0 = now_ns();
+            double t0 = timing_now_ns();
             for (int m = 0; m < MATERIALS; ++m)
                 marschner_eval_angles_batch(which ? m_plan[m] : m_full[m], n, ti, pi_, tr, pr, full, NULL);
-            (which ? t_plan : t_full)[rep] = (now_ns() - t0) / (double)(MATERIALS * n);
+            (which ? t_plan : t_full)[rep] = (timing_now_ns() - t0) / (double)(MATERIALS * n);
         }
-    qsort(t_full, REPEATS, sizeof t_full[0], cmp_double);
-    qsort(t_plan, REPEATS, sizeof t_plan[0], cmp_double);
+    qsort(t_full, REPEATS, sizeof t_full[0], timing_cmp_double);
+    qsort(t_plan, REPEATS, sizeof t_plan[0], timing_cmp_double);
     out->ns_full = t_full[REPEATS / 2];
     out->ns_plan = t_plan[REPEATS / 2];
     if (out->table_materials) {
@@ -174,7 +163,7 @@ int verify_plan(const marschner_scene_t *s, const marschner_plan_t *plan, size_t
         size_t items = (size_t)out->table_materials * n;
         for (int rep = 0; rep < REPEATS; ++rep)
             for (int which = 0; which < 2; ++which) {
-                double t0 = now_ns();
+                double t0 = timing_now_ns();
                 for (int m = 0; m < MATERIALS; ++m) {
                     if (!tables[m]) continue;
                     if (which)
@@ -182,10 +171,10 @@ int verify_plan(const marschner_scene_t *s, const marschner_plan_t *plan, size_t
                     else
                         marschner_eval_angles_batch(m_full[m], n, ti, pi_, tr, pr, full, NULL);
                 }
-                (which ? t_tab : t_tf)[rep] = (now_ns() - t0) / (double)items;
+                (which ? t_tab : t_tf)[rep] = (timing_now_ns() - t0) / (double)items;
             }
-        qsort(t_tf, REPEATS, sizeof t_tf[0], cmp_double);
-        qsort(t_tab, REPEATS, sizeof t_tab[0], cmp_double);
+        qsort(t_tf, REPEATS, sizeof t_tf[0], timing_cmp_double);
+        qsort(t_tab, REPEATS, sizeof t_tab[0], timing_cmp_double);
         out->ns_table_full = t_tf[REPEATS / 2];
         out->ns_table = t_tab[REPEATS / 2];
     }
