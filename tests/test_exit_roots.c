@@ -22,7 +22,7 @@
 static refraction refraction_at(double eta_prime)
 {
     refraction r;
-    refraction_init(&r, eta_prime, 0.0, 1.0);
+    refraction_init(&r, eta_prime, eta_prime - 1.0, 0.0, 1.0);
     return r;
 }
 

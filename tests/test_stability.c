@@ -295,14 +295,14 @@ static void place_eccentricity(void)
 
 static void place_eta(void)
 {
-    begin("eta = 1.1548 (cubic's limit) / 1 + 1e-9 (exact)");
+    begin("eta = 1.1551 (cubic's limit) / 1 + 1e-9 (exact)");
     /* run each mode at its own limit */
-    pl.params.eta = 1.1548;
+    pl.params.eta = 1.1551;
     grid();
     result r = run_place(0);
     printf("%-44s %-5s %5d points  worst rel error %.2e (kappa %.2e)  worst error/bound %.3f\n", pl.name,
            "cubic", r.points, r.worst_err, r.worst_kappa, r.worst_ratio);
-    if (table) fprintf(table, "| eta = 1.1548 (the cubic's lower limit) | cubic | %d | %.2e | %.2e | %.3f |\n", r.points, r.worst_err, r.worst_kappa, r.worst_ratio);
+    if (table) fprintf(table, "| eta = 1.1551 (the cubic's lower limit) | cubic | %d | %.2e | %.2e | %.3f |\n", r.points, r.worst_err, r.worst_kappa, r.worst_ratio);
     pl.params.eta = 1 + 1e-9;
     r = run_place(1);
     printf("%-44s %-5s %5d points  worst rel error %.2e (kappa %.2e)  worst error/bound %.3f\n", pl.name,
@@ -310,6 +310,23 @@ static void place_eta(void)
     if (table) fprintf(table, "| eta = 1 + 1e-9 (exact only) | exact | %d | %.2e | %.2e | %.3f |\n", r.points, r.worst_err, r.worst_kappa, r.worst_ratio);
     begin("eta = 1e6");
     pl.params.eta = 1e6;
+    grid();
+    report();
+}
+
+/* Places the fuzzers found: eta = 2 at theta_d = 0 (eta' = 2 exactly, where 1/eta'
+ * once rounded below 1/2 into the wrong branch and gave 0/0 in exact mode), and a
+ * eccentricity a few ulp above 1/sqrt(2) (eta*_1 once rounded to 1 or below). */
+static void place_found_by_fuzzing(void)
+{
+    begin("eta = 2 at theta_d = 0 (eta' = 2 exactly)");
+    pl.params.eta = 2.0;
+    for (int j = -40; j <= 40; ++j) add(0.0, 0.0, 0.0, j * 0.05);
+    add(0.0, 0.0, 0.0, 0.0);
+    report();
+    begin("a a few ulp above 1/sqrt(2)");
+    pl.params.eccentricity = 0.70710678118654768;
+    pl.params.eta = 1.16;
     grid();
     report();
 }
@@ -383,6 +400,7 @@ int main(int argc, char **argv)
     place_eccentricity();
     place_eta();
     place_denormal();
+    place_found_by_fuzzing();
     place_random();
     if (table) fclose(table);
     return check_finish("test_stability");

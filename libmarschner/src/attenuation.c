@@ -3,17 +3,19 @@
 
 #include "attenuation.h"
 
-void refraction_init(refraction *r, double eta, double sin_td, double cos_td)
+void refraction_init(refraction *r, double eta, double eta_minus_1, double sin_td,
+                     double cos_td)
 {
     /* eta^2 - sin^2 = (eta - sin)(eta + sin), with eta - sin written as
      * (eta - 1) + (1 - sin) and 1 - sin = cos^2 / (1 + sin): all terms >= 0, so
-     * nothing cancels as eta -> 1 or theta_d -> 90 deg. */
-    double eta_minus_s = (eta - 1.0) + cos_td * cos_td / (1.0 + sin_td);
-    double root = sqrt(eta_minus_s) * sqrt(eta + sin_td); /* sqrt(eta^2 - sin^2) */
+     * nothing cancels as eta -> 1 or theta_d -> 90 deg. One sqrt of the product:
+     * eta' = 2 exactly stays exact. */
+    double eta_minus_s = eta_minus_1 + cos_td * cos_td / (1.0 + sin_td);
+    double root = sqrt(eta_minus_s * (eta + sin_td)); /* sqrt(eta^2 - sin^2) */
     r->inv_eta_prime = cos_td / root;
     r->eta_pp = eta * eta * r->inv_eta_prime;
     r->cos_theta_t = root / eta;
-    r->eta2_minus_1 = (eta - 1.0) * (eta + 1.0);
+    r->eta2_minus_1 = eta_minus_1 * (eta + 1.0);
     /* 1 - x^2 = (eta^2 - 1) / (eta^2 - sin^2 theta_d). */
     r->one_minus_x2 = r->eta2_minus_1 / (root * root);
     r->cos_c = sqrt(r->one_minus_x2);

@@ -22,8 +22,11 @@ typedef struct refraction {
     double cos_c;         /* cos c = sqrt(1 - 1/eta'^2) */
 } refraction;
 
-/* eta > 1; sin_td = |sin theta_d|, cos_td = cos theta_d >= 0. */
-void refraction_init(refraction *r, double eta, double sin_td, double cos_td);
+/* eta > 1 with eta_minus_1 = eta - 1 given apart, so that everything which
+ * vanishes as eta -> 1 keeps its relative accuracy; sin_td = |sin theta_d|,
+ * cos_td = cos theta_d >= 0. */
+void refraction_init(refraction *r, double eta, double eta_minus_1, double sin_td,
+                     double cos_td);
 
 /* The 2D Fresnel factor at external angle gamma_i (cos_gi) with the projected
  * refraction angle gamma_t (cos_gt): F = (r_s^2 + r_p^2) / 2 and its complement

@@ -84,14 +84,18 @@ static double suppressed_over_distance(const glint_params *g, double a3, double 
 
 /* cos gamma S+ S- / (2 |dphi/dgamma|) for a TRT path at gamma, S+- the glint
  * suppressions (1 - t g(w_c; phi -+ phi_c)/g(w_c; 0)). */
-static double trt_weight(const exit_map *m, const glint_params *g, double t, double phi,
-                         double gamma, double cos_gi)
+static double trt_weight(const exit_map *m, const glint_params *g, double t, double one_minus_t,
+                         double phi, double gamma, double cos_gi)
 {
     if (!m->caustic) {
-        /* eta' > 2: phi_c = 0 and |dphi/dgamma| >= |a1| > 0 (cubic) or
-         * >= 2 - 4/eta' > 0 (exact). */
-        double s = 1.0 - t * exp(-phi * phi * g->inv_two_var);
-        return cos_gi * s * s / (2.0 * fabs(exit_map_slope(m, gamma, cos_gi)));
+        /* eta' > 2: phi_c = 0 and |dphi/dgamma| >= |a1| > 0 (cubic) or >= 2 - 4x > 0
+         * (exact, x = 1/eta' < 1/2): the bound guards the slope where rounding
+         * near eta' = 2 would take it to 0. S = (1 - t) + t (1 - g/g0), the first
+         * term passed in exactly, so S does not round to 0 as t -> 1. */
+        double s = one_minus_t + t * -expm1(-phi * phi * g->inv_two_var);
+        double slope = fabs(exit_map_slope(m, gamma, cos_gi));
+        if (m->exact) slope = fmax(slope, 2.0 - 4.0 * m->x);
+        return cos_gi * s * s / (2.0 * slope);
     }
     if (!m->exact) {
         /* The cubic: dphi/dgamma = 3 a3 (gamma - gamma_c)(gamma + gamma_c). */
@@ -119,14 +123,16 @@ void azimuthal_trt(const exit_map *m, const refraction *r, double phi, const dou
     /* Past eta' = 2 the glint fades out: t = 1 - smoothstep(2, 2 + d_eta', eta').
      * eta' = 2 itself is the common limit of both branches and takes the caustic
      * one, with gamma_c = 0. */
-    double t = 1.0;
+    double t = 1.0, one_minus_t = 0.0;
     if (!m->caustic) {
         double s = clamp01((1.0 / m->x - 2.0) / g->fade);
-        t = 1.0 - s * s * (3.0 - 2.0 * s);
+        one_minus_t = s * s * (3.0 - 2.0 * s);
+        t = 1.0 - one_minus_t;
     }
     for (int j = 0; j < n; ++j)
-        add_path(r, 2, cos_roots[j], trt_weight(m, g, t, phi, roots[j], cos_roots[j]), sigma_a,
-                 out, d ? d->sigma_a : NULL);
+        add_path(r, 2, cos_roots[j],
+                 trt_weight(m, g, t, one_minus_t, phi, roots[j], cos_roots[j]), sigma_a, out,
+                 d ? d->sigma_a : NULL);
 
     /* The glint is linear in k_G: with derivatives wanted it is formed at k_G = 0 too. */
     if (t > 0.0 && (g->scale > 0.0 || d)) {

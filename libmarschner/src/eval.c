@@ -58,7 +58,7 @@ void eval_item(const marschner_model_t *m, double theta_i, double phi_i, double 
     double inv_cos2 = 1.0 / (cos_td * cos_td);
 
     refraction r;
-    refraction_init(&r, m->params.eta, sin_td, cos_td);
+    refraction_init(&r, m->params.eta, m->params.eta - 1.0, sin_td, cos_td);
 
     /* Only the lobes the model computes (params.features); the others stay 0, as do
      * their derivatives. */
@@ -80,9 +80,11 @@ void eval_item(const marschner_model_t *m, double theta_i, double phi_i, double 
         const refraction *r_trt = &r;
         refraction r_star;
         if (m->elliptical) {
-            /* TRT sees eta*(phi_h), with cos(2 phi_h) = cos(phi_i + phi_r). */
-            double eta_star = m->eta_star_mean + m->eta_star_half_diff * cos(pi_r + pr_r);
-            refraction_init(&r_star, eta_star, sin_td, cos_td);
+            /* TRT sees eta*(phi_h), phi_h = (phi_i + phi_r) / 2. */
+            double sh = sin(0.5 * (pi_r + pr_r)); /* 1 - cos 2 phi_h = 2 sin^2 phi_h */
+            double star_minus_1 = (m->params.eta - 1.0) *
+                                  (m->eta_star_b_min + 2.0 * sh * sh * m->eta_star_b_span);
+            refraction_init(&r_star, 1.0 + star_minus_1, star_minus_1, sin_td, cos_td);
             r_trt = &r_star;
         }
         exit_map trt;

@@ -29,16 +29,18 @@ marschner_result_t marschner_model_create(const marschner_params_t *params,
     m->lobe_on[MARSCHNER_LOBE_TRT] = (features & MARSCHNER_FEATURE_TRT) != 0;
     for (int c = 0; c < 3; ++c) m->sigma_a[c] = p->sigma_a[c];
 
-    /* eta*_1 = 2(eta-1)a^2 - eta + 2, eta*_2 = 2(eta-1)/a^2 - eta + 2 (MODEL.md). */
-    double a2 = p->eccentricity * p->eccentricity;
-    double e1 = 2.0 * (p->eta - 1.0) * a2 - p->eta + 2.0;
-    double e2 = 2.0 * (p->eta - 1.0) / a2 - p->eta + 2.0;
     m->kajiya_kay = p->kind == MARSCHNER_KIND_KAJIYA_KAY;
     m->exact = p->azimuthal == MARSCHNER_AZIMUTHAL_EXACT;
+    /* eta*_1 = 2(eta-1)a^2 - eta + 2 = 1 + (eta-1)(2a^2 - 1) and
+     * eta*_2 = 1 + (eta-1)(2/a^2 - 1) (MODEL.md), so
+     * eta*(phi_h) = 1 + (eta-1)((2a^2 - 1) + (1 - cos 2 phi_h)(a^-2 - a^2)): written
+     * so, eta* - 1 is a sum of non-negative terms that no rounding takes to 0 or
+     * below, even for a a few ulp above 1/sqrt(2) or eta near 1. */
+    double a = p->eccentricity;
     /* Eccentricity off evaluates as a = 1. */
-    m->elliptical = p->eccentricity < 1.0 && (features & MARSCHNER_FEATURE_ECCENTRICITY);
-    m->eta_star_mean = 0.5 * (e1 + e2);
-    m->eta_star_half_diff = 0.5 * (e1 - e2);
+    m->elliptical = a < 1.0 && (features & MARSCHNER_FEATURE_ECCENTRICITY);
+    m->eta_star_b_min = fma(2.0 * a, a, -1.0);
+    m->eta_star_b_span = 1.0 / (a * a) - a * a;
 
     *out = m;
     return MARSCHNER_SUCCESS;

@@ -15,8 +15,9 @@ struct marschner_model {
     int kajiya_kay;                      /* the Kajiya-Kay kind */
     int exact;                           /* exact Snell instead of the cubic */
     int elliptical;                      /* a < 1: TRT uses eta*(phi_h) */
-    double eta_star_mean;                /* (eta*_1 + eta*_2) / 2 */
-    double eta_star_half_diff;           /* (eta*_1 - eta*_2) / 2 */
+    /* eta*(phi_h) - 1 = (eta - 1) (b_min + 2 sin^2(phi_h) b_span), both terms >= 0 */
+    double eta_star_b_min;               /* 2 a^2 - 1 > 0 */
+    double eta_star_b_span;              /* a^-2 - a^2 >= 0 */
     int lobe_on[MARSCHNER_LOBE_COUNT];   /* params.features' lobe bits: a lobe off is skipped */
 };
 

@@ -11,17 +11,23 @@
 #define DEG (MARSCHNER_PI / 180.0)
 
 /* Limits, each explained in README.md's parameter table. */
-#define ETA_MIN_CUBIC 1.15470053837925152902 /* 2/sqrt(3): below it the cubic's TT map turns */
+/* 2/sqrt(3) = 1.15470 is where the cubic's TT map turns; the margin keeps TT's
+ * slope a1 at least 1e-3 from zero, so N_TT stays finite in rounding. */
+#define ETA_MIN_CUBIC 1.155
 #define ETA_MIN_EXACT 1.0
 #define ETA_MAX 1e6
 #define ECCENTRICITY_MIN 0.70710678118654752440 /* 1/sqrt(2): eta*_1 > 1 above it */
 #define WIDTH_MIN 1e-8
+#define GLINT_SHAPE_MIN 1e-6 /* d_eta' and dh_M: far above where differences underflow */
+#define COEFFICIENT_MAX 1e6  /* k_G, K_d, K_s: far beyond use, far below overflow of S */
 #define KK_EXPONENT_MIN 1.0
 #define KK_EXPONENT_MAX 1e4
 
+/* The sizes of the released structs only: any other size would cut a field. */
 static int params_size_ok(size_t size)
 {
-    return size >= MARSCHNER_PARAMS_SIZE_1_0 && size <= sizeof(marschner_params_t);
+    return size == MARSCHNER_PARAMS_SIZE_1_0 || size == MARSCHNER_PARAMS_SIZE_1_1 ||
+           size == MARSCHNER_PARAMS_SIZE_1_2 || size == sizeof(marschner_params_t);
 }
 
 marschner_result_t marschner_params_init(marschner_params_t *params, size_t size)
@@ -102,16 +108,17 @@ marschner_result_t marschner_params_validate(const marschner_params_t *params)
             return MARSCHNER_ERROR_INVALID_ALPHA;
     for (int l = 0; l < MARSCHNER_LOBE_COUNT; ++l)
         if (!in_range(p->beta[l], WIDTH_MIN, MARSCHNER_PI)) return MARSCHNER_ERROR_INVALID_BETA;
-    if (!in_range(p->glint_scale, 0.0, DBL_MAX))
+    if (!in_range(p->glint_scale, 0.0, COEFFICIENT_MAX))
         return MARSCHNER_ERROR_INVALID_GLINT_SCALE;
     if (!in_range(p->glint_width, WIDTH_MIN, MARSCHNER_PI))
         return MARSCHNER_ERROR_INVALID_GLINT_WIDTH;
-    if (!(p->glint_fade > 0.0 && isfinite(p->glint_fade)))
+    if (!in_range(p->glint_fade, GLINT_SHAPE_MIN, DBL_MAX))
         return MARSCHNER_ERROR_INVALID_GLINT_FADE;
-    if (!(p->glint_limit > 0.0 && p->glint_limit <= 2.0))
+    if (!in_range(p->glint_limit, GLINT_SHAPE_MIN, 2.0))
         return MARSCHNER_ERROR_INVALID_GLINT_LIMIT;
     for (int c = 0; c < 3; ++c)
-        if (!in_range(p->kk_diffuse[c], 0.0, DBL_MAX) || !in_range(p->kk_specular[c], 0.0, DBL_MAX))
+        if (!in_range(p->kk_diffuse[c], 0.0, COEFFICIENT_MAX) ||
+            !in_range(p->kk_specular[c], 0.0, COEFFICIENT_MAX))
             return MARSCHNER_ERROR_INVALID_KAJIYA_KAY;
     if (!in_range(p->kk_exponent, KK_EXPONENT_MIN, KK_EXPONENT_MAX))
         return MARSCHNER_ERROR_INVALID_KAJIYA_KAY;

@@ -88,7 +88,7 @@ static void exact_lobe(const marschner_model_t *m, const refraction *r, int p, d
 
 static void refraction_at(const marschner_model_t *m, double abs_theta_d, refraction *r)
 {
-    refraction_init(r, m->params.eta, sin(abs_theta_d), cos(abs_theta_d));
+    refraction_init(r, m->params.eta, m->params.eta - 1.0, sin(abs_theta_d), cos(abs_theta_d));
 }
 
 /* The k-th of `count` evenly spaced points of [lo, hi], exact at both ends. */
@@ -301,7 +301,7 @@ static void table_item(const marschner_table_t *t, double theta_i, double phi_i,
     for (int p = 0; p < MARSCHNER_LOBE_COUNT; ++p)
         exact_needed |= m->lobe_on[p] && !t->tabulated[p];
     refraction r;
-    if (exact_needed) refraction_init(&r, m->params.eta, sin(abs_td), cos_td);
+    if (exact_needed) refraction_init(&r, m->params.eta, m->params.eta - 1.0, sin(abs_td), cos_td);
 
     rgb[0] = rgb[1] = rgb[2] = 0.0;
     if (lobes)

@@ -10,10 +10,12 @@
 #include "fuzz_bytes.h"
 
 /* The limits as result.h states them. */
-#define FUZZ_ETA_MIN 1.15470053837925152902  /* 2/sqrt(3), excluded */
+#define FUZZ_ETA_MIN 1.155  /* the cubic's limit, excluded */
 #define FUZZ_ETA_MAX 1e6
 #define FUZZ_ECC_MIN 0.70710678118654752440  /* 1/sqrt(2) */
 #define FUZZ_WIDTH_MIN 1e-8
+#define FUZZ_GLINT_SHAPE_MIN 1e-6 /* d_eta' and dh_M */
+#define FUZZ_COEFFICIENT_MAX 1e6  /* k_G, K_d, K_s */
 #define FUZZ_KK_EXPONENT_MIN 1.0
 #define FUZZ_KK_EXPONENT_MAX 1e4
 
@@ -32,7 +34,7 @@
  *   refraction at eta* < 1 takes the square root of a negative number; checked
  *   from a = 0.7072, and for a < 1 from eta = 1 + 1e-6, up. */
 #define FUZZ_LINEAR_SCALE_EVAL_MAX 1e6
-#define FUZZ_ETA_CUBIC_EVAL_MIN 1.1547006
+#define FUZZ_ETA_CUBIC_EVAL_MIN 1.1550000001
 #define FUZZ_ECC_EVAL_MIN 0.7072
 #define FUZZ_ETA_ELLIPTICAL_EVAL_MIN (1.0 + 1e-6)
 
@@ -106,8 +108,8 @@ static inline double fuzz_valid_field(fuzz_bytes *in, int k, int exact)
     static const double alpha[] = {-FUZZ_HALF_PI, FUZZ_HALF_PI, 0.0, -0.1308996938995747};
     static const double width[] = {FUZZ_WIDTH_MIN, 1e-7, 0.13, 1.0, FUZZ_PI};
     static const double scale[] = {0.0, 0.5, 5.0, 100.0, FUZZ_LINEAR_SCALE_EVAL_MAX};
-    static const double fade[] = {4.9e-324, 1e-300, 0.3, 1e300, DBL_MAX};
-    static const double limit[] = {4.9e-324, 1e-12, 0.5, 2.0};
+    static const double fade[] = {FUZZ_GLINT_SHAPE_MIN, 0.3, 1e300, DBL_MAX};
+    static const double limit[] = {FUZZ_GLINT_SHAPE_MIN, 1e-3, 0.5, 2.0};
     int pick = fuzz_u8(in) & 1;
     switch (k) {
     case 0:
@@ -223,8 +225,9 @@ static inline marschner_result_t fuzz_expected_params(const marschner_params_t *
                                                       int *fuzzy)
 {
     *fuzzy = 0;
-    if (given->size < MARSCHNER_PARAMS_SIZE_1_0 || given->size > sizeof *given)
-        return MARSCHNER_ERROR_STRUCT_SIZE;
+    if (given->size != MARSCHNER_PARAMS_SIZE_1_0 && given->size != MARSCHNER_PARAMS_SIZE_1_1 &&
+        given->size != MARSCHNER_PARAMS_SIZE_1_2 && given->size != sizeof *given)
+        return MARSCHNER_ERROR_STRUCT_SIZE; /* released sizes only */
     marschner_params_t full;
     MARSCHNER_PARAMS_INIT(&full);
     memcpy(&full, given, given->size);
@@ -245,15 +248,17 @@ static inline marschner_result_t fuzz_expected_params(const marschner_params_t *
     for (int l = 0; l < 3; ++l)
         if (!fuzz_in(p->beta[l], FUZZ_WIDTH_MIN, FUZZ_PI, 0, fuzzy))
             return MARSCHNER_ERROR_INVALID_BETA;
-    if (!(isfinite(p->glint_scale) && p->glint_scale >= 0.0))
+    if (!(p->glint_scale >= 0.0 && p->glint_scale <= FUZZ_COEFFICIENT_MAX))
         return MARSCHNER_ERROR_INVALID_GLINT_SCALE;
     if (!fuzz_in(p->glint_width, FUZZ_WIDTH_MIN, FUZZ_PI, 0, fuzzy))
         return MARSCHNER_ERROR_INVALID_GLINT_WIDTH;
-    if (!(isfinite(p->glint_fade) && p->glint_fade > 0.0)) return MARSCHNER_ERROR_INVALID_GLINT_FADE;
-    if (!fuzz_in(p->glint_limit, 0.0, 2.0, 1, fuzzy)) return MARSCHNER_ERROR_INVALID_GLINT_LIMIT;
+    if (!(isfinite(p->glint_fade) && p->glint_fade >= FUZZ_GLINT_SHAPE_MIN))
+        return MARSCHNER_ERROR_INVALID_GLINT_FADE;
+    if (!fuzz_in(p->glint_limit, FUZZ_GLINT_SHAPE_MIN, 2.0, 0, fuzzy))
+        return MARSCHNER_ERROR_INVALID_GLINT_LIMIT;
     for (int c = 0; c < 3; ++c)
-        if (!(isfinite(p->kk_diffuse[c]) && p->kk_diffuse[c] >= 0.0 &&
-              isfinite(p->kk_specular[c]) && p->kk_specular[c] >= 0.0))
+        if (!(p->kk_diffuse[c] >= 0.0 && p->kk_diffuse[c] <= FUZZ_COEFFICIENT_MAX &&
+              p->kk_specular[c] >= 0.0 && p->kk_specular[c] <= FUZZ_COEFFICIENT_MAX))
             return MARSCHNER_ERROR_INVALID_KAJIYA_KAY;
     if (!fuzz_in(p->kk_exponent, FUZZ_KK_EXPONENT_MIN, FUZZ_KK_EXPONENT_MAX, 0, fuzzy))
         return MARSCHNER_ERROR_INVALID_KAJIYA_KAY;

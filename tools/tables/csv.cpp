@@ -84,6 +84,9 @@ Table read_csv(const std::string &path)
             if (!metadata_key_ok(key))
                 fail("metadata key '" + key + "' is not made of letters, digits and . _ - + :");
             if (table.find(key)) fail("metadata key '" + key + "' appears twice");
+            // A bare CR inside a line: the writer refuses such a value, so must the reader.
+            if (value.find('\r') != std::string::npos)
+                fail("metadata value of '" + key + "' contains a carriage return");
             table.metadata.emplace_back(key, value);
             continue;
         }

@@ -16,18 +16,18 @@ typedef int32_t marschner_result_t;
 enum marschner_result_code {
     MARSCHNER_SUCCESS = 0,
     MARSCHNER_ERROR_NULL_ARGUMENT = 1,        /* a required pointer was NULL */
-    MARSCHNER_ERROR_STRUCT_SIZE = 2,          /* params->size is not one this library knows */
+    MARSCHNER_ERROR_STRUCT_SIZE = 2,          /* params->size is not a released struct's size */
     MARSCHNER_ERROR_OUT_OF_MEMORY = 3,
-    MARSCHNER_ERROR_INVALID_ETA = 4,          /* eta not finite or outside (2/sqrt(3), 1e6]
+    MARSCHNER_ERROR_INVALID_ETA = 4,          /* eta not finite or outside (1.155, 1e6]
                                                  (cubic) or (1, 1e6] (exact) */
     MARSCHNER_ERROR_INVALID_SIGMA_A = 5,      /* a channel NaN, negative or -inf (+inf is opaque) */
-    MARSCHNER_ERROR_INVALID_ECCENTRICITY = 6, /* a not finite or outside [1/sqrt(2), 1] */
+    MARSCHNER_ERROR_INVALID_ECCENTRICITY = 6, /* a not finite or outside (1/sqrt(2), 1] */
     MARSCHNER_ERROR_INVALID_ALPHA = 7,        /* a lobe shift not finite or |alpha| > pi/2 */
     MARSCHNER_ERROR_INVALID_BETA = 8,         /* a lobe width not finite or outside [1e-8, pi] */
-    MARSCHNER_ERROR_INVALID_GLINT_SCALE = 9,  /* k_G not finite or negative */
+    MARSCHNER_ERROR_INVALID_GLINT_SCALE = 9,  /* k_G outside [0, 1e6] */
     MARSCHNER_ERROR_INVALID_GLINT_WIDTH = 10, /* w_c not finite or outside [1e-8, pi] */
-    MARSCHNER_ERROR_INVALID_GLINT_FADE = 11,  /* d_eta' not finite or not > 0 */
-    MARSCHNER_ERROR_INVALID_GLINT_LIMIT = 12, /* dh_M not finite or outside (0, 2] */
+    MARSCHNER_ERROR_INVALID_GLINT_FADE = 11,  /* d_eta' not finite or below 1e-6 */
+    MARSCHNER_ERROR_INVALID_GLINT_LIMIT = 12, /* dh_M outside [1e-6, 2] */
     MARSCHNER_ERROR_INVALID_ANGLE = 13,       /* an angle not finite, or |theta| > pi/2 */
     MARSCHNER_ERROR_INVALID_DIRECTION = 14,   /* a direction not finite or of zero length */
     MARSCHNER_ERROR_INVALID_FRAME = 15,       /* tangent zero or not finite; v along the
