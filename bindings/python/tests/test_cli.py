@@ -43,11 +43,11 @@ def test_render_writes_exr_when_openexr_is_present(tmp_path):
 
 @pytest.mark.parametrize("args,message", [
     (["render", "-o", "x.png", "--eta", "0.5"],
-     "eta must be finite and in (2/sqrt(3), 1e6]"),
+     "eta must be finite and in (1.155, 1e6]"),
     (["render", "-o", "x.png", "--set", "beta=0.1,0,0.1"],
      "a lobe width beta must be in [1e-8, pi] radians"),
     (["plot", "bcsdf", "-o", "x.png", "--glint-limit", "5"],
-     "glint_limit dh_M must be in (0, 2]"),
+     "glint_limit dh_M must be in [1e-6, 2]"),
     (["plot", "bcsdf", "-o", "x.png", "--theta-d", "95"], "theta_d"),
 ])
 def test_library_errors(tmp_path, args, message):

@@ -118,7 +118,7 @@ def test_bad_assignment_keeps_the_old_value():
     p = marschner.Params(eta=1.7)
     with pytest.raises(marschner.InvalidEtaError) as info:
         p.eta = 1.1
-    assert "eta must be finite and in (2/sqrt(3), 1e6]" in str(info.value)
+    assert "eta must be finite and in (1.155, 1e6]" in str(info.value)
     assert p.eta == 1.7
     with pytest.raises(marschner.InvalidSigmaAError):
         p.sigma_a = (0.1, math.nan, 0.1)
