@@ -266,4 +266,16 @@ static inline marschner_result_t fuzz_expected_params(const marschner_params_t *
     return MARSCHNER_SUCCESS;
 }
 
+/* The model of parameters the evaluation targets drew as valid: watched for the
+ * failure report, and required to be accepted. */
+static inline marschner_model_t *fuzz_create_valid_model(const marschner_params_t *p)
+{
+    fuzz_watch_params(p);
+    marschner_model_t *model = NULL;
+    marschner_result_t rc = marschner_model_create(p, &model);
+    FUZZ_REQUIRE(rc == MARSCHNER_SUCCESS, "valid parameters refused: %s (eta %.17g a %.17g)",
+                 marschner_result_name(rc), p->eta, p->eccentricity);
+    return model;
+}
+
 #endif /* MARSCHNER_FUZZ_PARAMS_H */

@@ -41,11 +41,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     MARSCHNER_PARAMS_INIT(&p);
     fuzz_valid_params(&in, &p);
     if (!fuzz_evaluation_checked(&p)) return 0;
-    fuzz_watch_params(&p);
-    marschner_model_t *model = NULL;
-    marschner_result_t rc = marschner_model_create(&p, &model);
-    FUZZ_REQUIRE(rc == MARSCHNER_SUCCESS, "valid parameters refused: %s (eta %.17g a %.17g)",
-                 marschner_result_name(rc), p.eta, p.eccentricity);
+    marschner_model_t *model = fuzz_create_valid_model(&p);
 
     size_t n = 1 + fuzz_u8(&in) % MAX_ITEMS;
     double ti[MAX_ITEMS], pi_[MAX_ITEMS], tr[MAX_ITEMS], pr[MAX_ITEMS];
@@ -63,7 +59,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     memset(rgb, 0x5A, sizeof rgb);
     memset(lobes, 0x5A, sizeof lobes);
     double *lobes_out = fuzz_u8(&in) & 1 ? lobes : NULL;
-    rc = marschner_eval_angles_batch(model, n, ti, pi_, tr, pr, rgb, lobes_out);
+    marschner_result_t rc = marschner_eval_angles_batch(model, n, ti, pi_, tr, pr, rgb, lobes_out);
     if (!valid) {
         unsigned char untouched[sizeof lobes];
         memset(untouched, 0x5A, sizeof untouched);

@@ -55,11 +55,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     MARSCHNER_PARAMS_INIT(&p);
     fuzz_valid_params(&in, &p);
     if (!fuzz_evaluation_checked(&p)) return 0;
-    fuzz_watch_params(&p);
-    marschner_model_t *model = NULL;
-    marschner_result_t rc = marschner_model_create(&p, &model);
-    FUZZ_REQUIRE(rc == MARSCHNER_SUCCESS, "valid parameters refused: %s",
-                 marschner_result_name(rc));
+    marschner_model_t *model = fuzz_create_valid_model(&p);
 
     size_t n = 1 + fuzz_u8(&in) % MAX_ITEMS;
     int with_v = fuzz_u8(&in) & 1;
@@ -94,7 +90,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 
     double rgb[3 * MAX_ITEMS];
     memset(rgb, 0x5A, sizeof rgb);
-    rc = marschner_eval_dirs_batch(model, n, wi, wr, t, with_v ? v : NULL, rgb, NULL);
+    marschner_result_t rc = marschner_eval_dirs_batch(model, n, wi, wr, t, with_v ? v : NULL, rgb, NULL);
     FUZZ_REQUIRE((rc == MARSCHNER_SUCCESS && allow_success) ||
                  (rc == MARSCHNER_ERROR_INVALID_DIRECTION && allow_dir) ||
                  (rc == MARSCHNER_ERROR_INVALID_FRAME && allow_frame),

@@ -38,11 +38,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     fuzz_valid_params(&in, &p);
     if (!fuzz_evaluation_checked(&p)) return 0;
     if (p.glint_fade < GRADIENT_STEP_MIN_X || p.glint_limit < GRADIENT_STEP_MIN_X) return 0;
-    fuzz_watch_params(&p);
-    marschner_model_t *model = NULL;
-    marschner_result_t rc = marschner_model_create(&p, &model);
-    FUZZ_REQUIRE(rc == MARSCHNER_SUCCESS, "valid parameters refused: %s",
-                 marschner_result_name(rc));
+    marschner_model_t *model = fuzz_create_valid_model(&p);
 
     size_t n = 1 + fuzz_u8(&in) % MAX_ITEMS;
     uint32_t wanted = fuzz_u32(&in);
@@ -62,7 +58,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     memset(grad, 0x5A, sizeof grad);
     unsigned char untouched[sizeof grad];
     memset(untouched, 0x5A, sizeof untouched);
-    rc = marschner_eval_gradient_batch(model, n, ti, pi_, tr, pr, wanted, rgb, grad);
+    marschner_result_t rc = marschner_eval_gradient_batch(model, n, ti, pi_, tr, pr, wanted, rgb, grad);
     if (!valid) {
         FUZZ_REQUIRE(rc == MARSCHNER_ERROR_INVALID_ANGLE, "invalid angles gave %s",
                      marschner_result_name(rc));
