@@ -14,6 +14,7 @@ public_tests = [
   'test_features',
   'test_plan',
   'test_table',
+  'test_params_1_3',
 ]
 
 foreach t : public_tests

@@ -116,7 +116,10 @@ static void check_field(void)
     CHECK(got.features == MARSCHNER_FEATURE_ALL, "1.1 struct: features %u", (unsigned)got.features);
     marschner_model_destroy(m);
 
-    for (int bit = 5; bit < 32; ++bit) {
+    /* 1.3 defines bit 5 (RESIDUAL); every higher bit is refused. */
+    CHECK(MARSCHNER_FEATURE_ALL_1_3 == (MARSCHNER_FEATURE_ALL | MARSCHNER_FEATURE_RESIDUAL),
+          "ALL_1_3 is the union of the bits");
+    for (int bit = 6; bit < 32; ++bit) {
         p.features = MARSCHNER_FEATURE_ALL | (uint32_t)1u << bit;
         marschner_result_t rc = marschner_params_validate(&p);
         CHECK(rc == MARSCHNER_ERROR_INVALID_FEATURES, "bit %d: %s", bit, marschner_result_name(rc));

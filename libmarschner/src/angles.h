@@ -45,8 +45,10 @@ static inline azimuth relative_azimuth(double phi_i, double phi_r)
     double bv = hi - phi_r, lo = (phi_r - (hi - bv)) + (-phi_i - bv); /* TwoSum */
     /* Wrap by 2 pi = 2 pi_hi + 2 pi_lo; |hi| <= 4 pi, and hi -+ 2 pi_hi is exact
      * (Sterbenz) for pi <= |hi| <= 4 pi. */
-    while (hi > pi_hi) hi -= 2.0 * pi_hi, lo -= 2.0 * pi_lo;
-    while (hi <= -pi_hi) hi += 2.0 * pi_hi, lo += 2.0 * pi_lo;
+    /* Compared as the double-double hi + lo against pi_hi + pi_lo, so that -fl(pi),
+     * which lies inside (-pi, pi], is not wrapped and keeps the gap of +fl(pi). */
+    while (hi > pi_hi || (hi == pi_hi && lo > pi_lo)) hi -= 2.0 * pi_hi, lo -= 2.0 * pi_lo;
+    while (hi < -pi_hi || (hi == -pi_hi && lo <= -pi_lo)) hi += 2.0 * pi_hi, lo += 2.0 * pi_lo;
     azimuth a;
     a.phi = hi + lo;
     double gap = hi >= 0.0 ? (pi_hi - hi) + (pi_lo - lo) : (pi_hi + hi) + (pi_lo + lo);

@@ -53,9 +53,8 @@ marschner_result_t marschner_model_get_params(const marschner_model_t *model,
 {
     if (!model || !out) return MARSCHNER_ERROR_NULL_ARGUMENT;
     size_t size = out->size;
-    if (size < MARSCHNER_PARAMS_SIZE_1_0 || size > sizeof *out)
-        return MARSCHNER_ERROR_STRUCT_SIZE;
-    memcpy(out, &model->params, size);
+    if (!params_size_ok(size)) return MARSCHNER_ERROR_STRUCT_SIZE; /* as params_init */
+    memcpy(out, &model->params, params_fields_size(size));
     out->size = size;
     return MARSCHNER_SUCCESS;
 }

@@ -16,18 +16,37 @@
 #define ETA_MIN_CUBIC 1.155
 #define ETA_MIN_EXACT 1.0
 #define ETA_MAX 1e6
-#define ECCENTRICITY_MIN 0.70710678118654752440 /* 1/sqrt(2): eta*_1 > 1 above it */
+/* The double nearest 1/sqrt(2), which lies above it: eta*_1 > 1 from it on. */
+#define ECCENTRICITY_MIN 0.70710678118654752440
 #define WIDTH_MIN 1e-8
 #define GLINT_SHAPE_MIN 1e-6 /* d_eta' and dh_M: far above where differences underflow */
 #define COEFFICIENT_MAX 1e6  /* k_G, K_d, K_s: far beyond use, far below overflow of S */
 #define KK_EXPONENT_MIN 1.0
 #define KK_EXPONENT_MAX 1e4
 
-/* The sizes of the released structs only: any other size would cut a field. */
-static int params_size_ok(size_t size)
+/* The 1.2 struct ends in a uint32_t, so a 1.2 compiler's sizeof pads it to the
+ * struct's alignment; those padding bytes are where 1.3's `longitudinal` lies.
+ * A 1.2 caller's sizeof is accepted and read as the 1.2 struct. */
+typedef struct params_alignment {
+    char c;
+    marschner_params_t p;
+} params_alignment;
+#define PARAMS_ALIGN offsetof(params_alignment, p)
+#define PARAMS_SIZE_1_2_PADDED \
+    ((MARSCHNER_PARAMS_SIZE_1_2 + PARAMS_ALIGN - 1) / PARAMS_ALIGN * PARAMS_ALIGN)
+
+/* The sizes of the released structs only (as declared and as sizeof): any other
+ * size would cut a field. */
+int params_size_ok(size_t size)
 {
     return size == MARSCHNER_PARAMS_SIZE_1_0 || size == MARSCHNER_PARAMS_SIZE_1_1 ||
-           size == MARSCHNER_PARAMS_SIZE_1_2 || size == sizeof(marschner_params_t);
+           size == MARSCHNER_PARAMS_SIZE_1_2 || size == PARAMS_SIZE_1_2_PADDED ||
+           size == MARSCHNER_PARAMS_SIZE_1_3 || size == sizeof(marschner_params_t);
+}
+
+size_t params_fields_size(size_t size)
+{
+    return size == PARAMS_SIZE_1_2_PADDED ? MARSCHNER_PARAMS_SIZE_1_2 : size;
 }
 
 marschner_result_t marschner_params_init(marschner_params_t *params, size_t size)
@@ -56,8 +75,10 @@ marschner_result_t marschner_params_init(marschner_params_t *params, size_t size
     d.kk_specular[0] = d.kk_specular[1] = d.kk_specular[2] = 0.3;
     d.kk_exponent = 40.0;
     d.features = MARSCHNER_FEATURE_ALL;
+    d.longitudinal = MARSCHNER_LONGITUDINAL_GAUSSIAN;
+    d.glint_mode = MARSCHNER_GLINT_SCALE;
     marschner_params_tie_lobes(&d);
-    memcpy(params, &d, size);
+    memcpy(params, &d, params_fields_size(size));
     return MARSCHNER_SUCCESS;
 }
 
@@ -81,7 +102,7 @@ marschner_result_t params_complete(const marschner_params_t *in, marschner_param
     if (!in) return MARSCHNER_ERROR_NULL_ARGUMENT;
     if (!params_size_ok(in->size)) return MARSCHNER_ERROR_STRUCT_SIZE;
     marschner_params_init(out, sizeof *out);
-    memcpy(out, in, in->size);
+    memcpy(out, in, params_fields_size(in->size));
     out->size = sizeof *out;
     return MARSCHNER_SUCCESS;
 }
@@ -101,7 +122,7 @@ marschner_result_t marschner_params_validate(const marschner_params_t *params)
     if (!(p->eta > eta_min && p->eta <= ETA_MAX)) return MARSCHNER_ERROR_INVALID_ETA;
     for (int c = 0; c < 3; ++c)
         if (!(p->sigma_a[c] >= 0.0)) return MARSCHNER_ERROR_INVALID_SIGMA_A;
-    if (!(p->eccentricity > ECCENTRICITY_MIN && p->eccentricity <= 1.0))
+    if (!(p->eccentricity >= ECCENTRICITY_MIN && p->eccentricity <= 1.0))
         return MARSCHNER_ERROR_INVALID_ECCENTRICITY;
     for (int l = 0; l < MARSCHNER_LOBE_COUNT; ++l)
         if (!in_range(p->alpha[l], -MARSCHNER_HALF_PI, MARSCHNER_HALF_PI))
@@ -122,6 +143,28 @@ marschner_result_t marschner_params_validate(const marschner_params_t *params)
             return MARSCHNER_ERROR_INVALID_KAJIYA_KAY;
     if (!in_range(p->kk_exponent, KK_EXPONENT_MIN, KK_EXPONENT_MAX))
         return MARSCHNER_ERROR_INVALID_KAJIYA_KAY;
-    if (p->features & ~(uint32_t)MARSCHNER_FEATURE_ALL) return MARSCHNER_ERROR_INVALID_FEATURES;
+    if (p->features & ~(uint32_t)MARSCHNER_FEATURE_ALL_1_3) return MARSCHNER_ERROR_INVALID_FEATURES;
+    if (p->longitudinal != MARSCHNER_LONGITUDINAL_GAUSSIAN &&
+        p->longitudinal != MARSCHNER_LONGITUDINAL_DEON)
+        return MARSCHNER_ERROR_INVALID_LONGITUDINAL;
+    if (p->glint_mode != MARSCHNER_GLINT_SCALE && p->glint_mode != MARSCHNER_GLINT_CONSERVE)
+        return MARSCHNER_ERROR_INVALID_GLINT_MODE;
+    return MARSCHNER_SUCCESS;
+}
+
+marschner_result_t marschner_sigma_a_from_melanin(double eumelanin, double pheomelanin,
+                                                  double sigma_a[3])
+{
+    /* d'Eon et al. 2011's absorption per unit concentration and fiber radius. */
+    static const double eu[3] = {0.419, 0.697, 1.37}, pheo[3] = {0.187, 0.4, 1.05};
+    if (!sigma_a) return MARSCHNER_ERROR_NULL_ARGUMENT;
+    /* Finite and >= 0, and so large that a sum overflows is refused too. */
+    if (!in_range(eumelanin, 0.0, DBL_MAX) || !in_range(pheomelanin, 0.0, DBL_MAX))
+        return MARSCHNER_ERROR_INVALID_MELANIN;
+    double out[3];
+    for (int c = 0; c < 3; ++c) out[c] = eumelanin * eu[c] + pheomelanin * pheo[c];
+    for (int c = 0; c < 3; ++c)
+        if (!isfinite(out[c])) return MARSCHNER_ERROR_INVALID_MELANIN;
+    for (int c = 0; c < 3; ++c) sigma_a[c] = out[c];
     return MARSCHNER_SUCCESS;
 }

@@ -11,7 +11,7 @@ static const result_text texts[] = {
     {"MARSCHNER_SUCCESS", "success"},
     {"MARSCHNER_ERROR_NULL_ARGUMENT", "a required pointer argument was NULL"},
     {"MARSCHNER_ERROR_STRUCT_SIZE",
-     "params->size is not the size of a released marschner_params_t (1.0, 1.1, 1.2)"},
+     "params->size is not the size of a released marschner_params_t (1.0, 1.1, 1.2, 1.3)"},
     {"MARSCHNER_ERROR_OUT_OF_MEMORY", "out of memory"},
     {"MARSCHNER_ERROR_INVALID_ETA",
      "eta must be finite and in (1.155, 1e6] with the cubic (whose TT map turns at "
@@ -55,6 +55,14 @@ static const result_text texts[] = {
     {"MARSCHNER_ERROR_TABLE_TOLERANCE",
      "the table's tolerance needs more nodes than max_count per axis allows"},
     {"MARSCHNER_ERROR_OUTSIDE_TABLE", "a direction pair's |theta_d| lies outside the table's range"},
+    {"MARSCHNER_ERROR_INVALID_LONGITUDINAL",
+     "longitudinal must be MARSCHNER_LONGITUDINAL_GAUSSIAN or MARSCHNER_LONGITUDINAL_DEON"},
+    {"MARSCHNER_ERROR_INVALID_GLINT_MODE",
+     "glint_mode must be MARSCHNER_GLINT_SCALE or MARSCHNER_GLINT_CONSERVE"},
+    {"MARSCHNER_ERROR_INVALID_MELANIN",
+     "a melanin concentration must be finite and >= 0"},
+    {"MARSCHNER_ERROR_UNSUPPORTED_OPTION",
+     "this call does not support an option the model uses (see the call's header)"},
 };
 
 #define TEXT_COUNT ((int)(sizeof texts / sizeof texts[0]))

@@ -12,7 +12,7 @@
 /* The limits as result.h states them. */
 #define FUZZ_ETA_MIN 1.155  /* the cubic's limit, excluded */
 #define FUZZ_ETA_MAX 1e6
-#define FUZZ_ECC_MIN 0.70710678118654752440  /* 1/sqrt(2) */
+#define FUZZ_ECC_MIN 0.70710678118654752440  /* fl(1/sqrt(2)), above it: accepted */
 #define FUZZ_WIDTH_MIN 1e-8
 #define FUZZ_GLINT_SHAPE_MIN 1e-6 /* d_eta' and dh_M */
 #define FUZZ_COEFFICIENT_MAX 1e6  /* k_G, K_d, K_s */
@@ -167,8 +167,8 @@ static inline uint32_t fuzz_features(fuzz_bytes *in, int any)
 {
     uint8_t mode = fuzz_u8(in);
     if (any && mode % 3 == 0) return fuzz_u32(in);
-    if (mode % 3 == 1) return (uint32_t)MARSCHNER_FEATURE_ALL;
-    return fuzz_u8(in) & (uint32_t)MARSCHNER_FEATURE_ALL;
+    if (mode % 3 == 1) return (uint32_t)MARSCHNER_FEATURE_ALL_1_3;
+    return fuzz_u8(in) & (uint32_t)MARSCHNER_FEATURE_ALL_1_3;
 }
 
 /* Fills *p from the bytes: each field raw, in range, special or default. */
@@ -176,6 +176,8 @@ static inline void fuzz_any_params(fuzz_bytes *in, marschner_params_t *p)
 {
     fuzz_enum_field(in, &p->kind, 2);
     fuzz_enum_field(in, &p->azimuthal, 2);
+    fuzz_enum_field(in, &p->longitudinal, 2);
+    fuzz_enum_field(in, &p->glint_mode, 2);
     p->features = fuzz_features(in, 1);
     double *f[FUZZ_FIELD_COUNT];
     fuzz_param_fields(p, f);
@@ -196,6 +198,8 @@ static inline void fuzz_valid_params(fuzz_bytes *in, marschner_params_t *p)
     uint8_t mode = fuzz_u8(in);
     p->kind = mode & 4 ? MARSCHNER_KIND_KAJIYA_KAY : MARSCHNER_KIND_MARSCHNER;
     p->azimuthal = mode & 2 ? MARSCHNER_AZIMUTHAL_EXACT : MARSCHNER_AZIMUTHAL_CUBIC;
+    p->longitudinal = mode & 8 ? MARSCHNER_LONGITUDINAL_DEON : MARSCHNER_LONGITUDINAL_GAUSSIAN;
+    p->glint_mode = mode & 16 ? MARSCHNER_GLINT_CONSERVE : MARSCHNER_GLINT_SCALE;
     p->features = fuzz_features(in, 0);
     int exact = p->azimuthal == MARSCHNER_AZIMUTHAL_EXACT;
     double *f[FUZZ_FIELD_COUNT];
@@ -218,6 +222,14 @@ static inline int fuzz_in(double x, double lo, double hi, int open_lo, int *fuzz
     return (open_lo ? x > lo : x >= lo) && x <= hi;
 }
 
+/* The bytes of a struct of that size that hold fields: a 1.2 compiler's sizeof
+ * pads its struct to 8 bytes (x86-64 and aarch64), and that padding holds none. */
+static inline size_t fuzz_fields_size(size_t size)
+{
+    size_t padded_1_2 = (MARSCHNER_PARAMS_SIZE_1_2 + 7) / 8 * 8;
+    return size == padded_1_2 ? MARSCHNER_PARAMS_SIZE_1_2 : size;
+}
+
 /* The code result.h documents for *given: the enums first (eta's limit depends
  * on the azimuthal mode), then the rest in struct order. Fields past
  * given->size count as marschner_params_init's defaults. */
@@ -225,12 +237,15 @@ static inline marschner_result_t fuzz_expected_params(const marschner_params_t *
                                                       int *fuzzy)
 {
     *fuzzy = 0;
-    if (given->size != MARSCHNER_PARAMS_SIZE_1_0 && given->size != MARSCHNER_PARAMS_SIZE_1_1 &&
-        given->size != MARSCHNER_PARAMS_SIZE_1_2 && given->size != sizeof *given)
-        return MARSCHNER_ERROR_STRUCT_SIZE; /* released sizes only */
+    /* Released sizes only, a 1.2 compiler's padded sizeof included. */
+    size_t used = fuzz_fields_size(given->size);
+    if (used == given->size && given->size != MARSCHNER_PARAMS_SIZE_1_0 && given->size != MARSCHNER_PARAMS_SIZE_1_1 &&
+             given->size != MARSCHNER_PARAMS_SIZE_1_2 && given->size != MARSCHNER_PARAMS_SIZE_1_3 &&
+             given->size != sizeof *given)
+        return MARSCHNER_ERROR_STRUCT_SIZE;
     marschner_params_t full;
     MARSCHNER_PARAMS_INIT(&full);
-    memcpy(&full, given, given->size);
+    memcpy(&full, given, used);
     const marschner_params_t *p = &full;
     if (p->kind != MARSCHNER_KIND_MARSCHNER && p->kind != MARSCHNER_KIND_KAJIYA_KAY)
         return MARSCHNER_ERROR_INVALID_KIND;
@@ -240,7 +255,7 @@ static inline marschner_result_t fuzz_expected_params(const marschner_params_t *
     if (!fuzz_in(p->eta, eta_min, FUZZ_ETA_MAX, 1, fuzzy)) return MARSCHNER_ERROR_INVALID_ETA;
     for (int c = 0; c < 3; ++c)
         if (!(p->sigma_a[c] >= 0.0)) return MARSCHNER_ERROR_INVALID_SIGMA_A;
-    if (!fuzz_in(p->eccentricity, FUZZ_ECC_MIN, 1.0, 1, fuzzy))
+    if (!fuzz_in(p->eccentricity, FUZZ_ECC_MIN, 1.0, 0, fuzzy))
         return MARSCHNER_ERROR_INVALID_ECCENTRICITY;
     for (int l = 0; l < 3; ++l)
         if (!fuzz_in(p->alpha[l], -FUZZ_HALF_PI, FUZZ_HALF_PI, 0, fuzzy))
@@ -262,7 +277,11 @@ static inline marschner_result_t fuzz_expected_params(const marschner_params_t *
             return MARSCHNER_ERROR_INVALID_KAJIYA_KAY;
     if (!fuzz_in(p->kk_exponent, FUZZ_KK_EXPONENT_MIN, FUZZ_KK_EXPONENT_MAX, 0, fuzzy))
         return MARSCHNER_ERROR_INVALID_KAJIYA_KAY;
-    if (p->features & ~(uint32_t)MARSCHNER_FEATURE_ALL) return MARSCHNER_ERROR_INVALID_FEATURES;
+    if (p->features & ~(uint32_t)MARSCHNER_FEATURE_ALL_1_3) return MARSCHNER_ERROR_INVALID_FEATURES;
+    if (p->longitudinal != MARSCHNER_LONGITUDINAL_GAUSSIAN && p->longitudinal != MARSCHNER_LONGITUDINAL_DEON)
+        return MARSCHNER_ERROR_INVALID_LONGITUDINAL;
+    if (p->glint_mode != MARSCHNER_GLINT_SCALE && p->glint_mode != MARSCHNER_GLINT_CONSERVE)
+        return MARSCHNER_ERROR_INVALID_GLINT_MODE;
     return MARSCHNER_SUCCESS;
 }
 

@@ -40,7 +40,11 @@ enum marschner_result_code {
     MARSCHNER_ERROR_INVALID_TABLE = ...,
     MARSCHNER_ERROR_TABLE_UNSUPPORTED = ...,
     MARSCHNER_ERROR_TABLE_TOLERANCE = ...,
-    MARSCHNER_ERROR_OUTSIDE_TABLE = ...
+    MARSCHNER_ERROR_OUTSIDE_TABLE = ...,
+    MARSCHNER_ERROR_INVALID_LONGITUDINAL = ...,
+    MARSCHNER_ERROR_INVALID_GLINT_MODE = ...,
+    MARSCHNER_ERROR_INVALID_MELANIN = ...,
+    MARSCHNER_ERROR_UNSUPPORTED_OPTION = ...
 };
 const char *marschner_result_message(marschner_result_t result);
 const char *marschner_result_name(marschner_result_t result);
@@ -66,7 +70,17 @@ enum marschner_feature {
     MARSCHNER_FEATURE_TRT = ...,
     MARSCHNER_FEATURE_GLINTS = ...,
     MARSCHNER_FEATURE_ECCENTRICITY = ...,
-    MARSCHNER_FEATURE_ALL = ...
+    MARSCHNER_FEATURE_ALL = ...,
+    MARSCHNER_FEATURE_RESIDUAL = ...,
+    MARSCHNER_FEATURE_ALL_1_3 = ...
+};
+enum marschner_longitudinal {
+    MARSCHNER_LONGITUDINAL_GAUSSIAN = ...,
+    MARSCHNER_LONGITUDINAL_DEON = ...
+};
+enum marschner_glint_mode {
+    MARSCHNER_GLINT_SCALE = ...,
+    MARSCHNER_GLINT_CONSERVE = ...
 };
 enum marschner_channel {
     MARSCHNER_CHANNEL_R = ...,
@@ -91,14 +105,19 @@ typedef struct marschner_params {
     double kk_specular[...];
     double kk_exponent;
     uint32_t features;
+    int32_t longitudinal;
+    int32_t glint_mode;
     ...;
 } marschner_params_t;
 #define MARSCHNER_PARAMS_SIZE_1_0 ...
 #define MARSCHNER_PARAMS_SIZE_1_1 ...
 #define MARSCHNER_PARAMS_SIZE_1_2 ...
+#define MARSCHNER_PARAMS_SIZE_1_3 ...
 marschner_result_t marschner_params_init(marschner_params_t *params, size_t size);
 marschner_result_t marschner_params_tie_lobes(marschner_params_t *params);
 marschner_result_t marschner_params_validate(const marschner_params_t *params);
+marschner_result_t marschner_sigma_a_from_melanin(double eumelanin, double pheomelanin,
+                                                  double sigma_a[3]);
 
 /* model.h */
 typedef struct marschner_model marschner_model_t;

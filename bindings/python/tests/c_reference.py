@@ -57,7 +57,16 @@ class Params12(ctypes.Structure):
     ]
 
 
-LATEST = Params12
+class Params13(ctypes.Structure):
+    """marschner_params_t as of 1.3: the 1.2 fields, then the longitudinal function
+    and the glint mode."""
+    _fields_ = Params12._fields_ + [
+        ("longitudinal", ctypes.c_int32),
+        ("glint_mode", ctypes.c_int32),
+    ]
+
+
+LATEST = Params13
 
 _dll = ctypes.CDLL(loaded_library_path())
 _double_p = ctypes.POINTER(ctypes.c_double)

@@ -102,7 +102,7 @@ def test_every_field_of_the_header_is_declared():
     end = last.offset + ffi.sizeof(last.type)
     assert ffi.sizeof(struct) - end < ffi.alignof(struct), \
         f"fields after {last_name} are missing from ffi/declarations.h"
-    assert end == ffi.integer_const("MARSCHNER_PARAMS_SIZE_1_2")
+    assert end == ffi.integer_const("MARSCHNER_PARAMS_SIZE_1_3")
 
 
 def test_keywords_and_assignment():

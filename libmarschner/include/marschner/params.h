@@ -32,19 +32,44 @@ enum marschner_azimuthal {
 /* What a Marschner-kind model computes, as bits of params->features (since 1.2).
  * What is off is left out when the model is made and costs nothing per
  * evaluation. A lobe that is off is exactly 0 in S and in its `lobes` share; the
- * others are bit-identical to the full model's. GLINTS off drops the added glint
- * lobe and keeps the caustic's suppression, so TRT equals the full model's with
- * glint_scale = 0 (without the suppression N_TRT is infinite at the caustic).
+ * others are bit-identical to the full model's.
+ * GLINTS off gives the bare TRT lobe of the model: no caustic suppression and no
+ * added glint (since 1.3; in 1.2 the suppression stayed). Its N_TRT has the
+ * integrable 1/sqrt peaks of the caustics; in exact mode it is the physical TRT.
  * ECCENTRICITY off evaluates as a = 1 (circular, TRT with eta itself); such a
- * model accepts v = NULL in marschner_eval_dirs. The Kajiya-Kay kind ignores the
- * bits. */
+ * model accepts v = NULL in marschner_eval_dirs.
+ * RESIDUAL (since 1.3, off by default) adds the paths with p >= 3 internal chords
+ * as one lobe, reported in TRT's share of `lobes`: its power is the geometric
+ * series of the p = 2 attenuation, its azimuth uniform and its longitudinal
+ * lobe TRT's width, unshifted (Chiang et al. 2016, d'Eon et al. 2011).
+ * The Kajiya-Kay kind ignores the bits. */
 enum marschner_feature {
     MARSCHNER_FEATURE_R = 1,            /* lobe R */
     MARSCHNER_FEATURE_TT = 2,           /* lobe TT */
     MARSCHNER_FEATURE_TRT = 4,          /* lobe TRT */
-    MARSCHNER_FEATURE_GLINTS = 8,       /* the added TRT glint lobe */
-    MARSCHNER_FEATURE_ECCENTRICITY = 16, /* eta*(phi_h) of an elliptical fiber in TRT */
-    MARSCHNER_FEATURE_ALL = 31          /* every bit this version defines */
+    MARSCHNER_FEATURE_GLINTS = 8,       /* the TRT caustic's suppression and glint lobe */
+    MARSCHNER_FEATURE_ECCENTRICITY = 16, /* the elliptical cross section */
+    MARSCHNER_FEATURE_ALL = 31,         /* the 1.2 bits: what marschner_params_init sets */
+    MARSCHNER_FEATURE_RESIDUAL = 32,    /* the p >= 3 residual lobe (1.3) */
+    MARSCHNER_FEATURE_ALL_1_3 = 63      /* every bit this version defines (1.3) */
+};
+
+/* The longitudinal function M_p (since 1.3). */
+enum marschner_longitudinal {
+    /* The paper's Gaussian g(beta_p; theta_h - alpha_p), S = sum M_p N_p / cos^2 theta_d. */
+    MARSCHNER_LONGITUDINAL_GAUSSIAN = 0,
+    /* d'Eon et al. 2011's energy-conserving lobe M_p(theta_i, theta_r) with variance
+     * v = (2 beta_p)^2 in theta_r, shifted by 2 alpha_p, normalised so that the
+     * integral of M_p cos theta_r dtheta_r is 1; S = 2 sum M_p N_p / cos theta_r. */
+    MARSCHNER_LONGITUDINAL_DEON = 1
+};
+
+/* How the TRT glint's height is set (since 1.3). */
+enum marschner_glint_mode {
+    MARSCHNER_GLINT_SCALE = 0,   /* the paper's: k_G times A(2, h_c) dh */
+    /* The height that adds back exactly the power the caustic's suppression removes,
+     * per channel, at every theta_d and eta'; k_G is not used. */
+    MARSCHNER_GLINT_CONSERVE = 1
 };
 
 /* Colour channels of every per-channel quantity. */
@@ -81,6 +106,9 @@ typedef struct marschner_params {
     double kk_exponent;                /* Kajiya-Kay specular exponent */
     /* Since 1.2; a smaller struct gets MARSCHNER_FEATURE_ALL. */
     uint32_t features;                 /* enum marschner_feature bits: what the model computes */
+    /* Since 1.3; a smaller struct gets the Gaussian and the scaled glint. */
+    int32_t longitudinal;              /* enum marschner_longitudinal */
+    int32_t glint_mode;                /* enum marschner_glint_mode */
 } marschner_params_t;
 
 /* The size of the 1.0 struct: the smallest size the library accepts. */
@@ -89,16 +117,20 @@ typedef struct marschner_params {
 #define MARSCHNER_PARAMS_SIZE_1_1 (offsetof(marschner_params_t, kk_exponent) + sizeof(double))
 /* The size of the 1.2 struct. */
 #define MARSCHNER_PARAMS_SIZE_1_2 (offsetof(marschner_params_t, features) + sizeof(uint32_t))
+/* The size of the 1.3 struct. */
+#define MARSCHNER_PARAMS_SIZE_1_3 (offsetof(marschner_params_t, glint_mode) + sizeof(int32_t))
 
-/* Writes the defaults into the first `size` bytes of *params and sets
+/* Writes the defaults into the fields of *params that `size` covers and sets
  * params->size = size. `size` is sizeof(marschner_params_t) as the caller sees
- * it (an FFI passes its own sizeof); it must be at least MARSCHNER_PARAMS_SIZE_1_0
- * and at most what this library knows, else MARSCHNER_ERROR_STRUCT_SIZE.
+ * it (an FFI passes its own sizeof): a released struct's MARSCHNER_PARAMS_SIZE_*
+ * or its sizeof with the compiler's tail padding (the 1.2 struct's padding holds
+ * no field), else MARSCHNER_ERROR_STRUCT_SIZE.
  * Defaults: eta 1.55, sigma_a (0.5, 0.8, 1.4), a 1, alpha_R -7.5 deg and
  * beta_R 7.5 deg with TT and TRT tied to them (marschner_params_tie_lobes),
  * k_G 0.5, w_c 15 deg, d_eta' 0.3, dh_M 0.5; since 1.1 also kind Marschner,
  * azimuthal cubic, Kajiya-Kay K_d (0.1, 0.07, 0.05), K_s (0.3, 0.3, 0.3) and
- * exponent 40; since 1.2 features MARSCHNER_FEATURE_ALL. Since 1.0. */
+ * exponent 40; since 1.2 features MARSCHNER_FEATURE_ALL; since 1.3 longitudinal
+ * Gaussian and glint mode scale. Since 1.0. */
 MARSCHNER_API marschner_result_t marschner_params_init(marschner_params_t *params, size_t size);
 
 /* Ties TT and TRT to R as the paper does: alpha_TT = -alpha_R / 2,
@@ -111,6 +143,15 @@ MARSCHNER_API marschner_result_t marschner_params_tie_lobes(marschner_params_t *
  * that is wrong (MARSCHNER_SUCCESS if none). marschner_model_create calls it too.
  * Since 1.0. */
 MARSCHNER_API marschner_result_t marschner_params_validate(const marschner_params_t *params);
+
+/* Absorption from melanin concentrations, as renderers and artists give hair colour
+ * (d'Eon et al. 2011, as pbrt-v3 uses it): sigma_a per fiber radius =
+ * eumelanin (0.419, 0.697, 1.37) + pheomelanin (0.187, 0.4, 1.05), RGB.
+ * Both concentrations must be finite and >= 0, else MARSCHNER_ERROR_INVALID_MELANIN
+ * and nothing is written. Since 1.3. */
+MARSCHNER_API marschner_result_t marschner_sigma_a_from_melanin(double eumelanin,
+                                                                double pheomelanin,
+                                                                double sigma_a[3]);
 
 /* Convenience for C callers: marschner_params_init with the compiled sizeof. */
 #define MARSCHNER_PARAMS_INIT(params) marschner_params_init((params), sizeof *(params))

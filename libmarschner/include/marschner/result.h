@@ -46,7 +46,13 @@ enum marschner_result_code {
                                                  the table does not have (1.2) */
     MARSCHNER_ERROR_TABLE_UNSUPPORTED = 23,   /* a table of a Kajiya-Kay or elliptical model (1.2) */
     MARSCHNER_ERROR_TABLE_TOLERANCE = 24,     /* the tolerance needs more than max_count nodes (1.2) */
-    MARSCHNER_ERROR_OUTSIDE_TABLE = 25        /* |theta_d| outside the table's range (1.2) */
+    MARSCHNER_ERROR_OUTSIDE_TABLE = 25,       /* |theta_d| outside the table's range (1.2) */
+    MARSCHNER_ERROR_INVALID_LONGITUDINAL = 26, /* longitudinal is not an enum
+                                                  marschner_longitudinal (1.3) */
+    MARSCHNER_ERROR_INVALID_GLINT_MODE = 27,  /* glint_mode is not an enum marschner_glint_mode (1.3) */
+    MARSCHNER_ERROR_INVALID_MELANIN = 28,     /* a melanin concentration not finite or negative (1.3) */
+    MARSCHNER_ERROR_UNSUPPORTED_OPTION = 29   /* the call cannot serve an option the model
+                                                 uses (1.3; see the call's header) */
 };
 
 /* Returns a static, NUL-terminated English sentence describing `result`, never

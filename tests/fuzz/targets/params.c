@@ -50,7 +50,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     memset(&back, 0xA5, sizeof back);
     back.size = p.size;
     FUZZ_REQUIRE(marschner_model_get_params(model, &back) == MARSCHNER_SUCCESS, "get_params");
-    FUZZ_REQUIRE(memcmp(&back, &p, p.size) == 0, "get_params differs from the fields given");
+    FUZZ_REQUIRE(memcmp(&back, &p, fuzz_fields_size(p.size)) == 0,
+                 "get_params differs from the fields given");
 
     for (int k = 0; k < 4 && fuzz_evaluation_checked(&p); ++k) {
         double ti = fuzz_in_range(&in, -FUZZ_HALF_PI, FUZZ_HALF_PI);

@@ -10,7 +10,7 @@ marschner.pictures; `python -m marschner plot|render --help` makes them from a s
 """
 
 from ._library import ABI_VERSION, HEADER_VERSION, LIBRARY_VERSION, LIBRARY_VERSION_STRING
-from .enums import Azimuthal, Channel, Kind, Lobe
+from .enums import Azimuthal, Channel, GlintMode, Kind, Lobe, Longitudinal
 from .errors import (
     InvalidAlphaError,
     InvalidAngleError,
@@ -22,11 +22,14 @@ from .errors import (
     InvalidFeaturesError,
     InvalidFrameError,
     InvalidGlintFadeError,
+    InvalidGlintModeError,
     InvalidGlintLimitError,
     InvalidGlintScaleError,
     InvalidGlintWidthError,
     InvalidKajiyaKayError,
     InvalidKindError,
+    InvalidLongitudinalError,
+    InvalidMelaninError,
     InvalidSceneError,
     InvalidTableError,
     InvalidParameterError,
@@ -42,9 +45,10 @@ from .errors import (
     TableToleranceError,
     TableUnsupportedError,
     UnknownResultError,
+    UnsupportedOptionError,
 )
 from .model import Model
-from .params import Params
+from .params import Params, sigma_a_from_melanin
 
 __version__ = "1.0.0"
 
@@ -59,8 +63,8 @@ def library_version():
 
 __all__ = [
     "ABI_VERSION", "HEADER_VERSION", "LIBRARY_VERSION", "LIBRARY_VERSION_STRING",
-    "LOBES", "CHANNELS", "Model", "Params", "library_version",
-    "Kind", "Azimuthal", "Lobe", "Channel",
+    "LOBES", "CHANNELS", "Model", "Params", "library_version", "sigma_a_from_melanin",
+    "Kind", "Azimuthal", "Lobe", "Channel", "Longitudinal", "GlintMode",
     "MarschnerError", "MarschnerInputError", "NullArgumentError", "StructSizeError",
     "OutOfMemoryError", "InvalidParameterError", "InvalidEtaError", "InvalidSigmaAError",
     "InvalidEccentricityError", "InvalidAlphaError", "InvalidBetaError",
@@ -70,4 +74,6 @@ __all__ = [
     "InvalidKajiyaKayError", "InvalidFeaturesError", "InvalidSceneError",
     "OutsideSceneError", "InvalidTableError", "TableUnsupportedError", "TableToleranceError",
     "OutsideTableError", "UnknownResultError", "LibraryVersionError",
+    "InvalidLongitudinalError", "InvalidGlintModeError", "InvalidMelaninError",
+    "UnsupportedOptionError",
 ]

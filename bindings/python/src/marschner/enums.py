@@ -24,5 +24,14 @@ Lobe.__doc__ = "Lobe indices of the per-lobe arrays: R, TT, TRT."
 Channel = _from_header("Channel", "enum marschner_channel", "MARSCHNER_CHANNEL_")
 Channel.__doc__ = "Colour channels: R, G, B."
 
+Longitudinal = _from_header("Longitudinal", "enum marschner_longitudinal",
+                            "MARSCHNER_LONGITUDINAL_")
+Longitudinal.__doc__ = ("The longitudinal function M_p: GAUSSIAN (the paper's) or DEON "
+                        "(d'Eon et al. 2011, energy-conserving).")
+GlintMode = _from_header("GlintMode", "enum marschner_glint_mode", "MARSCHNER_GLINT_")
+GlintMode.__doc__ = ("How the TRT glint's height is set: SCALE (k_G, the paper's) or "
+                     "CONSERVE (adds back the power the caustic's suppression removes).")
+
 # Params fields that hold one of these enums (int32_t in the struct).
-FIELD_ENUMS = {"kind": Kind, "azimuthal": Azimuthal}
+FIELD_ENUMS = {"kind": Kind, "azimuthal": Azimuthal, "longitudinal": Longitudinal,
+               "glint_mode": GlintMode}

@@ -93,6 +93,22 @@ class InvalidFeaturesError(InvalidParameterError):
     """features has a bit outside MARSCHNER_FEATURE_ALL (since 1.2)."""
 
 
+class InvalidLongitudinalError(InvalidParameterError):
+    """longitudinal is not a Longitudinal (since 1.3)."""
+
+
+class InvalidGlintModeError(InvalidParameterError):
+    """glint_mode is not a GlintMode (since 1.3)."""
+
+
+class InvalidMelaninError(MarschnerInputError):
+    """A melanin concentration is negative or not finite (since 1.3)."""
+
+
+class UnsupportedOptionError(MarschnerInputError):
+    """The call cannot serve an option the model uses (since 1.3)."""
+
+
 class InvalidSceneError(MarschnerInputError):
     """A scene range is NaN, reversed or out of range, or its tolerance or floor
     is wrong (since 1.2)."""
@@ -166,6 +182,10 @@ ERROR_CLASSES = {
     "MARSCHNER_ERROR_TABLE_UNSUPPORTED": TableUnsupportedError,
     "MARSCHNER_ERROR_TABLE_TOLERANCE": TableToleranceError,
     "MARSCHNER_ERROR_OUTSIDE_TABLE": OutsideTableError,
+    "MARSCHNER_ERROR_INVALID_LONGITUDINAL": InvalidLongitudinalError,
+    "MARSCHNER_ERROR_INVALID_GLINT_MODE": InvalidGlintModeError,
+    "MARSCHNER_ERROR_INVALID_MELANIN": InvalidMelaninError,
+    "MARSCHNER_ERROR_UNSUPPORTED_OPTION": UnsupportedOptionError,
 }
 
 _SUCCESS = lib.MARSCHNER_SUCCESS

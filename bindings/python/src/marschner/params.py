@@ -250,3 +250,16 @@ for _field in FIELDS.values():
     setattr(Params, _field.name, _field_property(_field))
 del _field
 
+
+
+def sigma_a_from_melanin(eumelanin, pheomelanin):
+    """sigma_a (RGB, 1/radius) from melanin concentrations, as a tuple of 3 floats:
+    eumelanin (0.419, 0.697, 1.37) + pheomelanin (0.187, 0.4, 1.05) (d'Eon et al.
+    2011). Negative or non-finite concentrations raise InvalidMelaninError."""
+    for name, x in (("eumelanin", eumelanin), ("pheomelanin", pheomelanin)):
+        if isinstance(x, (bool, np.bool_)) or not isinstance(x, numbers.Real):
+            raise TypeError(f"{name} takes a real number, got {type(x).__name__}")
+    out = ffi.new("double[3]")
+    check(lib.marschner_sigma_a_from_melanin(float(eumelanin), float(pheomelanin), out),
+          "marschner_sigma_a_from_melanin")
+    return tuple(out[k] for k in range(3))
