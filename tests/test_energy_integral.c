@@ -79,10 +79,12 @@ static double phi_integral(const marschner_model_t *m, const marschner_params_t 
 
 static int32_t azimuthal_mode; /* each check runs with the cubic and exact Snell */
 
-static void check_lobe(double eta, double sigma, int lobe, double td_deg)
+static void check_lobe_tol(double eta, double sigma, int lobe, double td_deg, uint32_t features,
+                           double tol)
 {
     marschner_params_t p;
     MARSCHNER_PARAMS_INIT(&p);
+    p.features = features;
     p.azimuthal = azimuthal_mode;
     p.eta = eta;
     p.sigma_a[0] = sigma;
@@ -93,11 +95,11 @@ static void check_lobe(double eta, double sigma, int lobe, double td_deg)
     double td_in = 0.5 * ((p.alpha[lobe] + td) - (p.alpha[lobe] - td));
     long double want = h_average(A_CORRECTED, lobe, eta, td_in, sigma);
     double err = fabs(got - (double)want) / (double)want;
-    const double tol = 1e-10; /* seen: <= 3e-14 */
     CHECK(err < tol, "lobe %d eta %g sigma %g theta_d %g: int N = %.12g, h-average A = %.12Lg (rel %.2g)",
           lobe, eta, sigma, td_deg, got, want, err);
-    printf("%s lobe %d eta %.2f sigma_a %.2f theta_d %4.1f: int N dphi %.10f  avg A %.10Lf  rel %.1e",
-           azimuthal_mode ? "exact" : "cubic", lobe, eta, sigma, td_deg, got, want, err);
+    printf("%s lobe %d eta %.2f sigma_a %.2f theta_d %4.1f%s: int N dphi %.10f  avg A %.10Lf  rel %.1e",
+           azimuthal_mode ? "exact" : "cubic", lobe, eta, sigma, td_deg,
+           features & MARSCHNER_FEATURE_GLINTS ? "" : " glints off", got, want, err);
     for (int v = A_NOTES_ONE_MINUS_F; v < A_VARIANTS; ++v) {
         /* 1 - F and F differ only with an internal reflection (TRT); the absorption
          * slips only with absorption. */
@@ -108,10 +110,15 @@ static void check_lobe(double eta, double sigma, int lobe, double td_deg)
         long double other = h_average((a_variant)v, lobe, eta, td_in, sigma);
         double d = fabs(got - (double)other) / (double)want;
         printf("  | %s off by %.1e", variant_names[v], d);
-        CHECK(d > 100 * tol, "%s is indistinguishable here (%.2g)", variant_names[v], d);
+        CHECK(d > 0.1, "%s is indistinguishable here (%.2g)", variant_names[v], d); /* seen >= 0.66 */
     }
     printf("\n");
     marschner_model_destroy(m);
+}
+
+static void check_lobe(double eta, double sigma, int lobe, double td_deg)
+{
+    check_lobe_tol(eta, sigma, lobe, td_deg, MARSCHNER_FEATURE_ALL, 1e-10); /* seen: <= 3e-14 */
 }
 
 int main(void)
@@ -127,6 +134,14 @@ int main(void)
         check_lobe(2.5, 0.0, MARSCHNER_LOBE_TRT, td[k % 4]);
         /* Only exact Snell accepts eta near 1, where TT focuses hard. */
         if (azimuthal_mode == MARSCHNER_AZIMUTHAL_EXACT) check_lobe(1.05, 0.2, MARSCHNER_LOBE_TT, td[k % 4]);
+        /* Glints off: the bare TRT with its caustics (eta' < 2 up to theta_d 47 deg)
+         * carries the whole p = 2 power (1.2's suppressed lobe kept 11% of it at
+         * theta_d 0). Simpson meets the caustics' 1/sqrt peaks and converges only
+         * as sqrt(step): seen 4e-4 to 6.3e-3, worst at 45 deg, where they merge. */
+        check_lobe_tol(1.55, 0.0, MARSCHNER_LOBE_TRT, td[k % 4],
+                       MARSCHNER_FEATURE_ALL & ~(uint32_t)MARSCHNER_FEATURE_GLINTS, 1e-2);
+        check_lobe_tol(1.55, 0.4, MARSCHNER_LOBE_TRT, td[k % 4],
+                       MARSCHNER_FEATURE_ALL & ~(uint32_t)MARSCHNER_FEATURE_GLINTS, 1e-2);
     }
     return check_finish("test_energy_integral");
 }

@@ -1,8 +1,9 @@
 /* Feature selection (params.features, since 1.2): a lobe that is off is exactly 0
- * and every lobe that is on is bit-identical to the full model's; GLINTS off is
- * the full model with glint_scale = 0; ECCENTRICITY off is the full model with
- * a = 1. The references are full models (every bit on) made with those
- * parameters, so each check compares two differently configured models. */
+ * and every lobe that is on is bit-identical to the model with every lobe on;
+ * ECCENTRICITY off is the full model with a = 1. GLINTS off is the bare TRT
+ * (since 1.3): at least the suppressed TRT of k_G = 0 everywhere, and equal to it
+ * where the suppression is 1 to rounding; its power is checked against the
+ * h-integral of A in test_energy_integral. */
 #include <math.h>
 #include <stdint.h>
 #include <string.h>
@@ -42,7 +43,7 @@ static void check_fiber(const marschner_params_t *base, const char *name)
     marschner_model_t *m = make(&p);
     eval_all(m, rgb, full);
     marschner_model_destroy(m);
-    p.glint_scale = 0.0;
+    p.features = MARSCHNER_FEATURE_ALL & ~(uint32_t)MARSCHNER_FEATURE_GLINTS;
     m = make(&p);
     eval_all(m, rgb, no_glint);
     marschner_model_destroy(m);
@@ -50,7 +51,7 @@ static void check_fiber(const marschner_params_t *base, const char *name)
     m = make(&p);
     eval_all(m, rgb, circular_no_glint);
     marschner_model_destroy(m);
-    p.glint_scale = base->glint_scale;
+    p.features = MARSCHNER_FEATURE_ALL;
     m = make(&p);
     eval_all(m, rgb, circular);
     marschner_model_destroy(m);
@@ -84,15 +85,23 @@ static void check_fiber(const marschner_params_t *base, const char *name)
     CHECK(nonzero_off == 0, "%s: %d values of lobes that are off are not 0", name, nonzero_off);
     CHECK(bad_sum == 0, "%s: %d S values are not the sum of the lobes that are on", name, bad_sum);
 
-    /* The glint lobe adds power: TRT with glints is never below TRT without. */
-    int below = 0, differs = 0;
+    /* The suppression only removes: k_G = 0 with glints on never exceeds the bare
+     * lobe, and falls below it somewhere. */
+    static double suppressed[9 * N_DIRS];
+    p = *base;
+    p.glint_scale = 0.0;
+    m = make(&p);
+    eval_all(m, rgb, suppressed);
+    marschner_model_destroy(m);
+    int above = 0, differs = 0;
     for (int i = 0; i < N_DIRS; ++i)
         for (int c = 0; c < 3; ++c) {
-            below += full[9 * i + 6 + c] < no_glint[9 * i + 6 + c];
-            differs += full[9 * i + 6 + c] != no_glint[9 * i + 6 + c];
+            double bare = no_glint[9 * i + 6 + c], s = suppressed[9 * i + 6 + c];
+            above += s > bare * (1.0 + 1e-12);
+            differs += s < bare * (1.0 - 1e-6);
         }
-    CHECK(below == 0, "%s: %d TRT values with glints below those without", name, below);
-    CHECK(base->glint_scale == 0.0 || differs > 0, "%s: glints on and off never differ", name);
+    CHECK(above == 0, "%s: %d suppressed TRT values above the bare lobe", name, above);
+    CHECK(differs > 0, "%s: the suppression never lowers TRT", name);
 }
 
 /* The struct's new field: its default, a 1.1-sized struct, and bad bits. */

@@ -54,7 +54,13 @@ static double measure(const marschner_scene_t *s, uint32_t features, rng *g)
 #undef DRAW
         marschner_model_t *a, *b;
         CHECK(marschner_model_create(&p, &a) == MARSCHNER_SUCCESS, "full model");
+        /* As plan.h documents: a plan leaves out the glint lobe by k_G = 0, keeping
+         * the suppression (the bare TRT of GLINTS off has unbounded peaks). */
         p.features = features;
+        if ((features & MARSCHNER_FEATURE_TRT) && !(features & MARSCHNER_FEATURE_GLINTS)) {
+            p.features |= MARSCHNER_FEATURE_GLINTS;
+            p.glint_scale = 0.0;
+        }
         CHECK(marschner_model_create(&p, &b) == MARSCHNER_SUCCESS, "partial model");
         marschner_eval_angles_batch(a, N, ti, pi_, tr, pr, full, NULL);
         marschner_eval_angles_batch(b, N, ti, pi_, tr, pr, part, NULL);

@@ -6,10 +6,11 @@
 #include "azimuthal.h"
 #include "numeric.h"
 
-void glint_params_init(glint_params *g, double scale, double width, double fade,
+void glint_params_init(glint_params *g, int on, double scale, double width, double fade,
                        double limit)
 {
-    g->scale = scale;
+    g->on = on;
+    g->scale = on ? scale : 0.0;
     g->width = width;
     g->inv_two_var = 0.5 / (width * width);
     g->norm = MARSCHNER_INV_SQRT_TWO_PI / width;
@@ -63,6 +64,9 @@ void azimuthal_tt(const exit_map *m, const refraction *r, double phi, const doub
     }
 }
 
+/* sqrt(eps): a double root's rounding, in dphi/dgamma of order 1. */
+#define BARE_SLOPE_FLOOR 1.4901161193847656e-08
+
 /* S / |gamma - gamma_0| for one suppression factor S = 1 - g(w_c; d)/g(w_c; 0) of
  * the cubic's caustic at gamma_0, where d = O(gamma) - O(gamma_0) =
  * a3 (gamma - gamma_0)^2 (gamma + 2 gamma_0), dist = |gamma - gamma_0| and
@@ -87,6 +91,13 @@ static double suppressed_over_distance(const glint_params *g, double a3, double 
 static double trt_weight(const exit_map *m, const glint_params *g, double t, double one_minus_t,
                          double phi, double gamma, double cos_gi)
 {
+    if (!g->on) {
+        /* The bare lobe: cos gamma / (2 |dphi/dgamma|), infinite at a caustic. A root
+         * there is double, found only to about sqrt(eps), so the slope is floored
+         * at that level: the peak stays finite, at the height double can resolve. */
+        double slope = fabs(exit_map_slope(m, gamma, cos_gi));
+        return cos_gi / (2.0 * fmax(slope, BARE_SLOPE_FLOOR));
+    }
     if (!m->caustic) {
         /* eta' > 2: phi_c = 0 and |dphi/dgamma| >= |a1| > 0 (cubic) or >= 2 - 4x > 0
          * (exact, x = 1/eta' < 1/2): the bound guards the slope where rounding
@@ -124,7 +135,10 @@ void azimuthal_trt(const exit_map *m, const refraction *r, double phi, const dou
      * eta' = 2 itself is the common limit of both branches and takes the caustic
      * one, with gamma_c = 0. */
     double t = 1.0, one_minus_t = 0.0;
-    if (!m->caustic) {
+    if (!g->on) {
+        t = 0.0;
+        one_minus_t = 1.0;
+    } else if (!m->caustic) {
         double s = clamp01((1.0 / m->x - 2.0) / g->fade);
         one_minus_t = s * s * (3.0 - 2.0 * s);
         t = 1.0 - one_minus_t;

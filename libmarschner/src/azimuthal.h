@@ -8,6 +8,7 @@
 
 /* The glint parameters, precomputed per model. */
 typedef struct glint_params {
+    int on;             /* the GLINTS feature: 0 gives the bare TRT lobe, unsuppressed */
     double scale;       /* k_G */
     double width;       /* w_c */
     double inv_two_var; /* 1 / (2 w_c^2) */
@@ -16,7 +17,7 @@ typedef struct glint_params {
     double limit;       /* dh_M */
 } glint_params;
 
-void glint_params_init(glint_params *g, double scale, double width, double fade,
+void glint_params_init(glint_params *g, int on, double scale, double width, double fade,
                        double limit);
 
 /* N_R(phi): exact, gamma_i = -phi/2; given gap = pi - |phi|, which keeps its
@@ -34,8 +35,8 @@ typedef struct azimuthal_derivatives {
 void azimuthal_tt(const exit_map *m, const refraction *r, double phi, const double sigma_a[3],
                   double out[3], azimuthal_derivatives *d);
 
-/* N_TRT(phi) per channel with the caustic replaced by glints, from the TRT map;
- * d (or NULL) receives its derivatives. */
+/* N_TRT(phi) per channel with the caustic replaced by glints (or, with g->on = 0,
+ * the bare lobe), from the TRT map; d (or NULL) receives its derivatives. */
 void azimuthal_trt(const exit_map *m, const refraction *r, double phi, const double sigma_a[3],
                    const glint_params *g, double out[3], azimuthal_derivatives *d);
 

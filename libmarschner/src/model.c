@@ -20,10 +20,10 @@ marschner_result_t marschner_model_create(const marschner_params_t *params,
     const marschner_params_t *p = &m->params;
     for (int l = 0; l < MARSCHNER_LOBE_COUNT; ++l)
         longitudinal_lobe_init(&m->lobe[l], p->alpha[l], p->beta[l]);
-    /* Glints off: no added lobe, the same as k_G = 0 (the suppression stays). */
+    /* Glints off: the bare TRT lobe, neither suppressed nor glinting. */
     uint32_t features = p->features;
-    double glint_scale = features & MARSCHNER_FEATURE_GLINTS ? p->glint_scale : 0.0;
-    glint_params_init(&m->glint, glint_scale, p->glint_width, p->glint_fade, p->glint_limit);
+    glint_params_init(&m->glint, (features & MARSCHNER_FEATURE_GLINTS) != 0, p->glint_scale,
+                      p->glint_width, p->glint_fade, p->glint_limit);
     m->lobe_on[MARSCHNER_LOBE_R] = (features & MARSCHNER_FEATURE_R) != 0;
     m->lobe_on[MARSCHNER_LOBE_TT] = (features & MARSCHNER_FEATURE_TT) != 0;
     m->lobe_on[MARSCHNER_LOBE_TRT] = (features & MARSCHNER_FEATURE_TRT) != 0;

@@ -435,6 +435,13 @@ marschner_result_t marschner_plan_model_create(const marschner_plan_t *plan,
         inside = inside && within(p.alpha[k], a) && within(p.beta[k], b);
     }
     if (!inside) return MARSCHNER_ERROR_OUTSIDE_SCENE;
-    p.features &= plan->info.features;
+    /* A plan leaves out the glint lobe, not the suppression: the bare TRT lobe's
+     * peaks are unbounded. So it keeps the GLINTS bit and sets k_G = 0. */
+    uint32_t features = plan->info.features;
+    if ((features & MARSCHNER_FEATURE_TRT) && !(features & MARSCHNER_FEATURE_GLINTS)) {
+        features |= MARSCHNER_FEATURE_GLINTS;
+        p.glint_scale = 0.0;
+    }
+    p.features &= features;
     return marschner_model_create(&p, model);
 }

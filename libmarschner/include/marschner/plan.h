@@ -62,7 +62,11 @@ typedef struct marschner_plan marschner_plan_t;
 /* What a plan chose. Begins with its size; the library fills what it covers. */
 typedef struct marschner_plan_info {
     size_t size;                      /* set by the caller: sizeof(marschner_plan_info_t) */
-    uint32_t features;                /* the MARSCHNER_FEATURE_* bits the scene keeps */
+    /* The MARSCHNER_FEATURE_* bits the scene keeps. GLINTS left out (with TRT kept)
+     * means the glint lobe: marschner_plan_model_create then sets k_G = 0 and keeps
+     * the caustic's suppression, since the bare TRT that the GLINTS bit off gives
+     * (1.3) has peaks no bound covers. */
+    uint32_t features;
     double error_bound;               /* bound on the plan's error over the scene, <= tolerance */
     /* The bound each bit would cause alone if it were left out (+inf when none is
      * known), indexed by bit: R, TT, TRT, glints, eccentricity. */
