@@ -164,7 +164,9 @@ void quad_eval(const marschner_params_t *P, int exact, q theta_i, q phi_i, q the
     q phi = wrapq(fmodq(phi_r - phi_i, 2 * QPI));
     q a = P->eccentricity, eta = P->eta;
     q e1 = 2 * (eta - 1) * a * a - eta + 2, e2 = 2 * (eta - 1) / (a * a) - eta + 2;
-    q eta_star = a < 1 ? (e1 + e2) / 2 + cosq(phi_i + phi_r) * (e1 - e2) / 2 : eta;
+    /* The paper's formula with its angle from the minor axis: phi_h - pi/2 from v,
+     * the major axis (MODEL.md), so cos(2 phi_h) enters with its sign turned. */
+    q eta_star = a < 1 ? (e1 + e2) / 2 - cosq(phi_i + phi_r) * (e1 - e2) / 2 : eta;
     for (int p = 0; p < 3; ++p) {
         lobe_geom g;
         g.p = p;

@@ -80,10 +80,13 @@ void eval_item(const marschner_model_t *m, double theta_i, double phi_i, double 
         const refraction *r_trt = &r;
         refraction r_star;
         if (m->elliptical) {
-            /* TRT sees eta*(phi_h), phi_h = (phi_i + phi_r) / 2. */
-            double sh = sin(0.5 * (pi_r + pr_r)); /* 1 - cos 2 phi_h = 2 sin^2 phi_h */
+            /* TRT sees eta*(phi_h), phi_h = (phi_i + phi_r) / 2 from v, the major
+             * axis. The paper's formula measures its angle from the minor axis, so
+             * it takes phi_h - pi/2: 1 - cos(2 phi_h - pi) = 2 cos^2 phi_h, and light
+             * along the major axis meets the tight end of the ellipse, eta*_2. */
+            double ch = cos(0.5 * (pi_r + pr_r));
             double star_minus_1 = (m->params.eta - 1.0) *
-                                  (m->eta_star_b_min + 2.0 * sh * sh * m->eta_star_b_span);
+                                  (m->eta_star_b_min + 2.0 * ch * ch * m->eta_star_b_span);
             refraction_init(&r_star, 1.0 + star_minus_1, star_minus_1, sin_td, cos_td);
             r_trt = &r_star;
         }
