@@ -26,6 +26,11 @@ static void usage(FILE *out)
             "  --glint-scale K --glint-width DEG --glint-fade X --glint-limit X\n"
             "  --azimuthal cubic|exact      the paper's cubic (default) or exact Snell\n"
             "  --kind marschner|kajiya-kay  the model (Kajiya-Kay with its default K_d, K_s, p)\n"
+            "  --longitudinal gaussian|deon the paper's M_p (default) or d'Eon et al. 2011's\n"
+            "  --glint-mode scale|conserve  the glint's height: k_G (default) or the power\n"
+            "                               the caustic's suppression removes\n"
+            "  --residual off|on            the p >= 3 residual lobe (default off)\n"
+            "  --melanin EU,PHEO            sigma_a from eumelanin and pheomelanin\n"
             "  --params FILE.json           parameters from marschner-fit's file (docs/fit.md);\n"
             "                               flags after it change them\n");
 }
@@ -43,7 +48,8 @@ static int parse_number(const char *flag, const char *text, double *out)
     return 1;
 }
 
-static int parse_rgb(const char *flag, const char *text, double out[3])
+/* `count` comma-separated finite numbers. */
+static int parse_list(const char *flag, const char *text, double *out, int count)
 {
     char buf[256];
     if (strlen(text) >= sizeof buf) {
@@ -53,14 +59,14 @@ static int parse_rgb(const char *flag, const char *text, double out[3])
     strcpy(buf, text);
     char *parts[3];
     int n = 0;
-    for (char *tok = strtok(buf, ","); tok && n < 4; tok = strtok(NULL, ","))
-        parts[n < 3 ? n : 2] = tok, ++n;
-    if (n != 3) {
-        fprintf(stderr, "marschner-eval: %s needs three comma-separated numbers, got '%s'\n",
-                flag, text);
+    for (char *tok = strtok(buf, ","); tok && n <= count; tok = strtok(NULL, ","))
+        parts[n < count ? n : count - 1] = tok, ++n;
+    if (n != count) {
+        fprintf(stderr, "marschner-eval: %s needs %d comma-separated numbers, got '%s'\n", flag,
+                count, text);
         return 0;
     }
-    for (int c = 0; c < 3; ++c)
+    for (int c = 0; c < count; ++c)
         if (!parse_number(flag, parts[c], &out[c])) return 0;
     return 1;
 }
@@ -102,19 +108,45 @@ int main(int argc, char **argv)
             }
             continue;
         }
-        if (!strcmp(flag, "--azimuthal") || !strcmp(flag, "--kind")) {
-            int azimuthal = !strcmp(flag, "--azimuthal");
-            const char *a = azimuthal ? "cubic" : "marschner", *b = azimuthal ? "exact" : "kajiya-kay";
-            if (strcmp(val, a) && strcmp(val, b)) {
-                fprintf(stderr, "marschner-eval: %s takes %s or %s, got '%s'\n", flag, a, b, val);
+        /* The options that take one of two words: the first sets 0, the second 1. */
+        static const struct { const char *flag, *words[2]; } choices[] = {
+            {"--azimuthal", {"cubic", "exact"}},
+            {"--kind", {"marschner", "kajiya-kay"}},
+            {"--longitudinal", {"gaussian", "deon"}},
+            {"--glint-mode", {"scale", "conserve"}},
+            {"--residual", {"off", "on"}},
+        };
+        int choice = -1, second = 0;
+        for (int c = 0; c < (int)(sizeof choices / sizeof choices[0]); ++c)
+            if (!strcmp(flag, choices[c].flag)) choice = c;
+        if (choice >= 0) {
+            if (strcmp(val, choices[choice].words[0]) && strcmp(val, choices[choice].words[1])) {
+                fprintf(stderr, "marschner-eval: %s takes %s or %s, got '%s'\n", flag,
+                        choices[choice].words[0], choices[choice].words[1], val);
                 return 2;
             }
-            int second = !strcmp(val, b);
-            if (azimuthal) p.azimuthal = second ? MARSCHNER_AZIMUTHAL_EXACT : MARSCHNER_AZIMUTHAL_CUBIC;
-            else p.kind = second ? MARSCHNER_KIND_KAJIYA_KAY : MARSCHNER_KIND_MARSCHNER;
+            second = !strcmp(val, choices[choice].words[1]);
+            if (choice == 0) p.azimuthal = second ? MARSCHNER_AZIMUTHAL_EXACT : MARSCHNER_AZIMUTHAL_CUBIC;
+            if (choice == 1) p.kind = second ? MARSCHNER_KIND_KAJIYA_KAY : MARSCHNER_KIND_MARSCHNER;
+            if (choice == 2) p.longitudinal = second ? MARSCHNER_LONGITUDINAL_DEON : MARSCHNER_LONGITUDINAL_GAUSSIAN;
+            if (choice == 3) p.glint_mode = second ? MARSCHNER_GLINT_CONSERVE : MARSCHNER_GLINT_SCALE;
+            if (choice == 4) {
+                if (second) p.features |= MARSCHNER_FEATURE_RESIDUAL;
+                else p.features &= ~(uint32_t)MARSCHNER_FEATURE_RESIDUAL;
+            }
             continue;
         }
-        if (!strcmp(flag, "--sigma-a")) ok = parse_rgb(flag, val, p.sigma_a);
+        if (!strcmp(flag, "--melanin")) {
+            double c[2];
+            if (!parse_list(flag, val, c, 2)) return 2;
+            if (marschner_sigma_a_from_melanin(c[0], c[1], p.sigma_a) != MARSCHNER_SUCCESS) {
+                fprintf(stderr, "marschner-eval: --melanin: %s\n",
+                        marschner_result_message(MARSCHNER_ERROR_INVALID_MELANIN));
+                return 2;
+            }
+            continue;
+        }
+        if (!strcmp(flag, "--sigma-a")) ok = parse_list(flag, val, p.sigma_a, 3);
         else if (!(ok = parse_number(flag, val, &x))) ok = 0;
         else if (!strcmp(flag, "--theta-i")) theta_i = x;
         else if (!strcmp(flag, "--phi-i")) phi_i = x;

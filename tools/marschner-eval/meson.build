@@ -1,3 +1,8 @@
 marschner_eval_exe = executable('marschner-eval', 'main.c', 'params_json.c',
   dependencies : [marschner_dep, m_dep],
   install : true)
+
+# The 1.3 options and parameter-file keys (melanin, longitudinal, glint mode, features).
+test('eval_cli', find_program('python3'),
+  args : [files('test_cli.py'), marschner_eval_exe],
+  suite : 'tools')

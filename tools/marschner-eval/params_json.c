@@ -88,7 +88,8 @@ static int read_triple(reader *r, const char *key, double out[3])
     return 1;
 }
 
-static int read_value(reader *r, const char *key, marschner_params_t *p, int *seen_format)
+static int read_value(reader *r, const char *key, marschner_params_t *p, int *seen_format,
+                      int *seen_sigma_a)
 {
     double x;
     char text[64];
@@ -110,7 +111,45 @@ static int read_value(reader *r, const char *key, marschner_params_t *p, int *se
         else return fail(r, "azimuthal is cubic or exact, not '%s'", text);
         return 1;
     }
-    if (!strcmp(key, "sigma_a")) return read_triple(r, key, p->sigma_a);
+    if (!strcmp(key, "longitudinal")) {
+        if (!read_string(r, text, sizeof text)) return 0;
+        if (!strcmp(text, "gaussian")) p->longitudinal = MARSCHNER_LONGITUDINAL_GAUSSIAN;
+        else if (!strcmp(text, "deon")) p->longitudinal = MARSCHNER_LONGITUDINAL_DEON;
+        else return fail(r, "longitudinal is gaussian or deon, not '%s'", text);
+        return 1;
+    }
+    if (!strcmp(key, "glint_mode")) {
+        if (!read_string(r, text, sizeof text)) return 0;
+        if (!strcmp(text, "scale")) p->glint_mode = MARSCHNER_GLINT_SCALE;
+        else if (!strcmp(text, "conserve")) p->glint_mode = MARSCHNER_GLINT_CONSERVE;
+        else return fail(r, "glint_mode is scale or conserve, not '%s'", text);
+        return 1;
+    }
+    if (!strcmp(key, "features")) {
+        if (!read_number(r, key, &x)) return 0;
+        if (!(x >= 0 && x <= MARSCHNER_FEATURE_ALL_1_3) || x != floor(x))
+            return fail(r, "features: %g is not a combination of the feature bits (0 to %d)", x,
+                        (int)MARSCHNER_FEATURE_ALL_1_3);
+        p->features = (uint32_t)x;
+        return 1;
+    }
+    if (!strcmp(key, "melanin")) {
+        /* [eumelanin, pheomelanin]: sigma_a as marschner_sigma_a_from_melanin gives it. */
+        double c[2];
+        if (!expect(r, '[') || !read_number(r, key, &c[0]) || !expect(r, ',') ||
+            !read_number(r, key, &c[1]) || !expect(r, ']'))
+            return 0;
+        if (*seen_sigma_a) return fail(r, "melanin and sigma_a both given: give one");
+        if (marschner_sigma_a_from_melanin(c[0], c[1], p->sigma_a) != MARSCHNER_SUCCESS)
+            return fail(r, "melanin: %s", marschner_result_message(MARSCHNER_ERROR_INVALID_MELANIN));
+        *seen_sigma_a = 1;
+        return 1;
+    }
+    if (!strcmp(key, "sigma_a")) {
+        if (*seen_sigma_a) return fail(r, "melanin and sigma_a both given: give one");
+        *seen_sigma_a = 1;
+        return read_triple(r, key, p->sigma_a);
+    }
     if (!strcmp(key, "alpha")) return read_triple(r, key, p->alpha);
     if (!strcmp(key, "beta")) return read_triple(r, key, p->beta);
     static const struct { const char *name; size_t offset; } scalars[] = {
@@ -152,14 +191,14 @@ int params_json_read(const char *path, marschner_params_t *params, char *error, 
     }
     r.p = buf;
     marschner_params_t p = *params;
-    int seen_format = 0;
+    int seen_format = 0, seen_sigma_a = 0;
     if (!expect(&r, '{')) return 0;
     skip_space(&r);
     if (*r.p != '}') {
         for (;;) {
             char key[64];
             if (!read_string(&r, key, sizeof key) || !expect(&r, ':')) return 0;
-            if (!read_value(&r, key, &p, &seen_format)) return 0;
+            if (!read_value(&r, key, &p, &seen_format, &seen_sigma_a)) return 0;
             skip_space(&r);
             if (*r.p == ',') { ++r.p; continue; }
             break;

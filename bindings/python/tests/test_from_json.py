@@ -53,3 +53,38 @@ def test_not_json(tmp_path):
     path.write_text("{ eta: 1 }")
     with pytest.raises(ValueError, match="not JSON"):
         marschner.Params.from_json(path)
+
+
+def test_1_3_fields(tmp_path):
+    p = marschner.Params.from_json(write(tmp_path, dict(
+        FILE, longitudinal="deon", glint_mode="conserve",
+        features=int(marschner.Params().features) | 32)))
+    assert p.longitudinal == marschner.Longitudinal.DEON
+    assert p.glint_mode == marschner.GlintMode.CONSERVE
+    assert p.features == 63
+
+
+def test_melanin(tmp_path):
+    entries = {k: v for k, v in FILE.items() if k != "sigma_a"}
+    p = marschner.Params.from_json(write(tmp_path, dict(entries, melanin=[1.3, 0.2])))
+    # d'Eon et al. 2011's coefficients, written out here.
+    assert p.sigma_a == (1.3 * 0.419 + 0.2 * 0.187, 1.3 * 0.697 + 0.2 * 0.4,
+                         1.3 * 1.37 + 0.2 * 1.05)
+    with pytest.raises(ValueError, match="both given"):
+        marschner.Params.from_json(write(tmp_path, dict(FILE, melanin=[1.0, 0.0])))
+    with pytest.raises(ValueError, match="melanin"):
+        marschner.Params.from_json(write(tmp_path, dict(entries, melanin=[-1.0, 0.0])))
+    with pytest.raises(ValueError, match="melanin"):
+        marschner.Params.from_json(write(tmp_path, dict(entries, melanin=[1.0])))
+
+
+def test_sigma_a_from_melanin():
+    assert marschner.sigma_a_from_melanin(0.0, 0.0) == (0.0, 0.0, 0.0)
+    assert marschner.sigma_a_from_melanin(2.0, 0.0) == (2 * 0.419, 2 * 0.697, 2 * 1.37)
+    for bad in (-1.0, float("nan"), float("inf")):
+        with pytest.raises(marschner.InvalidMelaninError, match="melanin"):
+            marschner.sigma_a_from_melanin(bad, 0.0)
+        with pytest.raises(ValueError):
+            marschner.sigma_a_from_melanin(0.0, bad)
+    with pytest.raises(TypeError):
+        marschner.sigma_a_from_melanin("1", 0.0)

@@ -130,8 +130,9 @@ class Params:
     @classmethod
     def from_json(cls, path):
         """The parameters in a file written by marschner-fit (docs/fit.md): the
-        model's fields in library units; its stddev_* and fit_* entries, the fit's
-        record, are left aside. ValueError names the file and the problem."""
+        model's fields in library units (or "melanin": [eumelanin, pheomelanin] in
+        place of sigma_a); its stddev_* and fit_* entries, the fit's record, are
+        left aside. ValueError names the file and the problem."""
         import json
 
         with open(path, encoding="utf-8") as f:
@@ -149,6 +150,14 @@ class Params:
                   if k not in ("format", "format_version")
                   and not k.startswith(("stddev_", "fit_"))}
         try:
+            if "melanin" in fields:
+                # [eumelanin, pheomelanin] in place of sigma_a (docs/fit.md).
+                if "sigma_a" in fields:
+                    raise ValueError("melanin and sigma_a both given: give one")
+                melanin = fields.pop("melanin")
+                if not isinstance(melanin, list) or len(melanin) != 2:
+                    raise ValueError("melanin takes [eumelanin, pheomelanin]")
+                fields["sigma_a"] = sigma_a_from_melanin(*melanin)
             return cls(**fields)
         except (TypeError, ValueError) as e:
             raise ValueError(f"{path}: {e}") from None
