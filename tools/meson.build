@@ -1,4 +1,11 @@
-# Command-line tools. Each lives in a folder of its own.
+# Command-line tools. Each lives in a folder of its own; common/ holds what they share.
+
+# The parameter file of docs/fit.md (C).
+params_json_lib = static_library('marschner_params_json', 'common/params_json.c',
+  dependencies : [marschner_dep, m_dep], install : false)
+params_json_dep = declare_dependency(link_with : params_json_lib,
+  include_directories : include_directories('common'), dependencies : marschner_dep)
+
 subdir('marschner-eval')
 if have_model_quad
   subdir('marschner-bench')
@@ -7,6 +14,15 @@ subdir('marschner-plan')
 
 # The ray tracer, the report and the table module they share are C++17.
 if add_languages('cpp', required : get_option('tools'), native : false)
+  # All outputs or none, never an input overwritten (C++).
+  output_files_lib = static_library('marschner_output_files', 'common/output_files.cpp',
+    override_options : ['cpp_std=c++17'], install : false)
+  output_files_dep = declare_dependency(link_with : output_files_lib,
+    include_directories : include_directories('common'))
+  if get_option('tests')
+    test('output_files', executable('test-output-files', 'common/test_output_files.cpp',
+      dependencies : output_files_dep, override_options : ['cpp_std=c++17']), suite : 'tools')
+  endif
   subdir('tables')
   subdir('marschner-trace')
   subdir('marschner-compare')

@@ -1,5 +1,5 @@
-marschner_eval_exe = executable('marschner-eval', 'main.c', 'params_json.c',
-  dependencies : [marschner_dep, m_dep],
+marschner_eval_exe = executable('marschner-eval', 'main.c',
+  dependencies : [params_json_dep, m_dep],
   install : true)
 
 # The 1.3 options and parameter-file keys (melanin, longitudinal, glint mode, features).

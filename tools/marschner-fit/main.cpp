@@ -13,6 +13,7 @@
 
 #include "fit.h"
 #include "parameters.h"
+#include "output_files.h"
 #include "report.h"
 #include "synthetic.h"
 #include "table.h"
@@ -211,9 +212,6 @@ Options parse(int argc, char **argv)
     if (o.bench.empty() && o.tables.empty()) throw UsageError("no table given (--help)");
     if (!o.bench.empty() && !o.tables.empty())
         throw UsageError("contradictory flags: --bench makes its own samples; give no tables");
-    for (const std::string *path : {&o.output, &o.plot, &o.curves})
-        if (!path->empty() && std::count(o.tables.begin(), o.tables.end(), *path))
-            throw UsageError(*path + ": an output would overwrite an input table");
     return o;
 }
 
@@ -291,28 +289,32 @@ int main(int argc, char **argv)
     try {
         Options o = parse(argc, argv);
         if (!o.bench.empty()) return bench(o);
+        // Every output is known before the fit, checked against the inputs and the
+        // others, and written all or none.
+        bool png = !o.plot.empty() && curves_png_available();
+        std::string plot_file = o.plot.empty() || png ? o.plot : o.plot + ".csv";
+        marschner_tools::OutputFiles files(o.tables, {o.output, o.curves, plot_file});
         Data data = load_tables(o.tables, o.weights, o.sigma_floor);
         FitResult result = fit(data, starts_of(o), o.fit);
         RunInfo run{o.tables, o.fit.loss, o.fit.loss_scale, o.fit.azimuthal};
         ResidualSummary residuals = summarize_residuals(data, result, o.fit.azimuthal);
         print_report(std::cout, run, data, result, residuals);
-        if (!o.output.empty()) {
-            write_params_json(o.output, run, result);
-            std::cout << "  parameters: " << o.output << "\n";
+        try {
+            if (!o.output.empty()) write_params_json(files.temporary(o.output), run, result);
+            if (!o.curves.empty())
+                write_curves_csv(files.temporary(o.curves), data, result, o.fit.azimuthal);
+            if (png) write_curves_png(files.temporary(plot_file), data, result, o.fit.azimuthal);
+            else if (!plot_file.empty())
+                write_curves_csv(files.temporary(plot_file), data, result, o.fit.azimuthal);
+            files.commit();
+        } catch (const std::exception &e) {
+            throw std::runtime_error(files.user_message(e.what()));
         }
-        if (!o.curves.empty()) {
-            write_curves_csv(o.curves, data, result, o.fit.azimuthal);
-            std::cout << "  curves: " << o.curves << "\n";
-        }
-        if (!o.plot.empty()) {
-            if (write_curves_png(o.plot, data, result, o.fit.azimuthal)) {
-                std::cout << "  plot: " << o.plot << "\n";
-            } else {
-                std::string csv = o.plot + ".csv";
-                write_curves_csv(csv, data, result, o.fit.azimuthal);
-                std::cout << "  plot: no matplotlib for /usr/bin/python3; curves in " << csv << "\n";
-            }
-        }
+        if (!o.output.empty()) std::cout << "  parameters: " << o.output << "\n";
+        if (!o.curves.empty()) std::cout << "  curves: " << o.curves << "\n";
+        if (png) std::cout << "  plot: " << o.plot << "\n";
+        else if (!plot_file.empty())
+            std::cout << "  plot: no matplotlib for /usr/bin/python3; curves in " << plot_file << "\n";
         return 0;
     } catch (const std::exception &e) {
         std::cerr << "marschner-fit: " << e.what() << "\n";

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <iomanip>
 #include <map>
@@ -41,23 +42,14 @@ Evaluation evaluate(const Data &data, const FitResult &fit, int32_t azimuthal)
     return e;
 }
 
-// Writes through a temporary file beside path, renamed into place once complete.
-void write_atomically(const std::string &path, const std::string &text)
+// Writes text to path (the caller's temporary file: marschner-fit renames all of
+// its outputs into place at once, tools/common/output_files.h).
+void write_text_file(const std::string &path, const std::string &text)
 {
-    std::string tmp = path + ".tmp" + std::to_string(getpid());
-    {
-        std::ofstream f(tmp, std::ios::binary);
-        f << text;
-        f.close();
-        if (!f) {
-            std::remove(tmp.c_str());
-            throw marschner_tables::TableError(path + ": cannot write");
-        }
-    }
-    if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-        std::remove(tmp.c_str());
-        throw marschner_tables::TableError(path + ": cannot rename the temporary file into place");
-    }
+    std::ofstream f(path, std::ios::binary | std::ios::trunc);
+    f << text;
+    f.close();
+    if (!f) throw marschner_tables::TableError(path + ": cannot write");
 }
 
 std::string number(double x)
@@ -184,14 +176,19 @@ void write_params_json(const std::string &path, const RunInfo &run, const FitRes
       << ",\n  \"eccentricity\": " << number(p.eccentricity) << ",\n  \"alpha\": " << triple(p.alpha)
       << ",\n  \"beta\": " << triple(p.beta) << ",\n  \"glint_scale\": " << number(p.glint_scale)
       << ",\n  \"glint_width\": " << number(p.glint_width) << ",\n  \"glint_fade\": "
-      << number(p.glint_fade) << ",\n  \"glint_limit\": " << number(p.glint_limit);
+      << number(p.glint_fade) << ",\n  \"glint_limit\": " << number(p.glint_limit)
+      << ",\n  \"longitudinal\": \""
+      << (p.longitudinal == MARSCHNER_LONGITUDINAL_DEON ? "deon" : "gaussian")
+      << "\",\n  \"glint_mode\": \""
+      << (p.glint_mode == MARSCHNER_GLINT_CONSERVE ? "conserve" : "scale")
+      << "\",\n  \"features\": " << p.features;
     for (int k : fit.free)
         if (std::isfinite(fit.stddev[k]))
             o << ",\n  \"stddev_" << param_info(k).name << "\": " << number(fit.stddev[k]);
     o << ",\n  \"fit_final_cost\": " << number(fit.starts[fit.best].final_cost)
       << ",\n  \"fit_residual_variance\": " << number(fit.residual_variance)
       << ",\n  \"fit_residuals\": " << fit.residuals << "\n}\n";
-    write_atomically(path, o.str());
+    write_text_file(path, o.str());
 }
 
 namespace {
@@ -252,6 +249,8 @@ std::string curves_text(const Data &data, const FitResult &fit, int32_t azimutha
 }
 
 // The plotting script, run by /usr/bin/python3 from its standard input:
+const char *const kPython = "/usr/bin/python3";
+
 // argv[1] the curves CSV, argv[2] the PNG to write. Exit code 3: no matplotlib.
 const char *const kPlotScript = R"PY(
 import csv, sys
@@ -288,39 +287,36 @@ fig.savefig(sys.argv[2], dpi=90, format="png")
 void write_curves_csv(const std::string &path, const Data &data, const FitResult &fit,
                       int32_t azimuthal)
 {
-    write_atomically(path, curves_text(data, fit, azimuthal));
+    write_text_file(path, curves_text(data, fit, azimuthal));
 }
 
-bool write_curves_png(const std::string &png_path, const Data &data, const FitResult &fit,
+bool curves_png_available()
+{
+    if (access(kPython, X_OK) != 0) return false;
+    std::string command = std::string(kPython) + " -c 'import matplotlib' >/dev/null 2>&1";
+    return std::system(command.c_str()) == 0;
+}
+
+void write_curves_png(const std::string &png_path, const Data &data, const FitResult &fit,
                       int32_t azimuthal)
 {
-    const char *python = "/usr/bin/python3";
-    if (access(python, X_OK) != 0) return false;
     if (png_path.find('\'') != std::string::npos)
         throw UsageError(png_path + ": a plot path may not contain a single quote");
-    std::string tag = ".tmp" + std::to_string(getpid());
-    std::string csv = png_path + tag + ".csv", png = png_path + tag + ".png";
-    write_atomically(csv, curves_text(data, fit, azimuthal));
-    std::string command = std::string(python) + " - '" + csv + "' '" + png + "'";
+    std::string csv = png_path + ".csv"; // the script's input, beside the PNG, removed after
+    write_text_file(csv, curves_text(data, fit, azimuthal));
+    std::string command = std::string(kPython) + " - '" + csv + "' '" + png_path + "'";
     FILE *pipe = popen(command.c_str(), "w");
     if (!pipe) {
         std::remove(csv.c_str());
-        throw marschner_tables::TableError(png_path + ": cannot run " + python);
+        throw marschner_tables::TableError(png_path + ": cannot run " + kPython);
     }
     std::fputs(kPlotScript, pipe);
     int status = pclose(pipe);
     std::remove(csv.c_str());
     int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    if (code == 3) {
-        std::remove(png.c_str());
-        return false;
-    }
-    if (code != 0 || std::rename(png.c_str(), png_path.c_str()) != 0) {
-        std::remove(png.c_str());
+    if (code != 0)
         throw marschner_tables::TableError(png_path + ": the plot failed (python exit " +
                                            std::to_string(code) + ")");
-    }
-    return true;
 }
 
 } // namespace marschner_fit

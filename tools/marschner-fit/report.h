@@ -34,18 +34,21 @@ ResidualSummary summarize_residuals(const Data &data, const FitResult &fit, int3
 void print_report(std::ostream &out, const RunInfo &run, const Data &data, const FitResult &fit,
                   const ResidualSummary &residuals);
 
-// The parameter file, written to a temporary file and renamed over path.
+// The parameter file (docs/fit.md), written to path.
 void write_params_json(const std::string &path, const RunInfo &run, const FitResult &fit);
 
 // Curves of data and fit through each incident direction: S against phi_r on the
 // specular cone (theta_r nearest -theta_i) and against theta_r at the phi_r
-// nearest phi_i. Written to a temporary file and renamed over path.
+// nearest phi_i, written to path.
 void write_curves_csv(const std::string &path, const Data &data, const FitResult &fit,
                       int32_t azimuthal);
 
-// A PNG of the curves through /usr/bin/python3 and matplotlib. Returns false,
-// writing nothing, when either is missing; throws on any other failure.
-bool write_curves_png(const std::string &png_path, const Data &data, const FitResult &fit,
+// Whether /usr/bin/python3 with matplotlib is there to draw the curves.
+bool curves_png_available();
+
+// A PNG of the curves through /usr/bin/python3 and matplotlib (check
+// curves_png_available first), written to png_path; throws on failure.
+void write_curves_png(const std::string &png_path, const Data &data, const FitResult &fit,
                       int32_t azimuthal);
 
 } // namespace marschner_fit

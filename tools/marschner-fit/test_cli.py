@@ -10,7 +10,7 @@ import shutil
 import subprocess
 import sys
 
-fit, evaluate, trace, data, work = sys.argv[1:6]
+fit, evaluate, trace, data, work = (os.path.abspath(a) for a in sys.argv[1:6])
 os.makedirs(work, exist_ok=True)
 failures = 0
 
@@ -107,6 +107,40 @@ if r.returncode == 0:
     lines = open(path("curves.csv")).read().splitlines()
     check(lines[0].startswith("incident,panel,x_deg,data_R") and len(lines) > 100,
           f"curves CSV: {len(lines)} lines")
+
+# Outputs are compared with the inputs and each other as files, not strings, and a
+# failed run writes none of them (all outputs or none).
+def no_outputs(name, args, written, *needles, cwd=None):
+    before = open(good).read()
+    for w in written:
+        if os.path.exists(w) and w != good:
+            os.remove(w)
+    r = subprocess.run([fit, *args], capture_output=True, text=True, cwd=cwd)
+    message = r.stderr.strip()
+    left = [w for w in written if os.path.exists(w) and w != good]
+    temps = [f for f in os.listdir(work) if ".tmp" in f or ".old-" in f]
+    check(r.returncode != 0 and all(n in message for n in needles) and not left and not temps
+          and open(good).read() == before and ".tmp" not in message,
+          f"{name}: exit {r.returncode}, '{message}', left {left + temps}")
+
+
+os.makedirs(path("sub"), exist_ok=True)
+no_outputs("output ./good.csv", ["good.csv", "--output", "./good.csv"], [], "overwrite", cwd=work)
+no_outputs("output sub/../good.csv", [good, "--output", path("sub/../good.csv")], [], "overwrite")
+no_outputs("output by absolute path", ["good.csv", "--output", os.path.abspath(good)], [],
+           "overwrite", cwd=work)
+os.link(good, path("hardlink.csv"))
+no_outputs("output a hard link of the input", [good, "--output", path("hardlink.csv")], [],
+           "overwrite")
+no_outputs("output and curves the same file", [good, "--output", path("x.json"), "--curves",
+           path("sub/../x.json")], [path("x.json")], "each output")
+no_outputs("curves in a missing folder", [good, "--output", path("fit2.json"), "--curves",
+           "/nonexistent/c.csv"], [path("fit2.json")], "/nonexistent/c.csv")
+no_outputs("plot in a missing folder", [good, "--output", path("fit2.json"), "--plot",
+           "/nonexistent/p.png"], [path("fit2.json")], "/nonexistent/p.png")
+no_outputs("output is a directory", [good, "--curves", path("c.csv"), "--output", path("sub")],
+           [path("c.csv")], "directory")
+
 shutil.rmtree(work)
 print(f"test_cli: {failures} failed")
 sys.exit(1 if failures else 0)

@@ -1,5 +1,7 @@
 /* A reader for one flat JSON object whose values are numbers, strings or arrays
  * of numbers: the parameter file of docs/fit.md, not JSON at large. */
+/* fileno and fstat are POSIX. */
+#define _POSIX_C_SOURCE 200809L
 #include "params_json.h"
 
 #include <ctype.h>
@@ -9,6 +11,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 typedef struct reader {
     const char *path, *p;
@@ -176,6 +179,12 @@ int params_json_read(const char *path, marschner_params_t *params, char *error, 
         snprintf(error, error_size, "%s: cannot open: %s", path, strerror(errno));
         return 0;
     }
+    struct stat st;
+    if (fstat(fileno(f), &st) == 0 && S_ISDIR(st.st_mode)) {
+        fclose(f);
+        snprintf(error, error_size, "%s: is a directory, not a parameter file", path);
+        return 0;
+    }
     char buf[1 << 16];
     size_t n = fread(buf, 1, sizeof buf - 1, f);
     int too_long = !feof(f);
@@ -192,12 +201,19 @@ int params_json_read(const char *path, marschner_params_t *params, char *error, 
     r.p = buf;
     marschner_params_t p = *params;
     int seen_format = 0, seen_sigma_a = 0;
+    /* The keys read so far, for refusing one given twice (a file has a few dozen). */
+    char keys[64][64];
+    int key_count = 0;
     if (!expect(&r, '{')) return 0;
     skip_space(&r);
     if (*r.p != '}') {
         for (;;) {
             char key[64];
             if (!read_string(&r, key, sizeof key) || !expect(&r, ':')) return 0;
+            for (int k = 0; k < key_count; ++k)
+                if (!strcmp(keys[k], key)) return fail(&r, "key '%s' given twice", key);
+            if (key_count == 64) return fail(&r, "more than 64 keys");
+            strcpy(keys[key_count++], key);
             if (!read_value(&r, key, &p, &seen_format, &seen_sigma_a)) return 0;
             skip_space(&r);
             if (*r.p == ',') { ++r.p; continue; }
