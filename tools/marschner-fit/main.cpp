@@ -159,7 +159,7 @@ Options parse(int argc, char **argv)
             o.curves = value();
         } else if (flag == "--bench") {
             for (const std::string &n : split(value(), ','))
-                o.bench.push_back(static_cast<size_t>(parse_count(flag, n, 100, 100000000)));
+                o.bench.push_back(static_cast<size_t>(parse_count(flag, n, 100, 10000000))); // 1e7 samples: about 1 GB
         } else if (flag == "--repeats") {
             o.repeats = static_cast<int>(parse_count(flag, value(), 1, 1000));
         } else if (!flag.empty() && flag[0] == '-') {

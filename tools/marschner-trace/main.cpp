@@ -1,5 +1,6 @@
 // marschner-trace: the virtual gonio-photometer. Traces one fiber for a set of
 // incident directions and writes the measured table (docs/tracer.md).
+#include "output_files.h"
 #include "table.h"
 #include "tracer.h"
 
@@ -8,6 +9,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -19,6 +21,8 @@ namespace tables = marschner_tables;
 namespace {
 
 constexpr double deg = 3.14159265358979323846 / 180.0;
+// What one run may hold in memory before it is refused.
+constexpr double kMaxBytes = 8.0 * 1073741824.0;
 
 const char *const usage =
     "usage: marschner-trace [options] OUTPUT.csv|OUTPUT.exr\n"
@@ -214,6 +218,35 @@ int main(int argc, char **argv)
         if (!(std::fabs(t) < 90.0)) fail("--theta-i: every value must be inside (-90, 90)");
     for (double p : phi_i_deg)
         if (!(std::fabs(p) <= 180.0)) fail("--phi-i: every value must be in [-180, 180]");
+    // Sizes and their products, before anything is allocated: a trace keeps each
+    // batch's tally (4 classes x 3 channels), the tables keep every sample of
+    // every incident direction in 5 tables.
+    uint64_t cells = binning.kind == Binning::cone ? static_cast<uint64_t>(binning.phi_bins)
+                                                   : static_cast<uint64_t>(binning.theta_bins) *
+                                                         static_cast<uint64_t>(binning.phi_bins);
+    if (cells > kMaxBins)
+        fail("--theta-bins x --phi-bins is " + std::to_string(cells) + " bins; at most " +
+             std::to_string(kMaxBins));
+    double incident = static_cast<double>(theta_i_deg.size()) * static_cast<double>(phi_i_deg.size());
+    double bytes = static_cast<double>(cells) *
+                   (96.0 * settings.batches + 240.0 + 5.0 * sizeof(tables::Sample) * incident);
+    if (bytes > kMaxBytes) {
+        char need[64];
+        std::snprintf(need, sizeof need, "%.3g GiB; at most %.3g GiB", bytes / 1073741824.0,
+                      kMaxBytes / 1073741824.0);
+        fail(std::string("these bins, batches and incident directions need about ") + need +
+             " (fewer bins or directions)");
+    }
+    std::vector<std::string> outputs{output};
+    if (lobes)
+        for (int cls = 0; cls < path_class_count; ++cls)
+            outputs.push_back(with_suffix(output, path_class_name(cls)));
+    std::unique_ptr<marschner_tools::OutputFiles> files;
+    try {
+        files = std::make_unique<marschner_tools::OutputFiles>(std::vector<std::string>{}, outputs);
+    } catch (const marschner_tools::OutputError &e) {
+        fail(e.what());
+    }
 
     // One table per class and the total; rows ordered theta_i, phi_i, theta_r, phi_r.
     std::vector<tables::Table> out(class_all + 1);
@@ -286,12 +319,15 @@ int main(int argc, char **argv)
     tables::WriteOptions wo;
     wo.significant_digits = digits;
     try {
-        tables::write_table(output, out[class_all], wo);
+        tables::write_table(files->temporary(output), out[class_all], wo);
         if (lobes)
             for (int cls = 0; cls < path_class_count; ++cls)
-                tables::write_table(with_suffix(output, path_class_name(cls)), out[cls], wo);
-    } catch (const tables::TableError &e) {
-        fail(e.what());
+                tables::write_table(files->temporary(outputs[1 + cls]), out[cls], wo);
+        files->commit();
+    } catch (const std::exception &e) {
+        std::string message = files->user_message(e.what());
+        files.reset(); // removes the temporaries before exit()
+        fail(message);
     }
     return 0;
 }

@@ -13,7 +13,7 @@ trace_dep = declare_dependency(
   dependencies : threads_dep)
 
 marschner_trace_exe = executable('marschner-trace', 'main.cpp',
-  dependencies : [trace_dep, tables_dep],
+  dependencies : [trace_dep, tables_dep, output_files_dep],
   override_options : ['cpp_std=c++17'],
   install : true)
 
@@ -37,4 +37,10 @@ if get_option('tests')
             'cmp bundled-table.csv "$2"', 'sh', marschner_trace_exe.full_path(), bundled],
     depends : marschner_trace_exe,
     suite : 'trace', timeout : 120, workdir : meson.current_build_dir())
+endif
+
+if get_option('tests')
+  test('trace-cli', find_program('python3'),
+    args : [files('test_cli.py'), marschner_trace_exe, meson.current_build_dir() / 'test-cli-work'],
+    suite : 'trace', timeout : 120)
 endif

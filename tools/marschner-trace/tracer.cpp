@@ -313,6 +313,10 @@ static TraceResult run(const Fiber &fiber, double theta_i, double phi_i,
     if (why.empty() && (binning.phi_bins < 1 || binning.phi_bins > 100000 || binning.theta_bins < 1 ||
                         binning.theta_bins > 100000))
         why = "bin counts must be in [1, 100000]";
+    // Their product sizes every tally (and must stay far from int's range).
+    if (why.empty() && binning.kind == Binning::sphere &&
+        static_cast<uint64_t>(binning.theta_bins) * static_cast<uint64_t>(binning.phi_bins) > kMaxBins)
+        why = "theta bins x phi bins must be at most " + std::to_string(kMaxBins);
     if (why.empty() && binning.kind == Binning::cone && (fiber.tilt != 0.0 || fiber.roughness > 0.0))
         why = "N(phi) on the specular cone needs a smooth, untilted fiber (tilt 0, roughness 0)";
     if (!why.empty()) throw std::invalid_argument(why);

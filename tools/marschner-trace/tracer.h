@@ -41,6 +41,9 @@ std::string check_settings(const TraceSettings &settings);
 // The exit directions tallied: on the specular cone (N(phi), smooth untilted
 // fibers only) or over the sphere (S). phi_r bins span (-180, 180] degrees,
 // theta_r bins [-90, 90] (one bin on the cone).
+// The most bins one trace tallies (theta x phi): 1e7 cells take 1 GB per 10 batches.
+constexpr uint64_t kMaxBins = 10000000;
+
 struct Binning {
     enum Kind { cone, sphere } kind = sphere;
     int theta_bins = 90;
