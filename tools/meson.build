@@ -6,6 +6,12 @@ params_json_lib = static_library('marschner_params_json', 'common/params_json.c'
 params_json_dep = declare_dependency(link_with : params_json_lib,
   include_directories : include_directories('common'), dependencies : marschner_dep)
 
+# The scene file of docs/plan.md (C).
+scene_file_lib = static_library('marschner_scene_file', 'common/scene_file.c',
+  dependencies : [marschner_dep, m_dep], install : false)
+scene_file_dep = declare_dependency(link_with : scene_file_lib,
+  include_directories : include_directories('common'), dependencies : marschner_dep)
+
 subdir('marschner-eval')
 if have_model_quad
   subdir('marschner-bench')

@@ -53,6 +53,13 @@ with tempfile.TemporaryDirectory() as work:
         check(ok.returncode == 0, f"{key} {good!r} read")
         wrong = run("--params", params_file(**{key: bad}))
         check(wrong.returncode == 2 and key in wrong.stderr, f"{key} {bad!r} refused: {wrong.stderr.strip()}")
+    dup = os.path.join(work, "dup.json")
+    with open(dup, "w") as f:
+        f.write('{"format": "marschner-params", "format_version": 1, "eta": 1.5, "eta": 1.6}')
+    r = run("--params", dup)
+    check(r.returncode == 2 and "given twice" in r.stderr, f"a key given twice: {r.stderr.strip()}")
+    r = run("--params", work)
+    check(r.returncode == 2 and "directory" in r.stderr, f"a directory: {r.stderr.strip()}")
     # The flag and the file set the same bits.
     flag = run("--residual", "on")
     file_ = run("--params", params_file(features=63))

@@ -1,4 +1,11 @@
-marschner_plan_exe = executable('marschner-plan', 'main.c', 'scene_file.c', 'verify.c',
+marschner_plan_exe = executable('marschner-plan', 'main.c', 'verify.c',
   include_directories : include_directories('../common'),
-  dependencies : [marschner_dep, m_dep],
+  dependencies : [scene_file_dep, marschner_dep, m_dep],
   install : true)
+
+if get_option('tests')
+  test('plan-cli', find_program('python3'),
+    args : [files('test_cli.py'), marschner_plan_exe, meson.project_source_root() / 'examples/scenes',
+            meson.current_build_dir() / 'test-cli-work'],
+    suite : 'tools')
+endif

@@ -7,6 +7,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "scene_file.h"
 
@@ -44,10 +45,13 @@ static char *trim(char *s)
     return s;
 }
 
-/* A whole token as a number ("inf" allowed); 0 if it is not one. */
+/* A whole token as a decimal number ("inf" allowed); 0 if it is not one (strtod's
+ * hex floats and nan are refused). */
 static int number(const char *text, double *out)
 {
     if (!*text) return 0;
+    const char *digits = text + (*text == '+' || *text == '-');
+    if (strcmp(digits, "inf") && strspn(text, "+-.0123456789eE") != strlen(text)) return 0;
     errno = 0;
     char *end;
     double x = strtod(text, &end);
@@ -68,6 +72,22 @@ static int parse_range(char *token, marschner_range_t *r)
     return number(token, &r->min) && number(dots + 2, &r->max);
 }
 
+/* One line into buf (at most size - 1 characters, without the newline). Returns
+ * its length, -1 at the end of the file, -2 for a line too long, -3 for a NUL. */
+static long read_line(FILE *f, char *buf, size_t size)
+{
+    size_t n = 0;
+    int c;
+    while ((c = fgetc(f)) != EOF && c != '\n') {
+        if (c == '\0') return -3;
+        if (n + 1 >= size) return -2;
+        buf[n++] = (char)c;
+    }
+    if (c == EOF && n == 0) return -1;
+    buf[n] = '\0';
+    return (long)n;
+}
+
 int scene_file_read(const char *path, marschner_scene_t *scene, char *name, size_t name_size,
                     char *error, size_t error_size)
 {
@@ -78,13 +98,28 @@ int scene_file_read(const char *path, marschner_scene_t *scene, char *name, size
         snprintf(error, error_size, "%s: cannot open: %s", path, strerror(errno));
         return 1;
     }
+    struct stat st;
+    if (fstat(fileno(f), &st) == 0 && S_ISDIR(st.st_mode)) {
+        fclose(f);
+        snprintf(error, error_size, "%s: is a directory, not a scene file", path);
+        return 1;
+    }
     char line[1024];
+    /* Keys seen: the table's, then name, azimuthal, tolerance and floor. */
+    enum { KEY_COUNT = sizeof keys / sizeof keys[0] };
+    static const char *const others[4] = {"name", "azimuthal", "tolerance", "floor"};
+    int seen[KEY_COUNT + 4] = {0};
     int number_of_line = 0, rc = 0;
-    while (!rc && fgets(line, sizeof line, f)) {
+    long length;
+    while (!rc && (length = read_line(f, line, sizeof line)) != -1) {
         ++number_of_line;
-        if (!strchr(line, '\n') && !feof(f)) {
-            snprintf(error, error_size, "%s:%d: line longer than %zu characters", path,
-                     number_of_line, sizeof line - 2);
+        if (length == -2 || length == -3) {
+            if (length == -2)
+                snprintf(error, error_size, "%s:%d: line longer than %zu characters", path,
+                         number_of_line, sizeof line - 1);
+            else
+                snprintf(error, error_size, "%s:%d: a NUL byte: not a scene file", path,
+                         number_of_line);
             rc = 1;
             break;
         }
@@ -100,6 +135,16 @@ int scene_file_read(const char *path, marschner_scene_t *scene, char *name, size
         }
         *eq = '\0';
         char *k = trim(text), *v = trim(eq + 1);
+        int slot = -1;
+        for (int j = 0; j < KEY_COUNT; ++j)
+            if (!strcmp(k, keys[j].name)) slot = j;
+        for (int j = 0; j < 4; ++j)
+            if (!strcmp(k, others[j])) slot = KEY_COUNT + j;
+        if (slot >= 0 && seen[slot]++) {
+            snprintf(error, error_size, "%s:%d: `%s` given twice", path, number_of_line, k);
+            rc = 1;
+            break;
+        }
         if (!strcmp(k, "name")) {
             snprintf(name, name_size, "%s", v);
             continue;
@@ -127,14 +172,12 @@ int scene_file_read(const char *path, marschner_scene_t *scene, char *name, size
             }
             continue;
         }
-        const key *found = NULL;
-        for (size_t j = 0; j < sizeof keys / sizeof keys[0]; ++j)
-            if (!strcmp(k, keys[j].name)) found = &keys[j];
-        if (!found) {
+        if (slot < 0) {
             snprintf(error, error_size, "%s:%d: unknown key `%s`", path, number_of_line, k);
             rc = 1;
             break;
         }
+        const key *found = &keys[slot];
         marschner_range_t *r = (marschner_range_t *)((char *)scene + found->offset);
         int n = 0;
         char *save = NULL;
