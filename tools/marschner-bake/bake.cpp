@@ -1,5 +1,6 @@
 // Baking (bake.h): textures from a table, OpenEXR in and out.
 #include "bake.h"
+#include "output_files.h"
 
 #include <cmath>
 #include <cstdio>
@@ -166,28 +167,43 @@ static void write_texture(const std::string &path, const Texture &t)
     }
 }
 
+std::vector<std::pair<std::string, std::string>> params_metadata(const marschner_params_t &p)
+{
+    auto list = [](const double *v) { return number(v[0]) + "," + number(v[1]) + "," + number(v[2]); };
+    return {{"eta", number(p.eta)},
+            {"sigma_a", list(p.sigma_a)},
+            {"eccentricity", number(p.eccentricity)},
+            {"alpha", list(p.alpha)},
+            {"beta", list(p.beta)},
+            {"glint_scale", number(p.glint_scale)},
+            {"glint_width", number(p.glint_width)},
+            {"glint_fade", number(p.glint_fade)},
+            {"glint_limit", number(p.glint_limit)},
+            {"kind", p.kind == MARSCHNER_KIND_KAJIYA_KAY ? "kajiya-kay" : "marschner"},
+            {"azimuthal", p.azimuthal == MARSCHNER_AZIMUTHAL_EXACT ? "exact" : "cubic"},
+            {"features", std::to_string(p.features)},
+            {"longitudinal", p.longitudinal == MARSCHNER_LONGITUDINAL_DEON ? "deon" : "gaussian"},
+            {"glint_mode", p.glint_mode == MARSCHNER_GLINT_CONSERVE ? "conserve" : "scale"}};
+}
+
 void write_baked(const std::string &prefix, const Baked &baked)
 {
     std::vector<const Texture *> all{&baked.m};
     for (int p = 0; p < 3; ++p)
         if (baked.has_n[p]) all.push_back(&baked.n[p]);
-    std::vector<std::string> temps;
+    std::vector<std::string> paths;
+    for (const Texture *t : all) paths.push_back(texture_path(prefix, t->file_key));
     try {
-        for (const Texture *t : all) {
-            std::string tmp = texture_path(prefix, t->file_key) + ".tmp";
-            temps.push_back(tmp);
-            write_texture(tmp, *t);
+        // Every texture to a temporary file, all renamed into place or none.
+        marschner_tools::OutputFiles files({}, paths);
+        try {
+            for (size_t k = 0; k < all.size(); ++k) write_texture(files.temporary(paths[k]), *all[k]);
+            files.commit();
+        } catch (const std::exception &e) {
+            throw BakeError(files.user_message(e.what()));
         }
-    } catch (...) {
-        for (const std::string &tmp : temps) std::remove(tmp.c_str());
-        throw;
-    }
-    for (size_t k = 0; k < all.size(); ++k) {
-        std::string path = texture_path(prefix, all[k]->file_key);
-        if (std::rename(temps[k].c_str(), path.c_str()) != 0) {
-            for (size_t j = k; j < temps.size(); ++j) std::remove(temps[j].c_str());
-            throw BakeError(path + ": cannot rename the temporary file into place");
-        }
+    } catch (const marschner_tools::OutputError &e) {
+        throw BakeError(e.what());
     }
     // Lobes not in this bake must not be read back from an older one.
     for (int p = 0; p < 3; ++p)

@@ -48,11 +48,16 @@ Texture bake_m(const marschner_params_t &params, double tolerance, double floor)
 Baked bake(const marschner_model_t *model, const marschner_table_t *table, double tolerance,
            double floor, const std::vector<std::pair<std::string, std::string>> &metadata);
 
+// Every field of the fiber's parameters as metadata (name, value as text, doubles
+// to 17 digits), so a baked file records the whole model it was made of.
+std::vector<std::pair<std::string, std::string>> params_metadata(const marschner_params_t &params);
+
 // The file of one texture: PREFIX-N_R.exr and so on.
 std::string texture_path(const std::string &prefix, const std::string &key);
 
 // Writes every texture to a temporary file beside its path, then renames them all
-// into place, so a failed bake leaves no partial file. Throws BakeError.
+// into place (tools/common/output_files.h): all files or none. Throws BakeError
+// naming the user's files.
 void write_baked(const std::string &prefix, const Baked &baked);
 
 // Reads PREFIX-M.exr and whichever N files exist (at least one). Throws BakeError

@@ -8,6 +8,8 @@
 #include <vector>
 
 #include "bake.h"
+#include "params_json.h"
+#include "scene_file.h"
 
 namespace {
 
@@ -28,7 +30,13 @@ void usage()
         "  --lobes LIST        of R, TT, TRT, comma-separated (all)\n"
         "  --tolerance T       relative error of N and of M (1e-3)\n"
         "  --floor F           relative to each lobe's largest value (1e-2)\n"
-        "  --theta-d DEG..DEG  |theta_d| range (0..90)\n");
+        "  --theta-d DEG..DEG  |theta_d| range, within 0..90 (0..90)\n"
+        "  --params FILE.json  the fiber from marschner-fit's parameter file (docs/fit.md);\n"
+        "                      options after it change it\n"
+        "  --scene FILE        a scene file (docs/plan.md): its theta_i and theta_r ranges\n"
+        "                      give the |theta_d| range, its tolerance and floor the table's;\n"
+        "                      options after it change them\n"
+        "Every baked file records the fiber's whole parameter set in meta: attributes.\n");
 }
 
 bool parse_number(const char *text, double &out)
@@ -81,6 +89,7 @@ int main(int argc, char **argv)
     marschner_table_desc_t desc;
     MARSCHNER_TABLE_DESC_INIT(&desc);
     std::string prefix;
+    bool tie = true; // TT and TRT follow R unless a parameter file sets them
     for (int k = 1; k < argc; ++k) {
         std::string opt = argv[k];
         if (opt == "--help" || opt == "-h") {
@@ -97,8 +106,8 @@ int main(int argc, char **argv)
         if (opt == "-o") prefix = v;
         else if (opt == "--eta" && parse_number(v, x)) p.eta = x;
         else if (opt == "--sigma-a" && parse_list(v, rgb)) for (int c = 0; c < 3; ++c) p.sigma_a[c] = rgb[c];
-        else if (opt == "--alpha-r" && parse_number(v, x)) p.alpha[0] = x * deg;
-        else if (opt == "--beta-r" && parse_number(v, x)) p.beta[0] = x * deg;
+        else if (opt == "--alpha-r" && parse_number(v, x)) p.alpha[0] = x * deg, tie = true;
+        else if (opt == "--beta-r" && parse_number(v, x)) p.beta[0] = x * deg, tie = true;
         else if (opt == "--glint-scale" && parse_number(v, x)) p.glint_scale = x;
         else if (opt == "--glint-width" && parse_number(v, x)) p.glint_width = x * deg;
         else if (opt == "--lobes" && parse_lobes(v, desc.lobes)) {}
@@ -111,13 +120,30 @@ int main(int argc, char **argv)
             if (dots == std::string::npos || !parse_number(s.substr(0, dots).c_str(), lo) ||
                 !parse_number(s.substr(dots + 2).c_str(), hi))
                 return fail("--theta-d takes MIN..MAX in degrees, not `" + s + "`");
+            if (!(lo >= 0.0 && lo <= hi && hi <= 90.0))
+                return fail("--theta-d " + s + ": the range must lie within 0..90 degrees, min <= max");
             desc.theta_d_min = lo * deg;
-            desc.theta_d_max = std::fmin(hi * deg, 0.5 * 3.14159265358979323846);
+            desc.theta_d_max = hi == 90.0 ? 0.5 * 3.14159265358979323846 : hi * deg;
+        } else if (opt == "--params") {
+            char error[512];
+            if (!params_json_read(v, &p, error, sizeof error)) return fail(error);
+            tie = false; // the file's lobes as they are, unless --alpha-r or --beta-r follow
+        } else if (opt == "--scene") {
+            marschner_scene_t scene;
+            char name[256], error[512];
+            if (scene_file_read(v, &scene, name, sizeof name, error, sizeof error)) return fail(error);
+            // |theta_d| = |theta_r - theta_i| / 2 over the scene's two ranges.
+            double lo = 0.5 * (scene.theta_r.min - scene.theta_i.max);
+            double hi = 0.5 * (scene.theta_r.max - scene.theta_i.min);
+            desc.theta_d_min = lo > 0.0 ? lo : (hi < 0.0 ? -hi : 0.0);
+            desc.theta_d_max = std::fmax(std::fabs(lo), std::fabs(hi));
+            desc.tolerance = scene.tolerance;
+            desc.floor = scene.floor;
         } else
             return fail(opt + ": unknown option or bad value `" + v + "` (--help lists the options)");
     }
     if (prefix.empty()) return fail("-o PREFIX is required (--help lists the options)");
-    marschner_params_tie_lobes(&p);
+    if (tie) marschner_params_tie_lobes(&p);
     marschner_model_t *model;
     marschner_result_t rc = marschner_model_create(&p, &model);
     if (rc != MARSCHNER_SUCCESS) return fail(std::string("the fiber: ") + marschner_result_message(rc));
@@ -129,12 +155,13 @@ int main(int argc, char **argv)
     }
     int status = 0;
     try {
-        char buf[160];
-        std::snprintf(buf, sizeof buf, "%.17g,%.17g,%.17g", p.sigma_a[0], p.sigma_a[1], p.sigma_a[2]);
-        std::vector<std::pair<std::string, std::string>> meta{
-            {"source", "marschner-bake"}, {"eta", std::to_string(p.eta)}, {"sigma_a", buf},
-            {"azimuthal", p.azimuthal == MARSCHNER_AZIMUTHAL_EXACT ? "exact" : "cubic"},
-            {"tolerance", std::to_string(desc.tolerance)}, {"floor", std::to_string(desc.floor)}};
+        std::vector<std::pair<std::string, std::string>> meta{{"source", "marschner-bake"}};
+        for (const auto &kv : marschner_bake::params_metadata(p)) meta.push_back(kv);
+        char buf[64];
+        std::snprintf(buf, sizeof buf, "%.17g", desc.tolerance);
+        meta.emplace_back("tolerance", buf);
+        std::snprintf(buf, sizeof buf, "%.17g", desc.floor);
+        meta.emplace_back("floor", buf);
         marschner_bake::Baked baked = marschner_bake::bake(model, table, desc.tolerance, desc.floor, meta);
         marschner_bake::write_baked(prefix, baked);
         marschner_table_info_t info;

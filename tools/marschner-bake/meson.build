@@ -6,20 +6,25 @@ bake_sampler_lib = static_library('marschner_bake_sampler', 'sampler.c',
 if openexr_dep.found()
   bake_lib = static_library('marschner_bake', 'bake.cpp',
     link_with : bake_sampler_lib,
-    dependencies : [marschner_dep, openexr_dep],
+    dependencies : [marschner_dep, openexr_dep, output_files_dep],
     override_options : ['cpp_std=c++17'],
     install : false)
   marschner_bake_exe = executable('marschner-bake', 'main.cpp',
     link_with : [bake_lib, bake_sampler_lib],
-    dependencies : [marschner_dep, openexr_dep],
+    dependencies : [marschner_dep, openexr_dep, output_files_dep, params_json_dep, scene_file_dep],
     override_options : ['cpp_std=c++17'],
     install : true)
   if get_option('tests')
     test_bake_exe = executable('test-bake', 'test_bake.cpp',
       link_with : [bake_lib, bake_sampler_lib],
-      dependencies : [marschner_dep, openexr_dep, m_dep],
+      dependencies : [marschner_dep, openexr_dep, output_files_dep, m_dep],
       override_options : ['cpp_std=c++17'])
     test('bake', test_bake_exe, suite : 'bake', timeout : 120,
       workdir : meson.current_build_dir())
+    test('bake-cli', find_program('python3'),
+      args : [files('test_cli.py'), marschner_bake_exe,
+              meson.project_source_root() / 'examples/scenes/blond-backlit.scene',
+              meson.current_build_dir() / 'test-cli-work'],
+      suite : 'bake', timeout : 120)
   endif
 endif

@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include <dirent.h>
+
 #include <ImfChannelList.h>
 #include <ImfFrameBuffer.h>
 #include <ImfHeader.h>
@@ -136,6 +138,16 @@ void expect_error(const std::string &what, const std::function<void()> &f, const
     }
 }
 
+// Whether the working folder holds no temporary file of a write (NAME.tmp-XXXXXX.EXT).
+bool no_temporaries()
+{
+    DIR *d = opendir(".");
+    bool none = true;
+    for (dirent *e; d && (e = readdir(d));) none &= std::string(e->d_name).find(".tmp-") == std::string::npos;
+    if (d) closedir(d);
+    return none;
+}
+
 void write_raw(const std::string &path, int w, int h, const std::vector<std::string> &channels, float value,
                bool format = true)
 {
@@ -197,9 +209,17 @@ void check_bad_files()
     { std::ofstream("bake-bad-M.exr", std::ios::binary) << m_bytes; }
     Baked broken = b;
     broken.n[1].texels[3] = -1.0f;
-    expect_error("negative texel", [&] { write_baked("bake-bad", broken); }, {"bake-bad-N_TT.exr.tmp", "negative"});
+    expect_error("negative texel", [&] { write_baked("bake-bad", broken); }, {"bake-bad-N_TT.exr", "negative"});
+    try {
+        write_baked("bake-bad", broken);
+    } catch (const BakeError &e) {
+        check(std::string(e.what()).find(".tmp") == std::string::npos,
+              std::string("the message names the user's file: ") + e.what());
+    }
     check(read_bytes("bake-bad-M.exr") == m_bytes, "failed write: old M kept");
-    check(!std::ifstream("bake-bad-M.exr.tmp"), "failed write: no temporary M left");
+    check(!std::ifstream("bake-bad-N_R.exr") && !std::ifstream("bake-bad-N_TRT.exr"),
+          "failed write: no new N file");
+    check(no_temporaries(), "failed write: no temporary file left");
     expect_error("no directory", [&] { write_baked("no-such-dir/x", b); }, {"no-such-dir/x-M.exr"});
     marschner_table_destroy(table);
     marschner_model_destroy(model);
