@@ -1,5 +1,9 @@
 # Command-line tools. Each lives in a folder of its own; common/ holds what they share.
 
+# Installed tools find the installed library from their own folder, wherever the
+# prefix is: bindir/../libdir.
+tools_rpath = '$ORIGIN/../' + get_option('libdir')
+
 # The parameter file of docs/fit.md (C).
 params_json_lib = static_library('marschner_params_json', 'common/params_json.c',
   dependencies : [marschner_dep, m_dep], install : false)

@@ -17,3 +17,22 @@ cc -std=c99 -Wall -Wextra -Werror -pedantic -o "$root/consumer" "$src/tests/inst
 readelf -d "$libdir/libmarschner.so" | grep -q 'SONAME.*libmarschner\.so\.1\]' \
   || { echo "installed soname is not libmarschner.so.1" >&2; exit 1; }
 LD_LIBRARY_PATH=$libdir "$root/consumer"
+
+# The installed tools start without LD_LIBRARY_PATH and load the installed
+# library (their run path is $ORIGIN/../libdir), from any prefix.
+bindir=$(dirname "$(find "$root" -name marschner-eval -type f | head -n 1)")
+[ -x "$bindir/marschner-eval" ] || { echo "marschner-eval was not installed" >&2; exit 1; }
+for tool in "$bindir"/marschner-*; do
+  loaded=$(env -u LD_LIBRARY_PATH ldd "$tool" | awk '/libmarschner/ {print $3}')
+  case "$loaded" in
+    "") ;; # a tool without the library (marschner-trace)
+    "$root"/*) ;;
+    *) echo "$(basename "$tool") loads libmarschner from '$loaded', not the install" >&2; exit 1 ;;
+  esac
+done
+env -u LD_LIBRARY_PATH "$bindir/marschner-eval" --sweep 0 | grep -q '^S     =' \
+  || { echo "the installed marschner-eval does not run" >&2; exit 1; }
+if [ -f "$build/tools/marschner-bench/marschner-bench" ]; then
+  [ -x "$bindir/marschner-bench" ] || { echo "marschner-bench was not installed" >&2; exit 1; }
+fi
+echo "installed tools: $(ls "$bindir" | tr '\n' ' ')"

@@ -13,6 +13,7 @@ if openexr_dep.found()
     link_with : [bake_lib, bake_sampler_lib],
     dependencies : [marschner_dep, openexr_dep, output_files_dep, params_json_dep, scene_file_dep],
     override_options : ['cpp_std=c++17'],
+    install_rpath : tools_rpath,
     install : true)
   if get_option('tests')
     test_bake_exe = executable('test-bake', 'test_bake.cpp',

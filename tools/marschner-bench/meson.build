@@ -1,4 +1,5 @@
 marschner_bench_exe = executable('marschner-bench', 'main.c', 'features.c',
   include_directories : include_directories('../common'),
   dependencies : [marschner_dep, model_quad_dep, m_dep],
-  install : false)
+  install_rpath : tools_rpath,
+  install : true)

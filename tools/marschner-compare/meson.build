@@ -2,4 +2,5 @@
 marschner_compare_exe = executable('marschner-compare', 'main.cpp',
   dependencies : [marschner_dep, trace_dep, tables_dep],
   override_options : ['cpp_std=c++17'],
+  install_rpath : tools_rpath,
   install : true)

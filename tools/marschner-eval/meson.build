@@ -1,5 +1,6 @@
 marschner_eval_exe = executable('marschner-eval', 'main.c',
   dependencies : [params_json_dep, m_dep],
+  install_rpath : tools_rpath,
   install : true)
 
 # The 1.3 options and parameter-file keys (melanin, longitudinal, glint mode, features).

@@ -19,6 +19,7 @@ if ceres_lib.found() and glog_dep.found() and eigen_dep.found()
     link_with : fit_lib,
     dependencies : fit_deps,
     override_options : ['cpp_std=c++17'],
+    install_rpath : tools_rpath,
     install : true)
 endif
 

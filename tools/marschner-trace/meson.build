@@ -15,6 +15,7 @@ trace_dep = declare_dependency(
 marschner_trace_exe = executable('marschner-trace', 'main.cpp',
   dependencies : [trace_dep, tables_dep, output_files_dep],
   override_options : ['cpp_std=c++17'],
+  install_rpath : tools_rpath,
   install : true)
 
 if get_option('tests')

@@ -3,6 +3,7 @@
 #include "table.h"
 
 #include <cerrno>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -30,6 +31,13 @@ std::string trim(const std::string &s)
     if (b == std::string::npos) return "";
     size_t e = s.find_last_not_of(" \t\r");
     return s.substr(b, e - b + 1);
+}
+
+// A field as a message shows it: quoted, and cut to 40 characters.
+std::string quoted(const std::string &field)
+{
+    if (field.size() <= 40) return "'" + field + "'";
+    return "'" + field.substr(0, 40) + "...' (" + std::to_string(field.size()) + " characters)";
 }
 
 std::vector<std::string> split_fields(const std::string &line)
@@ -97,8 +105,8 @@ Table read_csv(const std::string &path)
             bool seen[column_count] = {};
             for (const std::string &f : fields) {
                 auto it = by_name.find(f);
-                if (it == by_name.end()) fail("unknown column '" + f + "' in the header");
-                if (seen[it->second]) fail("column '" + f + "' appears twice in the header");
+                if (it == by_name.end()) fail("unknown column " + quoted(f) + " in the header");
+                if (seen[it->second]) fail("column " + quoted(f) + " appears twice in the header");
                 seen[it->second] = true;
                 columns.push_back(it->second);
             }
@@ -120,11 +128,23 @@ Table read_csv(const std::string &path)
             const char *name = column_names[columns[k]];
             char *end = nullptr;
             errno = 0;
-            double v = f.empty() ? 0.0 : std::strtod(f.c_str(), &end);
-            if (f.empty() || *end != '\0')
-                fail(std::string("column ") + name + ": '" + f + "' is not a number");
-            if (!std::isfinite(v) || errno == ERANGE)
-                fail(std::string("column ") + name + ": '" + f + "' is not a finite number");
+            // Decimal numbers only: strtod's hex floats, inf and nan are not CSV numbers here.
+            bool decimal = !f.empty() && f.find_first_not_of("+-.0123456789eE") == std::string::npos;
+            double v = decimal ? std::strtod(f.c_str(), &end) : 0.0;
+            if (!decimal) {
+                std::string lower;
+                for (char c : f) lower += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+                size_t sign = !lower.empty() && (lower[0] == '+' || lower[0] == '-');
+                std::string word = lower.substr(sign);
+                if (word == "nan" || word == "inf" || word == "infinity")
+                    fail(std::string("column ") + name + ": " + quoted(f) + " is not a finite number");
+            }
+            if (!decimal || *end != '\0')
+                fail(std::string("column ") + name + ": " + quoted(f) +
+                     " is not a number (decimal notation only)");
+            // ERANGE also flags underflow: a subnormal such as 4.9e-324 is a finite value.
+            if (!std::isfinite(v) || (errno == ERANGE && std::fabs(v) > 1.0))
+                fail(std::string("column ") + name + ": " + quoted(f) + " is not a finite number");
             *slot(s, columns[k]) = v;
         }
         if (!(std::fabs(s.theta_i) <= 90.0 && std::fabs(s.theta_r) <= 90.0))

@@ -184,6 +184,21 @@ static void test_csv_malformed()
     expect_csv_error("nan", head + "0,0,0,0,nan,1,1\n", {":2:", "column R", "not a finite number"});
     expect_csv_error("infinity", head + "0,0,0,0,1,1,-inf\n", {":2:", "column B", "not a finite number"});
     expect_csv_error("overflow", head + "0,0,0,0,1e999,1,1\n", {":2:", "not a finite number"});
+    expect_csv_error("hex float", head + "0,0,0,0,0x1p-3,1,1\n", {":2:", "'0x1p-3'", "decimal"});
+    // A long field is cut in the message, which says how long it was.
+    std::string huge(100000, '7');
+    huge += "x";
+    try {
+        write_text("bad-huge.csv", head + "0,0,0,0," + huge + ",1,1\n");
+        read_table("bad-huge.csv");
+        CHECK(!"huge field: no error");
+    } catch (const TableError &e) {
+        std::string m = e.what();
+        CHECK(m.size() < 300 && m.find("100001 characters") != std::string::npos);
+    }
+    // The smallest subnormal is a finite number (strtod flags its underflow).
+    write_text("subnormal.csv", head + "0,0,0,0,4.9e-324,1,1\n");
+    CHECK(read_table("subnormal.csv").samples.at(0).value[0] == 4.9e-324);
     expect_csv_error("too-few-fields", head + "0,0,0,0,1,1\n", {":2:", "6 fields", "names 7"});
     expect_csv_error("too-many-fields", head + "0,0,0,0,1,1,1,1\n", {":2:", "8 fields"});
     expect_csv_error("trailing-comma", head + "0,0,0,0,1,1,1,\n", {":2:", "8 fields"});
