@@ -88,3 +88,38 @@ def test_modes_and_kinds(tmp_path):
     out = run("plot", "azimuthal", "-o", "kk.svg", "--kind", "kajiya-kay", cwd=tmp_path)
     assert out.returncode == 2 and "Marschner kind" in out.stderr
     assert sorted(os.listdir(tmp_path)) == ["exact.png", "kk.png"]
+
+
+def test_params_file_drives_plot_and_render(tmp_path):
+    (tmp_path / "fit.json").write_text(
+        '{"format": "marschner-params", "format_version": 1, "eta": 1.6, '
+        '"sigma_a": [0.3, 0.6, 1.2], "glint_scale": 2.0}')
+    out = run("plot", "azimuthal", "-o", "n.png", "--dpi", "30", "--params", "fit.json",
+              cwd=tmp_path)
+    assert out.returncode == 0, out.stderr
+    out = run("render", "-o", "s.png", "--size", "32x24", "--strands", "10", "--no-exr",
+              "--params", "fit.json", "--eta", "1.5", cwd=tmp_path)
+    assert out.returncode == 0, out.stderr
+    out = run("render", "-o", "s.png", "--no-exr", "--params", "missing.json", cwd=tmp_path)
+    assert out.returncode == 2 and "missing.json" in out.stderr
+
+
+def test_render_outputs_all_or_none(tmp_path):
+    # The PNG and the EXR named as one file: refused, nothing written.
+    out = run("render", "-o", "s.png", "--exr", "sub/../s.png", "--size", "16x16",
+              "--strands", "5", cwd=tmp_path)
+    assert out.returncode == 2 and "same file" in out.stderr
+    assert sorted(os.listdir(tmp_path)) == []
+
+
+def test_replace_all_atomically_keeps_every_path_on_failure(tmp_path):
+    from marschner.pictures import imagefile
+    (tmp_path / "a.png").write_text("old")
+
+    def fails(path):
+        raise OSError("disk full")
+    with pytest.raises(OSError, match="disk full"):
+        imagefile.replace_all_atomically([(tmp_path / "a.png", lambda p: open(p, "w").write("new")),
+                                          (tmp_path / "b.exr", fails)])
+    assert (tmp_path / "a.png").read_text() == "old"
+    assert sorted(os.listdir(tmp_path)) == ["a.png"]

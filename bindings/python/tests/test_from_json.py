@@ -88,3 +88,12 @@ def test_sigma_a_from_melanin():
             marschner.sigma_a_from_melanin(0.0, bad)
     with pytest.raises(TypeError):
         marschner.sigma_a_from_melanin("1", 0.0)
+
+
+def test_duplicate_keys_and_directories(tmp_path):
+    path = tmp_path / "dup.json"
+    path.write_text('{"format": "marschner-params", "format_version": 1, "eta": 1.5, "eta": 1.6}')
+    with pytest.raises(ValueError, match="'eta' given twice"):
+        marschner.Params.from_json(path)
+    with pytest.raises(ValueError, match="directory"):
+        marschner.Params.from_json(tmp_path)

@@ -63,6 +63,9 @@ def _size(text):
 
 def _add_param_options(parser):
     group = parser.add_argument_group("fiber parameters (defaults: the library's)")
+    group.add_argument("--params", metavar="FILE.json",
+                       help="start from marschner-fit's parameter file (docs/fit.md); the "
+                            "options below change it")
     group.add_argument("--eta", type=_number, help="index of refraction")
     group.add_argument("--sigma-a", type=_triple, metavar="R,G,B",
                        help="absorption per channel, 1/radius")
@@ -92,8 +95,9 @@ def _add_param_options(parser):
 
 
 def _params(args):
-    """The defaults, then the named options together, then the --set ones."""
-    defaults = Params()
+    """The defaults (or the --params file), then the named options together, then the
+    --set ones."""
+    defaults = Params.from_json(args.params) if args.params else Params()
     fields = {"eta": args.eta, "sigma_a": args.sigma_a, "eccentricity": args.eccentricity,
               "glint_scale": args.glint_scale, "glint_fade": args.glint_fade,
               "glint_limit": args.glint_limit, "kind": args.kind,
@@ -176,11 +180,13 @@ def _render(args):
         result = render.render_strands(model, strands, width=width, height=height,
                                light=args.light or render.DEFAULT_LIGHT,
                                supersample=args.supersample)
-    result.save_png(args.output, args.exposure)
-    print(f"wrote {args.output}")
+    # The PNG and the EXR together, or neither.
+    writes = [(args.output, lambda tmp: result.save_png(tmp, args.exposure))]
     if exr_path is not None:
-        result.save_exr(exr_path)
-        print(f"wrote {exr_path}")
+        writes.append((exr_path, result.save_exr))
+    imagefile.replace_all_atomically(writes)
+    for path, _ in writes:
+        print(f"wrote {path}")
 
 
 def main(argv=None):

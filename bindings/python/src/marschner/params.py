@@ -11,6 +11,7 @@ Angles are in radians and lengths in fiber radii, as in C.
 
 import enum
 import numbers
+import os
 
 import numpy as np
 
@@ -135,9 +136,18 @@ class Params:
         left aside. ValueError names the file and the problem."""
         import json
 
+        def no_duplicates(pairs):
+            keys = [k for k, _ in pairs]
+            for k in keys:
+                if keys.count(k) > 1:
+                    raise ValueError(f"{path}: key {k!r} given twice")
+            return dict(pairs)
+
+        if os.path.isdir(path):
+            raise ValueError(f"{path}: is a directory, not a parameter file")
         with open(path, encoding="utf-8") as f:
             try:
-                entries = json.load(f)
+                entries = json.load(f, object_pairs_hook=no_duplicates)
             except json.JSONDecodeError as e:
                 raise ValueError(f"{path}: not JSON: {e}") from None
         if not isinstance(entries, dict) or entries.get("format") != "marschner-params":

@@ -44,6 +44,30 @@ def replace_atomically(path, write):
         raise
 
 
+def replace_all_atomically(writes):
+    """[(path, write), ...]: every write(temporary_path) first, each beside its path,
+    then every rename, so a failed write leaves every path untouched. Two paths
+    naming one file (after resolving links and ..) are refused."""
+    paths = [os.fspath(p) for p, _ in writes]
+    real = [os.path.realpath(p) for p in paths]
+    for k, r in enumerate(real):
+        if real.index(r) != k:
+            raise ValueError(f"{paths[k]} and {paths[real.index(r)]} are the same file; "
+                             f"each output needs a file of its own")
+    temps = []
+    try:
+        for path, (_, write) in zip(paths, writes):
+            temps.append(_create_temporary_beside(path))
+            write(temps[-1])
+        for path, tmp in zip(paths, temps):
+            os.replace(tmp, path)
+    except BaseException:
+        for tmp in temps:
+            if os.path.exists(tmp):
+                os.unlink(tmp)
+        raise
+
+
 def srgb_encode(linear):
     """Linear values in [0, 1] to sRGB-encoded values in [0, 1] (IEC 61966-2-1)."""
     x = np.clip(linear, 0.0, 1.0)
