@@ -186,7 +186,7 @@ std::vector<std::pair<std::string, std::string>> params_metadata(const marschner
             {"glint_mode", p.glint_mode == MARSCHNER_GLINT_CONSERVE ? "conserve" : "scale"}};
 }
 
-void write_baked(const std::string &prefix, const Baked &baked)
+void write_baked(const std::string &prefix, const Baked &baked, const std::vector<std::string> &inputs)
 {
     std::vector<const Texture *> all{&baked.m};
     for (int p = 0; p < 3; ++p)
@@ -195,7 +195,7 @@ void write_baked(const std::string &prefix, const Baked &baked)
     for (const Texture *t : all) paths.push_back(texture_path(prefix, t->file_key));
     try {
         // Every texture to a temporary file, all renamed into place or none.
-        marschner_tools::OutputFiles files({}, paths);
+        marschner_tools::OutputFiles files(inputs, paths);
         try {
             for (size_t k = 0; k < all.size(); ++k) write_texture(files.temporary(paths[k]), *all[k]);
             files.commit();

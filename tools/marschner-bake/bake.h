@@ -57,8 +57,10 @@ std::string texture_path(const std::string &prefix, const std::string &key);
 
 // Writes every texture to a temporary file beside its path, then renames them all
 // into place (tools/common/output_files.h): all files or none. Throws BakeError
-// naming the user's files.
-void write_baked(const std::string &prefix, const Baked &baked);
+// naming the user's files; none of them may be one of the inputs (the files
+// the bake read its parameters from).
+void write_baked(const std::string &prefix, const Baked &baked,
+                 const std::vector<std::string> &inputs = {});
 
 // Reads PREFIX-M.exr and whichever N files exist (at least one). Throws BakeError
 // naming the file and what is wrong: missing or non-float channels, axis

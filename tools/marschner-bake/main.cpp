@@ -90,6 +90,7 @@ int main(int argc, char **argv)
     MARSCHNER_TABLE_DESC_INIT(&desc);
     std::string prefix;
     bool tie = true; // TT and TRT follow R unless a parameter file sets them
+    std::vector<std::string> inputs; // the files read, which no output may replace
     for (int k = 1; k < argc; ++k) {
         std::string opt = argv[k];
         if (opt == "--help" || opt == "-h") {
@@ -127,11 +128,13 @@ int main(int argc, char **argv)
         } else if (opt == "--params") {
             char error[512];
             if (!params_json_read(v, &p, error, sizeof error)) return fail(error);
+            inputs.push_back(v);
             tie = false; // the file's lobes as they are, unless --alpha-r or --beta-r follow
         } else if (opt == "--scene") {
             marschner_scene_t scene;
             char name[256], error[512];
             if (scene_file_read(v, &scene, name, sizeof name, error, sizeof error)) return fail(error);
+            inputs.push_back(v);
             // |theta_d| = |theta_r - theta_i| / 2 over the scene's two ranges.
             double lo = 0.5 * (scene.theta_r.min - scene.theta_i.max);
             double hi = 0.5 * (scene.theta_r.max - scene.theta_i.min);
@@ -163,7 +166,7 @@ int main(int argc, char **argv)
         std::snprintf(buf, sizeof buf, "%.17g", desc.floor);
         meta.emplace_back("floor", buf);
         marschner_bake::Baked baked = marschner_bake::bake(model, table, desc.tolerance, desc.floor, meta);
-        marschner_bake::write_baked(prefix, baked);
+        marschner_bake::write_baked(prefix, baked, inputs);
         marschner_table_info_t info;
         info.size = sizeof info;
         marschner_table_get_info(table, &info);

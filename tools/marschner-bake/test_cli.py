@@ -72,6 +72,12 @@ if r.returncode == 0:
               and values["longitudinal"] == "gaussian",
               f"{name} records the parameter set (missing {missing}, alpha {alpha})")
 
+# An input named as an output: refused before anything is written.
+os.rename(fit, os.path.join(work, "in-M.exr"))
+r = run("--params", os.path.join(work, "in-M.exr"), "-o", os.path.join(work, "in"))
+check(r.returncode != 0 and "overwrite" in r.stderr and files("in") == ["in-M.exr"],
+      f"an output over the parameter file refused: '{r.stderr.strip()}'")
+
 r = run("--theta-d", "0..100", "-o", os.path.join(work, "range"))
 check(r.returncode == 2 and "0..90" in r.stderr and not files("range"),
       f"--theta-d 0..100 refused: {r.stderr.strip()}")
