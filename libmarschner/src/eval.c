@@ -1,5 +1,6 @@
-/* Evaluation: S = sum_p M_p(theta_h) N_p(phi) / cos^2(theta_d), from angles or
- * from vectors in a fiber frame. */
+/* Evaluation: S = sum_p M_p(theta_h) N_p(phi) / cos^2(theta_d) (or d'Eon's
+ * 2 sum_p M_p(theta_i, theta_r) N_p(phi) / cos theta_r), from angles or from vectors
+ * in a fiber frame. */
 #include <math.h>
 #include <stddef.h>
 
@@ -51,11 +52,12 @@ void eval_item(const marschner_model_t *m, double theta_i, double phi_i, double 
         eval_kajiya_kay(m, theta_i, theta_r, az, rgb, lobes);
         return;
     }
-    double theta_h = 0.5 * (theta_i + theta_r);
     double theta_d = 0.5 * (theta_r - theta_i);
     /* |theta| <= fl(pi/2) < pi/2, so cos theta_d > 0. */
     double cos_td = cos_theta_d(theta_i, theta_r), sin_td = fabs(sin(theta_d));
-    double inv_cos2 = 1.0 / (cos_td * cos_td);
+    longitudinal_geometry lg;
+    longitudinal_geometry_init(&lg, m->params.longitudinal == MARSCHNER_LONGITUDINAL_DEON,
+                               theta_i, theta_r, cos_td);
 
     refraction r;
     refraction_init(&r, m->params.eta, m->params.eta - 1.0, sin_td, cos_td);
@@ -104,7 +106,7 @@ void eval_item(const marschner_model_t *m, double theta_i, double phi_i, double 
     if (d) d->glint_scale[0] = d->glint_scale[1] = d->glint_scale[2] = 0.0;
     for (int p = 0; p < MARSCHNER_LOBE_COUNT; ++p) {
         if (!m->lobe_on[p]) continue;
-        double mp = longitudinal_eval(&m->lobe[p], theta_h) * inv_cos2;
+        double mp = longitudinal_factor(&m->lobe[p], &lg);
         for (int c = 0; c < 3; ++c) {
             double s = mp * n[p][c];
             rgb[c] += s;

@@ -92,6 +92,9 @@ marschner_result_t marschner_eval_gradient_batch(const marschner_model_t *model,
                                                  uint32_t wanted, double *rgb, double *grad)
 {
     if (!model) return MARSCHNER_ERROR_NULL_ARGUMENT;
+    /* The analytic alpha and beta derivatives are the Gaussian's. */
+    if (!model->kajiya_kay && model->params.longitudinal == MARSCHNER_LONGITUDINAL_DEON)
+        return MARSCHNER_ERROR_UNSUPPORTED_OPTION;
     if (n == 0) return MARSCHNER_SUCCESS;
     wanted &= MARSCHNER_PARAM_ALL;
     if (!theta_i || !phi_i || !theta_r || !phi_r || (wanted && !grad))

@@ -18,8 +18,9 @@ marschner_result_t marschner_model_create(const marschner_params_t *params,
     params_complete(params, &m->params); /* validated above, so it succeeds */
 
     const marschner_params_t *p = &m->params;
+    int deon = p->longitudinal == MARSCHNER_LONGITUDINAL_DEON;
     for (int l = 0; l < MARSCHNER_LOBE_COUNT; ++l)
-        longitudinal_lobe_init(&m->lobe[l], p->alpha[l], p->beta[l]);
+        longitudinal_lobe_init(&m->lobe[l], p->alpha[l], p->beta[l], deon);
     /* Glints off: the bare TRT lobe, neither suppressed nor glinting. */
     uint32_t features = p->features;
     glint_params_init(&m->glint, (features & MARSCHNER_FEATURE_GLINTS) != 0, p->glint_scale,

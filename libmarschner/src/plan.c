@@ -422,6 +422,9 @@ marschner_result_t marschner_plan_model_create(const marschner_plan_t *plan,
     if (rc != MARSCHNER_SUCCESS) return rc;
     rc = marschner_params_validate(&p);
     if (rc != MARSCHNER_SUCCESS) return rc;
+    /* The plan's bounds are the Gaussian's. */
+    if (p.kind == MARSCHNER_KIND_MARSCHNER && p.longitudinal == MARSCHNER_LONGITUDINAL_DEON)
+        return MARSCHNER_ERROR_UNSUPPORTED_OPTION;
     const marschner_scene_t *s = &plan->scene;
     lobe_ranges l;
     tied_ranges(s, &l);

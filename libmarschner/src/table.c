@@ -291,10 +291,11 @@ static void table_item(const marschner_table_t *t, double theta_i, double phi_i,
 {
     const marschner_model_t *m = &t->model;
     azimuth az = relative_azimuth(reduce_angle(phi_i), reduce_angle(phi_r));
-    double theta_h = 0.5 * (theta_i + theta_r);
     double abs_td = fabs(0.5 * (theta_r - theta_i));
     double cos_td = cos_theta_d(theta_i, theta_r);
-    double inv_cos2 = 1.0 / (cos_td * cos_td);
+    longitudinal_geometry lg;
+    longitudinal_geometry_init(&lg, m->params.longitudinal == MARSCHNER_LONGITUDINAL_DEON,
+                               theta_i, theta_r, cos_td);
     double dt = abs_td - t->info.theta_d_min, abs_phi = fabs(az.phi);
     if (dt < 0.0) dt = 0.0; /* rounding at the range's ends */
     int exact_needed = 0;
@@ -318,7 +319,7 @@ static void table_item(const marschner_table_t *t, double theta_i, double phi_i,
         } else {
             exact_lobe(m, &r, p, az.phi, az.gap, n);
         }
-        double mp = longitudinal_eval(&m->lobe[p], theta_h) * inv_cos2;
+        double mp = longitudinal_factor(&m->lobe[p], &lg);
         for (int c = 0; c < 3; ++c) {
             double s = mp * n[c];
             rgb[c] += s;

@@ -56,6 +56,10 @@ enum marschner_param {
  * the two sides. The Kajiya-Kay kind does not depend on these parameters: its
  * derivatives are 0.
  *
+ * A Marschner-kind model with MARSCHNER_LONGITUDINAL_DEON gets
+ * MARSCHNER_ERROR_UNSUPPORTED_OPTION, for any n and `wanted` (since 1.3): the
+ * analytic alpha and beta derivatives are the Gaussian's.
+ *
  * Angles are checked as by marschner_eval_angles_batch; on any error nothing is
  * written. n = 0 succeeds and writes nothing. Since 1.2. */
 MARSCHNER_API marschner_result_t marschner_eval_gradient_batch(
