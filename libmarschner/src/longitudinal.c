@@ -26,23 +26,28 @@ void longitudinal_lobe_init(longitudinal_lobe *lobe, double alpha, double beta, 
 double longitudinal_i0e(double x)
 {
     if (x < I0E_SWITCH) {
-        /* I0(x) = sum_k (x^2/4)^k / (k!)^2: positive terms, no cancellation. */
-        double q = 0.25 * x * x, term = 1.0, sum = 1.0;
+        /* I0(x) = sum_k (x^2/4)^k / (k!)^2: positive terms, no cancellation. The
+         * rounding d of q enters term k as (1 + d)^k: add d sum k term_k back. */
+        double q = 0.25 * x * x, d = 0.25 * fma(x, x, -4.0 * q) / q;
+        double term = 1.0, sum = 1.0, moment = 0.0;
         for (int k = 1; term > 1e-17 * sum; ++k) {
             term *= q / ((double)k * k);
             sum += term;
+            moment += k * term;
         }
-        return sum * exp(-x);
+        return (x > 0.0 ? fma(d, moment, sum) : 1.0) * exp(-x);
     }
     /* e^{-x} I0(x) ~ (2 pi x)^{-1/2} sum_k ((2k-1)!!)^2 / (k! (8x)^k), positive terms
      * that fall until k ~ 2x, past 40 terms here. */
-    double r = 1.0 / (8.0 * x), term = 1.0, sum = 1.0;
+    double r = 1.0 / (8.0 * x), d = fma(-8.0 * x, r, 1.0); /* r (1 + d) = 1/(8x) */
+    double term = 1.0, sum = 1.0, moment = 0.0;
     for (int k = 1; k < 40 && term > 1e-17 * sum; ++k) {
         double odd = 2.0 * k - 1.0;
         term *= odd * odd * r / k;
         sum += term;
+        moment += k * term;
     }
-    return sum / sqrt(MARSCHNER_TWO_PI * x);
+    return fma(d, moment, sum) / sqrt(MARSCHNER_TWO_PI * x);
 }
 
 double longitudinal_deon(const longitudinal_lobe *lobe, double theta_i, double theta_r,
