@@ -63,4 +63,36 @@ static inline long double ref_attenuation(int p, long double eta, long double th
     return a;
 }
 
+/* e^{-x} I0(x), I0 the modified Bessel function of order 0, for x >= 0:
+ * (1/pi) int_0^pi e^{x (cos t - 1)} dt by the trapezoid rule (exponentially accurate
+ * for a periodic integrand whose width is 1/sqrt(x)) up to x = 2000,
+ * and the asymptotic series (2 pi x)^{-1/2} sum ((2k-1)!!)^2 / (k! (8x)^k) beyond. */
+static inline long double ref_i0e(long double x)
+{
+    if (x <= 2000) {
+        /* 2n steps over 2 pi alias only I_{2n}(x) / I0(x) ~ e^{-2 n^2 / x}: nil. */
+        const int n = 64 + (int)(40 * sqrtl(x));
+        long double h = REF_PI / n, sum = 0.5L * (1 + expl(-2 * x));
+        for (int k = 1; k < n; ++k) sum += expl(x * (cosl(k * h) - 1));
+        return sum * h / REF_PI;
+    }
+    long double r = 1 / (8 * x), term = 1, sum = 1;
+    for (int k = 1; k < 12; ++k) {
+        term *= (2 * k - 1) * (2 * k - 1) * r / k;
+        sum += term;
+    }
+    return sum / sqrtl(2 * REF_PI * x);
+}
+
+/* d'Eon et al. 2011's M_p in pbrt-v3's form, csch(1/v) / (2v) e^{-sin ti' sin tr / v}
+ * I0(cos ti' cos tr / v), v = (2 beta)^2, ti' = ti - 2 alpha; for v >= 0.01
+ * (1/v <= 100, where e^{1/v} does not overflow). */
+static inline long double ref_deon(long double alpha, long double beta, long double ti,
+                                   long double tr)
+{
+    long double v = 4 * beta * beta, tp = ti - 2 * alpha;
+    long double x = fabsl(cosl(tp) * cosl(tr) / v);
+    return expl(x - sinl(tp) * sinl(tr) / v) * ref_i0e(x) / (sinhl(1 / v) * 2 * v);
+}
+
 #endif /* MARSCHNER_TEST_REFERENCE_H */

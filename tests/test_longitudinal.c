@@ -1,15 +1,14 @@
 /* d'Eon et al. 2011's longitudinal lobe (longitudinal.c):
- * - longitudinal_i0e(x) = e^{-x} I0(x) against an independent long-double
- *   reference, (1/pi) int_0^pi e^{x (cos t - 1)} dt by the trapezoid rule (exponentially
- *   accurate for a periodic integrand) up to x = 2000 and the asymptotic series,
- *   summed in long double, beyond; its worst relative error is printed and bounded
+ * - longitudinal_i0e(x) = e^{-x} I0(x) against reference.h's long-double ref_i0e
+ *   (the integral (1/pi) int_0^pi e^{x (cos t - 1)} dt by the trapezoid rule up to
+ *   x = 2000, the asymptotic series beyond); its worst relative error is printed and bounded
  *   by 1e-15 (4.5 ulp; measured 3.4 ulp, near the switch at x = 20);
  * - the normalisation: int M_p cos theta_r dtheta_r over [-pi/2, pi/2] = 1 within
  *   1e-10 for many theta_i, alpha and beta (beta from 1e-5 to pi; 1e-8 for beta =
  *   1e-8, whose width double theta_r resolves only so far), by Gauss-Legendre panels
  *   graded around the lobe's peak;
  * - M_p against pbrt's form csch(1/v)/(2v) e^{-sin ti' sin tr / v} I0(cos ti' cos tr / v)
- *   in long double where that form does not overflow (v >= 0.01);
+ *   (reference.h's ref_deon, long double) where it does not overflow (v >= 0.01);
  * - the narrow-lobe limit: at the peak of a lobe with alpha = 0, 2 M_p / cos theta_r
  *   equals the Gaussian's g(beta; 0) / cos^2 theta_d. */
 #include <float.h>
@@ -17,27 +16,9 @@
 #include "check.h"
 #include "longitudinal.h"
 #include "quadrature.h"
+#include "reference.h"
 
 #define PI 3.14159265358979323846
-#define LPI 3.141592653589793238462643383279502884L
-
-/* e^{-x} I0(x) in long double, independently of the library's series. */
-static long double ref_i0e(long double x)
-{
-    if (x <= 2000) {
-        /* The integrand's width is ~1/sqrt(x): 8000 steps resolve it ~200 times. */
-        const int n = 8000;
-        long double h = LPI / n, sum = 0.5L * (1 + expl(-2 * x));
-        for (int k = 1; k < n; ++k) sum += expl(x * (cosl(k * h) - 1));
-        return sum * h / LPI;
-    }
-    long double r = 1 / (8 * x), term = 1, sum = 1;
-    for (int k = 1; k < 12; ++k) {
-        term *= (2 * k - 1) * (2 * k - 1) * r / k;
-        sum += term;
-    }
-    return sum / sqrtl(2 * LPI * x);
-}
 
 static void test_i0e(void)
 {
@@ -122,15 +103,6 @@ static void test_normalisation(void)
             }
     printf("normalisation: worst |int M cos theta_r - 1| = %.3g (beta >= 1e-5), %.3g (beta 1e-8)\n",
            worst, worst_tiny);
-}
-
-/* pbrt's form, long double, for v >= 0.01 (1/v <= 100: no overflow). */
-static long double ref_deon(long double alpha, long double beta, long double ti, long double tr)
-{
-    long double v = 4 * beta * beta, tp = ti - 2 * alpha;
-    long double x = cosl(tp) * cosl(tr) / v;
-    return expl(-sinl(tp) * sinl(tr) / v) * ref_i0e(fabsl(x)) * expl(fabsl(x)) /
-           (sinhl(1 / v) * 2 * v);
 }
 
 static void test_against_pbrt_form(void)
