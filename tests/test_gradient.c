@@ -173,6 +173,16 @@ static void check_calls(void)
                                         NULL) == MARSCHNER_SUCCESS, "n = 0");
     marschner_model_destroy(m);
 
+    /* d'Eon's lobe has no analytic alpha and beta derivatives here. */
+    p.longitudinal = MARSCHNER_LONGITUDINAL_DEON;
+    marschner_model_create(&p, &m);
+    grad[0] = -7.0;
+    CHECK(marschner_eval_gradient_batch(m, 2, ti, pi_, tr, pr, MARSCHNER_PARAM_ALL, rgb, grad) ==
+              MARSCHNER_ERROR_UNSUPPORTED_OPTION, "d'Eon: unsupported");
+    CHECK(grad[0] == -7.0, "d'Eon: nothing written");
+    marschner_model_destroy(m);
+    p.longitudinal = MARSCHNER_LONGITUDINAL_GAUSSIAN;
+
     /* Kajiya-Kay does not depend on the Marschner parameters. */
     p.kind = MARSCHNER_KIND_KAJIYA_KAY;
     marschner_model_create(&p, &m);

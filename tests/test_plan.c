@@ -147,6 +147,11 @@ static void check_bad_scenes(void)
     p.sigma_a[0] = 0.3;
     CHECK(marschner_plan_model_create(plan, &p, &m) == MARSCHNER_SUCCESS, "inside");
     marschner_model_destroy(m);
+    p.longitudinal = MARSCHNER_LONGITUDINAL_DEON;
+    m = NULL;
+    CHECK(marschner_plan_model_create(plan, &p, &m) == MARSCHNER_ERROR_UNSUPPORTED_OPTION &&
+              m == NULL, "d'Eon's M_p: the bounds are the Gaussian's");
+    p.longitudinal = MARSCHNER_LONGITUDINAL_GAUSSIAN;
     p.azimuthal = MARSCHNER_AZIMUTHAL_EXACT;
     CHECK(marschner_plan_model_create(plan, &p, &m) == MARSCHNER_ERROR_OUTSIDE_SCENE, "other mode");
     p.azimuthal = MARSCHNER_AZIMUTHAL_CUBIC;

@@ -3,12 +3,14 @@
  * rounding, lobes left out of a table are the model's own, and bad input gives a
  * result code and writes nothing. The reference is the model's full evaluation
  * (marschner_eval_angles_batch); N_p is recovered from each lobe's S by the
- * closed-form weight g(beta_p; theta_h - alpha_p) / cos^2 theta_d computed here. */
+ * closed-form weight g(beta_p; theta_h - alpha_p) / cos^2 theta_d computed here
+ * (d'Eon's lobe: 2 M_p / cos theta_r, M_p from reference.h). */
 #include <float.h>
 #include <math.h>
 #include <string.h>
 
 #include "check.h"
+#include "reference.h"
 #include "rng.h"
 #include <marschner/marschner.h>
 
@@ -21,6 +23,8 @@
 
 static double weight(const marschner_params_t *p, int lobe, double ti, double tr)
 {
+    if (p->longitudinal == MARSCHNER_LONGITUDINAL_DEON) /* 2 M_p / cos theta_r */
+        return (double)(2 * ref_deon(p->alpha[lobe], p->beta[lobe], ti, tr) / cosl(tr));
     double th = 0.5 * (ti + tr), td = 0.5 * (tr - ti), b = p->beta[lobe];
     double x = th - p->alpha[lobe];
     return exp(-x * x / (2.0 * b * b)) / (b * sqrt(2.0 * PI)) / (cos(td) * cos(td));
@@ -273,6 +277,9 @@ int main(void)
     marschner_params_t exact = p;
     exact.azimuthal = MARSCHNER_AZIMUTHAL_EXACT;
     check_fiber("exact Snell", &exact, 1e-2, 1e-2, &g);
+    marschner_params_t deon = p;
+    deon.longitudinal = MARSCHNER_LONGITUDINAL_DEON;
+    check_fiber("d'Eon's M_p", &deon, 1e-2, 1e-2, &g);
     check_nodes_and_exact_lobes();
     check_bad_input();
     return check_finish("test_table");
