@@ -16,6 +16,37 @@ static q wrapq(q x)
 
 static q gauss(q sd, q x) { return expq(-x * x / (2 * sd * sd)) / (sd * sqrtq(2 * QPI)); }
 
+/* log I0(x), x >= 0: the power series below 100, the asymptotic series
+ * x - log(2 pi x) / 2 + log sum ((2k-1)!!)^2 / (k! (8x)^k) above (its smallest term
+ * there is near e^{-200}). */
+static q log_i0(q x)
+{
+    q term = 1, sum = 1;
+    if (x < 100) {
+        for (int k = 1; term > 1e-40Q * sum; ++k) {
+            term *= x * x / (4 * (q)k * k);
+            sum += term;
+        }
+        return logq(sum);
+    }
+    for (int k = 1; k < 200 && term > 1e-40Q * sum; ++k) {
+        term *= (2 * k - 1) * (2 * k - 1) / (8 * x * k);
+        sum += term;
+    }
+    return x - logq(2 * QPI * x) / 2 + logq(sum);
+}
+
+/* d'Eon et al. 2011's M_p as pbrt-v3 writes it, csch(1/v) / (2v)
+ * exp(-sin ti' sin tr / v) I0(cos ti' cos tr / v), v = (2 beta)^2, ti' = ti - 2 alpha,
+ * taken in logarithms (log csch y = log 2 - y - log(1 - e^{-2y})). */
+static q deon(q alpha, q beta, q ti, q tr)
+{
+    q v = 4 * beta * beta, tp = ti - 2 * alpha;
+    q a = fabsq(cosq(tp) * cosq(tr)) / v, b = sinq(tp) * sinq(tr) / v;
+    q log_csch = logq(2) - 1 / v - log1pq(-expq(-2 / v));
+    return expq(log_i0(a) - b + log_csch - logq(2 * v));
+}
+
 /* Unpolarised 3D Fresnel reflectance into index eta at incidence cos chi. */
 static q fresnel3d(q eta, q cos_chi)
 {
@@ -179,7 +210,10 @@ void quad_eval(const marschner_params_t *P, int exact, q theta_i, q phi_i, q the
         g.a3 = -8 * p * g.c / (QPI * QPI * QPI);
         q n[3];
         azimuthal(P, &g, phi, n);
-        q m = gauss(P->beta[p], th - P->alpha[p]) / (cosq(td) * cosq(td));
+        /* The factor of N_p: the Gaussian's M_p / cos^2 theta_d, d'Eon's 2 M_p / cos theta_r. */
+        q m = P->longitudinal == MARSCHNER_LONGITUDINAL_DEON
+                  ? 2 * deon(P->alpha[p], P->beta[p], theta_i, theta_r) / cosq(theta_r)
+                  : gauss(P->beta[p], th - P->alpha[p]) / (cosq(td) * cosq(td));
         for (int c = 0; c < 3; ++c) lobes[3 * p + c] = m * n[c];
     }
 }

@@ -13,7 +13,7 @@
 /* S per lobe and channel, lobes[3 * p + c], at the given angles (radians, in
  * quad precision so that derivatives can be taken by differences). `exact`
  * selects exact Snell instead of the paper's cubic. Uses only the Marschner
- * fields of *params. */
+ * fields of *params, longitudinal among them (a full-size struct). */
 void quad_eval(const marschner_params_t *params, int exact, __float128 theta_i,
                __float128 phi_i, __float128 theta_r, __float128 phi_r, __float128 lobes[9]);
 

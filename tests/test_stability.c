@@ -261,6 +261,51 @@ static void place_beta(void)
     report();
 }
 
+/* d'Eon's lobe (longitudinal = DEON): its own beta -> 0 and beta = pi, theta at
+ * +-fl(pi/2) where S has 1 / cos theta_r, the specular cone, and grazing incidence
+ * where theta_i - 2 alpha passes 90 deg (the reflected branch). */
+static void place_deon(void)
+{
+    static const double tis[] = {-1.5707963267948966, -1.5, -0.9, -0.2, 0.0, 0.4, 1.2, 1.5692, 1.5707963267948966};
+    begin("d'Eon: beta -> 0 (2e-8 rad, TT's 1e-8)");
+    pl.params.longitudinal = MARSCHNER_LONGITUDINAL_DEON;
+    pl.params.beta[0] = 2e-8;
+    marschner_params_tie_lobes(&pl.params);
+    for (size_t i = 0; i < sizeof tis / sizeof *tis; ++i)
+        for (int l = 0; l < 3; ++l)
+            for (int j = -6; j <= 6; ++j) {
+                double tr = 2 * pl.params.alpha[l] - tis[i] + j * 1e-8;
+                if (fabs(tr) <= PI / 2) add(tis[i], 0.0, tr, 0.4 + 0.4 * l);
+            }
+    report();
+    begin("d'Eon: beta large (R pi/2, TRT pi)");
+    pl.params.longitudinal = MARSCHNER_LONGITUDINAL_DEON;
+    pl.params.beta[0] = PI / 2;
+    marschner_params_tie_lobes(&pl.params);
+    pl.params.beta[2] = PI;
+    for (int j = 0; j < 200; ++j) add(-1.5 + j * 0.015, 0.0, 1.5 - j * 0.01, j * 0.031);
+    report();
+    begin("d'Eon: theta_r -> +-pi/2, grazing theta_i");
+    pl.params.longitudinal = MARSCHNER_LONGITUDINAL_DEON;
+    for (size_t i = 0; i < sizeof tis / sizeof *tis; ++i)
+        for (int e = 1; e <= 16; ++e)
+            for (int j = 0; j < 4; ++j) {
+                double d = e == 16 ? 0.0 : pow(10.0, -e), phi = -PI + (j + 0.5) * PI / 2;
+                add(tis[i], 0.0, PI / 2 - d, phi);
+                add(tis[i], 0.0, -(PI / 2 - d), phi);
+            }
+    report();
+    begin("d'Eon: theta_i = -theta_r (specular cone)");
+    pl.params.longitudinal = MARSCHNER_LONGITUDINAL_DEON;
+    pl.sweep = 1;
+    for (int k = 0; k <= 400; ++k) {
+        double t = -1.5707963267948966 + k * (3.141592653589793 / 400);
+        if (k == 400) t = 1.5707963267948966;
+        add(t, 0.0, -t, 2.5);
+    }
+    report();
+}
+
 static void grid(void)
 {
     for (int i = 0; i < 9; ++i)
@@ -396,6 +441,7 @@ int main(int argc, char **argv)
     place_range_edges();
     place_phi_special();
     place_beta();
+    place_deon();
     place_sigma();
     place_eccentricity();
     place_eta();
