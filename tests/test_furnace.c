@@ -20,8 +20,8 @@
  * check is of the phi integral and the lobes' values: measured within 1.5e-4, and
  * 2.4e-5 with `--refine`, which doubles the panels). It is not 1 - P_{p>=3}, nor
  * between the extremes of P_0 + P_1 + P_2: each lobe samples P_p at its own theta_d,
- * near alpha_p - theta_i, and the shifts differ (R at more grazing theta_d, where
- * F is larger; TT at less). With glints the furnace has no such reference: a
+ * near alpha_p - theta_i, and the shifts differ (for theta_i > 0 R sees a more
+ * grazing theta_d than TT, so more F and more transmission; for theta_i < 0 less). With glints the furnace has no such reference: a
  * configuration then gives an interval. The paper's model must reproduce the
  * figures reported for 1.2 (1.476 at -89 deg, 0.60 at -73 deg). The table of W is
  * printed (docs/model.md, "Energy: the white furnace"). A configuration is one

@@ -58,9 +58,15 @@ enum marschner_feature {
 enum marschner_longitudinal {
     /* The paper's Gaussian g(beta_p; theta_h - alpha_p), S = sum M_p N_p / cos^2 theta_d. */
     MARSCHNER_LONGITUDINAL_GAUSSIAN = 0,
-    /* d'Eon et al. 2011's energy-conserving lobe M_p(theta_i, theta_r) with variance
-     * v = (2 beta_p)^2 in theta_r, shifted by 2 alpha_p, normalised so that the
-     * integral of M_p cos theta_r dtheta_r is 1; S = 2 sum M_p N_p / cos theta_r. */
+    /* d'Eon et al. 2011's energy-conserving lobe M_p(theta_i, theta_r) (pbrt-v3's
+     * csch(1/v)/(2v) e^{-sin ti' sin tr / v} I0(cos ti' cos tr / v)) with variance
+     * v = (2 beta_p)^2 in theta_r and ti' = theta_i - 2 alpha_p, normalised so that
+     * the integral of M_p cos theta_r dtheta_r is 1 at every theta_i;
+     * S = 2 sum M_p N_p / cos theta_r, so that the white furnace is the sum of the
+     * lobes' M_p-weighted powers (it equals the Gaussian's S on the specular cone
+     * of a narrow lobe). Reciprocity is traded for that, as d'Eon and pbrt do: S is
+     * not symmetric in theta_i and theta_r. marschner_eval_gradient_batch and
+     * marschner_plan_model_create refuse it (MARSCHNER_ERROR_UNSUPPORTED_OPTION). */
     MARSCHNER_LONGITUDINAL_DEON = 1
 };
 
