@@ -1,8 +1,10 @@
 /* Fuzz target: a valid model from bytes, then marschner_eval_gradient_batch over
  * a batch of angles, any doubles, and any `wanted` mask.
  *
- * Requires: MARSCHNER_ERROR_INVALID_ANGLE exactly when an angle is (as for
- * marschner_eval_angles_batch), and then nothing written; otherwise success, S
+ * Requires: MARSCHNER_ERROR_UNSUPPORTED_OPTION for a Marschner-kind model with
+ * d'Eon's lobe, whatever the angles; else MARSCHNER_ERROR_INVALID_ANGLE exactly when
+ * an angle is (as for marschner_eval_angles_batch), and on either error nothing
+ * written; otherwise success, S
  * bit-identical to marschner_eval_angles_batch's, every wanted derivative
  * finite, and every entry of an unwanted parameter left as it was. */
 #include <marschner/gradient.h>
@@ -59,6 +61,14 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     unsigned char untouched[sizeof grad];
     memset(untouched, 0x5A, sizeof untouched);
     marschner_result_t rc = marschner_eval_gradient_batch(model, n, ti, pi_, tr, pr, wanted, rgb, grad);
+    if (p.kind == MARSCHNER_KIND_MARSCHNER && p.longitudinal == MARSCHNER_LONGITUDINAL_DEON) {
+        FUZZ_REQUIRE(rc == MARSCHNER_ERROR_UNSUPPORTED_OPTION, "d'Eon's lobe gave %s",
+                     marschner_result_name(rc));
+        FUZZ_REQUIRE(memcmp(rgb, untouched, sizeof rgb) == 0 &&
+                     memcmp(grad, untouched, sizeof grad) == 0, "an error wrote output");
+        marschner_model_destroy(model);
+        return 0;
+    }
     if (!valid) {
         FUZZ_REQUIRE(rc == MARSCHNER_ERROR_INVALID_ANGLE, "invalid angles gave %s",
                      marschner_result_name(rc));
