@@ -15,6 +15,7 @@ public_tests = [
   'test_plan',
   'test_table',
   'test_params_1_3',
+  'test_furnace',
 ]
 
 foreach t : public_tests
@@ -24,6 +25,7 @@ endforeach
 
 internal_tests = [
   'test_exit_roots',
+  'test_longitudinal',
 ]
 
 foreach t : internal_tests
