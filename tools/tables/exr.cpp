@@ -3,6 +3,7 @@
 // along y with theta_r fastest; each axis's range in double attributes
 // <axis>.min, <axis>.max, <axis>.count; metadata in string attributes meta:<key>.
 #include "table.h"
+#include "exr_scan.h"
 
 #include <ImfChannelList.h>
 #include <ImfDoubleAttribute.h>
@@ -144,6 +145,8 @@ void write_exr_file(const std::string &path, const Table &table)
 Table read_exr(const std::string &path)
 {
     Table table;
+    // Before OpenEXR sees the file: its sizes and data window against the file's own.
+    scan_exr(path);
     try {
         Imf::InputFile in(path.c_str());
         const Imf::Header &h = in.header();

@@ -4,7 +4,7 @@ openexr_dep = dependency('OpenEXR', version : '>= 3.1', required : get_option('o
 tables_sources = files('table.cpp', 'csv.cpp')
 tables_args = ['-DMARSCHNER_TABLES_HAVE_OPENEXR=' + (openexr_dep.found() ? '1' : '0')]
 if openexr_dep.found()
-  tables_sources += files('exr.cpp')
+  tables_sources += files('exr.cpp', 'exr_scan.cpp')
 endif
 
 tables_lib = static_library('marschner_tables', tables_sources,
@@ -24,5 +24,14 @@ if get_option('tests')
     cpp_args : tables_args,
     override_options : ['cpp_std=c++17'])
   test('tables', test_tables_exe, suite : 'tables', timeout : 60,
+    workdir : meson.current_build_dir())
+endif
+
+if get_option('tests')
+  test_hostile_exe = executable('test-tables-hostile', 'test_hostile.cpp',
+    dependencies : tables_dep,
+    cpp_args : tables_args,
+    override_options : ['cpp_std=c++17'])
+  test('tables_hostile', test_hostile_exe, suite : 'tables', timeout : 60,
     workdir : meson.current_build_dir())
 endif
