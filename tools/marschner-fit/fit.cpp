@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <memory>
 #include <sstream>
 #include <thread>
@@ -46,6 +47,8 @@ Data load_tables(const std::vector<std::string> &paths, Weights weights, double 
                              "'; the fit needs S (1/sr) over all four angles");
     }
     bool use_sigma = false;
+    size_t with_sigma = 0;
+    for (const auto &t : tables) with_sigma += t.has_sigma;
     if (weights != Weights::none) {
         size_t with = 0;
         for (const auto &t : tables) with += t.has_sigma;
@@ -89,10 +92,44 @@ Data load_tables(const std::vector<std::string> &paths, Weights weights, double 
             for (int c = 0; c < 3; ++c) {
                 d.value.push_back(s.value[c]);
                 d.sigma.push_back(use_sigma ? std::max(s.sigma[c], floor[c]) : 1.0);
+                if (with_sigma == tables.size()) d.error.push_back(std::max(s.sigma[c], floor[c]));
             }
         }
     }
+    // A channel whose sigmas are all 0 has no error to compare with.
+    for (double e : d.error)
+        if (!std::isfinite(e)) {
+            d.error.clear();
+            break;
+        }
     return d;
+}
+
+std::vector<size_t> jackknife_groups(const Data &data, size_t &count, std::string &how)
+{
+    // Keys in degrees rounded to 1e-6, as the curves group incident directions.
+    auto key = [](double rad) { return std::llround(rad * 180.0 / kPi * 1e6); };
+    for (int rows = 0; rows < 2; ++rows) {
+        std::map<std::array<long long, 3>, std::vector<size_t>> members;
+        for (size_t i = 0; i < data.size(); ++i)
+            members[{key(data.theta_i[i]), key(data.phi_i[i]), rows ? key(data.theta_r[i]) : 0}]
+                .push_back(i);
+        if (members.size() < kMinGroups) continue;
+        // More than kMaxGroups: neighbours in (theta_i, phi_i) order share a group.
+        count = std::min(members.size(), kMaxGroups);
+        std::vector<size_t> group(data.size());
+        size_t rank = 0;
+        for (const auto &m : members) {
+            for (size_t i : m.second) group[i] = rank * count / members.size();
+            ++rank;
+        }
+        how = rows ? "(theta_i, phi_i, theta_r) rows" : "incident directions";
+        if (count < members.size()) how += " in " + std::to_string(count) + " blocks";
+        return group;
+    }
+    count = 0;
+    how = "fewer than " + std::to_string(kMinGroups) + " rows of samples";
+    return {};
 }
 
 namespace {
@@ -254,6 +291,108 @@ Built build(const Data &data, const ParameterSet &start, const FitOptions &o, do
     return b;
 }
 
+// One Ceres solve from start.
+StartResult solve(const Data &data, const ParameterSet &start, const FitOptions &o)
+{
+    StartResult sr;
+    sr.start = start;
+    double x[kParamCount];
+    Built b = build(data, start, o, x);
+    ceres::Solver::Options so;
+    so.linear_solver_type = ceres::DENSE_QR;
+    so.max_num_iterations = o.max_iterations;
+    so.num_threads = o.threads; // Ceres' own linear algebra; the model has its threads
+    so.function_tolerance = 1e-10;
+    so.parameter_tolerance = 1e-10;
+    so.logging_type = ceres::SILENT;
+    ceres::Solver::Summary summary;
+    ceres::Solve(so, b.problem.get(), &summary);
+    sr.end = start;
+    for (int k = 0; k < kParamCount; ++k) sr.end.value[k] = x[k];
+    sr.end.apply_ties();
+    sr.initial_cost = summary.initial_cost;
+    sr.final_cost = summary.final_cost;
+    sr.iterations = static_cast<int>(summary.iterations.size()) - 1;
+    sr.usable = summary.IsSolutionUsable() && std::isfinite(summary.final_cost);
+    sr.termination = ceres::TerminationTypeToString(summary.termination_type);
+    if (!sr.usable && !summary.message.empty()) sr.termination += ": " + summary.message;
+    return sr;
+}
+
+// The samples of every group but `left_out`.
+Data without_group(const Data &d, const std::vector<size_t> &group, size_t left_out)
+{
+    Data out;
+    out.weighted = d.weighted;
+    for (size_t i = 0; i < d.size(); ++i) {
+        if (group[i] == left_out) continue;
+        out.theta_i.push_back(d.theta_i[i]);
+        out.phi_i.push_back(d.phi_i[i]);
+        out.theta_r.push_back(d.theta_r[i]);
+        out.phi_r.push_back(d.phi_r[i]);
+        for (int c = 0; c < 3; ++c) {
+            out.value.push_back(d.value[3 * i + c]);
+            out.sigma.push_back(d.sigma[3 * i + c]);
+        }
+    }
+    return out;
+}
+
+// Delete-one jackknife (Efron, "The Jackknife, the Bootstrap and Other
+// Resampling Plans", eq. 3.2): var = (G - 1)/G sum_g (x_(g) - x_mean)^2 over
+// the fits without group g, each started at the full fit. Leaving out a whole
+// incident direction moves the fit by as much as the model's misfit depends on
+// which directions it sees, which Ceres' covariance of independent residuals
+// does not contain.
+void jackknife(const Data &data, const FitOptions &o, FitResult &result)
+{
+    result.jackknife_stddev.fill(std::numeric_limits<double>::quiet_NaN());
+    size_t count = 0;
+    std::vector<size_t> group = jackknife_groups(data, count, result.jackknife_note);
+    if (count == 0) return;
+    std::vector<std::array<double, kParamCount>> values;
+    for (size_t g = 0; g < count; ++g) {
+        Data part = without_group(data, group, g);
+        if (3 * part.size() <= result.free.size()) return;
+        StartResult sr = solve(part, result.params, o);
+        if (!sr.usable) {
+            result.jackknife_note = "a fit without one group failed (" + sr.termination + ")";
+            return;
+        }
+        values.push_back(sr.end.value);
+    }
+    double G = static_cast<double>(count);
+    for (int k : result.free) {
+        double mean = 0, sum = 0;
+        for (const auto &v : values) mean += v[k] / G;
+        for (const auto &v : values) sum += (v[k] - mean) * (v[k] - mean);
+        result.jackknife_stddev[k] = std::sqrt((G - 1) / G * sum);
+    }
+    result.jackknife_groups = count;
+}
+
+// sum ((S_model - S) / error)^2 / dof at the fit, or NaN without errors.
+double reduced_chi_square(const Data &data, const FitResult &result, int32_t azimuthal)
+{
+    if (data.error.size() != data.value.size()) return std::numeric_limits<double>::quiet_NaN();
+    marschner_params_t p = result.params.to_params(azimuthal);
+    marschner_model_t *model = nullptr;
+    if (marschner_model_create(&p, &model) != MARSCHNER_SUCCESS)
+        return std::numeric_limits<double>::quiet_NaN();
+    std::vector<double> s(3 * data.size());
+    marschner_result_t rc = marschner_eval_angles_batch(model, data.size(), data.theta_i.data(),
+                                                        data.phi_i.data(), data.theta_r.data(),
+                                                        data.phi_r.data(), s.data(), nullptr);
+    marschner_model_destroy(model);
+    if (rc != MARSCHNER_SUCCESS) return std::numeric_limits<double>::quiet_NaN();
+    double sum = 0;
+    for (size_t r = 0; r < s.size(); ++r) {
+        double z = (s[r] - data.value[r]) / data.error[r];
+        sum += z * z;
+    }
+    return sum / static_cast<double>(result.residuals - result.free.size());
+}
+
 } // namespace
 
 FitResult fit(const Data &data, const std::vector<ParameterSet> &starts, const FitOptions &o)
@@ -270,28 +409,7 @@ FitResult fit(const Data &data, const std::vector<ParameterSet> &starts, const F
 
     double best_cost = std::numeric_limits<double>::infinity();
     for (const ParameterSet &start : starts) {
-        StartResult sr;
-        sr.start = start;
-        double x[kParamCount];
-        Built b = build(data, start, o, x);
-        ceres::Solver::Options so;
-        so.linear_solver_type = ceres::DENSE_QR;
-        so.max_num_iterations = o.max_iterations;
-        so.num_threads = o.threads; // Ceres' own linear algebra; the model has its threads
-        so.function_tolerance = 1e-10;
-        so.parameter_tolerance = 1e-10;
-        so.logging_type = ceres::SILENT;
-        ceres::Solver::Summary summary;
-        ceres::Solve(so, b.problem.get(), &summary);
-        sr.end = start;
-        for (int k = 0; k < kParamCount; ++k) sr.end.value[k] = x[k];
-        sr.end.apply_ties();
-        sr.initial_cost = summary.initial_cost;
-        sr.final_cost = summary.final_cost;
-        sr.iterations = static_cast<int>(summary.iterations.size()) - 1;
-        sr.usable = summary.IsSolutionUsable() && std::isfinite(summary.final_cost);
-        sr.termination = ceres::TerminationTypeToString(summary.termination_type);
-        if (!sr.usable && !summary.message.empty()) sr.termination += ": " + summary.message;
+        StartResult sr = solve(data, start, o);
         if (sr.usable && sr.final_cost < best_cost) {
             best_cost = sr.final_cost;
             result.best = result.starts.size();
@@ -334,6 +452,13 @@ FitResult fit(const Data &data, const std::vector<ParameterSet> &starts, const F
     } else {
         result.covariance_note = "not computed (--no-covariance)";
     }
+    if (o.jackknife) {
+        jackknife(data, o, result);
+    } else {
+        result.jackknife_stddev.fill(std::numeric_limits<double>::quiet_NaN());
+        result.jackknife_note = "not computed (--no-jackknife)";
+    }
+    result.reduced_chi_square = reduced_chi_square(data, result, o.azimuthal);
     result.seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return result;

@@ -18,6 +18,9 @@ struct Data {
     std::vector<double> value;  // 3 per sample, S in 1/sr
     std::vector<double> sigma;  // 3 per sample: the deviation each residual is divided by
     bool weighted = false;      // sigma from the tables (else 1: residuals in 1/sr)
+    // The tables' own standard errors (floored as for weighting), 3 per sample,
+    // whenever every table has them, weighted or not: the reduced chi-square.
+    std::vector<double> error;
     size_t size() const { return theta_i.size(); }
 };
 
@@ -30,6 +33,10 @@ enum class Weights { automatic, sigma, none };
 // did), and 1/sigma would weigh it without limit. Throws TableError or UsageError
 // naming the file and the sample.
 Data load_tables(const std::vector<std::string> &paths, Weights weights, double sigma_floor);
+// The default: unweighted. Weighting a traced table by its Monte Carlo sigma
+// makes the fit chase the faintest bins, where the model's own error is
+// hundreds of sigma (docs/fit.md, "Weights").
+constexpr Weights kDefaultWeights = Weights::none;
 
 struct FitOptions {
     int32_t azimuthal = MARSCHNER_AZIMUTHAL_CUBIC;
@@ -38,6 +45,9 @@ struct FitOptions {
     int max_iterations = 100;
     int threads = 1;
     bool covariance = true;
+    // A delete-one jackknife over incident directions (fit.cpp): the
+    // uncertainty that includes the model's misfit.
+    bool jackknife = true;
 };
 
 struct StartResult {
@@ -60,7 +70,24 @@ struct FitResult {
     std::array<double, kParamCount> stddev{}; // one sigma, scaled; NaN if not free
     std::vector<int> free;                     // indices of the free parameters
     std::vector<std::vector<double>> correlation; // over `free`
+    // Delete-one jackknife over groups of samples (incident directions, or
+    // (theta_i, phi_i, theta_r) rows when there are fewer than kMinGroups
+    // directions): one sigma per parameter, NaN if not free or not computed.
+    std::array<double, kParamCount> jackknife_stddev{};
+    size_t jackknife_groups = 0;  // 0: not computed
+    std::string jackknife_note;   // how the groups were formed, or why none
+    // sum ((S_model - S) / error)^2 / (residuals - free) over the tables' own
+    // errors; NaN when the tables have none.
+    double reduced_chi_square = 0;
 };
+
+// The fewest groups a jackknife is computed over, and the most (more directions
+// are merged into this many blocks, each a fit).
+constexpr size_t kMinGroups = 5;
+constexpr size_t kMaxGroups = 20;
+
+// The index of each sample's group for the jackknife, and how they were formed.
+std::vector<size_t> jackknife_groups(const Data &data, size_t &count, std::string &how);
 
 // Fits from each start (all with the same free, fixed and tied states) and keeps
 // the lowest final cost. Throws UsageError if no parameter is free or no start

@@ -35,11 +35,15 @@ beta_TRT = 2 beta_R) and the rest fixed at the library's defaults.
              glint_width (w_c), glint_fade, glint_limit; comma-separated
   --azimuthal cubic|exact   the model's exit-angle mode (default cubic)
   --loss huber|cauchy|none  robust loss (default huber)   --loss-scale X (default 3 sigma)
-  --weights auto|sigma|none residuals divided by the tables' sigma (auto: when every
-                            table has them)   --sigma-floor X (default 1: a sigma is at
-                            least X times the median positive sigma of its channel)
+  --weights none|auto|sigma residuals in 1/sr (default none: weighting a traced table
+                            by its sigma chases the faintest bins, docs/fit.md), or divided
+                            by the tables' sigma (auto: when every table has them)
+                            --sigma-floor X (default 1: a sigma is at least X times the
+                            median positive sigma of its channel)
   --glint-starts on|off     several starts over k_G and w_c when either is free (default on)
   --max-iterations N (default 100)   --threads N (default 1)   --no-covariance
+  --no-jackknife            skip the jackknife over incident directions (the
+                            uncertainty with the model's misfit; one fit per group)
   --output FILE.json        write the fitted parameters (docs/fit.md)
   --plot FILE.png           data against fit (matplotlib via /usr/bin/python3; without it
                             the curves go to FILE.csv instead)
@@ -92,7 +96,7 @@ std::vector<int> indices_of(const std::string &flag, const std::string &name)
 struct Options {
     std::vector<std::string> tables;
     FitOptions fit;
-    Weights weights = Weights::automatic;
+    Weights weights = kDefaultWeights;
     double sigma_floor = 1.0;
     bool glint_starts = true;
     std::string output, plot, curves;
@@ -131,6 +135,8 @@ Options parse(int argc, char **argv)
         } else if (flag == "--loss-scale") {
             o.fit.loss_scale = parse_double(flag, value());
             if (!(o.fit.loss_scale > 0)) throw UsageError("--loss-scale must be > 0");
+        } else if (flag == "--no-jackknife") {
+            o.fit.jackknife = false;
         } else if (flag == "--weights") {
             std::string v = value();
             if (v == "auto") o.weights = Weights::automatic;
@@ -267,7 +273,9 @@ int bench(const Options &o)
         std::vector<double> times;
         int iterations = 0;
         for (int r = 0; r < o.repeats; ++r) {
-            FitResult f = fit(d, {start}, o.fit);
+            FitOptions timed = o.fit;
+            timed.jackknife = false; // the benchmark times one fit
+            FitResult f = fit(d, {start}, timed);
             times.push_back(f.seconds);
             iterations = f.starts[0].iterations;
         }

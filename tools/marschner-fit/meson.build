@@ -38,3 +38,13 @@ if get_option('tests') and ceres_lib.found() and glog_dep.found() and eigen_dep.
             meson.current_build_dir() / 'test-cli-work'],
     suite : 'fit', timeout : 120)
 endif
+
+if get_option('tests') and ceres_lib.found() and glog_dep.found() and eigen_dep.found()
+  test_fit_traced_exe = executable('test-fit-traced', 'test_traced.cpp',
+    link_with : fit_lib,
+    dependencies : fit_deps,
+    override_options : ['cpp_std=c++17'])
+  test('fit_traced', test_fit_traced_exe,
+    args : [marschner_trace_exe, meson.current_build_dir() / 'test-traced-work'],
+    suite : 'fit', timeout : 120)
+endif

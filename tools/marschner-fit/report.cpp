@@ -97,6 +97,55 @@ ResidualSummary summarize_residuals(const Data &data, const FitResult &fit, int3
     return s;
 }
 
+std::vector<std::string> fit_warnings(const Data &data, const FitResult &fit, int32_t azimuthal)
+{
+    std::vector<std::string> w;
+    auto fmt = [](double x) { return (std::ostringstream() << std::setprecision(3) << x).str(); };
+    // chi^2/dof has a deviation of sqrt(2/dof), under 0.03 for any table of
+    // a thousand samples: 2 is far beyond chance, the misfit itself.
+    if (std::isfinite(fit.reduced_chi_square) && fit.reduced_chi_square > 2.0)
+        w.push_back("reduced chi-square " + fmt(fit.reduced_chi_square) +
+                    " against the tables' own errors: the model does not explain these data "
+                    "within them (the residuals are " + fmt(std::sqrt(fit.reduced_chi_square)) +
+                    " times the errors); quote the jackknife sigma");
+    if (!data.error.empty() && !data.weighted && !std::isfinite(fit.reduced_chi_square))
+        w.push_back("the reduced chi-square could not be computed");
+    const double deg = kPi / 180.0;
+    auto value = [&](int k) { return fit.params.value[k]; };
+    auto is_free = [&](int k) { return fit.params.state[k] == State::free; };
+    for (int k : fit.free) {
+        const ParamInfo &info = param_info(k);
+        double lo = lower_bound(k, azimuthal), hi = info.upper;
+        double near = 1e-6 * (hi - lo);
+        if (value(k) <= lo + near || value(k) >= hi - near)
+            w.push_back(std::string(info.name) + " ended at its bound " +
+                        fmt(to_display(k, value(k) <= lo + near ? lo : hi)) + display_unit(k) +
+                        ": the data push it out of the physical range");
+        double jk = fit.jackknife_stddev[k], cs = fit.stddev[k];
+        if (std::isfinite(jk) && std::isfinite(cs) && jk > 3.0 * cs)
+            w.push_back(std::string(info.name) + ": the jackknife sigma is " + fmt(jk / cs) +
+                        " times Ceres' (the misfit, not the noise, limits it)");
+    }
+    // Plausible hair (Marschner et al. 2003, table 1): alpha_R -10 to -5 deg,
+    // beta_R 5 to 10 deg, TT and TRT shifted and widened in fixed ratios.
+    for (int k : {MARSCHNER_PARAM_ALPHA_R, MARSCHNER_PARAM_ALPHA_TT, MARSCHNER_PARAM_ALPHA_TRT})
+        if (is_free(k) && std::fabs(value(k)) > 15.0 * deg)
+            w.push_back(std::string(param_info(k).name) + " = " + fmt(value(k) / deg) +
+                        " deg: a cuticle tilt beyond 15 deg is implausible for hair");
+    for (int k : {MARSCHNER_PARAM_BETA_R, MARSCHNER_PARAM_BETA_TT, MARSCHNER_PARAM_BETA_TRT})
+        if (is_free(k) && value(k) < 1.0 * deg)
+            w.push_back(std::string(param_info(k).name) + " = " + fmt(value(k) / deg) +
+                        " deg: narrower than any measured fiber's roughness");
+    double beta_r = value(MARSCHNER_PARAM_BETA_R);
+    if ((is_free(MARSCHNER_PARAM_BETA_TRT) || is_free(MARSCHNER_PARAM_BETA_TT)) &&
+        (value(MARSCHNER_PARAM_BETA_TRT) < beta_r / 4 || value(MARSCHNER_PARAM_BETA_TT) < beta_r / 8))
+        w.push_back("beta_TT = " + fmt(value(MARSCHNER_PARAM_BETA_TT) / deg) + ", beta_TRT = " +
+                    fmt(value(MARSCHNER_PARAM_BETA_TRT) / deg) + " deg against beta_R = " +
+                    fmt(beta_r / deg) + " deg: the paper has beta_R/2 and 2 beta_R; below "
+                    "beta_R/8 and beta_R/4 the lobes are trading places");
+    return w;
+}
+
 void print_report(std::ostream &out, const RunInfo &run, const Data &data, const FitResult &fit,
                   const ResidualSummary &res)
 {
@@ -109,7 +158,7 @@ void print_report(std::ostream &out, const RunInfo &run, const Data &data, const
         << (run.azimuthal == MARSCHNER_AZIMUTHAL_EXACT ? "exact" : "cubic") << "; loss " << run.loss;
     if (run.loss != "none") out << " (scale " << run.loss_scale << ")";
     out << "\n\n";
-    out << "  parameter        value         +- 1 sigma      start          state\n";
+    out << "  parameter        value         +- 1 sigma     (Ceres)        start          state\n";
     for (int k = 0; k < kParamCount; ++k) {
         const ParamInfo &info = param_info(k);
         char line[256];
@@ -123,20 +172,33 @@ void print_report(std::ostream &out, const RunInfo &run, const Data &data, const
             bool at_bound = fit.params.value[k] <= lower_bound(k, run.azimuthal) ||
                             fit.params.value[k] >= info.upper;
             if (at_bound) state += " (at its bound)";
-            std::string sd = std::isfinite(fit.stddev[k])
-                                 ? (std::ostringstream() << std::setprecision(3) << to_display(k, fit.stddev[k])).str()
-                                 : std::string("-");
-            std::snprintf(line, sizeof line, "  %-14s %12.6g%-4s %-14s %12.6g   %s\n", info.name, v,
-                          display_unit(k), sd.c_str(), s0, state.c_str());
+            auto shown = [&](double x) {
+                return std::isfinite(x)
+                           ? (std::ostringstream() << std::setprecision(3) << to_display(k, x)).str()
+                           : std::string("-");
+            };
+            std::string sd = shown(fit.jackknife_stddev[k]);
+            std::string cs = "(" + shown(fit.stddev[k]) + ")";
+            std::snprintf(line, sizeof line, "  %-14s %12.6g%-4s %-14s %-14s %12.6g   %s\n", info.name,
+                          v, display_unit(k), sd.c_str(), cs.c_str(), s0, state.c_str());
         } else {
-            std::snprintf(line, sizeof line, "  %-14s %12.6g%-4s %-14s %12s   %s\n", info.name, v,
-                          display_unit(k), "", "", state.c_str());
+            std::snprintf(line, sizeof line, "  %-14s %12.6g%-4s %-14s %-14s %12s   %s\n", info.name, v,
+                          display_unit(k), "", "", "", state.c_str());
         }
         out << line;
     }
-    if (!fit.covariance_ok) out << "  uncertainties: " << fit.covariance_note << "\n";
-    out << "  (one sigma from Ceres' covariance times the residual variance "
-        << std::setprecision(4) << fit.residual_variance << ", the cost per degree of freedom)\n";
+    if (fit.jackknife_groups)
+        out << "  (one sigma: a delete-one jackknife over " << fit.jackknife_groups << " "
+            << fit.jackknife_note << ", which includes the model's misfit)\n";
+    else
+        out << "  jackknife: " << fit.jackknife_note << "\n";
+    if (!fit.covariance_ok) out << "  Ceres' uncertainties: " << fit.covariance_note << "\n";
+    out << "  (Ceres: its covariance times the residual variance " << std::setprecision(4)
+        << fit.residual_variance << ", the cost per degree of freedom; it takes the residuals "
+        << "as independent noise)\n";
+    if (std::isfinite(fit.reduced_chi_square))
+        out << "  reduced chi-square against the tables' errors: " << std::setprecision(4)
+            << fit.reduced_chi_square << "\n";
     bool any = false;
     for (size_t a = 0; a < fit.correlation.size(); ++a)
         for (size_t b = a + 1; b < fit.correlation.size(); ++b)
@@ -169,6 +231,8 @@ void print_report(std::ostream &out, const RunInfo &run, const Data &data, const
             << " dominates: rms " << std::setprecision(4) << res.lobe[p].rms << ", max "
             << res.lobe[p].max << " over " << res.lobe[p].count << "\n";
     out << "  wall time: " << std::setprecision(3) << fit.seconds << " s\n";
+    for (const std::string &w : fit_warnings(data, fit, run.azimuthal))
+        out << "  warning: " << w << "\n";
 }
 
 void write_params_json(const std::string &path, const RunInfo &run, const FitResult &fit)

@@ -31,6 +31,12 @@ struct ResidualSummary {
 
 ResidualSummary summarize_residuals(const Data &data, const FitResult &fit, int32_t azimuthal);
 
+// What a reader of the fit should be told: a reduced chi-square far above 1
+// (the model does not explain the data within the tables' errors), a free
+// parameter at its bound, an implausible value, uncertainties dominated by the
+// misfit. The rules are in docs/fit.md ("Warnings").
+std::vector<std::string> fit_warnings(const Data &data, const FitResult &fit, int32_t azimuthal);
+
 void print_report(std::ostream &out, const RunInfo &run, const Data &data, const FitResult &fit,
                   const ResidualSummary &residuals);
 

@@ -59,6 +59,7 @@ void recovery()
 {
     marschner_params_t truth = truth_params();
     FitOptions o;
+    o.jackknife = false; // these check Ceres' covariance, right when the model is
     // One large table: every free parameter within 3 sigma.
     {
         Data d = synthesize(truth, 20000, 0.02, 1e-3, 1);
@@ -112,6 +113,7 @@ void bundled(const std::string &path)
 {
     Data d = load_tables({path}, Weights::none, 1.0);
     FitOptions o;
+    o.jackknife = false;
     ParameterSet a = ParameterSet::defaults(MARSCHNER_AZIMUTHAL_CUBIC);
     ParameterSet b = a;
     b.value[MARSCHNER_PARAM_ALPHA_R] = -1.0 * kDeg;
