@@ -19,24 +19,16 @@
 #define FUZZ_KK_EXPONENT_MIN 1.0
 #define FUZZ_KK_EXPONENT_MAX 1e4
 
-/* Where every S is asserted finite. Validation accepts more than this:
- * - S is linear in k_G, K_d and K_s, and any finite value is accepted, so one
- *   near DBL_MAX overflows S to inf; checked up to 1e6, far beyond their
- *   physical range (k_G 0.5 to 5 in the paper).
- * - N_TT(pi) = A / (2 |6c/pi - 2|) of the paper's cubic diverges as eta' falls
- *   to 2/sqrt(3), the excluded lower limit of eta: at theta_d = 0 and eta within
- *   an ulp or two of it, 6c/pi - 2 rounds to 0 and S is inf (or NaN where M
- *   underflows to 0); checked from eta = 1.1547006 up, where N_TT(pi) is still
- *   about 1e7.
- * - An elliptical fiber's eta*_1 = 1 + (eta - 1)(2a^2 - 1) tends to 1 as a falls
- *   to 1/sqrt(2) (the excluded lower limit of a) or eta to 1 (allowed in the
- *   exact mode): within rounding of 1 the library's eta* comes out below 1, and
- *   refraction at eta* < 1 takes the square root of a negative number; checked
- *   from a = 0.7072, and for a < 1 from eta = 1 + 1e-6, up. */
-#define FUZZ_LINEAR_SCALE_EVAL_MAX 1e6
-#define FUZZ_ETA_CUBIC_EVAL_MIN 1.1550000001
-#define FUZZ_ECC_EVAL_MIN 0.7072
-#define FUZZ_ETA_ELLIPTICAL_EVAL_MIN (1.0 + 1e-6)
+/* Where every S is asserted finite: the whole accepted domain of eta, a and
+ * the widths, less one edge. S is linear in k_G, K_d and K_s, and any value up
+ * to 1e6 is accepted, so S may exceed DBL_MAX only where the unscaled S does
+ * beyond 1e302; the cap below is the accepted limit itself. The cubic's eta
+ * starts one ulp above 1.155, an elliptical fiber's a at fl(1/sqrt(2)) itself
+ * and the exact mode's eta one ulp above 1. */
+#define FUZZ_LINEAR_SCALE_EVAL_MAX FUZZ_COEFFICIENT_MAX
+#define FUZZ_ETA_CUBIC_EVAL_MIN 1.1550000000000002
+#define FUZZ_ECC_EVAL_MIN FUZZ_ECC_MIN
+#define FUZZ_ETA_ELLIPTICAL_EVAL_MIN 1.0000000000000002
 
 static inline int fuzz_evaluation_checked(const marschner_params_t *p)
 {
@@ -97,14 +89,14 @@ static inline void fuzz_watch_params(const marschner_params_t *p)
  * asserted finite: spread over it, or one of its edges and stiff places. */
 static inline double fuzz_valid_field(fuzz_bytes *in, int k, int exact)
 {
-    static const double eta_cubic[] = {FUZZ_ETA_CUBIC_EVAL_MIN, 1.2, 1.55, 2.0, 2.3, 10.0, 1e6};
+    static const double eta_cubic[] = {FUZZ_ETA_CUBIC_EVAL_MIN, 1.1550000001, 1.2, 1.55, 2.0, 2.3, 10.0, 1e6};
     static const double eta_exact[] = {1.0000000000000002, 1.000001, 1.01, 1.1547005383792517,
                                        1.55, 2.0, 1e6};
     static const double kk[] = {0.0, 4.9e-324, 0.3, 1.0, FUZZ_LINEAR_SCALE_EVAL_MAX};
     static const double exponent[] = {FUZZ_KK_EXPONENT_MIN, 1.0000000000000002, 40.0,
                                       FUZZ_KK_EXPONENT_MAX};
     static const double sigma[] = {0.0, INFINITY, 4.9e-324, 1e-300, 0.5, 1e300, DBL_MAX};
-    static const double ecc[] = {FUZZ_ECC_EVAL_MIN, 0.75, 0.85, 0.9999999999, 1.0};
+    static const double ecc[] = {FUZZ_ECC_EVAL_MIN, 0.70710678118654768, 0.7072, 0.75, 0.85, 0.9999999999, 1.0};
     static const double alpha[] = {-FUZZ_HALF_PI, FUZZ_HALF_PI, 0.0, -0.1308996938995747};
     static const double width[] = {FUZZ_WIDTH_MIN, 1e-7, 0.13, 1.0, FUZZ_PI};
     static const double scale[] = {0.0, 0.5, 5.0, 100.0, FUZZ_LINEAR_SCALE_EVAL_MAX};
@@ -115,7 +107,7 @@ static inline double fuzz_valid_field(fuzz_bytes *in, int k, int exact)
     case 0:
         if (exact)
             return pick ? fuzz_pick(in, eta_exact, FUZZ_COUNT(eta_exact))
-                        : 1.0 + fuzz_log_range(in, 1e-12, FUZZ_ETA_MAX - 1.0);
+                        : 1.0 + fuzz_log_range(in, 2.220446049250313e-16, FUZZ_ETA_MAX - 1.0);
         return pick ? fuzz_pick(in, eta_cubic, FUZZ_COUNT(eta_cubic))
                     : fuzz_log_range(in, FUZZ_ETA_CUBIC_EVAL_MIN, FUZZ_ETA_MAX);
     case 1: case 2: case 3:

@@ -15,6 +15,9 @@ fuzz_targets = {
                  'dependencies' : [marschner_dep, m_dep]},
   'eval-gradient' : {'sources' : files('targets/eval_gradient.c'),
                      'dependencies' : [marschner_dep, m_dep]},
+  'plan' : {'sources' : files('targets/plan.c'), 'dependencies' : [marschner_dep, m_dep]},
+  'table-eval' : {'sources' : files('targets/table_eval.c'),
+                  'dependencies' : [marschner_dep, m_dep]},
 }
 # The table readers of tools/tables, when the tools are built.
 if is_variable('tables_dep')
