@@ -36,6 +36,7 @@ static int broken_range(marschner_range_t r) { return !(r.min <= r.max); }
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
     fuzz_bytes in = {data, size, 0};
+    fuzz_watch_params(NULL); /* no earlier input's parameters in a report */
     marschner_scene_t s;
     MARSCHNER_SCENE_INIT(&s);
     int valid = 1;
@@ -112,7 +113,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     FUZZ_REQUIRE(fuzz_finite_nonnegative(a, 3), "the plan's model gave a non-finite or negative S");
     for (int c = 0; c < 3; ++c) {
         double scale = b[c] > s.floor ? b[c] : s.floor;
-        FUZZ_REQUIRE(fabs(a[c] - b[c]) <= info.error_bound * scale * (1 + 1e-9) + 1e-300,
+        /* the two S carry their own rounding, a few ulps of S */
+        FUZZ_REQUIRE(fabs(a[c] - b[c]) <= (info.error_bound + 8 * DBL_EPSILON) * scale,
                      "error %.17g above the bound %.17g (channel %d)", fabs(a[c] - b[c]) / scale,
                      info.error_bound, c);
     }

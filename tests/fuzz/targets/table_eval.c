@@ -17,6 +17,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
     fuzz_bytes in = {data, size, 0};
+    fuzz_watch_params(NULL); /* no earlier input's parameters in a report */
     marschner_params_t p;
     MARSCHNER_PARAMS_INIT(&p);
     fuzz_valid_params(&in, &p);
@@ -32,7 +33,10 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     if (mode & 1) { /* a given grid */
         d.theta_d_count = fuzz_u8(&in) % 10;
         d.phi_count = fuzz_u8(&in) % 10;
-        valid &= d.theta_d_count >= 2 && d.phi_count >= 2;
+        /* both 0 is the chosen grid, at the default tolerance */
+        valid &= (d.theta_d_count >= 2 && d.phi_count >= 2) ||
+                 (d.theta_d_count == 0 && d.phi_count == 0);
+        d.max_count = 33; /* a chosen grid stays small, so the target stays fast */
     } else { /* chosen, within a small max_count */
         d.tolerance = fuzz_u8(&in) & 7 ? fuzz_log_range(&in, 0.02, 1.0) : fuzz_raw_double(&in);
         d.max_count = fuzz_u8(&in) % 34;
@@ -58,8 +62,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
                  "table_create gave %s", marschner_result_name(rc));
     if (rc != MARSCHNER_SUCCESS) {
         FUZZ_REQUIRE(table == (marschner_table_t *)&d, "an error wrote *table");
-        FUZZ_REQUIRE(rc != MARSCHNER_ERROR_TABLE_TOLERANCE || !(mode & 1),
-                     "a given grid gave TABLE_TOLERANCE");
+        FUZZ_REQUIRE(rc != MARSCHNER_ERROR_TABLE_TOLERANCE || d.theta_d_count == 0 ||
+                         d.phi_count == 0, "a given grid gave TABLE_TOLERANCE");
         FUZZ_REQUIRE(rc != MARSCHNER_ERROR_INVALID_TABLE || !valid || unsupported,
                      "a valid desc gave INVALID_TABLE");
         FUZZ_REQUIRE(rc != MARSCHNER_ERROR_TABLE_UNSUPPORTED || unsupported,
