@@ -46,6 +46,11 @@ if have_model_quad
   test('test_stability', test_stability_exe, suite : 'stability', timeout : 300)
 endif
 
+# The model against the traced fiber, where the tools' tracer is built.
+if is_variable('trace_dep')
+  subdir('accuracy')
+endif
+
 # Proving the ABI and hardening: one folder each.
 subdir('abi')
 subdir('headers')

@@ -160,7 +160,7 @@ std::vector<Result> compare(const TraceResult &trace, const std::vector<double> 
                     if (m > 1e-9 * peak) ++r.unmatched;
                     continue;
                 }
-                if (!exclude.empty() && exclude[k]) continue;
+                if (!(s <= resolved_rel_sigma * t) || (!exclude.empty() && exclude[k])) continue;
                 double z = (m - t) / s;
                 chi2 += z * z;
                 ++r.dof;

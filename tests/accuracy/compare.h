@@ -37,7 +37,7 @@ struct Case {
 struct Settings {
     uint64_t rays = 50000; // per replica, on average; at least 1009 replicas
     int bins = 360;
-    int sub = 32;
+    int sub = 64;
     int replicas = 32; // the standard errors' degrees of freedom are replicas - 1
     uint64_t seed = 2003;
     int threads = 0;   // the tracer's; 0 is every core
@@ -71,9 +71,14 @@ struct Result {
     double chi2_dof = 0.0; // mean of z^2 over the bins that count, z = (model - trace) / sigma
     double max_z = 0.0;    // largest |z| over those bins
     double max_z_phi = 0.0; // where, radians
-    int dof = 0;           // bins that count: traced (sigma > 0) and not excluded
+    int dof = 0;           // bins that count: resolved by the trace and not excluded
     int unmatched = 0;     // bins the trace left empty where the model is above 1e-9 of the peak
 };
+
+// A bin counts in the z statistics when the trace resolves it: its mean known to
+// 5% (sigma <= 0.05 value). Past a lobe's ends, where a few rays per replica
+// carry under 1e-6 of its power, the replicas' spread is no estimate of the error.
+constexpr double resolved_rel_sigma = 0.05;
 
 // Every lobe and channel of a case; `exclude[bin]` (optional, size bins) leaves
 // a bin out of the z statistics (not out of L1), as at a caustic whose
