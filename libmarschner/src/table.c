@@ -105,7 +105,10 @@ static double interpolate(const float *plane, uint32_t phi_count, int channels, 
     uint32_t i = (uint32_t)u, j = (uint32_t)v;
     if (i > theta_count - 2) i = theta_count - 2;
     if (j > phi_count - 2) j = phi_count - 2;
-    double fu = u - (double)i, fv = v - (double)j;
+    /* Clamped: a fraction past the last node (the range's end in rounding) would
+     * extrapolate, and a tiny negative N times 1/cos^2 theta_d near 90 deg is a
+     * large negative S. */
+    double fu = clamp01(u - (double)i), fv = clamp01(v - (double)j);
     const float *a = plane + ((size_t)i * phi_count + j) * (size_t)channels + c;
     const float *b = a + (size_t)phi_count * (size_t)channels;
     double top = (double)a[0] + fv * ((double)a[channels] - (double)a[0]);

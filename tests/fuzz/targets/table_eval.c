@@ -107,8 +107,15 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
                      angles_ok, inside);
     } else {
         FUZZ_REQUIRE(angles_ok && inside != 0, "bad or outside angles were evaluated");
-        FUZZ_REQUIRE(fuzz_finite_nonnegative(rgb, 3 * n) && fuzz_finite_nonnegative(lobes, 9 * n),
-                     "a table's S or lobe is negative or not finite");
+        size_t bad = 0;
+        while (bad < n && fuzz_finite_nonnegative(rgb + 3 * bad, 3) &&
+               fuzz_finite_nonnegative(lobes + 9 * bad, 9))
+            ++bad;
+        FUZZ_REQUIRE(bad == n,
+                     "a table's S or lobe is negative or not finite: item %zu, S (%g, %g, %g), "
+                     "TRT (%g, %g, %g) at theta_i %.17g phi_i %.17g theta_r %.17g phi_r %.17g",
+                     bad, rgb[3 * bad], rgb[3 * bad + 1], rgb[3 * bad + 2], lobes[9 * bad + 6],
+                     lobes[9 * bad + 7], lobes[9 * bad + 8], ti[bad], pi_[bad], tr[bad], pr[bad]);
     }
     marschner_table_destroy(table);
     marschner_model_destroy(model);
