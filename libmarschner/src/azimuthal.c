@@ -64,9 +64,6 @@ void azimuthal_tt(const exit_map *m, const refraction *r, double phi, const doub
     }
 }
 
-/* sqrt(eps): a double root's rounding, in dphi/dgamma of order 1. */
-#define BARE_SLOPE_FLOOR 1.4901161193847656e-08
-
 /* S / |gamma - gamma_0| for one suppression factor S = 1 - g(w_c; d)/g(w_c; 0) of
  * the cubic's caustic at gamma_0, where d = O(gamma) - O(gamma_0) =
  * a3 (gamma - gamma_0)^2 (gamma + 2 gamma_0), dist = |gamma - gamma_0| and

@@ -5,6 +5,11 @@
 
 #include "attenuation.h"
 #include "exit_angle.h"
+#include "exit_ellipse.h"
+
+/* sqrt(eps): a double root's rounding, in dphi/dgamma of order 1; the bare TRT
+ * lobe's slope floor. */
+#define BARE_SLOPE_FLOOR 1.4901161193847656e-08
 
 /* The glint parameters, precomputed per model. */
 typedef struct glint_params {
@@ -39,5 +44,13 @@ void azimuthal_tt(const exit_map *m, const refraction *r, double phi, const doub
  * the bare lobe), from the TRT map; d (or NULL) receives its derivatives. */
 void azimuthal_trt(const exit_map *m, const refraction *r, double phi, const double sigma_a[3],
                    const glint_params *g, double out[3], azimuthal_derivatives *d);
+
+/* The same for an elliptical fiber traced exactly (exit_ellipse.h), per
+ * intercepted power: N_TT and N_TRT from their maps, the TRT's glints around each
+ * caustic the map has (docs/model.md, "Elliptical fibers"). */
+void azimuthal_ellipse_tt(const ellipse_map *m, double phi, const double sigma_a[3],
+                          double out[3], azimuthal_derivatives *d);
+void azimuthal_ellipse_trt(const ellipse_map *m, double phi, const double sigma_a[3],
+                           const glint_params *g, double out[3], azimuthal_derivatives *d);
 
 #endif /* MARSCHNER_AZIMUTHAL_H */

@@ -37,12 +37,72 @@ static void eval_kajiya_kay(const marschner_model_t *m, double theta_i, double t
     }
 }
 
+/* N_p of a circular fiber, or of an elliptical one through the paper's
+ * eta*(phi_h) in TRT (the cubic's approximation). */
+static void eval_circle_or_eta_star(const marschner_model_t *m, const refraction *r, double pi_r,
+                                    double pr_r, double sin_td, double cos_td, azimuth az,
+                                    double n[][3], azimuthal_derivatives *dn, int want_d)
+{
+    double phi = az.phi;
+    if (m->lobe_on[MARSCHNER_LOBE_R]) {
+        double nr = azimuthal_r(r, az.gap);
+        n[MARSCHNER_LOBE_R][0] = n[MARSCHNER_LOBE_R][1] = n[MARSCHNER_LOBE_R][2] = nr;
+    }
+    if (m->lobe_on[MARSCHNER_LOBE_TT]) {
+        exit_map tt;
+        exit_map_init(&tt, r, 1, m->exact);
+        azimuthal_tt(&tt, r, phi, m->sigma_a, n[MARSCHNER_LOBE_TT],
+                     want_d ? &dn[MARSCHNER_LOBE_TT] : NULL);
+    }
+    if (m->lobe_on[MARSCHNER_LOBE_TRT]) {
+        const refraction *r_trt = r;
+        refraction r_star;
+        if (m->elliptical) {
+            /* TRT sees eta*(phi_h), phi_h = (phi_i + phi_r) / 2 from v, the major
+             * axis. The paper's formula measures its angle from the minor axis, so
+             * it takes phi_h - pi/2: 1 - cos(2 phi_h - pi) = 2 cos^2 phi_h, and light
+             * along the major axis meets the tight end of the ellipse, eta*_2. */
+            double ch = cos(0.5 * (pi_r + pr_r));
+            double star_minus_1 = (m->params.eta - 1.0) *
+                                  (m->eta_star_b_min + 2.0 * ch * ch * m->eta_star_b_span);
+            refraction_init(&r_star, 1.0 + star_minus_1, star_minus_1, sin_td, cos_td);
+            r_trt = &r_star;
+        }
+        exit_map trt;
+        exit_map_init(&trt, r_trt, 2, m->exact);
+        azimuthal_trt(&trt, r_trt, phi, m->sigma_a, &m->glint, n[MARSCHNER_LOBE_TRT],
+                      want_d ? &dn[MARSCHNER_LOBE_TRT] : NULL);
+    }
+}
+
+/* N_p of an elliptical fiber from the exact 2D trace of its cross section, light
+ * from phi_i (exit_ellipse.h): R in closed form, TT and TRT from their maps. */
+static void eval_ellipse(const marschner_model_t *m, const refraction *r, double pi_r,
+                         azimuth az, double n[][3], azimuthal_derivatives *dn, int want_d)
+{
+    double A = m->axis_major, B = m->axis_minor;
+    if (m->lobe_on[MARSCHNER_LOBE_R]) {
+        double nr = ellipse_r(r, A, B, pi_r, az.phi, az.gap);
+        n[MARSCHNER_LOBE_R][0] = n[MARSCHNER_LOBE_R][1] = n[MARSCHNER_LOBE_R][2] = nr;
+    }
+    ellipse_map map;
+    if (m->lobe_on[MARSCHNER_LOBE_TT]) {
+        ellipse_map_init(&map, r, 1, A, B, pi_r);
+        azimuthal_ellipse_tt(&map, az.phi, m->sigma_a, n[MARSCHNER_LOBE_TT],
+                             want_d ? &dn[MARSCHNER_LOBE_TT] : NULL);
+    }
+    if (m->lobe_on[MARSCHNER_LOBE_TRT]) {
+        ellipse_map_init(&map, r, 2, A, B, pi_r);
+        azimuthal_ellipse_trt(&map, az.phi, m->sigma_a, &m->glint, n[MARSCHNER_LOBE_TRT],
+                              want_d ? &dn[MARSCHNER_LOBE_TRT] : NULL);
+    }
+}
+
 void eval_item(const marschner_model_t *m, double theta_i, double phi_i, double theta_r,
                double phi_r, double *rgb, double *lobes, eval_derivatives *d)
 {
     double pi_r = reduce_angle(phi_i), pr_r = reduce_angle(phi_r);
     azimuth az = relative_azimuth(pi_r, pr_r);
-    double phi = az.phi;
     if (d) { /* R does not depend on sigma_a or k_G, nor does Kajiya-Kay */
         for (int k = 0; k < 9; ++k) d->sigma_a[k] = 0.0;
         for (int c = 0; c < 3; ++c) d->glint_scale[c] = 0.0;
@@ -66,34 +126,10 @@ void eval_item(const marschner_model_t *m, double theta_i, double phi_i, double 
     azimuthal_derivatives dn[MARSCHNER_LOBE_COUNT] = {{{0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}},
                                                       {{0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}},
                                                       {{0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}}};
-    if (m->lobe_on[MARSCHNER_LOBE_R]) {
-        double nr = azimuthal_r(&r, az.gap);
-        n[MARSCHNER_LOBE_R][0] = n[MARSCHNER_LOBE_R][1] = n[MARSCHNER_LOBE_R][2] = nr;
-    }
-    if (m->lobe_on[MARSCHNER_LOBE_TT]) {
-        exit_map tt;
-        exit_map_init(&tt, &r, 1, m->exact);
-        azimuthal_tt(&tt, &r, phi, m->sigma_a, n[MARSCHNER_LOBE_TT],
-                     d ? &dn[MARSCHNER_LOBE_TT] : NULL);
-    }
-    if (m->lobe_on[MARSCHNER_LOBE_TRT]) {
-        const refraction *r_trt = &r;
-        refraction r_star;
-        if (m->elliptical) {
-            /* TRT sees eta*(phi_h), phi_h = (phi_i + phi_r) / 2 from v, the major
-             * axis. The paper's formula measures its angle from the minor axis, so
-             * it takes phi_h - pi/2: 1 - cos(2 phi_h - pi) = 2 cos^2 phi_h, and light
-             * along the major axis meets the tight end of the ellipse, eta*_2. */
-            double ch = cos(0.5 * (pi_r + pr_r));
-            double star_minus_1 = (m->params.eta - 1.0) *
-                                  (m->eta_star_b_min + 2.0 * ch * ch * m->eta_star_b_span);
-            refraction_init(&r_star, 1.0 + star_minus_1, star_minus_1, sin_td, cos_td);
-            r_trt = &r_star;
-        }
-        exit_map trt;
-        exit_map_init(&trt, r_trt, 2, m->exact);
-        azimuthal_trt(&trt, r_trt, phi, m->sigma_a, &m->glint, n[MARSCHNER_LOBE_TRT],
-                      d ? &dn[MARSCHNER_LOBE_TRT] : NULL);
+    if (m->ellipse_exact) {
+        eval_ellipse(m, &r, pi_r, az, n, dn, d != NULL);
+    } else {
+        eval_circle_or_eta_star(m, &r, pi_r, pr_r, sin_td, cos_td, az, n, dn, d != NULL);
     }
 
     rgb[0] = rgb[1] = rgb[2] = 0.0;

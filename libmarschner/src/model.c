@@ -41,6 +41,9 @@ marschner_result_t marschner_model_create(const marschner_params_t *params,
     m->elliptical = a < 1.0 && (features & MARSCHNER_FEATURE_ECCENTRICITY);
     m->eta_star_b_min = fma(2.0 * a, a, -1.0);
     m->eta_star_b_span = 1.0 / (a * a) - a * a;
+    /* Exact mode traces the ellipse itself; the cubic keeps the paper's eta*. */
+    m->ellipse_exact = m->elliptical && m->exact;
+    ellipse_axes(a, &m->axis_major, &m->axis_minor);
 
     *out = m;
     return MARSCHNER_SUCCESS;

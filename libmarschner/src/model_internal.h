@@ -14,10 +14,13 @@ struct marschner_model {
     double sigma_a[3];
     int kajiya_kay;                      /* the Kajiya-Kay kind */
     int exact;                           /* exact Snell instead of the cubic */
-    int elliptical;                      /* a < 1: TRT uses eta*(phi_h) */
+    int elliptical;                      /* a < 1: TRT uses eta*(phi_h) (cubic) */
     /* eta*(phi_h) - 1 = (eta - 1) (b_min + 2 sin^2(phi_h) b_span), both terms >= 0 */
     double eta_star_b_min;               /* 2 a^2 - 1 > 0 */
     double eta_star_b_span;              /* a^-2 - a^2 >= 0 */
+    int ellipse_exact;                   /* elliptical in exact mode: every lobe from the
+                                            exact 2D trace of the ellipse (exit_ellipse.h) */
+    double axis_major, axis_minor;       /* its semi-axes 1/sqrt(a) along v, sqrt(a) along w */
     int lobe_on[MARSCHNER_LOBE_COUNT];   /* params.features' lobe bits: a lobe off is skipped */
 };
 

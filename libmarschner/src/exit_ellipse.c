@@ -1,0 +1,338 @@
+/* The exact 2D trace of an elliptical cross section (exit_ellipse.h): the path
+ * and its slope dphi/ds by forward differentiation along the trace, the map on a
+ * grid over s, its turning points (caustics) and its roots on every monotone
+ * piece, bracketed and refined by Newton kept inside the bracket. */
+#include <float.h>
+#include <math.h>
+
+#include "exit_ellipse.h"
+#include "numeric.h"
+
+/* A value and its derivative with respect to s. */
+typedef struct dual {
+    double v, d;
+} dual;
+
+typedef struct dvec {
+    dual x, y;
+} dvec;
+
+static dual dadd(dual a, dual b) { return (dual){a.v + b.v, a.d + b.d}; }
+static dual dsub(dual a, dual b) { return (dual){a.v - b.v, a.d - b.d}; }
+static dual dmul(dual a, dual b) { return (dual){a.v * b.v, a.d * b.v + a.v * b.d}; }
+static dual dscale(dual a, double k) { return (dual){a.v * k, a.d * k}; }
+static dual ddiv(dual a, dual b) { return (dual){a.v / b.v, (a.d * b.v - a.v * b.d) / (b.v * b.v)}; }
+static dual dsqrt(dual a)
+{
+    double r = sqrt(a.v);
+    return (dual){r, r > 0.0 ? 0.5 * a.d / r : 0.0};
+}
+static dual vdot(dvec a, dvec b) { return dadd(dmul(a.x, b.x), dmul(a.y, b.y)); }
+/* a + k b */
+static dvec vaxpy(dvec a, dual k, dvec b) { return (dvec){dadd(a.x, dmul(k, b.x)), dadd(a.y, dmul(k, b.y))}; }
+static dvec vscale(dvec a, dual k) { return (dvec){dmul(a.x, k), dmul(a.y, k)}; }
+static dvec vunit(dvec a) { return vscale(a, ddiv((dual){1.0, 0.0}, dsqrt(vdot(a, a)))); }
+
+void ellipse_axes(double a, double *major, double *minor)
+{
+    *major = 1.0 / sqrt(a);
+    *minor = sqrt(a);
+}
+
+double ellipse_r(const refraction *r, double A, double B, double phi_i, double phi, double gap)
+{
+    /* In the light's frame a normal at angle n reflects towards phi = 2n, so the
+     * normal sits at phi_i + phi/2 from the major axis (rho has period pi). */
+    double nu = phi_i + 0.5 * phi;
+    double cn = cos(nu), sn = sin(nu);
+    double q = A * A * cn * cn + B * B * sn * sn;
+    double rho = A * A * B * B / (q * sqrt(q));
+    double ci = cos(phi_i), si = sin(phi_i);
+    double half_width = sqrt(B * B * ci * ci + A * A * si * si);
+    double cos_gi = sin(0.5 * gap);
+    double f, tf;
+    fresnel(r, cos_gi, refraction_cos_gamma_t(r, cos_gi), &f, &tf);
+    return f * rho * cos_gi / (4.0 * half_width);
+}
+
+/* The outward unit normal at a point of the ellipse. */
+static dvec normal_at(const ellipse_map *m, dvec q)
+{
+    dvec g = {dscale(q.x, 1.0 / (m->A * m->A)), dscale(q.y, 1.0 / (m->B * m->B))};
+    return vunit(g);
+}
+
+/* From surface point q along the inward unit direction d to the far side. */
+static dual chord(const ellipse_map *m, dvec q, dvec d)
+{
+    /* Scaled to the unit circle, |X + L D| = 1 with |X| = 1: L = -2 X.D / D.D. */
+    dvec xs = {dscale(q.x, 1.0 / m->A), dscale(q.y, 1.0 / m->B)};
+    dvec ds = {dscale(d.x, 1.0 / m->A), dscale(d.y, 1.0 / m->B)};
+    return dscale(ddiv(vdot(xs, ds), vdot(ds, ds)), -2.0);
+}
+
+/* The internal Fresnel factor F at internal cosine c, given the tangential part's
+ * squared length t2 = sin^2 inside: by Stokes the external one at the angle that
+ * refracts to it; 1 past the critical angle. */
+static void fresnel_inside(const refraction *r, double c, double t2, double *f, double *tf)
+{
+    double x = r->inv_eta_prime;
+    double s2 = t2 / (x * x); /* sin^2 outside = eta'^2 sin^2 inside */
+    if (s2 >= 1.0) {
+        *f = 1.0;
+        *tf = 0.0;
+        return;
+    }
+    fresnel(r, sqrt((1.0 - s2)), c, f, tf);
+}
+
+void ellipse_trace(const ellipse_map *m, double s, ellipse_path *out)
+{
+    const refraction *r = m->r;
+    double x = r->inv_eta_prime;
+    double t = m->t0 + s, ct = cos(t), st = sin(t);
+    dvec q = {{m->A * ct, -m->A * st}, {m->B * st, m->B * ct}};
+    dvec n = normal_at(m, q);
+    dvec d = {{-m->wx, 0.0}, {-m->wy, 0.0}};
+    /* Entry: d = tangential + normal parts; inside, the tangential part scales by
+     * 1/eta' and the normal part makes the direction unit. */
+    dual c = dscale(vdot(d, n), -1.0);
+    dvec tan_part = vaxpy(d, c, n);
+    dual sin2 = dscale(vdot(tan_part, tan_part), x * x);
+    dual cos_in = dsqrt(dsub((dual){1.0, 0.0}, sin2));
+    d = vaxpy(vscale(tan_part, (dual){x, 0.0}), dscale(cos_in, -1.0), n);
+    out->cos_s = cos(s);
+    double cos_gi = fmax(c.v, 0.0), f, tf;
+    fresnel(r, cos_gi, refraction_cos_gamma_t(r, cos_gi), &f, &tf);
+    out->surface = tf;
+    out->length = 0.0;
+    for (int k = 0; k < m->p; ++k) {
+        dual len = chord(m, q, d);
+        out->length += len.v;
+        q = vaxpy(q, len, d);
+        n = normal_at(m, q);
+        c = vdot(d, n); /* cos of the internal angle, > 0 */
+        tan_part = vaxpy(d, dscale(c, -1.0), n);
+        double t2 = vdot(tan_part, tan_part).v;
+        fresnel_inside(r, c.v, t2, &f, &tf);
+        if (k + 1 < m->p) { /* reflect: d - 2 (d.n) n */
+            out->surface *= f;
+            d = vaxpy(d, dscale(c, -2.0), n);
+        } else {
+            out->surface *= tf;
+        }
+    }
+    /* Leave: the tangential part scales by eta'. */
+    dual sin2_out = dscale(vdot(tan_part, tan_part), 1.0 / (x * x));
+    /* A path that entered grazing leaves grazing (exactly so on a circle): within
+     * rounding of sin = 1 it leaves, past that it is totally reflected. */
+    out->excess = sin2_out.v - 1.0;
+    if (sin2_out.v >= 1.0 && sin2_out.v <= 1.0 + 64.0 * DBL_EPSILON) sin2_out.v = 1.0;
+    if (!(sin2_out.v <= 1.0)) {
+        out->ok = 0;
+        out->phi = out->slope = out->surface = 0.0;
+        return;
+    }
+    dual cos_out = dsqrt(dsub((dual){1.0, 0.0}, sin2_out));
+    dvec o = vaxpy(vscale(tan_part, (dual){1.0 / x, 0.0}), cos_out, n);
+    out->ok = 1;
+    out->phi = wrap_angle(atan2(o.y.v, o.x.v) - atan2(m->wy, m->wx));
+    out->slope = (o.x.v * o.y.d - o.y.v * o.x.d) / (o.x.v * o.x.v + o.y.v * o.y.v);
+}
+
+/* The zero of dphi/ds between grid points a < b whose slopes differ in sign:
+ * bisection with a secant step where it stays inside. */
+static double turning_point(const ellipse_map *m, double a, double b, double fa, double fb)
+{
+    ellipse_path path;
+    double s = 0.5 * (a + b);
+    for (int iter = 0; iter < 60 && b - a > 1e-12; ++iter) {
+        double sec = a - fa * (b - a) / (fb - fa);
+        s = (sec > a && sec < b) ? sec : 0.5 * (a + b);
+        ellipse_trace(m, s, &path);
+        double f = path.slope;
+        if (f == 0.0) break;
+        if ((f < 0.0) == (fa < 0.0)) {
+            /* Illinois: halve the far end's weight so the secant does not stall. */
+            a = s;
+            fa = f;
+            fb *= 0.5;
+        } else {
+            b = s;
+            fb = f;
+            fa *= 0.5;
+        }
+    }
+    return s;
+}
+
+/* |d2phi/d(h/R)^2| at a turning point s: d2phi/ds2 / cos^2 s, the first by a
+ * central difference of the exact slope. */
+static double curvature_at(const ellipse_map *m, double s)
+{
+    double step = 1e-5;
+    ellipse_path lo, hi;
+    ellipse_trace(m, s - step, &lo);
+    ellipse_trace(m, s + step, &hi);
+    double c = cos(s);
+    return fabs(hi.slope - lo.slope) / (2.0 * step * c * c);
+}
+
+static void add_caustic(ellipse_map *m, double s)
+{
+    if (m->n_caustics >= ELLIPSE_MAX_CAUSTICS) return;
+    ellipse_path path;
+    ellipse_trace(m, s, &path);
+    ellipse_caustic *c = &m->caustic[m->n_caustics++];
+    c->s = s;
+    c->phi = path.phi;
+    c->curvature = curvature_at(m, s);
+}
+
+/* Where leaving stops between s_ok (a path leaves) and s_bad (it is totally
+ * reflected): the zero of the exit's sin^2 - 1, by Illinois' regula falsi, kept
+ * on the side that leaves. Writes phi there into *phi. */
+static double leaving_edge(const ellipse_map *m, double s_ok, double s_bad, double *phi)
+{
+    ellipse_path path;
+    ellipse_trace(m, s_ok, &path);
+    double f_ok = path.excess, good = s_ok, good_phi = path.phi;
+    ellipse_trace(m, s_bad, &path);
+    double f_bad = path.excess;
+    for (int iter = 0; iter < 60 && fabs(s_bad - s_ok) > 1e-13; ++iter) {
+        double s = s_ok - f_ok * (s_bad - s_ok) / (f_bad - f_ok);
+        if (!(fabs(s - s_ok) < fabs(s_bad - s_ok)) || (s - s_ok) * (s_bad - s) < 0.0)
+            s = 0.5 * (s_ok + s_bad);
+        ellipse_trace(m, s, &path);
+        if (path.ok) {
+            s_ok = s;
+            f_ok = path.excess;
+            f_bad *= 0.5;
+            good = s;
+            good_phi = path.phi;
+        } else {
+            s_bad = s;
+            f_bad = path.excess;
+            f_ok *= 0.5;
+        }
+    }
+    *phi = good_phi;
+    return good;
+}
+
+void ellipse_map_init(ellipse_map *m, const refraction *r, int p, double A, double B,
+                      double phi_i)
+{
+    m->r = r;
+    m->p = p;
+    m->A = A;
+    m->B = B;
+    m->wx = cos(phi_i);
+    m->wy = sin(phi_i);
+    /* n(t).omega = B cos t wx + A sin t wy = R cos(t - t0). */
+    m->t0 = atan2(A * m->wy, B * m->wx);
+    m->n_caustics = 0;
+    int prev = -1;
+    double best = HUGE_VAL;
+    m->min_slope_s = 0.0;
+    for (int j = 0; j < ELLIPSE_GRID; ++j) {
+        ellipse_path path;
+        double s = -MARSCHNER_HALF_PI + MARSCHNER_PI * j / (ELLIPSE_GRID - 1);
+        ellipse_trace(m, s, &path);
+        m->s[j] = s;
+        m->ok[j] = path.ok;
+        m->slope[j] = path.slope;
+        /* Unwrapped along the grid: neighbours differ by less than pi. */
+        m->phi[j] = prev >= 0 && prev == j - 1 ? m->phi[prev] + wrap_angle(path.phi - m->phi[prev])
+                                              : path.phi;
+        if (j > 0 && m->ok[j - 1] != path.ok) {
+            int left_ok = m->ok[j - 1];
+            double phi_e, ref = left_ok ? m->phi[j - 1] : 0.0;
+            m->edge_s[j - 1] = left_ok ? leaving_edge(m, m->s[j - 1], s, &phi_e)
+                                       : leaving_edge(m, s, m->s[j - 1], &phi_e);
+            if (!left_ok) ref = m->phi[j] = path.phi;
+            m->edge_phi[j - 1] = ref + wrap_angle(phi_e - ref);
+        }
+        if (!path.ok) continue;
+        if (prev == j - 1 && prev >= 0 && (m->slope[prev] < 0.0) != (path.slope < 0.0))
+            add_caustic(m, turning_point(m, m->s[prev], s, m->slope[prev], path.slope));
+        if (j > 0 && j < ELLIPSE_GRID - 1 && fabs(path.slope) < best) {
+            best = fabs(path.slope);
+            m->min_slope_s = s;
+        }
+        prev = j;
+    }
+}
+
+/* The root s in [a, b] of phi(s) = target on a monotone piece whose unwrapped end
+ * values are va, vb: Newton kept inside the bracket, bisection where it would leave. */
+static double solve_piece(const ellipse_map *m, double a, double b, double va, double vb,
+                          double target, ellipse_path *path)
+{
+    double fa = va - target;
+    double s = va == vb ? 0.5 * (a + b) : a + (b - a) * (target - va) / (vb - va);
+    for (int iter = 0; iter < 60; ++iter) {
+        ellipse_trace(m, s, path);
+        /* Unwrapped against the chord between the ends. */
+        double ref = va + (vb - va) * (s - a) / (b - a);
+        double f = ref + wrap_angle(path->phi - ref) - target;
+        if (f == 0.0) return s;
+        if ((f < 0.0) == (fa < 0.0)) {
+            a = s;
+            fa = f;
+        } else {
+            b = s;
+        }
+        double next = path->slope != 0.0 ? s - f / path->slope : 0.5 * (a + b);
+        int newton = next > a && next < b;
+        if (!newton) next = 0.5 * (a + b);
+        double step = fabs(next - s);
+        s = next;
+        if ((newton && step <= 1e-11) || b - a <= 4.0 * DBL_EPSILON) break;
+    }
+    ellipse_trace(m, s, path);
+    return s;
+}
+
+/* Roots on the piece [a, b] with unwrapped end values va, vb (b excluded). */
+static int piece_roots(const ellipse_map *m, double a, double b, double va, double vb,
+                       double phi, ellipse_path *paths, double *s_roots, int n)
+{
+    double lo = fmin(va, vb), hi = fmax(va, vb);
+    int k0 = (int)ceil((lo - phi) / MARSCHNER_TWO_PI), k1 = (int)floor((hi - phi) / MARSCHNER_TWO_PI);
+    for (int k = k0; k <= k1 && n < ELLIPSE_MAX_ROOTS; ++k) {
+        double target = phi + k * MARSCHNER_TWO_PI;
+        if (target == vb) continue; /* the next piece's start */
+        s_roots[n] = solve_piece(m, a, b, va, vb, target, &paths[n]);
+        if (paths[n].ok) ++n;
+    }
+    return n;
+}
+
+int ellipse_map_roots(const ellipse_map *m, double phi, ellipse_path paths[ELLIPSE_MAX_ROOTS],
+                      double s_roots[ELLIPSE_MAX_ROOTS])
+{
+    int n = 0, c = 0;
+    for (int j = 0; j + 1 < ELLIPSE_GRID; ++j) {
+        if (!m->ok[j] && !m->ok[j + 1]) continue; /* no path leaves: no root */
+        double a = m->s[j], b = m->s[j + 1], va = m->phi[j], vb = m->phi[j + 1];
+        /* Only one end leaves: the piece ends where leaving stops. */
+        if (!m->ok[j]) {
+            a = m->edge_s[j];
+            va = m->edge_phi[j];
+        } else if (!m->ok[j + 1]) {
+            b = m->edge_s[j];
+            vb = m->edge_phi[j];
+        }
+        while (c < m->n_caustics && m->caustic[c].s < a) ++c;
+        /* A caustic inside splits the interval into two monotone pieces. */
+        for (; c < m->n_caustics && m->caustic[c].s <= b; ++c) {
+            double sc = m->caustic[c].s, vc = va + wrap_angle(m->caustic[c].phi - va);
+            n = piece_roots(m, a, sc, va, vc, phi, paths, s_roots, n);
+            a = sc;
+            va = vc;
+        }
+        n = piece_roots(m, a, b, va, vb, phi, paths, s_roots, n);
+    }
+    return n;
+}
