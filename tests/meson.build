@@ -54,3 +54,12 @@ subdir('consumer-rust')
 subdir('fuzz')
 subdir('threads')
 subdir('setups')
+
+# Elliptical fibers against the ray-traced fiber (the tracer's library is C++).
+if is_variable('trace_dep')
+  test_elliptical_exe = executable('test_elliptical', 'accuracy/elliptical.cpp',
+    dependencies : [marschner_internal_dep, trace_dep],
+    override_options : ['cpp_std=c++17'])
+  test('test_elliptical', test_elliptical_exe, suite : 'accuracy', timeout : 180,
+    is_parallel : false)
+endif
