@@ -115,11 +115,17 @@ static void check_fiber(const char *name, const marschner_params_t *p, rng *r)
         int differenced = k == MARSCHNER_PARAM_ETA || k == MARSCHNER_PARAM_ECCENTRICITY ||
                           k >= MARSCHNER_PARAM_GLINT_WIDTH;
         double amplification = 1.0 / h + (differenced ? 131072.0 / x : 0.0);
+        /* The exact ellipse (gradient.h), also d/da at a = 1 from the inside: its
+         * traced roots and caustics leave S a relative noise near 1e-10, which a
+         * step of 2^-17 x amplifies to about 1e-4. */
+        int traced = p->azimuthal == MARSCHNER_AZIMUTHAL_EXACT &&
+                     (p->eccentricity < 1.0 || k == MARSCHNER_PARAM_ECCENTRICITY);
+        double diff_tol = traced ? 2e-4 : 1e-5;
         double worst = 0.0;
         int bad = 0;
         for (int j = 0; j < 3 * N; ++j) {
             double g = grad[(size_t)j * MARSCHNER_PARAM_COUNT + (size_t)k];
-            double tol = (differenced ? 1e-5 : 1e-6) * fabs(ref[j]) +
+            double tol = (differenced ? diff_tol : 1e-6) * fabs(ref[j]) +
                          1e-12 * s[j] * amplification;
             double ratio = isfinite(g) ? fabs(g - ref[j]) / tol : INFINITY;
             if (tol == 0.0) ratio = g == ref[j] ? 0.0 : INFINITY;

@@ -193,5 +193,18 @@ int main(void)
     s.theta_i = s.theta_r = range(-30 * DEG, 30 * DEG);
     s.tolerance = 0.25, s.floor = 0.02;
     check_scene("clear, faint glints", &s, MARSCHNER_FEATURE_GLINTS);
+
+    /* Exact mode traces an ellipse, which the bounds do not cover: refused, and
+     * nothing written; a circular exact scene is planned. */
+    MARSCHNER_SCENE_INIT(&s);
+    s.azimuthal = MARSCHNER_AZIMUTHAL_EXACT;
+    s.eccentricity = range(0.85, 1.0);
+    marschner_plan_t *plan = (marschner_plan_t *)&s;
+    CHECK(marschner_plan_create(&s, &plan) == MARSCHNER_ERROR_UNSUPPORTED_OPTION &&
+              plan == (marschner_plan_t *)&s,
+          "exact elliptical scene refused, plan untouched");
+    s.eccentricity = range(1.0, 1.0);
+    CHECK(marschner_plan_create(&s, &plan) == MARSCHNER_SUCCESS, "exact circular scene planned");
+    if (plan != (marschner_plan_t *)&s) marschner_plan_destroy(plan);
     return check_finish("test_plan");
 }

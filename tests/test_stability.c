@@ -78,6 +78,10 @@ static result run_place(int exact)
     result res = {0, 0, 0, 0, 0};
     marschner_params_t p = pl.params;
     p.azimuthal = exact ? MARSCHNER_AZIMUTHAL_EXACT : MARSCHNER_AZIMUTHAL_CUBIC;
+    /* The quad reference's ellipse is the paper's eta* (the cubic's); exact mode
+     * traces the ellipse itself (tests/accuracy/elliptical.cpp checks it against
+     * the traced fiber), so here exact mode runs these fibers circular. */
+    if (exact) p.eccentricity = 1.0;
     marschner_model_t *m = NULL;
     if (marschner_model_create(&p, &m) != MARSCHNER_SUCCESS) {
         CHECK(0, "%s: model rejected", pl.name);

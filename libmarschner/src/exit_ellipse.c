@@ -166,16 +166,22 @@ static double turning_point(const ellipse_map *m, double a, double b, double fa,
     return s;
 }
 
+/* d2phi/ds2 at s, a central difference of the exact slope. */
+static double second_derivative(const ellipse_map *m, double s)
+{
+    const double step = 1e-5;
+    ellipse_path lo, hi;
+    ellipse_trace(m, s - step, &lo);
+    ellipse_trace(m, s + step, &hi);
+    return (hi.slope - lo.slope) / (2.0 * step);
+}
+
 /* |d2phi/d(h/R)^2| at a turning point s: d2phi/ds2 / cos^2 s, the first by a
  * central difference of the exact slope. */
 static double curvature_at(const ellipse_map *m, double s)
 {
-    double step = 1e-5;
-    ellipse_path lo, hi;
-    ellipse_trace(m, s - step, &lo);
-    ellipse_trace(m, s + step, &hi);
     double c = cos(s);
-    return fabs(hi.slope - lo.slope) / (2.0 * step * c * c);
+    return fabs(second_derivative(m, s)) / (c * c);
 }
 
 static void add_caustic(ellipse_map *m, double s)
@@ -220,6 +226,34 @@ static double leaving_edge(const ellipse_map *m, double s_ok, double s_bad, doub
     return good;
 }
 
+/* The least |dphi/ds| within a grid step of s0 (where the glints sit once the
+ * caustics have merged): the zero of d2phi/ds2 there, by bisection with secant
+ * steps, so that it moves smoothly with the fiber's parameters; s0 itself if the
+ * grid step holds no such zero. */
+static double flattest(const ellipse_map *m, double s0)
+{
+    double h = MARSCHNER_PI / (ELLIPSE_GRID - 1);
+    double a = s0 - h, b = s0 + h;
+    double fa = second_derivative(m, a), fb = second_derivative(m, b);
+    if ((fa < 0.0) == (fb < 0.0)) return s0;
+    double s = s0;
+    for (int iter = 0; iter < 80 && b - a > 1e-13; ++iter) {
+        double sec = a - fa * (b - a) / (fb - fa);
+        /* Alternate secant and bisection: the secant converges, bisection bounds it. */
+        s = (iter % 2 == 0 && sec > a && sec < b) ? sec : 0.5 * (a + b);
+        double f = second_derivative(m, s);
+        if (f == 0.0) break;
+        if ((f < 0.0) == (fa < 0.0)) {
+            a = s;
+            fa = f;
+        } else {
+            b = s;
+            fb = f;
+        }
+    }
+    return s;
+}
+
 void ellipse_map_init(ellipse_map *m, const refraction *r, int p, double A, double B,
                       double phi_i)
 {
@@ -261,6 +295,22 @@ void ellipse_map_init(ellipse_map *m, const refraction *r, int p, double A, doub
             m->min_slope_s = s;
         }
         prev = j;
+    }
+    if (m->n_caustics == 0) {
+        /* Two turning points closer than a grid step (a pair about to merge) hide
+         * from the grid: the slope at the flattest point then has the other sign. */
+        double s = m->min_slope_s, h = MARSCHNER_PI / (ELLIPSE_GRID - 1);
+        double flat = flattest(m, s);
+        ellipse_path lo, mid, hi;
+        ellipse_trace(m, s - h, &lo);
+        ellipse_trace(m, flat, &mid);
+        ellipse_trace(m, s + h, &hi);
+        m->min_slope_s = flat;
+        if (lo.ok && mid.ok && hi.ok && (mid.slope < 0.0) != (lo.slope < 0.0) &&
+            (mid.slope < 0.0) != (hi.slope < 0.0)) {
+            add_caustic(m, turning_point(m, s - h, flat, lo.slope, mid.slope));
+            add_caustic(m, turning_point(m, flat, s + h, mid.slope, hi.slope));
+        }
     }
 }
 

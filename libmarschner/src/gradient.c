@@ -31,6 +31,7 @@ static double *param_field(marschner_params_t *p, int k)
 typedef struct difference {
     int k;
     marschner_model_t *model[2];
+    marschner_model_t *center; /* f(x) by another path than the item's, or NULL */
     double w0, w[2];
 } difference;
 
@@ -46,7 +47,8 @@ static void difference_free(difference *d)
 {
     marschner_model_destroy(d->model[0]);
     marschner_model_destroy(d->model[1]);
-    d->model[0] = d->model[1] = NULL;
+    marschner_model_destroy(d->center);
+    d->model[0] = d->model[1] = d->center = NULL;
 }
 
 /* Nodes x + h and x - h, or, where one leaves the accepted range, two on the
@@ -57,7 +59,7 @@ static marschner_result_t difference_init(difference *d, const marschner_model_t
     double x = *param_field(&p, k);
     double h = ldexp(fabs(x), -17); /* ~cbrt(DBL_EPSILON) |x|; every such x is > 0 */
     d->k = k;
-    d->model[0] = d->model[1] = NULL;
+    d->model[0] = d->model[1] = d->center = NULL;
     double nodes[2][2] = {{x + h, x - h}, {x - h, x - 2.0 * h}};
     double alt[2] = {x + h, x + 2.0 * h};
     marschner_result_t rc = MARSCHNER_SUCCESS;
@@ -83,6 +85,17 @@ static marschner_result_t difference_init(difference *d, const marschner_model_t
     d->w0 = -(t1 + t2) / (t1 * t2);
     d->w[0] = -t2 / (t1 * (t1 - t2));
     d->w[1] = -t1 / (t2 * (t2 - t1));
+    /* d/da at a = 1 in exact mode: the nodes below are traced ellipses, so f(1) is
+     * traced too (the same circle to ~1e-8, which a difference would amplify). */
+    if (k == MARSCHNER_PARAM_ECCENTRICITY && base->exact &&
+        (base->params.features & MARSCHNER_FEATURE_ECCENTRICITY)) {
+        rc = model_at(base, k, x, &d->center);
+        if (rc != MARSCHNER_SUCCESS) {
+            difference_free(d);
+            return rc;
+        }
+        d->center->ellipse_exact = 1;
+    }
     return MARSCHNER_SUCCESS;
 }
 
@@ -150,13 +163,19 @@ marschner_result_t marschner_eval_gradient_batch(const marschner_model_t *model,
                     grad[(3 * i + (size_t)c) * MARSCHNER_PARAM_COUNT +
                          (size_t)difference_params[j]] = 0.0;
         for (size_t j = 0; j < n_diffs; ++j) {
-            double f[2][3];
+            double f[3][3];
             for (int m = 0; m < 2; ++m)
                 eval_item(diffs[j].model[m], theta_i[i], phi_i[i], theta_r[i], phi_r[i], f[m],
                           NULL, NULL);
+            const double *f0 = s;
+            if (diffs[j].center) {
+                eval_item(diffs[j].center, theta_i[i], phi_i[i], theta_r[i], phi_r[i], f[2],
+                          NULL, NULL);
+                f0 = f[2];
+            }
             for (int c = 0; c < 3; ++c)
                 grad[(3 * i + (size_t)c) * MARSCHNER_PARAM_COUNT + (size_t)diffs[j].k] =
-                    diffs[j].w0 * s[c] + diffs[j].w[0] * f[0][c] + diffs[j].w[1] * f[1][c];
+                    diffs[j].w0 * f0[c] + diffs[j].w[0] * f[0][c] + diffs[j].w[1] * f[1][c];
         }
     }
     for (size_t j = 0; j < n_diffs; ++j) difference_free(&diffs[j]);

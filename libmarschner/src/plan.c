@@ -348,6 +348,10 @@ marschner_result_t marschner_plan_create(const marschner_scene_t *scene, marschn
     s.size = sizeof s;
     marschner_result_t rc = scene_validate(&s);
     if (rc != MARSCHNER_SUCCESS) return rc;
+    /* The bounds take an ellipse as the paper's eta* in TRT; exact mode traces the
+     * ellipse itself (every lobe), which they do not bound. */
+    if (s.azimuthal == MARSCHNER_AZIMUTHAL_EXACT && s.eccentricity.min < 1.0)
+        return MARSCHNER_ERROR_UNSUPPORTED_OPTION;
 
     lobe_ranges l;
     tied_ranges(&s, &l);

@@ -49,7 +49,9 @@ enum marschner_param {
  * T^p) and k_G (S is linear in it). Numerical, by a central difference of models
  * re-created at x -+ h with h = 2^-17 |x| (near cbrt(DBL_EPSILON) |x|, which
  * balances truncation against rounding: a relative error near 1e-10 where S is
- * smooth, up to 1e-5 close to the TRT caustic, where S varies fast): eta, the eccentricity, w_c, d_eta' and dh_M. Where x + h or x - h is
+ * smooth, up to 1e-5 close to the TRT caustic, where S varies fast; up to 2e-4 for
+ * an elliptical fiber in exact mode and d/da at a = 1 there, whose traced roots and
+ * caustics leave S a relative noise near 1e-10): eta, the eccentricity, w_c, d_eta' and dh_M. Where x + h or x - h is
  * outside the accepted range (a = 1, dh_M = 2, eta at its lower limit) a
  * second-order one-sided difference is taken from the inside. S has kinks (the
  * glint's min(dh_M, ...), its smoothstep ends): there a difference gives the mean of

@@ -79,7 +79,10 @@ typedef struct marschner_plan_info {
 
 /* Validates the scene and makes its plan. MARSCHNER_ERROR_INVALID_SCENE names a
  * range that is NaN, reversed, outside what marschner_params_validate accepts, or
- * a tolerance not > 0 or floor < 0. On error *plan is untouched. Since 1.2. */
+ * a tolerance not > 0 or floor < 0. MARSCHNER_ERROR_UNSUPPORTED_OPTION (since 1.3)
+ * for exact mode with eccentricity below 1: exact mode traces an elliptical fiber
+ * itself, which the bounds (written for the cubic's eta*) do not cover. On error
+ * *plan is untouched. Since 1.2. */
 MARSCHNER_API marschner_result_t marschner_plan_create(const marschner_scene_t *scene,
                                                        marschner_plan_t **plan);
 
