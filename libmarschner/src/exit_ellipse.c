@@ -226,22 +226,30 @@ static double leaving_edge(const ellipse_map *m, double s_ok, double s_bad, doub
     return good;
 }
 
-/* The least |dphi/ds| within a grid step of s0 (where the glints sit once the
- * caustics have merged): the zero of d2phi/ds2 there, by bisection with secant
- * steps, so that it moves smoothly with the fiber's parameters; s0 itself if the
- * grid step holds no such zero. */
+/* d/ds of (dphi/ds) / cos s, times cos^2 s: phi'' cos s + phi' sin s. */
+static double flatness_slope(const ellipse_map *m, double s)
+{
+    ellipse_path at;
+    ellipse_trace(m, s, &at);
+    return second_derivative(m, s) * cos(s) + at.slope * sin(s);
+}
+
+/* The least |dphi/d(h/R)| within a grid step of s0 (where the glints sit once
+ * the caustics have merged): the zero of its derivative there, by bisection with
+ * secant steps, so that it moves smoothly with the fiber's parameters; s0 itself
+ * if the grid step holds no such zero. */
 static double flattest(const ellipse_map *m, double s0)
 {
     double h = MARSCHNER_PI / (ELLIPSE_GRID - 1);
     double a = s0 - h, b = s0 + h;
-    double fa = second_derivative(m, a), fb = second_derivative(m, b);
+    double fa = flatness_slope(m, a), fb = flatness_slope(m, b);
     if ((fa < 0.0) == (fb < 0.0)) return s0;
     double s = s0;
     for (int iter = 0; iter < 80 && b - a > 1e-13; ++iter) {
         double sec = a - fa * (b - a) / (fb - fa);
         /* Alternate secant and bisection: the secant converges, bisection bounds it. */
         s = (iter % 2 == 0 && sec > a && sec < b) ? sec : 0.5 * (a + b);
-        double f = second_derivative(m, s);
+        double f = flatness_slope(m, s);
         if (f == 0.0) break;
         if ((f < 0.0) == (fa < 0.0)) {
             a = s;
@@ -290,12 +298,15 @@ void ellipse_map_init(ellipse_map *m, const refraction *r, int p, double A, doub
         if (!path.ok) continue;
         if (prev == j - 1 && prev >= 0 && (m->slope[prev] < 0.0) != (path.slope < 0.0))
             add_caustic(m, turning_point(m, m->s[prev], s, m->slope[prev], path.slope));
-        if (j > 0 && j < ELLIPSE_GRID - 1 && fabs(path.slope) < best) {
-            best = fabs(path.slope);
-            m->min_slope_s = s;
-        }
         prev = j;
     }
+    /* The flattest grid point, least |dphi/d(h/R)| = |dphi/ds| / cos s, inside a
+     * piece that leaves (both neighbours too). */
+    for (int j = 1; j + 1 < ELLIPSE_GRID; ++j)
+        if (m->ok[j - 1] && m->ok[j] && m->ok[j + 1] && fabs(m->slope[j]) / cos(m->s[j]) < best) {
+            best = fabs(m->slope[j]) / cos(m->s[j]);
+            m->min_slope_s = m->s[j];
+        }
     if (m->n_caustics == 0) {
         /* Two turning points closer than a grid step (a pair about to merge) hide
          * from the grid: the slope at the flattest point then has the other sign. */

@@ -16,7 +16,9 @@
 
 /* Grid points over s: 48 keeps every root of a = 0.72..1 at eta 1.55 (measured
  * against 1024, docs/model.md); roots and caustics are then refined. */
+#ifndef ELLIPSE_GRID
 #define ELLIPSE_GRID 48
+#endif
 #define ELLIPSE_MAX_ROOTS 12
 #define ELLIPSE_MAX_CAUSTICS 6
 
