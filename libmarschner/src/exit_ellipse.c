@@ -21,7 +21,11 @@ static dual dadd(dual a, dual b) { return (dual){a.v + b.v, a.d + b.d}; }
 static dual dsub(dual a, dual b) { return (dual){a.v - b.v, a.d - b.d}; }
 static dual dmul(dual a, dual b) { return (dual){a.v * b.v, a.d * b.v + a.v * b.d}; }
 static dual dscale(dual a, double k) { return (dual){a.v * k, a.d * k}; }
-static dual ddiv(dual a, dual b) { return (dual){a.v / b.v, (a.d * b.v - a.v * b.d) / (b.v * b.v)}; }
+static dual ddiv(dual a, dual b)
+{
+    double inv = 1.0 / b.v, q = a.v * inv;
+    return (dual){q, (a.d - q * b.d) * inv};
+}
 static dual dsqrt(dual a)
 {
     double r = sqrt(a.v);
@@ -31,7 +35,13 @@ static dual vdot(dvec a, dvec b) { return dadd(dmul(a.x, b.x), dmul(a.y, b.y)); 
 /* a + k b */
 static dvec vaxpy(dvec a, dual k, dvec b) { return (dvec){dadd(a.x, dmul(k, b.x)), dadd(a.y, dmul(k, b.y))}; }
 static dvec vscale(dvec a, dual k) { return (dvec){dmul(a.x, k), dmul(a.y, k)}; }
-static dvec vunit(dvec a) { return vscale(a, ddiv((dual){1.0, 0.0}, dsqrt(vdot(a, a)))); }
+/* a / |a|: 1/sqrt(a.a) and its derivative -(1/2) (a.a)^(-3/2) d(a.a), one division. */
+static dvec vunit(dvec a)
+{
+    dual n2 = vdot(a, a);
+    double inv = 1.0 / sqrt(n2.v);
+    return vscale(a, (dual){inv, -0.5 * inv * inv * inv * n2.d});
+}
 
 void ellipse_axes(double a, double *major, double *minor)
 {
@@ -86,7 +96,9 @@ static void fresnel_inside(const refraction *r, double c, double t2, double *f, 
     fresnel(r, sqrt((1.0 - s2)), c, f, tf);
 }
 
-void ellipse_trace(const ellipse_map *m, double s, ellipse_path *out)
+/* The trace; with_surface = 0 leaves out the Fresnel factors (surface = 0), which
+ * the grid and the refinements do not need. */
+static void trace(const ellipse_map *m, double s, ellipse_path *out, int with_surface)
 {
     const refraction *r = m->r;
     double x = r->inv_eta_prime;
@@ -102,8 +114,8 @@ void ellipse_trace(const ellipse_map *m, double s, ellipse_path *out)
     dual cos_in = dsqrt(dsub((dual){1.0, 0.0}, sin2));
     d = vaxpy(vscale(tan_part, (dual){x, 0.0}), dscale(cos_in, -1.0), n);
     out->cos_s = cos(s);
-    double cos_gi = fmax(c.v, 0.0), f, tf;
-    fresnel(r, cos_gi, refraction_cos_gamma_t(r, cos_gi), &f, &tf);
+    double cos_gi = fmax(c.v, 0.0), f = 0.0, tf = 0.0;
+    if (with_surface) fresnel(r, cos_gi, refraction_cos_gamma_t(r, cos_gi), &f, &tf);
     out->surface = tf;
     out->length = 0.0;
     for (int k = 0; k < m->p; ++k) {
@@ -113,8 +125,7 @@ void ellipse_trace(const ellipse_map *m, double s, ellipse_path *out)
         n = normal_at(m, q);
         c = vdot(d, n); /* cos of the internal angle, > 0 */
         tan_part = vaxpy(d, dscale(c, -1.0), n);
-        double t2 = vdot(tan_part, tan_part).v;
-        fresnel_inside(r, c.v, t2, &f, &tf);
+        if (with_surface) fresnel_inside(r, c.v, vdot(tan_part, tan_part).v, &f, &tf);
         if (k + 1 < m->p) { /* reflect: d - 2 (d.n) n */
             out->surface *= f;
             d = vaxpy(d, dscale(c, -2.0), n);
@@ -136,44 +147,64 @@ void ellipse_trace(const ellipse_map *m, double s, ellipse_path *out)
     dual cos_out = dsqrt(dsub((dual){1.0, 0.0}, sin2_out));
     dvec o = vaxpy(vscale(tan_part, (dual){1.0 / x, 0.0}), cos_out, n);
     out->ok = 1;
-    out->phi = wrap_angle(atan2(o.y.v, o.x.v) - atan2(m->wy, m->wx));
+    out->phi = wrap_angle(atan2(o.y.v, o.x.v) - m->phi_in);
     out->slope = (o.x.v * o.y.d - o.y.v * o.x.d) / (o.x.v * o.x.v + o.y.v * o.y.v);
 }
 
-/* The zero of dphi/ds between grid points a < b whose slopes differ in sign:
- * bisection with a secant step where it stays inside. */
-static double turning_point(const ellipse_map *m, double a, double b, double fa, double fb)
+void ellipse_trace(const ellipse_map *m, double s, ellipse_path *out) { trace(m, s, out, 1); }
+
+/* The zero of f between a and b, whose values fa, fb differ in sign: Illinois'
+ * regula falsi (an end kept twice has its value halved), to |b - a| <= tol.
+ * Returns the end on a's side (keep_a) or the end nearer the zero. */
+static double illinois(const ellipse_map *m, double (*f)(const ellipse_map *, double), double a,
+                       double b, double fa, double fb, double tol, int keep_a)
 {
-    ellipse_path path;
-    double s = 0.5 * (a + b);
-    for (int iter = 0; iter < 60 && b - a > 1e-12; ++iter) {
-        double sec = a - fa * (b - a) / (fb - fa);
-        s = (sec > a && sec < b) ? sec : 0.5 * (a + b);
-        ellipse_trace(m, s, &path);
-        double f = path.slope;
-        if (f == 0.0) break;
-        if ((f < 0.0) == (fa < 0.0)) {
-            /* Illinois: halve the far end's weight so the secant does not stall. */
-            a = s;
-            fa = f;
-            fb *= 0.5;
-        } else {
+    int kept = 0; /* +1: a was kept last time, -1: b */
+    for (int iter = 0; iter < 100 && fabs(b - a) > tol; ++iter) {
+        double s = b - fb * (b - a) / (fb - fa);
+        if (!(s > fmin(a, b) && s < fmax(a, b))) s = 0.5 * (a + b);
+        double fs = f(m, s);
+        if (fs == 0.0) return s;
+        if ((fs < 0.0) == (fb < 0.0)) {
             b = s;
-            fb = f;
-            fa *= 0.5;
+            fb = fs;
+            if (kept == 1) fa *= 0.5;
+            kept = 1;
+        } else {
+            a = s;
+            fa = fs;
+            if (kept == -1) fb *= 0.5;
+            kept = -1;
         }
     }
-    return s;
+    return keep_a || fabs(fa) <= fabs(fb) ? a : b;
+}
+
+static double slope_of(const ellipse_map *m, double s)
+{
+    ellipse_path path;
+    trace(m, s, &path, 0);
+    return path.slope;
+}
+
+static double excess_of(const ellipse_map *m, double s)
+{
+    ellipse_path path;
+    trace(m, s, &path, 0);
+    return path.excess;
+}
+
+/* The zero of dphi/ds between a and b, whose slopes fa, fb differ in sign. */
+static double turning_point(const ellipse_map *m, double a, double b, double fa, double fb)
+{
+    return illinois(m, slope_of, a, b, fa, fb, 1e-12, 0);
 }
 
 /* d2phi/ds2 at s, a central difference of the exact slope. */
 static double second_derivative(const ellipse_map *m, double s)
 {
     const double step = 1e-5;
-    ellipse_path lo, hi;
-    ellipse_trace(m, s - step, &lo);
-    ellipse_trace(m, s + step, &hi);
-    return (hi.slope - lo.slope) / (2.0 * step);
+    return (slope_of(m, s + step) - slope_of(m, s - step)) / (2.0 * step);
 }
 
 /* |d2phi/d(h/R)^2| at a turning point s: d2phi/ds2 / cos^2 s, the first by a
@@ -188,7 +219,7 @@ static void add_caustic(ellipse_map *m, double s)
 {
     if (m->n_caustics >= ELLIPSE_MAX_CAUSTICS) return;
     ellipse_path path;
-    ellipse_trace(m, s, &path);
+    trace(m, s, &path, 0);
     ellipse_caustic *c = &m->caustic[m->n_caustics++];
     c->s = s;
     c->phi = path.phi;
@@ -196,42 +227,21 @@ static void add_caustic(ellipse_map *m, double s)
 }
 
 /* Where leaving stops between s_ok (a path leaves) and s_bad (it is totally
- * reflected): the zero of the exit's sin^2 - 1, by Illinois' regula falsi, kept
- * on the side that leaves. Writes phi there into *phi. */
+ * reflected): the zero of the exit's sin^2 - 1, kept on the side that leaves.
+ * Writes phi there into *phi. */
 static double leaving_edge(const ellipse_map *m, double s_ok, double s_bad, double *phi)
 {
+    double s = illinois(m, excess_of, s_ok, s_bad, excess_of(m, s_ok), excess_of(m, s_bad), 1e-13, 1);
     ellipse_path path;
-    ellipse_trace(m, s_ok, &path);
-    double f_ok = path.excess, good = s_ok, good_phi = path.phi;
-    ellipse_trace(m, s_bad, &path);
-    double f_bad = path.excess;
-    for (int iter = 0; iter < 60 && fabs(s_bad - s_ok) > 1e-13; ++iter) {
-        double s = s_ok - f_ok * (s_bad - s_ok) / (f_bad - f_ok);
-        if (!(fabs(s - s_ok) < fabs(s_bad - s_ok)) || (s - s_ok) * (s_bad - s) < 0.0)
-            s = 0.5 * (s_ok + s_bad);
-        ellipse_trace(m, s, &path);
-        if (path.ok) {
-            s_ok = s;
-            f_ok = path.excess;
-            f_bad *= 0.5;
-            good = s;
-            good_phi = path.phi;
-        } else {
-            s_bad = s;
-            f_bad = path.excess;
-            f_ok *= 0.5;
-        }
-    }
-    *phi = good_phi;
-    return good;
+    trace(m, s, &path, 0);
+    *phi = path.phi;
+    return s;
 }
 
 /* d/ds of (dphi/ds) / cos s, times cos^2 s: phi'' cos s + phi' sin s. */
 static double flatness_slope(const ellipse_map *m, double s)
 {
-    ellipse_path at;
-    ellipse_trace(m, s, &at);
-    return second_derivative(m, s) * cos(s) + at.slope * sin(s);
+    return second_derivative(m, s) * cos(s) + slope_of(m, s) * sin(s);
 }
 
 /* The least |dphi/d(h/R)| within a grid step of s0 (where the glints sit once
@@ -240,26 +250,10 @@ static double flatness_slope(const ellipse_map *m, double s)
  * if the grid step holds no such zero. */
 static double flattest(const ellipse_map *m, double s0)
 {
-    double h = MARSCHNER_PI / (ELLIPSE_GRID - 1);
-    double a = s0 - h, b = s0 + h;
-    double fa = flatness_slope(m, a), fb = flatness_slope(m, b);
+    double h = MARSCHNER_PI / (m->n - 1);
+    double fa = flatness_slope(m, s0 - h), fb = flatness_slope(m, s0 + h);
     if ((fa < 0.0) == (fb < 0.0)) return s0;
-    double s = s0;
-    for (int iter = 0; iter < 80 && b - a > 1e-13; ++iter) {
-        double sec = a - fa * (b - a) / (fb - fa);
-        /* Alternate secant and bisection: the secant converges, bisection bounds it. */
-        s = (iter % 2 == 0 && sec > a && sec < b) ? sec : 0.5 * (a + b);
-        double f = flatness_slope(m, s);
-        if (f == 0.0) break;
-        if ((f < 0.0) == (fa < 0.0)) {
-            a = s;
-            fa = f;
-        } else {
-            b = s;
-            fb = f;
-        }
-    }
-    return s;
+    return illinois(m, flatness_slope, s0 - h, s0 + h, fa, fb, 1e-11, 0);
 }
 
 void ellipse_map_init(ellipse_map *m, const refraction *r, int p, double A, double B,
@@ -271,16 +265,19 @@ void ellipse_map_init(ellipse_map *m, const refraction *r, int p, double A, doub
     m->B = B;
     m->wx = cos(phi_i);
     m->wy = sin(phi_i);
+    m->phi_in = atan2(m->wy, m->wx);
+    /* TRT of a flatter ellipse (a < 0.8) has narrower windows of paths that leave. */
+    m->n = p == 1 || B * B >= 0.8 ? ELLIPSE_GRID_TT : ELLIPSE_GRID;
     /* n(t).omega = B cos t wx + A sin t wy = R cos(t - t0). */
     m->t0 = atan2(A * m->wy, B * m->wx);
     m->n_caustics = 0;
     int prev = -1;
     double best = HUGE_VAL;
     m->min_slope_s = 0.0;
-    for (int j = 0; j < ELLIPSE_GRID; ++j) {
+    for (int j = 0; j < m->n; ++j) {
         ellipse_path path;
-        double s = -MARSCHNER_HALF_PI + MARSCHNER_PI * j / (ELLIPSE_GRID - 1);
-        ellipse_trace(m, s, &path);
+        double s = -MARSCHNER_HALF_PI + MARSCHNER_PI * j / (m->n - 1);
+        trace(m, s, &path, 0);
         m->s[j] = s;
         m->ok[j] = path.ok;
         m->slope[j] = path.slope;
@@ -302,7 +299,7 @@ void ellipse_map_init(ellipse_map *m, const refraction *r, int p, double A, doub
     }
     /* The flattest grid point, least |dphi/d(h/R)| = |dphi/ds| / cos s, inside a
      * piece that leaves (both neighbours too). */
-    for (int j = 1; j + 1 < ELLIPSE_GRID; ++j)
+    for (int j = 1; j + 1 < m->n; ++j)
         if (m->ok[j - 1] && m->ok[j] && m->ok[j + 1] && fabs(m->slope[j]) / cos(m->s[j]) < best) {
             best = fabs(m->slope[j]) / cos(m->s[j]);
             m->min_slope_s = m->s[j];
@@ -310,12 +307,12 @@ void ellipse_map_init(ellipse_map *m, const refraction *r, int p, double A, doub
     if (m->n_caustics == 0) {
         /* Two turning points closer than a grid step (a pair about to merge) hide
          * from the grid: the slope at the flattest point then has the other sign. */
-        double s = m->min_slope_s, h = MARSCHNER_PI / (ELLIPSE_GRID - 1);
+        double s = m->min_slope_s, h = MARSCHNER_PI / (m->n - 1);
         double flat = flattest(m, s);
         ellipse_path lo, mid, hi;
-        ellipse_trace(m, s - h, &lo);
-        ellipse_trace(m, flat, &mid);
-        ellipse_trace(m, s + h, &hi);
+        trace(m, s - h, &lo, 0);
+        trace(m, flat, &mid, 0);
+        trace(m, s + h, &hi, 0);
         m->min_slope_s = flat;
         if (lo.ok && mid.ok && hi.ok && (mid.slope < 0.0) != (lo.slope < 0.0) &&
             (mid.slope < 0.0) != (hi.slope < 0.0)) {
@@ -330,14 +327,14 @@ void ellipse_map_init(ellipse_map *m, const refraction *r, int p, double A, doub
 static double solve_piece(const ellipse_map *m, double a, double b, double va, double vb,
                           double target, ellipse_path *path)
 {
-    double fa = va - target;
+    double fa = va - target, a0 = a, b0 = b;
     double s = va == vb ? 0.5 * (a + b) : a + (b - a) * (target - va) / (vb - va);
     for (int iter = 0; iter < 60; ++iter) {
-        ellipse_trace(m, s, path);
-        /* Unwrapped against the chord between the ends. */
-        double ref = va + (vb - va) * (s - a) / (b - a);
+        trace(m, s, path, 0);
+        /* Unwrapped against the chord between the piece's ends. */
+        double ref = va + (vb - va) * (s - a0) / (b0 - a0);
         double f = ref + wrap_angle(path->phi - ref) - target;
-        if (f == 0.0) return s;
+        if (f == 0.0) break;
         if ((f < 0.0) == (fa < 0.0)) {
             a = s;
             fa = f;
@@ -374,7 +371,7 @@ int ellipse_map_roots(const ellipse_map *m, double phi, ellipse_path paths[ELLIP
                       double s_roots[ELLIPSE_MAX_ROOTS])
 {
     int n = 0, c = 0;
-    for (int j = 0; j + 1 < ELLIPSE_GRID; ++j) {
+    for (int j = 0; j + 1 < m->n; ++j) {
         if (!m->ok[j] && !m->ok[j + 1]) continue; /* no path leaves: no root */
         double a = m->s[j], b = m->s[j + 1], va = m->phi[j], vb = m->phi[j + 1];
         /* Only one end leaves: the piece ends where leaving stops. */

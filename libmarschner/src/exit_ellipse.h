@@ -14,10 +14,14 @@
 
 #include "attenuation.h"
 
-/* Grid points over s: 48 keeps every root of a = 0.72..1 at eta 1.55 (measured
- * against 1024, docs/model.md); roots and caustics are then refined. */
+/* Grid points over s: TRT at a < 0.8, and TT and TRT otherwise (docs/model.md, "Elliptical fibers": measured
+ * against 1024); roots, caustics and the edges where paths stop leaving are then
+ * refined. */
 #ifndef ELLIPSE_GRID
 #define ELLIPSE_GRID 48
+#endif
+#ifndef ELLIPSE_GRID_TT
+#define ELLIPSE_GRID_TT 24
 #endif
 #define ELLIPSE_MAX_ROOTS 12
 #define ELLIPSE_MAX_CAUSTICS 6
@@ -43,6 +47,8 @@ typedef struct ellipse_map {
     int p;                         /* 1 or 2 */
     double A, B;                   /* semi-axes along v and w */
     double wx, wy;                 /* unit direction to the light, in (v, w) */
+    double phi_in;                 /* its azimuth */
+    int n;                         /* grid points used (of ELLIPSE_GRID) */
     double t0;                     /* parameter of the entry point facing the light */
     double s[ELLIPSE_GRID];        /* the grid over s */
     double phi[ELLIPSE_GRID];      /* phi(s), unwrapped along the grid */
