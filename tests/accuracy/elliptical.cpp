@@ -5,7 +5,8 @@
 // peaks) against the model's turning points, within 4 degrees, at rotations of
 // the major axis 0, 30, 45, 60 and 90 degrees and theta_i = 0 and 30 degrees.
 // The cubic's eta*(phi_h) is evaluated beside it and its figures printed
-// (docs/model.md, "Elliptical fibers").
+// (docs/model.md, "Elliptical fibers"). Also: the exact ellipse finite and
+// non-negative at the stiff places, its suppressed TRT never above the bare one.
 #include "tracer.h"
 
 #include <marschner/marschner.h>
@@ -220,10 +221,58 @@ void print_list(const char *name, const std::vector<double> &v)
     std::printf("\n");
 }
 
+// The stiff places of MODEL.md on the exact ellipse (along the fiber, phi at 0 and
+// +-pi, huge azimuths, eta near 1 and large, a near its limit 1/sqrt 2), with and
+// without glints: finite and non-negative everywhere. With glints and k_G = 0 the
+// TRT is the suppressed lobe, never above the bare one.
+void check_stiff_places()
+{
+    const double hp = 1.5707963267948966; // fl(pi/2)
+    const double thetas[] = {hp, -hp, 0.0, 1e-300, 0.999999 * hp, 0.3};
+    const double phis[] = {0.0, pi, -pi, 1e-300, pi / 2, -pi / 2, 1e10, 2.0};
+    int bad = 0, above = 0, n = 0;
+    for (double e : {1.0 + 1e-9, 1.05, 1.55, 4.0})
+        for (double a : {0.85, 0.72, 0.70710678118654768}) {
+            marschner_model_t *m[2] = {nullptr, nullptr};
+            for (int g = 0; g < 2; ++g) {
+                marschner_params_t p;
+                MARSCHNER_PARAMS_INIT(&p);
+                p.azimuthal = MARSCHNER_AZIMUTHAL_EXACT;
+                p.eta = e;
+                p.eccentricity = a;
+                p.sigma_a[0] = 0.0, p.sigma_a[1] = 0.3, p.sigma_a[2] = INFINITY;
+                p.glint_scale = 0.0;
+                if (g) p.features &= ~static_cast<uint32_t>(MARSCHNER_FEATURE_GLINTS);
+                if (marschner_model_create(&p, &m[g]) != MARSCHNER_SUCCESS) std::abort();
+            }
+            for (double ti : thetas)
+                for (double tr : thetas)
+                    for (double pi_ : phis)
+                        for (double pr : phis) {
+                            double rgb[3], l[2][9];
+                            for (int g = 0; g < 2; ++g) {
+                                ++n;
+                                bool ok = marschner_eval_angles(m[g], ti, pi_, tr, pr, rgb, l[g]) ==
+                                          MARSCHNER_SUCCESS;
+                                for (double v : l[g]) ok = ok && std::isfinite(v) && v >= 0.0;
+                                if (!ok) ++bad;
+                            }
+                            for (int c = 0; c < 3; ++c)
+                                if (l[0][6 + c] > l[1][6 + c] * (1.0 + 1e-12)) ++above;
+                        }
+            marschner_model_destroy(m[0]);
+            marschner_model_destroy(m[1]);
+        }
+    std::printf("stiff places: %d evaluations\n", n);
+    expect(bad == 0, "not finite or negative", bad, 0.0);
+    expect(above == 0, "suppressed TRT above the bare lobe", above, 0.0);
+}
+
 } // namespace
 
 int main()
 {
+    check_stiff_places();
     marschner_trace::TraceSettings settings;
     settings.rays = 200000;
     settings.seed = 7;
