@@ -65,8 +65,16 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 
     marschner_plan_t *plan = (marschner_plan_t *)&s; /* a sentinel: must stay */
     marschner_result_t rc = marschner_plan_create(&s, &plan);
-    FUZZ_REQUIRE(rc == MARSCHNER_SUCCESS || rc == MARSCHNER_ERROR_INVALID_SCENE,
+    /* plan.h: exact mode with an ellipse (a < 1 in the range) is not bounded. */
+    int unsupported = s.azimuthal == MARSCHNER_AZIMUTHAL_EXACT && s.eccentricity.min < 1.0;
+    FUZZ_REQUIRE(rc == MARSCHNER_SUCCESS || rc == MARSCHNER_ERROR_INVALID_SCENE ||
+                     (rc == MARSCHNER_ERROR_UNSUPPORTED_OPTION && unsupported),
                  "plan_create gave %s", marschner_result_name(rc));
+    FUZZ_REQUIRE(!(unsupported && rc == MARSCHNER_SUCCESS), "an exact elliptical scene was planned");
+    if (rc == MARSCHNER_ERROR_UNSUPPORTED_OPTION) {
+        FUZZ_REQUIRE(plan == (marschner_plan_t *)&s, "an error wrote *plan");
+        return 0;
+    }
     if (rc != MARSCHNER_SUCCESS) {
         FUZZ_REQUIRE(plan == (marschner_plan_t *)&s, "an error wrote *plan");
         FUZZ_REQUIRE(!valid, "a scene inside every range was refused");
