@@ -14,6 +14,7 @@ core_sources = files(
   'src/model.c',
   'src/params.c',
   'src/plan.c',
+  'src/power.c',
   'src/result.c',
   'src/table.c',
   'src/version.c',

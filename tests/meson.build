@@ -24,6 +24,7 @@ endforeach
 
 internal_tests = [
   'test_exit_roots',
+  'test_power',
 ]
 
 foreach t : internal_tests

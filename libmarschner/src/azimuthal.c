@@ -5,9 +5,10 @@
 
 #include "azimuthal.h"
 #include "numeric.h"
+#include "power.h"
 
 void glint_params_init(glint_params *g, int on, double scale, double width, double fade,
-                       double limit)
+                       double limit, int conserve)
 {
     g->on = on;
     g->scale = on ? scale : 0.0;
@@ -16,6 +17,8 @@ void glint_params_init(glint_params *g, int on, double scale, double width, doub
     g->norm = MARSCHNER_INV_SQRT_TWO_PI / width;
     g->fade = fade;
     g->limit = limit;
+    g->conserve = conserve;
+    g->inv_two_erf = 0.5 / erf(MARSCHNER_PI / (1.41421356237309504880 * width));
 }
 
 double azimuthal_r(const refraction *r, double gap)
@@ -124,6 +127,25 @@ static double trt_weight(const exit_map *m, const glint_params *g, double t, dou
     return cos_gi * sp * sm / (2.0 * slope);
 }
 
+/* The conserving glint: removed_c (g(w_c; phi - phi_c) + g(w_c; phi + phi_c)) /
+ * (2 erf(pi / (sqrt 2 w_c))), which integrates over (-pi, pi] to removed_c, the
+ * power the suppression took from the bare lobe; k_G does not enter. */
+static void conserved_glint(const exit_map *m, const refraction *r, double phi,
+                            const double sigma_a[3], const glint_params *g, double t,
+                            double out[3], azimuthal_derivatives *d)
+{
+    double removed[3], d_removed[3];
+    power_trt_removed(power_rule(POWER_NODES), m, r, g, t, sigma_a, removed,
+                      d ? d_removed : NULL);
+    double dp = wrap_angle(phi - m->phi_c), dm = wrap_angle(phi + m->phi_c);
+    double lobe = g->norm * g->inv_two_erf *
+                  (exp(-dp * dp * g->inv_two_var) + exp(-dm * dm * g->inv_two_var));
+    for (int c = 0; c < 3; ++c) {
+        out[c] += removed[c] * lobe;
+        if (d) d->sigma_a[c] += d_removed[c] * lobe; /* d->glint_scale stays 0 */
+    }
+}
+
 void azimuthal_trt(const exit_map *m, const refraction *r, double phi, const double sigma_a[3],
                    const glint_params *g, double out[3], azimuthal_derivatives *d)
 {
@@ -148,6 +170,10 @@ void azimuthal_trt(const exit_map *m, const refraction *r, double phi, const dou
                  trt_weight(m, g, t, one_minus_t, phi, roots[j], cos_roots[j]), sigma_a, out,
                  d ? d->sigma_a : NULL);
 
+    if (t > 0.0 && g->conserve) {
+        conserved_glint(m, r, phi, sigma_a, g, t, out, d);
+        return;
+    }
     /* The glint is linear in k_G: with derivatives wanted it is formed at k_G = 0 too. */
     if (t > 0.0 && (g->scale > 0.0 || d)) {
         /* The glint: t k_G A(2, h_c) dh (g(w_c; phi - phi_c) + g(w_c; phi + phi_c))

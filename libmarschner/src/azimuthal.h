@@ -15,10 +15,12 @@ typedef struct glint_params {
     double norm;        /* g(w_c; 0) = 1 / (w_c sqrt(2 pi)) */
     double fade;        /* d_eta' */
     double limit;       /* dh_M */
+    int conserve;       /* MARSCHNER_GLINT_CONSERVE: the glint adds back the removed power */
+    double inv_two_erf; /* 1 / (2 erf(pi / (sqrt 2 w_c))): a wrapped g(w_c) integrates to erf */
 } glint_params;
 
 void glint_params_init(glint_params *g, int on, double scale, double width, double fade,
-                       double limit);
+                       double limit, int conserve);
 
 /* N_R(phi): exact, gamma_i = -phi/2; given gap = pi - |phi|, which keeps its
  * accuracy where N_R vanishes. */
@@ -36,7 +38,8 @@ void azimuthal_tt(const exit_map *m, const refraction *r, double phi, const doub
                   double out[3], azimuthal_derivatives *d);
 
 /* N_TRT(phi) per channel with the caustic replaced by glints (or, with g->on = 0,
- * the bare lobe), from the TRT map; d (or NULL) receives its derivatives. */
+ * the bare lobe), from the TRT map; d (or NULL) receives its derivatives. With
+ * g->conserve the glint's height is the power the suppression removes (power.h). */
 void azimuthal_trt(const exit_map *m, const refraction *r, double phi, const double sigma_a[3],
                    const glint_params *g, double out[3], azimuthal_derivatives *d);
 

@@ -8,6 +8,7 @@
 #include "eval_internal.h"
 #include "model_internal.h"
 #include "numeric.h"
+#include "power.h"
 
 /* The Kajiya-Kay baseline: S = K_d + K_s sin^p(T, H) (eval.h). */
 static void eval_kajiya_kay(const marschner_model_t *m, double theta_i, double theta_r,
@@ -34,6 +35,23 @@ static void eval_kajiya_kay(const marschner_model_t *m, double theta_i, double t
             lobes[3 * MARSCHNER_LOBE_TT + c] = d;
             lobes[3 * MARSCHNER_LOBE_TRT + c] = 0.0;
         }
+    }
+}
+
+/* The p >= 3 paths as one lobe, in TRT's share: N = P_c / (2 pi), uniform in phi,
+ * with P_c their power (power.h). An elliptical fiber's residual is the circular
+ * fiber's of the same eta (r). */
+static void add_residual(const marschner_model_t *m, const refraction *r, double theta_h,
+                         double inv_cos2, double *rgb, double *lobes, eval_derivatives *d)
+{
+    double power[3], d_power[3];
+    power_residual(power_rule(POWER_NODES), r, m->sigma_a, power, d ? d_power : NULL);
+    double mp = longitudinal_eval(&m->residual_lobe, theta_h) * inv_cos2 / MARSCHNER_TWO_PI;
+    for (int c = 0; c < 3; ++c) {
+        double s = mp * power[c];
+        rgb[c] += s;
+        if (lobes) lobes[3 * MARSCHNER_LOBE_TRT + c] += s;
+        if (d) d->sigma_a[3 * MARSCHNER_LOBE_TRT + c] += mp * d_power[c];
     }
 }
 
@@ -113,6 +131,7 @@ void eval_item(const marschner_model_t *m, double theta_i, double phi_i, double 
             if (d && p == MARSCHNER_LOBE_TRT) d->glint_scale[c] = mp * dn[p].glint_scale[c];
         }
     }
+    if (m->residual) add_residual(m, &r, theta_h, inv_cos2, rgb, lobes, d);
 }
 
 int eval_angles_ok(double theta_i, double phi_i, double theta_r, double phi_r)

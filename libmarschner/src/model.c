@@ -23,7 +23,11 @@ marschner_result_t marschner_model_create(const marschner_params_t *params,
     /* Glints off: the bare TRT lobe, neither suppressed nor glinting. */
     uint32_t features = p->features;
     glint_params_init(&m->glint, (features & MARSCHNER_FEATURE_GLINTS) != 0, p->glint_scale,
-                      p->glint_width, p->glint_fade, p->glint_limit);
+                      p->glint_width, p->glint_fade, p->glint_limit,
+                      p->glint_mode == MARSCHNER_GLINT_CONSERVE);
+    /* The residual (p >= 3) lobe: TRT's width, unshifted. */
+    m->residual = (features & MARSCHNER_FEATURE_RESIDUAL) != 0;
+    longitudinal_lobe_init(&m->residual_lobe, 0.0, p->beta[MARSCHNER_LOBE_TRT]);
     m->lobe_on[MARSCHNER_LOBE_R] = (features & MARSCHNER_FEATURE_R) != 0;
     m->lobe_on[MARSCHNER_LOBE_TT] = (features & MARSCHNER_FEATURE_TT) != 0;
     m->lobe_on[MARSCHNER_LOBE_TRT] = (features & MARSCHNER_FEATURE_TRT) != 0;

@@ -19,6 +19,8 @@ struct marschner_model {
     double eta_star_b_min;               /* 2 a^2 - 1 > 0 */
     double eta_star_b_span;              /* a^-2 - a^2 >= 0 */
     int lobe_on[MARSCHNER_LOBE_COUNT];   /* params.features' lobe bits: a lobe off is skipped */
+    int residual;                        /* MARSCHNER_FEATURE_RESIDUAL: the p >= 3 lobe, in TRT's share */
+    longitudinal_lobe residual_lobe;     /* its M: alpha 0, beta_TRT */
 };
 
 #endif /* MARSCHNER_MODEL_INTERNAL_H */

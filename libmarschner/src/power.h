@@ -1,0 +1,34 @@
+/* Power integrals over the offset h across the fiber (docs/model.md, "Conserved
+ * glints" and "The residual lobe"): Gauss-Legendre quadrature in gamma_i
+ * (h = sin gamma_i, dh = cos gamma_i dgamma_i) on pieces where the integrand is
+ * smooth, graded towards the points where it varies fastest. Internal. */
+#ifndef MARSCHNER_POWER_H
+#define MARSCHNER_POWER_H
+
+#include "azimuthal.h"
+
+/* A symmetric Gauss-Legendre rule on [-1, 1]: the nodes x > 0 and their weights. */
+typedef struct gauss_rule {
+    int half;          /* nodes with x > 0; the rule has 2 half nodes */
+    const double *x, *w;
+} gauss_rule;
+
+/* The rule the model uses, and others for measuring its error (2 half = 6 ... 24). */
+const gauss_rule *power_rule(int nodes);
+#define POWER_NODES 16
+
+/* The power the glint suppression removes from the bare TRT lobe, per channel:
+ * removed_c = (1/2) int A_c(2, h) (1 - S(phi(2, h))) dh over h in [-1, 1], with S
+ * the product of the two suppression factors (1 - t g(w_c; phi -+ phi_c)/g(w_c; 0))
+ * and phi(h) the map m. d_removed (or NULL) receives d removed_c / d sigma_a,c. */
+void power_trt_removed(const gauss_rule *rule, const exit_map *m, const refraction *r,
+                       const glint_params *g, double t, const double sigma_a[3],
+                       double removed[3], double d_removed[3]);
+
+/* The power of the paths with p >= 3 chords, per channel: the geometric series
+ * (1/2) int A_c(2, h) F T_c / (1 - F T_c) dh, F the internal Fresnel factor and T_c
+ * one chord's transmission. d_power (or NULL) receives d power_c / d sigma_a,c. */
+void power_residual(const gauss_rule *rule, const refraction *r, const double sigma_a[3],
+                    double power[3], double d_power[3]);
+
+#endif /* MARSCHNER_POWER_H */
