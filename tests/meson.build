@@ -15,6 +15,7 @@ public_tests = [
   'test_plan',
   'test_table',
   'test_params_1_3',
+  'test_power_energy',
 ]
 
 foreach t : public_tests
