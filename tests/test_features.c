@@ -3,7 +3,9 @@
  * ECCENTRICITY off is the full model with a = 1. GLINTS off is the bare TRT
  * (since 1.3): at least the suppressed TRT of k_G = 0 everywhere, and equal to it
  * where the suppression is 1 to rounding; its power is checked against the
- * h-integral of A in test_energy_integral. */
+ * h-integral of A in test_energy_integral. RESIDUAL (1.3) adds its share to TRT's
+ * entry and leaves everything bit-identical when off; the elliptical fiber's
+ * residual is the circular one's. CONSERVE with glints off is the bare lobe. */
 #include <math.h>
 #include <stdint.h>
 #include <string.h>
@@ -56,8 +58,32 @@ static void check_fiber(const marschner_params_t *base, const char *name)
     eval_all(m, rgb, circular);
     marschner_model_destroy(m);
 
+    /* The residual alone, of the elliptical fiber and of the circular one of the same
+     * eta: the elliptical fiber's residual is the circular fiber's. */
+    static double residual[9 * N_DIRS], residual_circular[9 * N_DIRS];
+    p = *base;
+    p.features = MARSCHNER_FEATURE_RESIDUAL | MARSCHNER_FEATURE_ECCENTRICITY;
+    m = make(&p);
+    eval_all(m, rgb, residual);
+    marschner_model_destroy(m);
+    p.eccentricity = 1.0;
+    m = make(&p);
+    eval_all(m, rgb, residual_circular);
+    marschner_model_destroy(m);
+    int residual_differs = 0, residual_positive = 0;
+    for (int i = 0; i < N_DIRS; ++i)
+        for (int c = 0; c < 3; ++c) {
+            residual_differs += !same_bits(residual[9 * i + 6 + c], residual_circular[9 * i + 6 + c]);
+            residual_positive += residual[9 * i + 6 + c] > 0.0;
+        }
+    CHECK(residual_differs == 0, "%s: %d residual values differ from the circular fiber's", name,
+          residual_differs);
+    CHECK(residual_positive > 0, "%s: the residual is never positive", name);
+
+    /* Every combination of the 1.3 bits: RESIDUAL off is bit-identical to the
+     * model without it; on, it adds its share to TRT's entry and to S last. */
     int mismatches = 0, nonzero_off = 0, bad_sum = 0;
-    for (uint32_t f = 0; f <= MARSCHNER_FEATURE_ALL; ++f) {
+    for (uint32_t f = 0; f <= MARSCHNER_FEATURE_ALL_1_3; ++f) {
         p = *base;
         p.features = f;
         m = make(&p);
@@ -68,15 +94,21 @@ static void check_fiber(const marschner_params_t *base, const char *name)
         for (int i = 0; i < N_DIRS; ++i)
             for (int c = 0; c < 3; ++c) {
                 double sum = 0.0;
+                double res = (f & MARSCHNER_FEATURE_RESIDUAL) ? residual[9 * i + 6 + c] : 0.0;
                 for (int l = 0; l < 3; ++l) {
                     double v = lobes[9 * i + 3 * l + c];
-                    if (f & (1u << l)) {
-                        mismatches += !same_bits(v, ref[9 * i + 3 * l + c]);
+                    double want = (f & (1u << l)) ? ref[9 * i + 3 * l + c] : 0.0;
+                    if (l == 2 && res != 0.0) {
+                        mismatches += !same_bits(v, want + res);
+                        sum += want;
+                    } else if (f & (1u << l)) {
+                        mismatches += !same_bits(v, want);
                         sum += v;
                     } else {
                         nonzero_off += !same_bits(v, 0.0);
                     }
                 }
+                if (res != 0.0) sum += res;
                 /* S is the lobes' sum in the order R, TT, TRT, as the full model adds them. */
                 bad_sum += !same_bits(rgb[3 * i + c], sum);
             }
@@ -102,6 +134,27 @@ static void check_fiber(const marschner_params_t *base, const char *name)
         }
     CHECK(above == 0, "%s: %d suppressed TRT values above the bare lobe", name, above);
     CHECK(differs > 0, "%s: the suppression never lowers TRT", name);
+
+    /* CONSERVE with glints off is the bare lobe, bit for bit; with glints on it
+     * differs from the paper's glint. */
+    static double conserve_bare[9 * N_DIRS], conserve[9 * N_DIRS];
+    p = *base;
+    p.glint_mode = MARSCHNER_GLINT_CONSERVE;
+    m = make(&p);
+    eval_all(m, rgb, conserve);
+    marschner_model_destroy(m);
+    p.features = MARSCHNER_FEATURE_ALL & ~(uint32_t)MARSCHNER_FEATURE_GLINTS;
+    m = make(&p);
+    eval_all(m, rgb, conserve_bare);
+    marschner_model_destroy(m);
+    int bare_differs = 0, conserve_changes = 0;
+    for (int k = 0; k < 9 * N_DIRS; ++k) {
+        bare_differs += !same_bits(conserve_bare[k], no_glint[k]);
+        conserve_changes += !same_bits(conserve[k], full[k]);
+    }
+    CHECK(bare_differs == 0, "%s: %d values of CONSERVE with glints off differ from the bare lobe",
+          name, bare_differs);
+    CHECK(conserve_changes > 0, "%s: CONSERVE changes nothing", name);
 }
 
 /* The struct's new field: its default, a 1.1-sized struct, and bad bits. */
