@@ -217,6 +217,21 @@ int main(void)
         p.glint_scale = 0.0, p.glint_limit = 2.0;
         snprintf(name, sizeof name, "%s range edges", mode);
         check_fiber(name, &p, &r);
+
+        /* 1.3: the conserving glint and the residual lobe, whose sigma_a derivatives
+         * the quadrature over h forms beside the values. */
+        MARSCHNER_PARAMS_INIT(&p);
+        p.azimuthal = exact;
+        p.eccentricity = 0.9;
+        p.sigma_a[0] = 0.0, p.sigma_a[1] = 0.3, p.sigma_a[2] = 2.0;
+        p.glint_mode = MARSCHNER_GLINT_CONSERVE;
+        p.features = MARSCHNER_FEATURE_ALL_1_3;
+        snprintf(name, sizeof name, "%s conserve residual", mode);
+        check_fiber(name, &p, &r);
+        p.features = MARSCHNER_FEATURE_RESIDUAL | MARSCHNER_FEATURE_R;
+        p.glint_mode = MARSCHNER_GLINT_SCALE;
+        snprintf(name, sizeof name, "%s residual, no TRT", mode);
+        check_fiber(name, &p, &r);
     }
     return check_finish("test_gradient");
 }

@@ -147,6 +147,16 @@ static void check_bad_scenes(void)
     p.sigma_a[0] = 0.3;
     CHECK(marschner_plan_model_create(plan, &p, &m) == MARSCHNER_SUCCESS, "inside");
     marschner_model_destroy(m);
+    /* 1.3: the bounds cover neither the conserving glint nor the residual. */
+    p.glint_mode = MARSCHNER_GLINT_CONSERVE;
+    m = NULL;
+    CHECK(marschner_plan_model_create(plan, &p, &m) == MARSCHNER_ERROR_UNSUPPORTED_OPTION && m == NULL,
+          "conserve");
+    p.glint_mode = MARSCHNER_GLINT_SCALE;
+    p.features = MARSCHNER_FEATURE_ALL_1_3;
+    CHECK(marschner_plan_model_create(plan, &p, &m) == MARSCHNER_ERROR_UNSUPPORTED_OPTION && m == NULL,
+          "residual");
+    p.features = MARSCHNER_FEATURE_ALL;
     p.azimuthal = MARSCHNER_AZIMUTHAL_EXACT;
     CHECK(marschner_plan_model_create(plan, &p, &m) == MARSCHNER_ERROR_OUTSIDE_SCENE, "other mode");
     p.azimuthal = MARSCHNER_AZIMUTHAL_CUBIC;

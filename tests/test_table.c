@@ -214,6 +214,14 @@ static void check_bad_input(void)
     marschner_model_create(&q, &other);
     CHECK(marschner_table_create(other, &good, &table) == MARSCHNER_ERROR_TABLE_UNSUPPORTED, "Kajiya-Kay");
     marschner_model_destroy(other);
+    q = p;
+    q.features = MARSCHNER_FEATURE_ALL_1_3; /* the residual has no column in a table */
+    marschner_model_create(&q, &other);
+    marschner_table_t *res_table = NULL;
+    CHECK(marschner_table_create(other, &good, &res_table) == MARSCHNER_ERROR_TABLE_UNSUPPORTED &&
+              res_table == NULL,
+          "residual");
+    marschner_model_destroy(other);
     /* A tolerance no grid within max_count reaches. */
     marschner_table_desc_t tight;
     MARSCHNER_TABLE_DESC_INIT(&tight);
@@ -273,6 +281,9 @@ int main(void)
     marschner_params_t exact = p;
     exact.azimuthal = MARSCHNER_AZIMUTHAL_EXACT;
     check_fiber("exact Snell", &exact, 1e-2, 1e-2, &g);
+    marschner_params_t conserve = p; /* 1.3: the conserving glint, through azimuthal_trt */
+    conserve.glint_mode = MARSCHNER_GLINT_CONSERVE;
+    check_fiber("conserving glint", &conserve, 1e-2, 1e-2, &g);
     check_nodes_and_exact_lobes();
     check_bad_input();
     return check_finish("test_table");

@@ -51,7 +51,10 @@ static void add_residual(const marschner_model_t *m, const refraction *r, double
         double s = mp * power[c];
         rgb[c] += s;
         if (lobes) lobes[3 * MARSCHNER_LOBE_TRT + c] += s;
-        if (d) d->sigma_a[3 * MARSCHNER_LOBE_TRT + c] += mp * d_power[c];
+        if (d) {
+            d->sigma_a[3 * MARSCHNER_LOBE_TRT + c] += mp * d_power[c];
+            d->residual[c] = s;
+        }
     }
 }
 
@@ -63,7 +66,7 @@ void eval_item(const marschner_model_t *m, double theta_i, double phi_i, double 
     double phi = az.phi;
     if (d) { /* R does not depend on sigma_a or k_G, nor does Kajiya-Kay */
         for (int k = 0; k < 9; ++k) d->sigma_a[k] = 0.0;
-        for (int c = 0; c < 3; ++c) d->glint_scale[c] = 0.0;
+        for (int c = 0; c < 3; ++c) d->glint_scale[c] = d->residual[c] = 0.0;
     }
     if (m->kajiya_kay) {
         eval_kajiya_kay(m, theta_i, theta_r, az, rgb, lobes);

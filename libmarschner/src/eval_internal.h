@@ -8,6 +8,8 @@
 typedef struct eval_derivatives {
     double sigma_a[9];     /* d S_p,c / d sigma_a,c at [3 p + c]; 0 for R */
     double glint_scale[3]; /* d S_c / d k_G (TRT's glint term at k_G = 1) */
+    double residual[3];    /* the residual lobe's share of S_c (in TRT's entry), whose M
+                              has alpha 0 and beta_TRT */
 } eval_derivatives;
 
 /* Whether the four angles are ones the eval calls accept (eval.h). */

@@ -128,11 +128,15 @@ marschner_result_t marschner_eval_gradient_batch(const marschner_model_t *model,
                  * d/d beta = S_p (x^2 - beta^2) / beta^3, x = theta_h - alpha. */
                 double beta = p->beta[l], x = theta_h - p->alpha[l];
                 double share = model->kajiya_kay ? 0.0 : lobes[3 * l + c];
+                /* The residual in TRT's entry has its own M, at alpha 0 with beta_TRT. */
+                double res = l == MARSCHNER_LOBE_TRT ? d.residual[c] : 0.0;
+                if (res != 0.0) share = model->lobe_on[l] ? share - res : 0.0;
                 if (wanted & MARSCHNER_PARAM_BIT(MARSCHNER_PARAM_ALPHA_R + l))
                     g[MARSCHNER_PARAM_ALPHA_R + l] = share * x / (beta * beta);
                 if (wanted & MARSCHNER_PARAM_BIT(MARSCHNER_PARAM_BETA_R + l))
                     g[MARSCHNER_PARAM_BETA_R + l] =
-                        share * ((x - beta) * (x + beta)) / (beta * beta * beta);
+                        share * ((x - beta) * (x + beta)) / (beta * beta * beta) +
+                        res * ((theta_h - beta) * (theta_h + beta)) / (beta * beta * beta);
             }
             /* sigma_a of channel c moves channel c only. */
             for (int q = 0; q < 3; ++q)

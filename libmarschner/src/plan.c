@@ -422,6 +422,9 @@ marschner_result_t marschner_plan_model_create(const marschner_plan_t *plan,
     if (rc != MARSCHNER_SUCCESS) return rc;
     rc = marschner_params_validate(&p);
     if (rc != MARSCHNER_SUCCESS) return rc;
+    /* The bounds know neither the conserving glint nor the residual lobe. */
+    if (p.glint_mode == MARSCHNER_GLINT_CONSERVE || (p.features & MARSCHNER_FEATURE_RESIDUAL))
+        return MARSCHNER_ERROR_UNSUPPORTED_OPTION;
     const marschner_scene_t *s = &plan->scene;
     lobe_ranges l;
     tied_ranges(s, &l);

@@ -51,7 +51,7 @@ static const result_text texts[] = {
      "lobe or the buffer is too small"},
     {"MARSCHNER_ERROR_TABLE_UNSUPPORTED",
      "tables are made of circular fibers of the Marschner kind only (a = 1 or "
-     "eccentricity off)"},
+     "eccentricity off), without the residual lobe"},
     {"MARSCHNER_ERROR_TABLE_TOLERANCE",
      "the table's tolerance needs more nodes than max_count per axis allows"},
     {"MARSCHNER_ERROR_OUTSIDE_TABLE", "a direction pair's |theta_d| lies outside the table's range"},

@@ -226,7 +226,9 @@ marschner_result_t marschner_table_create(const marschner_model_t *model,
     if (!model || !desc || !table) return MARSCHNER_ERROR_NULL_ARGUMENT;
     if (desc->size != sizeof(marschner_table_desc_t)) return MARSCHNER_ERROR_STRUCT_SIZE;
     if (!desc_ok(desc)) return MARSCHNER_ERROR_INVALID_TABLE;
-    if (model->kajiya_kay || model->elliptical) return MARSCHNER_ERROR_TABLE_UNSUPPORTED;
+    /* The residual lobe (uniform in phi, its own M) has no column in the table. */
+    if (model->kajiya_kay || model->elliptical || model->residual)
+        return MARSCHNER_ERROR_TABLE_UNSUPPORTED;
     for (int p = 0; p < MARSCHNER_LOBE_COUNT; ++p)
         if ((desc->lobes & lobe_bit[p]) && !model->lobe_on[p]) return MARSCHNER_ERROR_INVALID_TABLE;
 

@@ -93,7 +93,9 @@ MARSCHNER_API marschner_result_t marschner_plan_get_info(const marschner_plan_t 
 /* Makes a model of `params` with the plan's features (intersected with
  * params->features). MARSCHNER_ERROR_OUTSIDE_SCENE if a parameter lies outside the
  * scene's ranges or its azimuthal mode differs, since then the bound says nothing.
- * The error bound holds for directions inside the scene's ranges. Since 1.2. */
+ * MARSCHNER_ERROR_UNSUPPORTED_OPTION (since 1.3) for params with glint_mode
+ * MARSCHNER_GLINT_CONSERVE or MARSCHNER_FEATURE_RESIDUAL, which the bounds do not
+ * cover. The error bound holds for directions inside the scene's ranges. Since 1.2. */
 MARSCHNER_API marschner_result_t marschner_plan_model_create(const marschner_plan_t *plan,
                                                              const marschner_params_t *params,
                                                              marschner_model_t **model);

@@ -44,7 +44,7 @@ enum marschner_result_code {
     MARSCHNER_ERROR_INVALID_TABLE = 22,       /* a table desc's counts, range, tolerance,
                                                  floor or lobes wrong, or a lobe or buffer
                                                  the table does not have (1.2) */
-    MARSCHNER_ERROR_TABLE_UNSUPPORTED = 23,   /* a table of a Kajiya-Kay or elliptical model (1.2) */
+    MARSCHNER_ERROR_TABLE_UNSUPPORTED = 23,   /* a table of a Kajiya-Kay, elliptical (1.2) or residual (1.3) model */
     MARSCHNER_ERROR_TABLE_TOLERANCE = 24,     /* the tolerance needs more than max_count nodes (1.2) */
     MARSCHNER_ERROR_OUTSIDE_TABLE = 25,       /* |theta_d| outside the table's range (1.2) */
     MARSCHNER_ERROR_INVALID_LONGITUDINAL = 26, /* longitudinal is not an enum

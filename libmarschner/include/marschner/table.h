@@ -52,7 +52,8 @@ typedef struct marschner_table marschner_table_t;
  * counts, range, tolerance, floor or max_count are wrong (NaN, inf, out of range)
  * or whose lobes are empty, unknown or off in the model;
  * MARSCHNER_ERROR_TABLE_UNSUPPORTED for a Kajiya-Kay or elliptical model (one whose
- * eccentricity is < 1 with MARSCHNER_FEATURE_ECCENTRICITY on);
+ * eccentricity is < 1 with MARSCHNER_FEATURE_ECCENTRICITY on) or, since 1.3, one
+ * with MARSCHNER_FEATURE_RESIDUAL (glint_mode MARSCHNER_GLINT_CONSERVE is tabulated);
  * MARSCHNER_ERROR_TABLE_TOLERANCE if the chosen grid would pass max_count. On
  * error *table is untouched. Since 1.2. */
 MARSCHNER_API marschner_result_t marschner_table_create(const marschner_model_t *model,
