@@ -56,3 +56,12 @@ subdir('consumer-rust')
 subdir('fuzz')
 subdir('threads')
 subdir('setups')
+
+# The conserving glint and the residual lobe against the ray tracer (where the
+# tools, and so the tracer library, are built).
+if is_variable('trace_dep')
+  test_power_trace_exe = executable('test_power_trace', 'test_power_trace.cpp',
+    dependencies : [marschner_dep, trace_dep],
+    override_options : ['cpp_std=c++17'])
+  test('test_power_trace', test_power_trace_exe, suite : 'trace', timeout : 120)
+endif

@@ -45,8 +45,11 @@ enum marschner_param {
  * add the chain rule (d/d alpha_R = d_R - d_TT / 2 - 3 d_TRT / 2, d/d beta_R =
  * d_R + d_TT / 2 + 2 d_TRT).
  *
- * Analytic: alpha_p and beta_p (the Gaussian M_p), sigma_a per channel (each path's
- * T^p) and k_G (S is linear in it). Numerical, by a central difference of models
+ * Analytic: alpha_p and beta_p (the Gaussian M_p; the residual lobe of
+ * MARSCHNER_FEATURE_RESIDUAL, in TRT's share, moves with beta_TRT only), sigma_a per
+ * channel (each path's T^p; since 1.3 also the conserving glint's height and the
+ * residual's power, whose derivative integrals over h the same quadrature forms)
+ * and k_G (S is linear in it; 0 with MARSCHNER_GLINT_CONSERVE). Numerical, by a central difference of models
  * re-created at x -+ h with h = 2^-17 |x| (near cbrt(DBL_EPSILON) |x|, which
  * balances truncation against rounding: a relative error near 1e-10 where S is
  * smooth, up to 1e-5 close to the TRT caustic, where S varies fast): eta, the eccentricity, w_c, d_eta' and dh_M. Where x + h or x - h is
