@@ -123,7 +123,7 @@ class InvalidTableError(MarschnerInputError):
 
 
 class TableUnsupportedError(MarschnerInputError):
-    """Tables are made of circular fibers of the Marschner kind only (since 1.2)."""
+    """Tables are made of circular fibers of the Marschner kind only, without the residual lobe (since 1.2; the residual since 1.3)."""
 
 
 class TableToleranceError(MarschnerError):
