@@ -98,8 +98,50 @@ static double lobe_power(int32_t mode, int lobe, int residual, double sigma, dou
     return got;
 }
 
+/* The stiff places of MODEL.md with both options on: finite, non-negative values
+ * (a grading scale that underflows once looped for ever). */
+static void check_stiff(void)
+{
+    const double etas[] = {1.0 + 1e-9, 1.16, 1.55, 1e6};
+    const double sig[] = {0.0, 5e-324, 1e-300, 1e-3, 1e3, INFINITY};
+    const double widths[] = {1e-8, 1e-3, 0.26, 3.0};
+    int bad = 0, count = 0;
+    for (size_t a = 0; a < 4; ++a)
+        for (size_t b = 0; b < 6; ++b)
+            for (size_t w = 0; w < 4; ++w)
+                for (int mode = 0; mode < 2; ++mode) {
+                    marschner_params_t p;
+                    MARSCHNER_PARAMS_INIT(&p);
+                    p.azimuthal = mode;
+                    p.eta = etas[a];
+                    if (!mode && p.eta < 1.16) continue; /* the cubic's range */
+                    p.sigma_a[0] = p.sigma_a[1] = p.sigma_a[2] = sig[b];
+                    p.glint_width = widths[w];
+                    p.glint_mode = MARSCHNER_GLINT_CONSERVE;
+                    p.features = MARSCHNER_FEATURE_ALL_1_3;
+                    p.eccentricity = 0.85;
+                    marschner_model_t *m = NULL;
+                    CHECK(marschner_model_create(&p, &m) == MARSCHNER_SUCCESS, "create eta %g", p.eta);
+                    for (int i = 0; i <= 12; ++i)
+                        for (int k = 0; k <= 12; ++k) {
+                            double ti = (i - 6) * (PI / 12.0), tr = -ti * 0.5 + 0.1;
+                            double phi = -PI + k * (2.0 * PI / 12.0), rgb[3], lobes[9];
+                            if (marschner_eval_angles(m, ti, 0.3, tr, phi, rgb, lobes) != MARSCHNER_SUCCESS) {
+                                ++bad;
+                                continue;
+                            }
+                            for (int c = 0; c < 9; ++c) bad += !(isfinite(lobes[c]) && lobes[c] >= 0.0);
+                            ++count;
+                        }
+                    marschner_model_destroy(m);
+                }
+    CHECK(bad == 0, "stiff places: %d of %d values not finite and >= 0", bad, count);
+    printf("stiff places: %d evaluations, %d bad\n", count, bad);
+}
+
 int main(void)
 {
+    check_stiff();
     /* theta_d up to 75 deg: theta_r = alpha_TRT + theta_d stays below 90 deg. */
     const double tds[] = {0, 20, 40, 45, 47, 60, 75};
     const double sigmas[] = {0.0, 0.4, 2.0};

@@ -49,7 +49,8 @@ static void graded(const gauss_rule *rule, double a, double b, int at_a, double 
 {
     double len = b - a, inner = 0.0;
     if (!(len > 0.0)) return;
-    for (double outer = delta; outer < 0.9 * len; outer *= 4.0) {
+    /* Below 1e-12 rad nothing is left to resolve (w_c >= 1e-8): at most 20 levels. */
+    for (double outer = fmax(delta, 1e-12); outer < 0.9 * len; outer *= 4.0) {
         if (at_a)
             rule_on(rule, a + inner, a + outer, f, ctx, acc);
         else
