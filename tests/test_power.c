@@ -4,7 +4,7 @@
  * 40000 intervals of gamma in [-pi/2, pi/2] (the integrands are smooth), from
  * reference.h's Fresnel and attenuation and the exit maps written from their
  * definitions. Prints the error of each Gauss-Legendre rule; the model's
- * (POWER_NODES) must be within 1e-6 relative everywhere here. */
+ * (POWER_NODES, POWER_RESIDUAL_NODES) must be within 1e-6 relative everywhere here. */
 #include "attenuation.h"
 #include "exit_angle.h"
 #include "numeric.h"
@@ -88,7 +88,7 @@ static long double ref_power(const setting *s, int residual)
     return 0.5L * sum * step / 3.0L;
 }
 
-static double worst[5];
+static double worst[2][5]; /* removed, residual */
 static const int node_counts[5] = {6, 8, 12, 16, 24};
 
 static void check_setting(const setting *s, int residual)
@@ -116,10 +116,10 @@ static void check_setting(const setting *s, int residual)
         else
             power_trt_removed(power_rule(node_counts[k]), &m, &r, &g, t, sigma, got, NULL);
         double err = want > 0 ? fabs(got[0] - (double)want) / (double)want : fabs(got[0]);
-        if (err > worst[k]) worst[k] = err;
+        if (err > worst[residual][k]) worst[residual][k] = err;
         printf("  %d: %.1e", node_counts[k], err);
-        if (node_counts[k] == POWER_NODES)
-            CHECK(err < 1e-6, "%d nodes: %.15g against %.15Lg", POWER_NODES, got[0], want);
+        if (node_counts[k] == (residual ? POWER_RESIDUAL_NODES : POWER_NODES))
+            CHECK(err < 1e-6, "%d nodes: %.15g against %.15Lg", node_counts[k], got[0], want);
     }
     printf("\n");
 }
@@ -146,8 +146,10 @@ int main(void)
             setting s = {1.55L, tds[3 * a] * DEG, weak[b], 15 * DEG, 0.3L, 0};
             check_setting(&s, 1);
         }
-    printf("worst relative error:");
-    for (int k = 0; k < 5; ++k) printf("  %d nodes %.1e", node_counts[k], worst[k]);
-    printf("\n");
+    for (int kind = 0; kind < 2; ++kind) {
+        printf("worst relative error, %s:", kind ? "residual" : "removed ");
+        for (int k = 0; k < 5; ++k) printf("  %d nodes %.1e", node_counts[k], worst[kind][k]);
+        printf("\n");
+    }
     return check_finish("test_power");
 }

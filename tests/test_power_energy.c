@@ -155,7 +155,7 @@ int main(void)
                 double want = (double)h_average(2, 0, 1.55L, td, s);
                 double err = fabs(trt - want) / want;
                 /* Seen <= 1e-9: the suppressed lobe's (phi_c - phi)^(3/2) edges limit
-                 * Simpson, the quadrature over h is within 2e-9 (test_power). */
+                 * Simpson, the quadrature over h is within 6e-9 (test_power). */
                 CHECK(err < 1e-7, "%s conserve theta_d %g sigma %g: %.12g against %.12g", name,
                       tds[a], s, trt, want);
                 double res = lobe_power(mode, MARSCHNER_LOBE_TRT, 1, s, td);

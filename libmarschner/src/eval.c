@@ -45,7 +45,7 @@ static void add_residual(const marschner_model_t *m, const refraction *r, double
                          double inv_cos2, double *rgb, double *lobes, eval_derivatives *d)
 {
     double power[3], d_power[3];
-    power_residual(power_rule(POWER_NODES), r, m->sigma_a, power, d ? d_power : NULL);
+    power_residual(power_rule(POWER_RESIDUAL_NODES), r, m->sigma_a, power, d ? d_power : NULL);
     double mp = longitudinal_eval(&m->residual_lobe, theta_h) * inv_cos2 / MARSCHNER_TWO_PI;
     for (int c = 0; c < 3; ++c) {
         double s = mp * power[c];

@@ -179,9 +179,10 @@ static void residual_integrand(const void *ctx, double gamma, double weight, dou
 void power_residual(const gauss_rule *rule, const refraction *r, const double sigma_a[3],
                     double power[3], double d_power[3])
 {
-    /* Where absorption is weak the denominator passes from (1 - F) ~ cos gamma to
-     * F (1 - T) next to grazing: that scale in cos gamma is about (1 - T)/4. */
-    double grazing = 2.0 * r->cos_c / r->cos_theta_t, delta = MARSCHNER_HALF_PI;
+    /* F rises to 1 next to grazing, and where absorption is weak the denominator
+     * passes from (1 - F) ~ cos gamma to F (1 - T) there, on a scale in cos gamma
+     * of about (1 - T)/4: graded towards grazing from the smaller of that and 1/4. */
+    double grazing = 2.0 * r->cos_c / r->cos_theta_t, delta = 0.25;
     for (int c = 0; c < 3; ++c)
         if (sigma_a[c] > 0.0) delta = fmin(delta, -0.25 * expm1(-sigma_a[c] * grazing));
     residual_ctx q = {r, sigma_a};

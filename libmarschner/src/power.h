@@ -13,9 +13,12 @@ typedef struct gauss_rule {
     const double *x, *w;
 } gauss_rule;
 
-/* The rule the model uses, and others for measuring its error (2 half = 6 ... 24). */
+/* The rule of `nodes` points (6, 8, 12, 16 or 24), else NULL. The model uses
+ * POWER_NODES for the removed power and POWER_RESIDUAL_NODES for the residual, each
+ * chosen by its error against a dense reference (test_power, docs/model.md). */
 const gauss_rule *power_rule(int nodes);
-#define POWER_NODES 16
+#define POWER_NODES 12
+#define POWER_RESIDUAL_NODES 16
 
 /* The power the glint suppression removes from the bare TRT lobe, per channel:
  * removed_c = (1/2) int A_c(2, h) (1 - S(phi(2, h))) dh over h in [-1, 1], with S
