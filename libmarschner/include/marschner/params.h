@@ -42,7 +42,8 @@ enum marschner_azimuthal {
  * as one lobe, reported in TRT's share of `lobes`: its power is the geometric
  * series of the p = 2 attenuation, its azimuth uniform and its longitudinal
  * lobe TRT's width, unshifted (Chiang et al. 2016, d'Eon et al. 2011); an
- * elliptical fiber's residual is the circular fiber's of the same eta.
+ * elliptical fiber's residual is the circular fiber's of the same eta. It does not
+ * need the TRT bit: alone it is TRT's whole share.
  * The Kajiya-Kay kind ignores the bits. */
 enum marschner_feature {
     MARSCHNER_FEATURE_R = 1,            /* lobe R */
