@@ -16,6 +16,7 @@ public_tests = [
   'test_table',
   'test_params_1_3',
   'test_furnace',
+  'test_power_energy',
 ]
 
 foreach t : public_tests
@@ -26,6 +27,7 @@ endforeach
 internal_tests = [
   'test_exit_roots',
   'test_longitudinal',
+  'test_power',
 ]
 
 foreach t : internal_tests
@@ -69,4 +71,13 @@ if is_variable('trace_dep')
     override_options : ['cpp_std=c++17'])
   test('test_elliptical', test_elliptical_exe, suite : 'accuracy', timeout : 180,
     is_parallel : false)
+endif
+
+# The conserving glint and the residual lobe against the ray tracer (where the
+# tools, and so the tracer library, are built).
+if is_variable('trace_dep')
+  test_power_trace_exe = executable('test_power_trace', 'test_power_trace.cpp',
+    dependencies : [marschner_dep, trace_dep],
+    override_options : ['cpp_std=c++17'])
+  test('test_power_trace', test_power_trace_exe, suite : 'trace', timeout : 120)
 endif

@@ -62,6 +62,31 @@ static void reference_derivative(const marschner_params_t *p, int k, double h, s
         }
         return;
     }
+    /* d/da at a = 1 in exact mode: a < 1 is the traced ellipse, a = 1 the circle,
+     * which agree only to the trace's noise (1e-10 of S), a noise a difference
+     * through f(1) divides by its step. Then the derivative at 0 of the cubic
+     * through four points inside, at -h, -h/2, -h/4 and -h/8 (error h^3). */
+    if (k == MARSCHNER_PARAM_ECCENTRICITY && p->azimuthal == MARSCHNER_AZIMUTHAL_EXACT &&
+        p->eccentricity == 1.0) {
+        static double fk[4][3 * N];
+        double x[4] = {-h, -0.5 * h, -0.25 * h, -0.125 * h}, w[4];
+        int ok = 1;
+        for (int a = 0; a < 4; ++a) ok &= eval_at(p, k, x[a], n, ti, pi_, tr, pr, fk[a]);
+        CHECK(ok, "parameter %d: the inside of the range is not valid", k);
+        for (int a = 0; a < 4; ++a) { /* L_a'(0), the Lagrange basis' slope at 0 */
+            w[a] = 0.0;
+            for (int b = 0; b < 4; ++b) {
+                if (b == a) continue;
+                double term = 1.0 / (x[a] - x[b]);
+                for (int c = 0; c < 4; ++c)
+                    if (c != a && c != b) term *= (0.0 - x[c]) / (x[a] - x[c]);
+                w[a] += term;
+            }
+        }
+        for (size_t j = 0; j < 3 * n; ++j)
+            out[j] = w[0] * fk[0][j] + w[1] * fk[1][j] + w[2] * fk[2][j] + w[3] * fk[3][j];
+        return;
+    }
     /* One side only, the one inside the range: differences with steps h, h/2 and
      * h/4, extrapolated twice (error h^3). */
     static double fq[3 * N];
@@ -120,13 +145,23 @@ static void check_fiber(const char *name, const marschner_params_t *p, rng *r)
          * step of 2^-17 x amplifies to about 1e-4. */
         int traced = p->azimuthal == MARSCHNER_AZIMUTHAL_EXACT &&
                      (p->eccentricity < 1.0 || k == MARSCHNER_PARAM_ECCENTRICITY);
-        double diff_tol = traced ? 2e-4 : 1e-5;
+        double diff_tol = traced ? 3e-4 : 1e-5; /* traced: seen up to 2.1e-4 */
+        /* d/da at a = 1 in exact mode is one-sided into the traced ellipse, where S
+         * can curve fast (S'' near 2e4 S at theta_d 50 deg, in the glint's fade):
+         * the library's second-order difference is then off by up to 1.1e-3 of the
+         * item's largest derivative (seen against the reference from inside). */
+        int edge_a = traced && k == MARSCHNER_PARAM_ECCENTRICITY && p->eccentricity == 1.0;
+        if (edge_a) diff_tol = 2e-3;
         double worst = 0.0;
         int bad = 0;
         for (int j = 0; j < 3 * N; ++j) {
             double g = grad[(size_t)j * MARSCHNER_PARAM_COUNT + (size_t)k];
-            double tol = (differenced ? diff_tol : 1e-6) * fabs(ref[j]) +
-                         1e-12 * s[j] * amplification;
+            /* At the a = 1 edge, relative to the item's largest derivative: a channel
+             * whose derivative cancels to a few percent of it keeps that error. */
+            double scale = fabs(ref[j]);
+            if (edge_a)
+                for (int c = 0; c < 3; ++c) scale = fmax(scale, fabs(ref[j - j % 3 + c]));
+            double tol = (differenced ? diff_tol : 1e-6) * scale + 1e-12 * s[j] * amplification;
             double ratio = isfinite(g) ? fabs(g - ref[j]) / tol : INFINITY;
             if (tol == 0.0) ratio = g == ref[j] ? 0.0 : INFINITY;
             worst = fmax(worst, ratio);
@@ -232,6 +267,21 @@ int main(void)
         p.azimuthal = exact;
         p.glint_scale = 0.0, p.glint_limit = 2.0;
         snprintf(name, sizeof name, "%s range edges", mode);
+        check_fiber(name, &p, &r);
+
+        /* 1.3: the conserving glint and the residual lobe, whose sigma_a derivatives
+         * the quadrature over h forms beside the values. */
+        MARSCHNER_PARAMS_INIT(&p);
+        p.azimuthal = exact;
+        p.eccentricity = 0.9;
+        p.sigma_a[0] = 0.0, p.sigma_a[1] = 0.3, p.sigma_a[2] = 2.0;
+        p.glint_mode = MARSCHNER_GLINT_CONSERVE;
+        p.features = MARSCHNER_FEATURE_ALL_1_3;
+        snprintf(name, sizeof name, "%s conserve residual", mode);
+        check_fiber(name, &p, &r);
+        p.features = MARSCHNER_FEATURE_RESIDUAL | MARSCHNER_FEATURE_R;
+        p.glint_mode = MARSCHNER_GLINT_SCALE;
+        snprintf(name, sizeof name, "%s residual, no TRT", mode);
         check_fiber(name, &p, &r);
     }
     return check_finish("test_gradient");

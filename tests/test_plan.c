@@ -152,6 +152,16 @@ static void check_bad_scenes(void)
     CHECK(marschner_plan_model_create(plan, &p, &m) == MARSCHNER_ERROR_UNSUPPORTED_OPTION &&
               m == NULL, "d'Eon's M_p: the bounds are the Gaussian's");
     p.longitudinal = MARSCHNER_LONGITUDINAL_GAUSSIAN;
+    /* 1.3: the bounds cover neither the conserving glint nor the residual. */
+    p.glint_mode = MARSCHNER_GLINT_CONSERVE;
+    m = NULL;
+    CHECK(marschner_plan_model_create(plan, &p, &m) == MARSCHNER_ERROR_UNSUPPORTED_OPTION && m == NULL,
+          "conserve");
+    p.glint_mode = MARSCHNER_GLINT_SCALE;
+    p.features = MARSCHNER_FEATURE_ALL_1_3;
+    CHECK(marschner_plan_model_create(plan, &p, &m) == MARSCHNER_ERROR_UNSUPPORTED_OPTION && m == NULL,
+          "residual");
+    p.features = MARSCHNER_FEATURE_ALL;
     p.azimuthal = MARSCHNER_AZIMUTHAL_EXACT;
     CHECK(marschner_plan_model_create(plan, &p, &m) == MARSCHNER_ERROR_OUTSIDE_SCENE, "other mode");
     p.azimuthal = MARSCHNER_AZIMUTHAL_CUBIC;

@@ -7,6 +7,7 @@
 
 #include "azimuthal.h"
 #include "numeric.h"
+#include "power.h"
 
 /* Adds weight * A to out per channel, A = surface exp(-sigma_a L), L the path's
  * 3D length; and -L weight A to d_sigma (or NULL). */
@@ -98,6 +99,33 @@ static double suppression(const glint_set *set, const glint_params *g, double ph
     return s;
 }
 
+/* The power the suppression takes from the bare lobe, per channel (CONSERVE):
+ * removed_c = int A_c (1 - S(phi(s))) cos s / 2 ds over the lit side, a 6-point
+ * Gauss-Legendre rule on each cell of the map's grid (the integrand is smooth but
+ * where a path stops leaving, inside a cell). d_removed (or NULL) gets
+ * d removed_c / d sigma_a,c. */
+static void removed_power(const ellipse_map *m, const glint_set *set, const glint_params *g,
+                          const double sigma_a[3], double removed[3], double d_removed[3])
+{
+    const gauss_rule *rule = power_rule(6);
+    for (int c = 0; c < 3; ++c) {
+        removed[c] = 0.0;
+        if (d_removed) d_removed[c] = 0.0;
+    }
+    for (int j = 0; j + 1 < m->n; ++j) {
+        double mid = 0.5 * (m->s[j] + m->s[j + 1]), half = 0.5 * (m->s[j + 1] - m->s[j]);
+        for (int k = 0; k < 2 * rule->half; ++k) {
+            double x = k < rule->half ? rule->x[k] : -rule->x[k - rule->half];
+            double w = rule->w[k < rule->half ? k : k - rule->half];
+            ellipse_path path;
+            ellipse_trace(m, mid + half * x, &path);
+            if (!path.ok) continue;
+            double weight = half * w * 0.5 * path.cos_s * (1.0 - suppression(set, g, path.phi));
+            add_ellipse_path(m, &path, weight, sigma_a, removed, d_removed);
+        }
+    }
+}
+
 void azimuthal_ellipse_trt(const ellipse_map *m, double phi, const double sigma_a[3],
                            const glint_params *g, double out[3], azimuthal_derivatives *d)
 {
@@ -118,6 +146,22 @@ void azimuthal_ellipse_trt(const ellipse_map *m, double phi, const double sigma_
             w = paths[j].cos_s * suppression(&set, g, phi) / (2.0 * slope);
         }
         add_ellipse_path(m, &paths[j], w, sigma_a, out, d ? d->sigma_a : NULL);
+    }
+    if (set.t > 0.0 && g->conserve) {
+        /* The glints share the removed power: removed_c sum_k g(w_c; phi - phi_k) /
+         * (n erf(pi / (sqrt 2 w_c))), each wrapped g integrating to erf. */
+        double removed[3], d_removed[3], lobe = 0.0;
+        removed_power(m, &set, g, sigma_a, removed, d ? d_removed : NULL);
+        for (int k = 0; k < set.n; ++k) {
+            double dp = wrap_angle(phi - set.phi[k]);
+            lobe += g->norm * exp(-dp * dp * g->inv_two_var);
+        }
+        lobe *= 2.0 * g->inv_two_erf / set.n;
+        for (int c = 0; c < 3; ++c) {
+            out[c] += removed[c] * lobe;
+            if (d) d->sigma_a[c] += d_removed[c] * lobe; /* d->glint_scale stays 0 */
+        }
+        return;
     }
     if (!(set.t > 0.0) || !(g->scale > 0.0 || d)) return;
     /* Each glint: t k_G A(h_c) dh g(w_c; phi - phi_c), with

@@ -9,6 +9,7 @@
 #include "eval_internal.h"
 #include "model_internal.h"
 #include "numeric.h"
+#include "power.h"
 
 /* The Kajiya-Kay baseline: S = K_d + K_s sin^p(T, H) (eval.h). */
 static void eval_kajiya_kay(const marschner_model_t *m, double theta_i, double theta_r,
@@ -99,6 +100,27 @@ static void eval_ellipse(const marschner_model_t *m, const refraction *r, double
     }
 }
 
+/* The p >= 3 paths as one lobe, in TRT's share: N = P_c / (2 pi), uniform in phi,
+ * with P_c their power (power.h). An elliptical fiber's residual is the circular
+ * fiber's of the same eta (r). */
+static void add_residual(const marschner_model_t *m, const refraction *r,
+                         const longitudinal_geometry *lg, double *rgb, double *lobes,
+                         eval_derivatives *d)
+{
+    double power[3], d_power[3];
+    power_residual(power_rule(POWER_RESIDUAL_NODES), r, m->sigma_a, power, d ? d_power : NULL);
+    double mp = longitudinal_factor(&m->residual_lobe, lg) / MARSCHNER_TWO_PI;
+    for (int c = 0; c < 3; ++c) {
+        double s = mp * power[c];
+        rgb[c] += s;
+        if (lobes) lobes[3 * MARSCHNER_LOBE_TRT + c] += s;
+        if (d) {
+            d->sigma_a[3 * MARSCHNER_LOBE_TRT + c] += mp * d_power[c];
+            d->residual[c] = s;
+        }
+    }
+}
+
 void eval_item(const marschner_model_t *m, double theta_i, double phi_i, double theta_r,
                double phi_r, double *rgb, double *lobes, eval_derivatives *d)
 {
@@ -106,7 +128,7 @@ void eval_item(const marschner_model_t *m, double theta_i, double phi_i, double 
     azimuth az = relative_azimuth(pi_r, pr_r);
     if (d) { /* R does not depend on sigma_a or k_G, nor does Kajiya-Kay */
         for (int k = 0; k < 9; ++k) d->sigma_a[k] = 0.0;
-        for (int c = 0; c < 3; ++c) d->glint_scale[c] = 0.0;
+        for (int c = 0; c < 3; ++c) d->glint_scale[c] = d->residual[c] = 0.0;
     }
     if (m->kajiya_kay) {
         eval_kajiya_kay(m, theta_i, theta_r, az, rgb, lobes);
@@ -151,6 +173,7 @@ void eval_item(const marschner_model_t *m, double theta_i, double phi_i, double 
             if (d && p == MARSCHNER_LOBE_TRT) d->glint_scale[c] = mp * dn[p].glint_scale[c];
         }
     }
+    if (m->residual) add_residual(m, &r, &lg, rgb, lobes, d);
 }
 
 int eval_angles_ok(double theta_i, double phi_i, double theta_r, double phi_r)

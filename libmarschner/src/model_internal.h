@@ -22,6 +22,8 @@ struct marschner_model {
                                             exact 2D trace of the ellipse (exit_ellipse.h) */
     double axis_major, axis_minor;       /* its semi-axes 1/sqrt(a) along v, sqrt(a) along w */
     int lobe_on[MARSCHNER_LOBE_COUNT];   /* params.features' lobe bits: a lobe off is skipped */
+    int residual;                        /* MARSCHNER_FEATURE_RESIDUAL: the p >= 3 lobe, in TRT's share */
+    longitudinal_lobe residual_lobe;     /* its M: alpha 0, beta_TRT */
 };
 
 #endif /* MARSCHNER_MODEL_INTERNAL_H */

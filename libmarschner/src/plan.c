@@ -426,8 +426,10 @@ marschner_result_t marschner_plan_model_create(const marschner_plan_t *plan,
     if (rc != MARSCHNER_SUCCESS) return rc;
     rc = marschner_params_validate(&p);
     if (rc != MARSCHNER_SUCCESS) return rc;
-    /* The plan's bounds are the Gaussian's. */
-    if (p.kind == MARSCHNER_KIND_MARSCHNER && p.longitudinal == MARSCHNER_LONGITUDINAL_DEON)
+    /* The bounds are the Gaussian M_p's, and know neither the conserving glint nor
+     * the residual lobe. */
+    if ((p.kind == MARSCHNER_KIND_MARSCHNER && p.longitudinal == MARSCHNER_LONGITUDINAL_DEON) ||
+        p.glint_mode == MARSCHNER_GLINT_CONSERVE || (p.features & MARSCHNER_FEATURE_RESIDUAL))
         return MARSCHNER_ERROR_UNSUPPORTED_OPTION;
     const marschner_scene_t *s = &plan->scene;
     lobe_ranges l;

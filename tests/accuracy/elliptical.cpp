@@ -47,7 +47,7 @@ struct ModelBins {
     std::vector<double> n[3], err[3];
 };
 
-ModelBins model_bins(int azimuthal, double theta_i, double psi)
+ModelBins model_bins(int azimuthal, double theta_i, double psi, bool conserve = false)
 {
     marschner_params_t p;
     MARSCHNER_PARAMS_INIT(&p);
@@ -55,7 +55,8 @@ ModelBins model_bins(int azimuthal, double theta_i, double psi)
     for (double &s : p.sigma_a) s = sigma;
     p.eccentricity = axis_ratio;
     p.azimuthal = azimuthal;
-    p.features &= ~static_cast<uint32_t>(MARSCHNER_FEATURE_GLINTS); // the bare TRT
+    if (conserve) p.glint_mode = MARSCHNER_GLINT_CONSERVE; // glints that keep TRT's power
+    else p.features &= ~static_cast<uint32_t>(MARSCHNER_FEATURE_GLINTS); // the bare TRT
     p.alpha[MARSCHNER_LOBE_R] = 0.0;
     p.beta[MARSCHNER_LOBE_R] = beta_r;
     marschner_params_tie_lobes(&p);
@@ -322,6 +323,17 @@ int main()
             expect(!traced.empty() && !after.empty(), "caustics found (traced, model)", 1.0, 1.0);
             expect(off <= caustic_limit, "exact caustics vs traced peaks [deg]", off / deg,
                    caustic_limit / deg);
+            // CONSERVE's glints add back what their suppression removes: TRT's power
+            // is the traced fiber's, within 3 % (as for circular fibers).
+            ModelBins conserve = model_bins(MARSCHNER_AZIMUTHAL_EXACT, theta_i, psi, true);
+            double model_power = 0.0, traced_power = 0.0;
+            for (int k = 0; k < bins; ++k) {
+                model_power += conserve.n[2][k] * 2.0 * pi / bins;
+                traced_power += traced_trt[k] * 2.0 * pi / bins;
+            }
+            std::printf("  TRT power, CONSERVE / traced: %.4f\n", model_power / traced_power);
+            expect(std::fabs(model_power / traced_power - 1.0) <= 0.03,
+                   "CONSERVE TRT power / traced - 1", model_power / traced_power - 1.0, 0.03);
         }
     }
     std::printf("test_elliptical: %d failure(s)\n", failures);

@@ -53,8 +53,10 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     }
     marschner_table_t *table = (marschner_table_t *)&d; /* a sentinel: must stay */
     marschner_result_t rc = marschner_table_create(model, &d, &table);
+    /* table.h: Kajiya-Kay, elliptical and (1.3) residual models are not tabulated. */
     int unsupported = p.kind == MARSCHNER_KIND_KAJIYA_KAY ||
-                      (p.eccentricity < 1.0 && (p.features & MARSCHNER_FEATURE_ECCENTRICITY));
+                      (p.eccentricity < 1.0 && (p.features & MARSCHNER_FEATURE_ECCENTRICITY)) ||
+                      (p.features & MARSCHNER_FEATURE_RESIDUAL);
     FUZZ_REQUIRE(rc == MARSCHNER_SUCCESS || rc == MARSCHNER_ERROR_INVALID_TABLE ||
                      rc == MARSCHNER_ERROR_TABLE_UNSUPPORTED ||
                      rc == MARSCHNER_ERROR_TABLE_TOLERANCE ||
