@@ -203,8 +203,10 @@ void quad_eval(const marschner_params_t *P, int exact, q theta_i, q phi_i, q the
         g.p = p;
         g.exact = exact;
         g.eta = p == 2 ? eta_star : eta;
-        g.theta_d = td;
-        g.etap = sqrtq(g.eta * g.eta - sinq(td) * sinq(td)) / cosq(td);
+        /* N_p refracts at theta_d, or at theta_i with d'Eon's lobe (params.h). */
+        q tn = P->longitudinal == MARSCHNER_LONGITUDINAL_DEON ? theta_i : td;
+        g.theta_d = tn;
+        g.etap = sqrtq(g.eta * g.eta - sinq(tn) * sinq(tn)) / cosq(tn);
         g.c = asinq(1 / g.etap);
         g.a1 = 6 * p * g.c / QPI - 2;
         g.a3 = -8 * p * g.c / (QPI * QPI * QPI);

@@ -11,18 +11,22 @@
  *
  * References, independent of the library's azimuthal code: since
  * int N_p dphi = P_p(theta_d) = 1/2 int A_p dh (test_energy_integral.c) for the
- * bare lobes, a configuration without glints has
- *     W = sum_p int M_p cos theta_r P_p(theta_d) dtheta_r            (d'Eon)
+ * bare lobes (and for the conserving glints), a configuration without glints has
+ *     W = sum_p int M_p cos theta_r P_p(theta_i) dtheta_r = sum_p P_p(theta_i)
+ *                                                                    (d'Eon)
  *     W = sum_p int g_p(theta_h) P_p(theta_d) cos^2 theta_r / (2 cos^2 theta_d) dtheta_r
  *                                                                    (Gaussian)
  * with P_p from reference.h's Fresnel (A_0 = F, A_1 = (1-F)^2, A_2 = (1-F)^2 F) and
  * M_p from reference.h's long-double pbrt form, on the same theta_r nodes (so the
  * check is of the phi integral and the lobes' values: measured within 1.5e-4, and
- * 2.4e-5 with `--refine`, which doubles the panels). It is not 1 - P_{p>=3}, nor
- * between the extremes of P_0 + P_1 + P_2: each lobe samples P_p at its own theta_d,
- * near alpha_p - theta_i, and the shifts differ (for theta_i > 0 R sees a more
- * grazing theta_d than TT, so more F and more transmission; for theta_i < 0 less). With glints the furnace has no such reference: a
- * configuration then gives an interval. The paper's model must reproduce the
+ * 2.4e-5 with `--refine`, which doubles the panels). With d'Eon's lobe N_p refracts
+ * at theta_i, so each lobe's power is P_p(theta_i) across its whole longitudinal
+ * spread; refracting at theta_d, as the Gaussian does, each lobe would sample P_p at
+ * its own theta_d, near alpha_p - theta_i, and no residual could close the furnace
+ * (0.68 at -80 deg). With the paper's glints the furnace has no such reference: a
+ * configuration then gives an interval; with conserving glints and the residual it
+ * is the issue's target [0.97, 1.001] (at sigma_a = 0 the Fresnel cascade of every
+ * p sums to 1). The paper's model must reproduce the
  * figures reported for 1.2 (1.476 at -89 deg, 0.60 at -73 deg). The table of W is
  * printed (docs/model.md, "Energy: the white furnace"). A configuration is one
  * line of `configs`. */
@@ -61,6 +65,14 @@ static const config configs[] = {
      EXPECT_H_INTEGRAL, 0, 0},
     {"d'Eon, glints k_G", MARSCHNER_LONGITUDINAL_DEON, MARSCHNER_GLINT_SCALE,
      MARSCHNER_FEATURE_ALL, EXPECT_INTERVAL, 0.6, 1.05},
+    /* The conserving glint keeps the bare lobe's power: the same reference. */
+    {"d'Eon, conserving glints", MARSCHNER_LONGITUDINAL_DEON, MARSCHNER_GLINT_CONSERVE,
+     MARSCHNER_FEATURE_ALL, EXPECT_H_INTEGRAL, 0, 0},
+    {"Gaussian, conserving glints, residual", MARSCHNER_LONGITUDINAL_GAUSSIAN,
+     MARSCHNER_GLINT_CONSERVE, MARSCHNER_FEATURE_ALL_1_3, EXPECT_INTERVAL, 0.5, 2.0},
+    /* The target: with the p >= 3 residual all the power, 1 at sigma_a = 0. */
+    {"d'Eon, conserving glints, residual", MARSCHNER_LONGITUDINAL_DEON, MARSCHNER_GLINT_CONSERVE,
+     MARSCHNER_FEATURE_ALL_1_3, EXPECT_INTERVAL, 0.97, 1.001},
 };
 #define CONFIGS (sizeof configs / sizeof *configs)
 
@@ -170,9 +182,11 @@ static double furnace(const marschner_model_t *m, const marschner_params_t *p, d
     static double t_i[MAX_NODES], p_i[MAX_NODES], t_r[MAX_NODES], rgb[3 * MAX_NODES];
     theta_nodes(&tn, p, ti, refine);
     long double total = 0;
+    int deon = p->longitudinal == MARSCHNER_LONGITUDINAL_DEON;
     for (int a = 0; a < tn.n; ++a) {
         double tr = tn.x[a];
-        phi_nodes(&pn, p->eta, 0.5 * (tr - ti), refine);
+        /* the caustics at the angle N_p refracts at: theta_i with d'Eon's lobe */
+        phi_nodes(&pn, p->eta, deon ? ti : 0.5 * (tr - ti), refine);
         for (int b = 0; b < pn.n; ++b) t_i[b] = ti, p_i[b] = 0, t_r[b] = tr;
         marschner_result_t rc =
             marschner_eval_angles_batch(m, (size_t)pn.n, t_i, p_i, t_r, pn.x, rgb, NULL);
@@ -213,9 +227,11 @@ static double reference(const marschner_params_t *p, double ti, double *pmin, do
     theta_nodes(&tn, p, ti, 1);
     long double total = 0;
     *pmin = 1, *pmax = 0;
+    int deon = p->longitudinal == MARSCHNER_LONGITUDINAL_DEON;
     for (int a = 0; a < tn.n; ++a) {
         long double tr = tn.x[a], td = (tr - ti) / 2, th = (tr + ti) / 2, pw[3];
-        powers(p->eta, (double)td, pw);
+        /* d'Eon's lobe: N_p refracts at theta_i (docs/model.md, "Energy") */
+        powers(p->eta, deon ? ti : (double)td, pw);
         double sum = (double)(pw[0] + pw[1] + pw[2]);
         if (sum < *pmin) *pmin = sum;
         if (sum > *pmax) *pmax = sum;

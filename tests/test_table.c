@@ -47,6 +47,12 @@ static void dense_errors(const marschner_params_t *p, marschner_model_t *model,
         ti_[k] = th - td;
         tr_[k] = th + td;
         if (fabs(ti_[k]) > 0.5 * PI || fabs(tr_[k]) > 0.5 * PI) { ti_[k] = -td; tr_[k] = td; }
+        /* d'Eon's lobe refracts at theta_i, the table's axis then (table.h): keep
+         * |theta_i| within the 80 degrees too. */
+        if (p->longitudinal == MARSCHNER_LONGITUDINAL_DEON && fabs(ti_[k]) > 1.399) {
+            ti_[k] = -td;
+            tr_[k] = td;
+        }
         pi_[k] = rng_range(g, -PI, PI);
         pr_[k] = rng_range(g, -PI, PI);
     }

@@ -30,6 +30,23 @@ static inline double cos_theta_d(double theta_i, double theta_r)
     return sin(q);
 }
 
+/* The longitudinal angle whose Bravais refraction N_p uses, as |sin| and cos: theta_d
+ * for the paper's Gaussian M_p; theta_i, the direction the furnace holds fixed, for
+ * d'Eon's (with deon set), so that a lobe's power does not vary across its
+ * longitudinal spread and the furnace closes (docs/model.md, "Energy"). On the
+ * specular cone, where theta_r = -theta_i, the two agree. */
+static inline void refraction_angle(int deon, double theta_i, double theta_r, double *sin_n,
+                                    double *cos_n)
+{
+    if (deon) {
+        *sin_n = fabs(sin(theta_i));
+        *cos_n = cos(theta_i); /* |theta_i| <= fl(pi/2) < pi/2: >= 6e-17 */
+        return;
+    }
+    *sin_n = fabs(sin(0.5 * (theta_r - theta_i)));
+    *cos_n = cos_theta_d(theta_i, theta_r);
+}
+
 /* The relative azimuth phi = phi_r - phi_i in (-pi, pi] and its distance to the
  * backward direction, pi - |phi|, both from a double-double difference so that
  * the distance keeps its relative accuracy where |phi| -> pi (N_R -> 0 there). */

@@ -42,7 +42,7 @@ static void eval_kajiya_kay(const marschner_model_t *m, double theta_i, double t
 /* N_p of a circular fiber, or of an elliptical one through the paper's
  * eta*(phi_h) in TRT (the cubic's approximation). */
 static void eval_circle_or_eta_star(const marschner_model_t *m, const refraction *r, double pi_r,
-                                    double pr_r, double sin_td, double cos_td, azimuth az,
+                                    double pr_r, double sin_n, double cos_n, azimuth az,
                                     double n[][3], azimuthal_derivatives *dn, int want_d)
 {
     double phi = az.phi;
@@ -67,7 +67,7 @@ static void eval_circle_or_eta_star(const marschner_model_t *m, const refraction
             double ch = cos(0.5 * (pi_r + pr_r));
             double star_minus_1 = (m->params.eta - 1.0) *
                                   (m->eta_star_b_min + 2.0 * ch * ch * m->eta_star_b_span);
-            refraction_init(&r_star, 1.0 + star_minus_1, star_minus_1, sin_td, cos_td);
+            refraction_init(&r_star, 1.0 + star_minus_1, star_minus_1, sin_n, cos_n);
             r_trt = &r_star;
         }
         exit_map trt;
@@ -134,15 +134,17 @@ void eval_item(const marschner_model_t *m, double theta_i, double phi_i, double 
         eval_kajiya_kay(m, theta_i, theta_r, az, rgb, lobes);
         return;
     }
-    double theta_d = 0.5 * (theta_r - theta_i);
     /* |theta| <= fl(pi/2) < pi/2, so cos theta_d > 0. */
-    double cos_td = cos_theta_d(theta_i, theta_r), sin_td = fabs(sin(theta_d));
+    double cos_td = cos_theta_d(theta_i, theta_r);
+    int deon = m->params.longitudinal == MARSCHNER_LONGITUDINAL_DEON;
     longitudinal_geometry lg;
-    longitudinal_geometry_init(&lg, m->params.longitudinal == MARSCHNER_LONGITUDINAL_DEON,
-                               theta_i, theta_r, cos_td);
+    longitudinal_geometry_init(&lg, deon, theta_i, theta_r, cos_td);
 
+    /* N_p refracts at theta_d (the paper) or theta_i (d'Eon's lobe): angles.h. */
+    double sin_n, cos_n;
+    refraction_angle(deon, theta_i, theta_r, &sin_n, &cos_n);
     refraction r;
-    refraction_init(&r, m->params.eta, m->params.eta - 1.0, sin_td, cos_td);
+    refraction_init(&r, m->params.eta, m->params.eta - 1.0, sin_n, cos_n);
 
     /* Only the lobes the model computes (params.features); the others stay 0, as do
      * their derivatives. */
@@ -153,7 +155,7 @@ void eval_item(const marschner_model_t *m, double theta_i, double phi_i, double 
     if (m->ellipse_exact) {
         eval_ellipse(m, &r, pi_r, az, n, dn, d != NULL);
     } else {
-        eval_circle_or_eta_star(m, &r, pi_r, pr_r, sin_td, cos_td, az, n, dn, d != NULL);
+        eval_circle_or_eta_star(m, &r, pi_r, pr_r, sin_n, cos_n, az, n, dn, d != NULL);
     }
 
     rgb[0] = rgb[1] = rgb[2] = 0.0;

@@ -290,24 +290,33 @@ marschner_result_t marschner_table_get(const marschner_table_t *table, int32_t l
     return MARSCHNER_SUCCESS;
 }
 
+/* Where an item lies on the table's theta_d axis: |theta_d|, or |theta_i| with
+ * d'Eon's lobe, whose N_p refracts at theta_i (angles.h). */
+static double table_axis_angle(const marschner_model_t *m, double theta_i, double theta_r)
+{
+    if (m->params.longitudinal == MARSCHNER_LONGITUDINAL_DEON) return fabs(theta_i);
+    return fabs(0.5 * (theta_r - theta_i));
+}
+
 /* One item: the tabulated lobes interpolated, the others the model's own. */
 static void table_item(const marschner_table_t *t, double theta_i, double phi_i,
                        double theta_r, double phi_r, double *rgb, double *lobes)
 {
     const marschner_model_t *m = &t->model;
     azimuth az = relative_azimuth(reduce_angle(phi_i), reduce_angle(phi_r));
-    double abs_td = fabs(0.5 * (theta_r - theta_i));
     double cos_td = cos_theta_d(theta_i, theta_r);
+    int deon = m->params.longitudinal == MARSCHNER_LONGITUDINAL_DEON;
+    /* The table's axis is the angle N_p refracts at (angles.h). */
+    double abs_td = table_axis_angle(m, theta_i, theta_r), cos_n = deon ? cos(theta_i) : cos_td;
     longitudinal_geometry lg;
-    longitudinal_geometry_init(&lg, m->params.longitudinal == MARSCHNER_LONGITUDINAL_DEON,
-                               theta_i, theta_r, cos_td);
+    longitudinal_geometry_init(&lg, deon, theta_i, theta_r, cos_td);
     double dt = abs_td - t->info.theta_d_min, abs_phi = fabs(az.phi);
     if (dt < 0.0) dt = 0.0; /* rounding at the range's ends */
     int exact_needed = 0;
     for (int p = 0; p < MARSCHNER_LOBE_COUNT; ++p)
         exact_needed |= m->lobe_on[p] && !t->tabulated[p];
     refraction r;
-    if (exact_needed) refraction_init(&r, m->params.eta, m->params.eta - 1.0, sin(abs_td), cos_td);
+    if (exact_needed) refraction_init(&r, m->params.eta, m->params.eta - 1.0, sin(abs_td), cos_n);
 
     rgb[0] = rgb[1] = rgb[2] = 0.0;
     if (lobes)
@@ -345,7 +354,7 @@ marschner_result_t marschner_table_eval_angles_batch(const marschner_table_t *ta
         if (!eval_angles_ok(theta_i[i], phi_i[i], theta_r[i], phi_r[i]))
             return MARSCHNER_ERROR_INVALID_ANGLE;
     for (size_t i = 0; i < n; ++i) {
-        double abs_td = fabs(0.5 * (theta_r[i] - theta_i[i]));
+        double abs_td = table_axis_angle(&table->model, theta_i[i], theta_r[i]);
         if (abs_td < table->info.theta_d_min || abs_td > table->info.theta_d_max)
             return MARSCHNER_ERROR_OUTSIDE_TABLE;
     }

@@ -64,10 +64,14 @@ enum marschner_longitudinal {
      * csch(1/v)/(2v) e^{-sin ti' sin tr / v} I0(cos ti' cos tr / v)) with variance
      * v = (2 beta_p)^2 in theta_r and ti' = theta_i - 2 alpha_p, normalised so that
      * the integral of M_p cos theta_r dtheta_r is 1 at every theta_i;
-     * S = 2 sum M_p N_p / cos theta_r, so that the white furnace is the sum of the
-     * lobes' M_p-weighted powers (it equals the Gaussian's S on the specular cone
-     * of a narrow lobe). Reciprocity is traded for that, as d'Eon and pbrt do: S is
-     * not symmetric in theta_i and theta_r. marschner_eval_gradient_batch and
+     * S = 2 sum M_p N_p / cos theta_r with N_p refracted at theta_i (Bravais'
+     * eta' of theta_i in place of theta_d, as pbrt-v3 takes its A_p from the fixed
+     * direction): each lobe then carries P_p(theta_i) across its whole spread, and
+     * the white furnace (the integral of S/2 cos theta_r over omega_r) is the sum of
+     * the lobes' powers, 1 at sigma_a = 0 with CONSERVE glints and the RESIDUAL
+     * lobe. On the specular cone (theta_r = -theta_i) of a narrow lobe it equals the
+     * Gaussian's S. Reciprocity is traded for that, as d'Eon and pbrt do: S is not
+     * symmetric in theta_i and theta_r. marschner_eval_gradient_batch and
      * marschner_plan_model_create refuse it (MARSCHNER_ERROR_UNSUPPORTED_OPTION). */
     MARSCHNER_LONGITUDINAL_DEON = 1
 };

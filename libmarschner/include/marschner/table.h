@@ -3,7 +3,9 @@
  * for the colourless N_R, three for TT and TRT) and evaluates S with N_p
  * interpolated bilinearly from it, M_p and 1/cos^2 theta_d computed exactly. Its
  * planes can be read for baking into textures. docs/tables-baked.md gives the
- * resolution rule, the error bound and the measured figures. */
+ * resolution rule, the error bound and the measured figures. With
+ * MARSCHNER_LONGITUDINAL_DEON (1.3) N_p refracts at theta_i, not theta_d
+ * (params.h), so the axis and range called theta_d below are |theta_i| there. */
 #ifndef MARSCHNER_TABLE_H
 #define MARSCHNER_TABLE_H
 
