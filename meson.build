@@ -1,5 +1,5 @@
 project('libmarschner', 'c',
-  version : '1.2.0',
+  version : '1.3.0',
   license : 'MIT',
   meson_version : '>= 1.0.1',
   default_options : [
@@ -11,6 +11,16 @@ project('libmarschner', 'c',
 
 cc = meson.get_compiler('c')
 m_dep = cc.find_library('m', required : false)
+
+# The Python package (bindings/python) as a wheel: pyproject.toml turns this on for
+# `pip install .` (meson-python). The library is then installed inside the package,
+# beside the extension, and the C++ tools and tests are left out.
+python_package = false
+if get_option('python').allowed()
+  py = import('python').find_installation(pure : false, required : get_option('python'))
+  python_package = py.found()
+endif
+lib_install_dir = python_package ? py.get_install_dir() / 'marschner' : get_option('libdir')
 
 subdir('libmarschner')
 
@@ -26,4 +36,8 @@ endif
 
 if get_option('tests')
   subdir('tests')
+endif
+
+if python_package
+  subdir('bindings/python')
 endif

@@ -33,12 +33,16 @@ core_static = static_library('marschner_core', core_sources,
   pic : true,
   install : false)
 
+# In the wheel the file is libmarschner.so.1 itself: a wheel holds no symlinks, and
+# the extension asks for the soname.
+lib_version = python_package ? {} : {'version' : meson.project_version()}
 libmarschner = library('marschner',
+  kwargs : lib_version,
   link_whole : core_static,
   include_directories : core_inc, # also puts include/ into the uninstalled .pc
   dependencies : m_dep,
-  version : meson.project_version(),
   soversion : '1',
+  install_dir : lib_install_dir,
   link_args : ['-Wl,--version-script=' + version_script],
   link_depends : files('src/libmarschner.map'),
   install : true)

@@ -19,7 +19,10 @@ public_tests = [
 ]
 
 foreach t : public_tests
-  exe = executable(t, t + '.c', dependencies : [marschner_dep, m_dep])
+  # test_version compares the header with meson.build's project version.
+  version_arg = '-DMARSCHNER_PROJECT_VERSION="@0@"'.format(meson.project_version())
+  exe = executable(t, t + '.c', dependencies : [marschner_dep, m_dep],
+    c_args : t == 'test_version' ? [version_arg] : [])
   test(t, exe, suite : 'core')
 endforeach
 

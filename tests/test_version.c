@@ -1,4 +1,5 @@
 /* The run-time version query matches the header the program was built with. */
+#include <stdio.h>
 #include <string.h>
 
 #include <marschner/marschner.h>
@@ -16,5 +17,8 @@ int main(void)
     snprintf(expect, sizeof expect, "%d.%d.%d", MARSCHNER_VERSION_MAJOR, MARSCHNER_VERSION_MINOR,
              MARSCHNER_VERSION_PATCH);
     CHECK(!strcmp(expect, marschner_version_string()), "string %s", marschner_version_string());
+    /* meson.build's project version is the release's one source: the header must agree. */
+    CHECK(!strcmp(MARSCHNER_PROJECT_VERSION, MARSCHNER_VERSION_STRING), "meson %s vs header %s",
+          MARSCHNER_PROJECT_VERSION, MARSCHNER_VERSION_STRING);
     return check_finish("test_version");
 }

@@ -1,4 +1,7 @@
-"""Builds the extension module marschner._native with cffi in out-of-line API mode.
+"""Builds the extension module marschner._native with cffi in out-of-line API mode,
+against a libmarschner built or installed beforehand (bindings/python/setup.py;
+scripts/python-venv.sh). The wheel of `pip install .` at the repository's top
+builds the library itself instead (pyproject.toml, bindings/python/meson.build).
 
 The C compiler compiles ffi/declarations.h against the real <marschner/marschner.h>,
 so a declaration that disagrees with the header fails the build. The library and
@@ -16,13 +19,14 @@ loads the library it was built against without LD_LIBRARY_PATH.
 import os
 import shutil
 import subprocess
-
-import cffi
+import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+from emit import new_builder  # noqa: E402  (ffi/ is not a package)
+
 REPO_ROOT = os.path.normpath(os.path.join(HERE, "..", "..", ".."))
 REPO_INCLUDE = os.path.join(REPO_ROOT, "libmarschner", "include")
-HEADER = os.path.join("marschner", "marschner.h")
 LIBRARY = "libmarschner.so"
 
 
@@ -84,20 +88,15 @@ def locate_library():
 
 def make_builder():
     include_dirs, library_dirs = locate_library()
-    builder = cffi.FFI()
-    with open(os.path.join(HERE, "declarations.h"), encoding="utf-8") as f:
-        builder.cdef(f.read())
     # --enable-new-dtags writes DT_RUNPATH, which LD_LIBRARY_PATH may override.
     run_path = [f"-Wl,-rpath,{d}" for d in library_dirs]
-    builder.set_source(
-        "marschner._native",
-        f"#include <{HEADER}>",
+    return new_builder(
+        os.path.join(HERE, "declarations.h"),
         include_dirs=include_dirs,
         library_dirs=library_dirs,
         libraries=["marschner"],
         extra_link_args=["-Wl,--enable-new-dtags", *run_path],
     )
-    return builder
 
 
 ffibuilder = make_builder()

@@ -141,3 +141,111 @@ marschner_result_t marschner_eval_angles(const marschner_model_t *model, double 
 marschner_result_t marschner_eval_dirs(const marschner_model_t *model, const double wi[3],
                                        const double wr[3], const double tangent[3],
                                        const double v[3], double rgb[3], double lobes[9]);
+
+/* gradient.h (since 1.2) */
+enum marschner_param {
+    MARSCHNER_PARAM_ETA = ...,
+    MARSCHNER_PARAM_SIGMA_A_R = ...,
+    MARSCHNER_PARAM_SIGMA_A_G = ...,
+    MARSCHNER_PARAM_SIGMA_A_B = ...,
+    MARSCHNER_PARAM_ECCENTRICITY = ...,
+    MARSCHNER_PARAM_ALPHA_R = ...,
+    MARSCHNER_PARAM_ALPHA_TT = ...,
+    MARSCHNER_PARAM_ALPHA_TRT = ...,
+    MARSCHNER_PARAM_BETA_R = ...,
+    MARSCHNER_PARAM_BETA_TT = ...,
+    MARSCHNER_PARAM_BETA_TRT = ...,
+    MARSCHNER_PARAM_GLINT_SCALE = ...,
+    MARSCHNER_PARAM_GLINT_WIDTH = ...,
+    MARSCHNER_PARAM_GLINT_FADE = ...,
+    MARSCHNER_PARAM_GLINT_LIMIT = ...,
+    MARSCHNER_PARAM_COUNT = ...
+};
+#define MARSCHNER_PARAM_ALL ...
+marschner_result_t marschner_eval_gradient_batch(
+    const marschner_model_t *model, size_t n, const double *theta_i, const double *phi_i,
+    const double *theta_r, const double *phi_r, uint32_t wanted, double *rgb, double *grad);
+
+/* plan.h (since 1.2) */
+typedef struct marschner_range {
+    double min, max;
+} marschner_range_t;
+typedef struct marschner_scene {
+    size_t size;
+    int32_t azimuthal;
+    marschner_range_t eta;
+    marschner_range_t sigma_a[...];
+    marschner_range_t eccentricity;
+    marschner_range_t alpha_r;
+    marschner_range_t beta_r;
+    marschner_range_t glint_scale;
+    marschner_range_t glint_width;
+    marschner_range_t glint_fade;
+    marschner_range_t glint_limit;
+    marschner_range_t theta_i;
+    marschner_range_t theta_r;
+    marschner_range_t phi;
+    double tolerance;
+    double floor;
+    ...;
+} marschner_scene_t;
+marschner_result_t marschner_scene_init(marschner_scene_t *scene, size_t size);
+typedef struct marschner_plan marschner_plan_t;
+typedef struct marschner_plan_info {
+    size_t size;
+    uint32_t features;
+    double error_bound;
+    double omit_bound[...];
+    double cost_full;
+    double cost_plan;
+    size_t memory;
+    uint32_t cells;
+    ...;
+} marschner_plan_info_t;
+marschner_result_t marschner_plan_create(const marschner_scene_t *scene,
+                                         marschner_plan_t **plan);
+void marschner_plan_destroy(marschner_plan_t *plan);
+marschner_result_t marschner_plan_get_info(const marschner_plan_t *plan,
+                                           marschner_plan_info_t *info);
+marschner_result_t marschner_plan_model_create(const marschner_plan_t *plan,
+                                               const marschner_params_t *params,
+                                               marschner_model_t **model);
+
+/* table.h (since 1.2) */
+typedef struct marschner_table_desc {
+    size_t size;
+    uint32_t lobes;
+    uint32_t theta_d_count;
+    uint32_t phi_count;
+    double theta_d_min;
+    double theta_d_max;
+    double tolerance;
+    double floor;
+    uint32_t max_count;
+    ...;
+} marschner_table_desc_t;
+marschner_result_t marschner_table_desc_init(marschner_table_desc_t *desc, size_t size);
+typedef struct marschner_table marschner_table_t;
+marschner_result_t marschner_table_create(const marschner_model_t *model,
+                                          const marschner_table_desc_t *desc,
+                                          marschner_table_t **table);
+void marschner_table_destroy(marschner_table_t *table);
+typedef struct marschner_table_info {
+    size_t size;
+    uint32_t lobes;
+    uint32_t theta_d_count[...];
+    uint32_t phi_count[...];
+    double theta_d_min;
+    double theta_d_max;
+    size_t memory;
+    double probe_error[...];
+    double node_max[...];
+    ...;
+} marschner_table_info_t;
+marschner_result_t marschner_table_get_info(const marschner_table_t *table,
+                                            marschner_table_info_t *info);
+marschner_result_t marschner_table_get(const marschner_table_t *table, int32_t lobe,
+                                       float *out, size_t count);
+marschner_result_t marschner_table_eval_angles_batch(
+    const marschner_table_t *table, size_t n, const double *theta_i, const double *phi_i,
+    const double *theta_r, const double *phi_r, double *rgb, double *lobes);

@@ -9,8 +9,9 @@ Pictures (plots of the lobes, a preview render of a hair swatch) are in
 marschner.pictures; `python -m marschner plot|render --help` makes them from a shell.
 """
 
+from ._bundled import BUNDLED_LIBRARY  # first: before the extension loads a library
 from ._library import ABI_VERSION, HEADER_VERSION, LIBRARY_VERSION, LIBRARY_VERSION_STRING
-from .enums import Azimuthal, Channel, GlintMode, Kind, Lobe, Longitudinal
+from .enums import Azimuthal, Channel, Feature, GlintMode, Kind, Lobe, Longitudinal, Param
 from .errors import (
     InvalidAlphaError,
     InvalidAngleError,
@@ -49,15 +50,19 @@ from .errors import (
 )
 from .model import Model
 from .params import Params, sigma_a_from_melanin
+from .plan import Plan, PlanInfo
+from .table import Table, TableInfo
+from .tablefile import SampleTable, TableFileError, read_table, write_table
 
-__version__ = "1.0.0"
+from ._version import __version__
 
 LOBES = tuple(lobe.name for lobe in Lobe)
 CHANNELS = tuple(channel.name for channel in Channel)
 
 
 def library_version():
-    """The loaded library's version string, such as "1.0.0"."""
+    """The loaded library's version string, such as "1.3.0" (marschner_version_string);
+    a wheel's own library reports the package's __version__."""
     return LIBRARY_VERSION_STRING
 
 
@@ -75,5 +80,6 @@ __all__ = [
     "OutsideSceneError", "InvalidTableError", "TableUnsupportedError", "TableToleranceError",
     "OutsideTableError", "UnknownResultError", "LibraryVersionError",
     "InvalidLongitudinalError", "InvalidGlintModeError", "InvalidMelaninError",
-    "UnsupportedOptionError",
+    "UnsupportedOptionError", "Feature", "Param", "Plan", "PlanInfo", "Table", "TableInfo",
+    "SampleTable", "TableFileError", "read_table", "write_table", "__version__",
 ]

@@ -71,3 +71,19 @@ def double_buffer(name, flat, count, writable=False):
                              f"contiguous={flat.flags.c_contiguous}, size {flat.size} "
                              f"for {count}")
     return ffi.from_buffer("double[]", flat, require_writable=writable)
+
+
+ANGLE_NAMES = ("theta_i", "phi_i", "theta_r", "phi_r")
+
+
+def angle_inputs(values):
+    """The four angle arguments (theta_i, phi_i, theta_r, phi_r) broadcast
+    together: (shape B, four flat C-contiguous float64 arrays of B's size)."""
+    inputs = [as_real_array(n, x) for n, x in zip(ANGLE_NAMES, values)]
+    shape = broadcast_shape(ANGLE_NAMES, [a.shape for a in inputs])
+    return shape, [flat_float64(a, shape) for a in inputs]
+
+
+def angle_buffers(flats, n):
+    """`double *` onto each of angle_inputs' arrays."""
+    return [double_buffer(name, f, n) for name, f in zip(ANGLE_NAMES, flats)]

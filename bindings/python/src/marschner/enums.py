@@ -35,3 +35,18 @@ GlintMode.__doc__ = ("How the TRT glint's height is set: SCALE (k_G, the paper's
 # Params fields that hold one of these enums (int32_t in the struct).
 FIELD_ENUMS = {"kind": Kind, "azimuthal": Azimuthal, "longitudinal": Longitudinal,
                "glint_mode": GlintMode}
+
+Param = _from_header("Param", "enum marschner_param", "MARSCHNER_PARAM_")
+Param.__doc__ = ("The parameters of a gradient, in marschner_params_t's order: the index "
+                 "of the last axis of Model.gradient's result (since 1.2).")
+
+
+def _feature_flags():
+    members = {key[len("MARSCHNER_FEATURE_"):]: value
+               for key, value in ffi.typeof("enum marschner_feature").relements.items()}
+    return enum.IntFlag("Feature", members, module=__name__)
+
+
+Feature = _feature_flags()
+Feature.__doc__ = ("The bits of Params.features: R, TT, TRT, GLINTS, ECCENTRICITY, ALL "
+                   "(the default), RESIDUAL (since 1.3) and ALL_1_3.")

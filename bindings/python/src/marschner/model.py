@@ -192,3 +192,67 @@ class Model:
             self._release()
         check(code, name)
         return (rgb, lobes_arr) if want_lobes else rgb
+
+    # -- since 1.2: the gradient; models made by a plan -----------------------
+
+    @classmethod
+    def _adopt(cls, handle):
+        """A Model owning `handle`, a marschner_model_t * made elsewhere (a plan)."""
+        model = cls.__new__(cls)
+        model._handle = ffi.gc(handle, _destroy)
+        model._lock = threading.Lock()
+        model._calls = 0
+        model._closing = False
+        return model
+
+    def gradient(self, theta_i, phi_i, theta_r, phi_r, wanted=None):
+        """S and its derivatives with respect to the parameters, at fiber-frame
+        angles in radians (as eval_angles; the four broadcast to a shape B).
+
+        Returns (rgb, grad): rgb of shape B + (3,) in 1/sr, grad of shape
+        B + (3, 15) with grad[..., c, k] = d S_c / d param k, k a Param (eta,
+        sigma_a per channel in 1/radius, eccentricity, alpha_p and beta_p in
+        radians, k_G, w_c, d_eta', dh_M), in 1/sr per unit of the parameter.
+        `wanted` is an iterable of Param (or their names) to compute, all by
+        default; the columns of the others are NaN. Each parameter is taken
+        alone (lobes untied); see gradient.h for which are analytic. The
+        d'Eon longitudinal raises UnsupportedOptionError."""
+        shape, flats = _arrays.angle_inputs((theta_i, phi_i, theta_r, phi_r))
+        mask = _param_mask(wanted)
+        n = int(np.prod(shape, dtype=np.int64))
+        count = lib.MARSCHNER_PARAM_COUNT
+        rgb = np.empty(shape + (_CHANNELS,))
+        grad = np.full(shape + (_CHANNELS, count), np.nan)
+        ins = _arrays.angle_buffers(flats, n)
+        rgb_buffer = _arrays.double_buffer("rgb", rgb.reshape(-1), n * _CHANNELS, True)
+        grad_buffer = _arrays.double_buffer("grad", grad.reshape(-1), n * _CHANNELS * count,
+                                            True)
+        handle = self._acquire()
+        try:
+            code = lib.marschner_eval_gradient_batch(handle, n, *ins, mask, rgb_buffer,
+                                                     grad_buffer)
+        finally:
+            self._release()
+        check(code, "marschner_eval_gradient_batch")
+        return rgb, grad
+
+
+def _param_mask(wanted):
+    """The `wanted` bit mask of gradient.h for an iterable of Param or names."""
+    from .enums import Param
+    if wanted is None:
+        return lib.MARSCHNER_PARAM_ALL
+    if isinstance(wanted, (str, int)):
+        raise TypeError("wanted takes an iterable of Param (or their names)")
+    mask = 0
+    for item in wanted:
+        if isinstance(item, str):
+            try:
+                item = Param[item.upper()]
+            except KeyError:
+                raise ValueError(f"wanted: no parameter {item!r}; they are "
+                                 f"{', '.join(p.name for p in Param)}") from None
+        elif not isinstance(item, Param):
+            raise TypeError(f"wanted takes Param members or names, got {item!r}")
+        mask |= 1 << int(item)
+    return mask

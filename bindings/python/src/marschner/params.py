@@ -172,6 +172,44 @@ class Params:
         except (TypeError, ValueError) as e:
             raise ValueError(f"{path}: {e}") from None
 
+    def to_json(self, path=None):
+        """The parameter file of docs/fit.md as marschner-fit writes it (its
+        write_params_json, without the fit's stddev_* and fit_* record): the same
+        keys in the same order, every number with 17 significant digits, so that
+        from_json gives back every field bit for bit. The Kajiya-Kay fields are not
+        in the format (a Kajiya-Kay kind raises ValueError; from_json gives the
+        kk_* fields their defaults). Returns the text, and writes it to `path`
+        when given. ValueError for a value JSON cannot hold (inf, NaN)."""
+        from .enums import Azimuthal, GlintMode, Kind, Longitudinal
+        if self.kind != Kind.MARSCHNER:
+            raise ValueError("the marschner-params format holds the Marschner kind only")
+
+        def number(x):
+            if not np.isfinite(x):
+                raise ValueError(f"{x!r} has no JSON number")
+            return f"{x:.17g}"
+
+        def triple(v):
+            return "[" + ", ".join(number(x) for x in v) + "]"
+
+        entries = [
+            ("format", '"marschner-params"'), ("format_version", "1"),
+            ("azimuthal", '"exact"' if self.azimuthal == Azimuthal.EXACT else '"cubic"'),
+            ("eta", number(self.eta)), ("sigma_a", triple(self.sigma_a)),
+            ("eccentricity", number(self.eccentricity)), ("alpha", triple(self.alpha)),
+            ("beta", triple(self.beta)), ("glint_scale", number(self.glint_scale)),
+            ("glint_width", number(self.glint_width)), ("glint_fade", number(self.glint_fade)),
+            ("glint_limit", number(self.glint_limit)),
+            ("longitudinal",
+             '"deon"' if self.longitudinal == Longitudinal.DEON else '"gaussian"'),
+            ("glint_mode", '"conserve"' if self.glint_mode == GlintMode.CONSERVE else '"scale"'),
+            ("features", str(int(self.features))),
+        ]
+        text = "{\n" + ",\n".join(f'  "{k}": {v}' for k, v in entries) + "\n}\n"
+        if path is not None:
+            _write_text_atomically(path, text)
+        return text
+
     def validate(self):
         """Raises the library's error for the first wrong field, if any."""
         check(lib.marschner_params_validate(self._struct), "marschner_params_validate")
@@ -269,6 +307,20 @@ for _field in FIELDS.values():
     setattr(Params, _field.name, _field_property(_field))
 del _field
 
+
+
+def _write_text_atomically(path, text):
+    """`text` into `path` through a temporary file beside it renamed into place."""
+    import tempfile
+    directory = os.path.dirname(os.path.abspath(path))
+    fd, tmp = tempfile.mkstemp(prefix=os.path.basename(path) + ".tmp-", dir=directory)
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8", newline="\n") as f:
+            f.write(text)
+        os.replace(tmp, path)
+    except BaseException:
+        os.unlink(tmp)
+        raise
 
 
 def sigma_a_from_melanin(eumelanin, pheomelanin):
