@@ -6,6 +6,7 @@ of the package's conversion, broadcasting or struct handling is involved.
 """
 
 import ctypes
+import math
 
 import numpy as np
 
@@ -171,3 +172,152 @@ class CModel:
         if code != 0:
             raise ValueError(result_message(code))
         return np.array(rgb[:]).reshape(n, 3), np.array(lobes[:]).reshape(n, 3, 3)
+
+
+# -- 1.2: gradient, plans and tables, through ctypes alone --------------------
+
+PARAM_COUNT = 15  # MARSCHNER_PARAM_COUNT of gradient.h
+_dll.marschner_eval_gradient_batch.argtypes = [ctypes.c_void_p, ctypes.c_size_t] + \
+    [_double_p] * 4 + [ctypes.c_uint32, _double_p, _double_p]
+_dll.marschner_eval_gradient_batch.restype = ctypes.c_int32
+
+
+class Range(ctypes.Structure):
+    _fields_ = [("min", ctypes.c_double), ("max", ctypes.c_double)]
+
+
+class Scene(ctypes.Structure):
+    """marschner_scene_t written out from plan.h by hand."""
+    _fields_ = [("size", ctypes.c_size_t), ("azimuthal", ctypes.c_int32), ("eta", Range),
+                ("sigma_a", Range * 3)] + \
+        [(n, Range) for n in ("eccentricity", "alpha_r", "beta_r", "glint_scale",
+                              "glint_width", "glint_fade", "glint_limit", "theta_i",
+                              "theta_r", "phi")] + \
+        [("tolerance", ctypes.c_double), ("floor", ctypes.c_double)]
+
+
+class PlanInfo(ctypes.Structure):
+    _fields_ = [("size", ctypes.c_size_t), ("features", ctypes.c_uint32),
+                ("error_bound", ctypes.c_double), ("omit_bound", ctypes.c_double * 5),
+                ("cost_full", ctypes.c_double), ("cost_plan", ctypes.c_double),
+                ("memory", ctypes.c_size_t), ("cells", ctypes.c_uint32)]
+
+
+class TableDesc(ctypes.Structure):
+    """marschner_table_desc_t written out from table.h by hand."""
+    _fields_ = [("size", ctypes.c_size_t), ("lobes", ctypes.c_uint32),
+                ("theta_d_count", ctypes.c_uint32), ("phi_count", ctypes.c_uint32),
+                ("theta_d_min", ctypes.c_double), ("theta_d_max", ctypes.c_double),
+                ("tolerance", ctypes.c_double), ("floor", ctypes.c_double),
+                ("max_count", ctypes.c_uint32)]
+
+
+class TableInfo(ctypes.Structure):
+    _fields_ = [("size", ctypes.c_size_t), ("lobes", ctypes.c_uint32),
+                ("theta_d_count", ctypes.c_uint32 * 3), ("phi_count", ctypes.c_uint32 * 3),
+                ("theta_d_min", ctypes.c_double), ("theta_d_max", ctypes.c_double),
+                ("memory", ctypes.c_size_t), ("probe_error", ctypes.c_double * 3),
+                ("node_max", ctypes.c_double * 3)]
+
+
+_vp = ctypes.c_void_p
+for name, args in {
+        "marschner_scene_init": [_vp, ctypes.c_size_t],
+        "marschner_plan_create": [_vp, ctypes.POINTER(_vp)],
+        "marschner_plan_get_info": [_vp, _vp],
+        "marschner_plan_model_create": [_vp, _vp, ctypes.POINTER(_vp)],
+        "marschner_table_desc_init": [_vp, ctypes.c_size_t],
+        "marschner_table_create": [_vp, _vp, ctypes.POINTER(_vp)],
+        "marschner_table_get_info": [_vp, _vp],
+        "marschner_table_get": [_vp, ctypes.c_int32, ctypes.POINTER(ctypes.c_float),
+                                ctypes.c_size_t],
+        "marschner_table_eval_angles_batch": [_vp, ctypes.c_size_t] + [_double_p] * 6,
+}.items():
+    getattr(_dll, name).argtypes = args
+    getattr(_dll, name).restype = ctypes.c_int32
+_dll.marschner_plan_destroy.argtypes = [_vp]
+_dll.marschner_plan_destroy.restype = None
+_dll.marschner_table_destroy.argtypes = [_vp]
+_dll.marschner_table_destroy.restype = None
+
+
+def _checked(code):
+    if code != 0:
+        raise ValueError(result_name(code))
+
+
+def _doubles(values):
+    return CModel._doubles(values)
+
+
+def gradient(model, theta_i, phi_i, theta_r, phi_r, wanted):
+    """(rgb (n, 3), grad (n, 3, 15)) of marschner_eval_gradient_batch; entries not
+    wanted stay NaN."""
+    n = len(theta_i)
+    rgb = (ctypes.c_double * (3 * n))()
+    grad = (ctypes.c_double * (3 * n * PARAM_COUNT))(*([math.nan] * (3 * n * PARAM_COUNT)))
+    _checked(_dll.marschner_eval_gradient_batch(
+        model._handle, n, _doubles(theta_i), _doubles(phi_i), _doubles(theta_r),
+        _doubles(phi_r), wanted, rgb, grad))
+    return np.array(rgb[:]).reshape(n, 3), np.array(grad[:]).reshape(n, 3, PARAM_COUNT)
+
+
+class CPlan:
+    def __init__(self, **ranges):
+        self.scene = Scene()
+        _checked(_dll.marschner_scene_init(ctypes.byref(self.scene), ctypes.sizeof(Scene)))
+        for name, value in ranges.items():
+            target = getattr(self.scene, name)
+            target.min, target.max = value
+        self._handle = ctypes.c_void_p()
+        _checked(_dll.marschner_plan_create(ctypes.byref(self.scene),
+                                            ctypes.byref(self._handle)))
+
+    def info(self):
+        info = PlanInfo(size=ctypes.sizeof(PlanInfo))
+        _checked(_dll.marschner_plan_get_info(self._handle, ctypes.byref(info)))
+        return info
+
+    def model(self, **fields):
+        p = _filled(LATEST, fields)
+        model = CModel.__new__(CModel)
+        model._handle = ctypes.c_void_p()
+        _checked(_dll.marschner_plan_model_create(self._handle, ctypes.byref(p),
+                                                  ctypes.byref(model._handle)))
+        return model
+
+    def close(self):
+        _dll.marschner_plan_destroy(self._handle)
+
+
+class CTable:
+    def __init__(self, model, **desc):
+        d = TableDesc()
+        _checked(_dll.marschner_table_desc_init(ctypes.byref(d), ctypes.sizeof(TableDesc)))
+        for name, value in desc.items():
+            setattr(d, name, value)
+        self._handle = ctypes.c_void_p()
+        _checked(_dll.marschner_table_create(model._handle, ctypes.byref(d),
+                                             ctypes.byref(self._handle)))
+
+    def info(self):
+        info = TableInfo(size=ctypes.sizeof(TableInfo))
+        _checked(_dll.marschner_table_get_info(self._handle, ctypes.byref(info)))
+        return info
+
+    def plane(self, lobe, count):
+        out = (ctypes.c_float * count)()
+        _checked(_dll.marschner_table_get(self._handle, lobe, out, count))
+        return np.array(out[:], dtype=np.float32)
+
+    def eval_angles(self, theta_i, phi_i, theta_r, phi_r):
+        n = len(theta_i)
+        rgb = (ctypes.c_double * (3 * n))()
+        lobes = (ctypes.c_double * (9 * n))()
+        _checked(_dll.marschner_table_eval_angles_batch(
+            self._handle, n, _doubles(theta_i), _doubles(phi_i), _doubles(theta_r),
+            _doubles(phi_r), rgb, lobes))
+        return np.array(rgb[:]).reshape(n, 3), np.array(lobes[:]).reshape(n, 3, 3)
+
+    def close(self):
+        _dll.marschner_table_destroy(self._handle)
