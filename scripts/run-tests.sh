@@ -17,4 +17,7 @@ if [ "$rc" -eq 5 ]; then
   echo "run-tests.sh: pytest collected no tests from bindings/python/tests" >&2
   exit 1
 fi
-exit "$rc"
+[ "$rc" -eq 0 ] || exit "$rc"
+
+# The wheel of `pip install .` from a clean clone, tested installed with the clone gone.
+bash scripts/run-wheel.sh
