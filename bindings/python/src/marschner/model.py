@@ -7,13 +7,18 @@ are evaluating waits for none of them: the last call in flight frees the model.
 """
 
 import threading
+from typing import TYPE_CHECKING, Iterable, Tuple  # noqa: F401  (annotations)
 
 import numpy as np
+import numpy.typing  # noqa: F401  (annotations)
 
 from . import _arrays
 from ._native import ffi, lib
 from .errors import check
 from .params import Params
+
+if TYPE_CHECKING:
+    from .enums import Param
 
 _LOBES = lib.MARSCHNER_LOBE_COUNT
 _CHANNELS = lib.MARSCHNER_CHANNEL_COUNT
@@ -205,7 +210,10 @@ class Model:
         model._closing = False
         return model
 
-    def gradient(self, theta_i, phi_i, theta_r, phi_r, wanted=None):
+    def gradient(self, theta_i: "np.typing.ArrayLike", phi_i: "np.typing.ArrayLike",
+                 theta_r: "np.typing.ArrayLike", phi_r: "np.typing.ArrayLike",
+                 wanted: "Iterable[Param | str] | None" = None
+                 ) -> "Tuple[np.ndarray, np.ndarray]":
         """S and its derivatives with respect to the parameters, at fiber-frame
         angles in radians (as eval_angles; the four broadcast to a shape B).
 

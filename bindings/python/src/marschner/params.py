@@ -172,7 +172,7 @@ class Params:
         except (TypeError, ValueError) as e:
             raise ValueError(f"{path}: {e}") from None
 
-    def to_json(self, path=None):
+    def to_json(self, path: "os.PathLike[str] | str | None" = None) -> str:
         """The parameter file of docs/fit.md as marschner-fit writes it (its
         write_params_json, without the fit's stddev_* and fit_* record): the same
         keys in the same order, every number with 17 significant digits, so that

@@ -112,7 +112,7 @@ class Plan(Owned):
                         cost_plan=info.cost_plan, memory=int(info.memory),
                         cells=int(info.cells))
 
-    def model(self, params=None, **fields):
+    def model(self, params: "Params | None" = None, **fields) -> Model:
         """The Model of `params` (or of keyword fields over the defaults) with the
         plan's features. OutsideSceneError if a parameter is outside the scene's
         ranges or the azimuthal mode differs; the d'Eon longitudinal raises

@@ -105,7 +105,7 @@ class Table(Owned):
             memory=int(info.memory), probe_error=tuple(info.probe_error),
             node_max=tuple(info.node_max))
 
-    def plane(self, lobe):
+    def plane(self, lobe: "Lobe | str") -> np.ndarray:
         """The tabulated N_p of `lobe` (a Lobe or its name) in 1/rad, float32 of
         shape (theta_d_count, phi_count, channels), channels 1 for R and 3 for
         TT and TRT; node (i, j) is at |theta_d| = theta_d_min + (theta_d_max -

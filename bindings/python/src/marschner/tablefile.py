@@ -63,12 +63,13 @@ def _format(path):
     raise TableFileError(f"{path}: unknown table format (the name must end in .csv or .exr)")
 
 
-def read_table(path):
+def read_table(path: "os.PathLike[str] | str") -> SampleTable:
     """The SampleTable in `path` (.csv or .exr); TableFileError on a malformed file."""
     return _read_exr(path) if _format(path) == "exr" else _read_csv(path)
 
 
-def write_table(path, table, digits=17):
+def write_table(path: "os.PathLike[str] | str", table: SampleTable,
+                digits: int = 17) -> None:
     """Writes `table` (a SampleTable) to `path` (.csv or .exr) through a temporary
     file renamed into place, so a failed write leaves an old file as it was. CSV
     values get `digits` significant digits (17 reproduce every double); EXR needs
