@@ -31,7 +31,7 @@ if add_languages('cpp', required : get_option('tools'), native : false)
     include_directories : include_directories('common'))
   if get_option('tests')
     test('output_files', executable('test-output-files', 'common/test_output_files.cpp',
-      dependencies : output_files_dep, override_options : ['cpp_std=c++17']), suite : 'tools')
+      dependencies : output_files_dep, override_options : ['cpp_std=c++17']), suite : 'tables')
   endif
   subdir('tables')
   subdir('marschner-trace')

@@ -4,12 +4,13 @@
 #   meson test --setup tsan       in a build configured with -Db_sanitize=thread
 # Suites of tests that are scripts, not compiled programs, are left out: wrapping
 # an interpreter checks the interpreter, not the library.
-hardening_script_suites = ['abi', 'headers', 'scripts', 'consumer', 'python', 'install']
+hardening_script_suites = ['abi', 'headers', 'scripts', 'consumer', 'python', 'install',
+                           'tools']
 
 # Under memcheck a program runs 30 to 50 times slower: the tracer's Monte Carlo
-# tests and the stability suite would take most of CI's time there, so they run
-# under the sanitizers only.
-valgrind_excluded_suites = hardening_script_suites + ['trace', 'stability']
+# tests, the stability suite and the model-against-tracer accuracy suite would
+# take most of CI's time there, so they run under the sanitizers only.
+valgrind_excluded_suites = hardening_script_suites + ['trace', 'stability', 'accuracy']
 
 valgrind = find_program('valgrind', required : false)
 if valgrind.found()
