@@ -292,6 +292,9 @@ int main(int argc, char **argv)
                 }
             }
             printf("\n");
+            double lo = 1e300, hi = -1e300;
+            for (size_t t = 0; t < ANGLES; ++t) lo = fmin(lo, w_at[t]), hi = fmax(hi, w_at[t]);
+            printf("  (%s, %s: W from %.7f to %.7f)\n", cf->name, exact ? "exact" : "cubic", lo, hi);
             if (cf->longitudinal == MARSCHNER_LONGITUDINAL_GAUSSIAN &&
                 cf->glint_mode == MARSCHNER_GLINT_SCALE && cf->features == MARSCHNER_FEATURE_ALL) {
                 /* The figures reported for 1.2 (the paper's model, sigma_a = 0). */
