@@ -6,13 +6,13 @@ Model at once; the C calls run without the GIL. close() while other threads
 are evaluating waits for none of them: the last call in flight frees the model.
 """
 
-import threading
 from typing import TYPE_CHECKING, Iterable, Tuple  # noqa: F401  (annotations)
 
 import numpy as np
 import numpy.typing  # noqa: F401  (annotations)
 
 from . import _arrays
+from ._handle import Owned
 from ._native import ffi, lib
 from .errors import check
 from .params import Params
@@ -28,14 +28,17 @@ def _destroy(model):
     lib.marschner_model_destroy(model)
 
 
-class Model:
+class Model(Owned):
     """A model made from Params (or from keyword fields over the defaults).
 
     eval_angles and eval_dirs take numpy arrays (or anything np.asarray takes)
     of any shapes that broadcast together and return S, the BCSDF in 1/sr, with
     shape (..., 3) for RGB, and with lobes=True also its per-lobe shares with
     shape (..., 3, 3): [..., lobe, channel], lobe R, TT, TRT.
+    Lifetime (close, `with`, calls in flight on other threads): _handle.Owned.
     """
+
+    _kind = "Model"
 
     def __init__(self, params=None, **fields):
         if params is None:
@@ -46,50 +49,7 @@ class Model:
             params = params.replace(**fields)
         out = ffi.new("marschner_model_t **")
         check(lib.marschner_model_create(params._struct, out), "marschner_model_create")
-        self._handle = ffi.gc(out[0], _destroy)
-        self._lock = threading.Lock()
-        self._calls = 0
-        self._closing = False
-
-    # -- lifetime ---------------------------------------------------------
-
-    def close(self):
-        """Frees the C model now (or when the last call in flight returns).
-        Calling it again does nothing."""
-        with self._lock:
-            if self._closing:
-                return
-            self._closing = True
-            if self._calls == 0:
-                self._free_locked()
-
-    @property
-    def closed(self):
-        return self._closing
-
-    def __enter__(self):
-        return self
-
-    def __exit__(self, *exc):
-        self.close()
-
-    def _free_locked(self):
-        handle, self._handle = self._handle, None
-        if handle is not None:
-            ffi.release(handle)
-
-    def _acquire(self):
-        with self._lock:
-            if self._closing:
-                raise ValueError("the Model is closed")
-            self._calls += 1
-            return self._handle
-
-    def _release(self):
-        with self._lock:
-            self._calls -= 1
-            if self._closing and self._calls == 0:
-                self._free_locked()
+        self._own(out[0], _destroy)
 
     # -- queries ------------------------------------------------------------
 
@@ -204,10 +164,7 @@ class Model:
     def _adopt(cls, handle):
         """A Model owning `handle`, a marschner_model_t * made elsewhere (a plan)."""
         model = cls.__new__(cls)
-        model._handle = ffi.gc(handle, _destroy)
-        model._lock = threading.Lock()
-        model._calls = 0
-        model._closing = False
+        model._own(handle, _destroy)
         return model
 
     def gradient(self, theta_i: "np.typing.ArrayLike", phi_i: "np.typing.ArrayLike",
