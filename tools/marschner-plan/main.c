@@ -9,6 +9,7 @@
 
 #include <marschner/marschner.h>
 
+#include "params_json.h"
 #include "scene_file.h"
 #include "verify.h"
 
@@ -63,25 +64,66 @@ static void print_plan(const char *name, const marschner_scene_t *s, const marsc
     printf("  memory:       %zu bytes beyond the full model (tables, with --verify, are apart)\n", info->memory);
 }
 
+/* A range that is the one value x. */
+static marschner_range_t point(double x)
+{
+    marschner_range_t r = {x, x};
+    return r;
+}
+
+/* The fiber of a parameter file (marschner-fit's) in place of the scene's fiber
+ * ranges: its eta, sigma_a, eccentricity, alpha_R, beta_R and glint fields as
+ * single values, and its azimuthal mode. */
+static void scene_from_params(marschner_scene_t *s, const marschner_params_t *p)
+{
+    s->azimuthal = p->azimuthal;
+    s->eta = point(p->eta);
+    for (int c = 0; c < 3; ++c) s->sigma_a[c] = point(p->sigma_a[c]);
+    s->eccentricity = point(p->eccentricity);
+    s->alpha_r = point(p->alpha[MARSCHNER_LOBE_R]);
+    s->beta_r = point(p->beta[MARSCHNER_LOBE_R]);
+    s->glint_scale = point(p->glint_scale);
+    s->glint_width = point(p->glint_width);
+    s->glint_fade = point(p->glint_fade);
+    s->glint_limit = point(p->glint_limit);
+}
+
 int main(int argc, char **argv)
 {
     long verify = 0;
     int first = 1;
-    if (argc > 2 && !strcmp(argv[1], "--verify")) {
-        char *end;
-        verify = strtol(argv[2], &end, 10);
-        if (*end || verify < 1 || verify > 10000000) {
-            fprintf(stderr, "marschner-plan: --verify takes a count from 1 to 1e7, not `%s`\n", argv[2]);
-            return 2;
+    const char *params_path = NULL;
+    while (first + 1 < argc && (!strcmp(argv[first], "--verify") || !strcmp(argv[first], "--params"))) {
+        if (!strcmp(argv[first], "--params")) {
+            params_path = argv[first + 1];
+        } else {
+            char *end;
+            verify = strtol(argv[first + 1], &end, 10);
+            if (*end || verify < 1 || verify > 10000000) {
+                fprintf(stderr, "marschner-plan: --verify takes a count from 1 to 1e7, not `%s`\n",
+                        argv[first + 1]);
+                return 2;
+            }
         }
-        first = 3;
+        first += 2;
     }
     if (first >= argc || !strcmp(argv[1], "--help")) {
-        fprintf(stderr, "usage: marschner-plan [--verify N] SCENE...\n"
+        fprintf(stderr, "usage: marschner-plan [--verify N] [--params FILE.json] SCENE...\n"
                         "  prints each scene's plan (docs/plan.md describes the file format);\n"
                         "  --verify N  also measures the plan's error and speed-up on N direction pairs per\n"
-                        "              material, and fails if an error exceeds the stated bound\n");
+                        "              material, and fails if an error exceeds the stated bound\n"
+                        "  --params F  the fiber of marschner-fit's parameter file (docs/fit.md) in place\n"
+                        "              of each scene's fiber ranges; the scene keeps its directions\n");
         return 2;
+    }
+    marschner_params_t fitted;
+    MARSCHNER_PARAMS_INIT(&fitted);
+    if (params_path) {
+        char error[512];
+        if (!params_json_read(params_path, &fitted, error, sizeof error)) {
+            fprintf(stderr, "marschner-plan: %s\n", error);
+            return 2;
+        }
     }
     int failed = 0;
     for (int k = first; k < argc; ++k) {
@@ -92,6 +134,7 @@ int main(int argc, char **argv)
             failed = 1;
             continue;
         }
+        if (params_path) scene_from_params(&scene, &fitted);
         marschner_plan_t *plan;
         marschner_result_t rc = marschner_plan_create(&scene, &plan);
         if (rc != MARSCHNER_SUCCESS) {

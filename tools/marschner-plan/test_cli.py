@@ -27,6 +27,17 @@ r = subprocess.run([plan, *scenes], capture_output=True, text=True)
 check(r.returncode == 0 and r.stdout.count("keeps") + r.stdout.count("features") >= len(scenes),
       f"the {len(scenes)} example scenes plan: exit {r.returncode} {r.stderr.strip()}")
 
+# A fitted fiber's file in place of a scene's fiber ranges: its values are the plan's.
+fit = os.path.join(work, "fit.json")
+with open(fit, "w") as f:
+    f.write('{"format": "marschner-params", "format_version": 1, "eta": 1.61, '
+            '"sigma_a": [0.3, 0.5, 0.9], "glint_scale": 1.5}')
+r = subprocess.run([plan, "--params", fit, scenes[0]], capture_output=True, text=True)
+check(r.returncode == 0 and "1.61" in r.stdout, f"--params gives the scene its fiber: {r.stderr.strip()}")
+r = subprocess.run([plan, "--params", os.path.join(work, "missing.json"), scenes[0]],
+                   capture_output=True, text=True)
+check(r.returncode == 2 and "missing.json" in r.stderr, f"--params missing: {r.stderr.strip()}")
+
 GOOD = "eta = 1.55\nsigma_a = 0.5 0.8 1.4\ntheta_i = -30..30\ntolerance = 0.01\n"
 
 
