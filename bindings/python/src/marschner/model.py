@@ -40,7 +40,7 @@ class Model(Owned):
 
     _kind = "Model"
 
-    def __init__(self, params=None, **fields):
+    def __init__(self, params: "Params | None" = None, **fields: object) -> None:
         if params is None:
             params = Params(**fields)
         elif not isinstance(params, Params):
@@ -54,7 +54,7 @@ class Model(Owned):
     # -- queries ------------------------------------------------------------
 
     @property
-    def params(self):
+    def params(self) -> Params:
         """A copy of the model's parameters, as the library stored them."""
         struct = ffi.new("marschner_params_t *")
         struct.size = ffi.sizeof("marschner_params_t")
@@ -76,8 +76,11 @@ class Model(Owned):
 
     # -- evaluation ---------------------------------------------------------
 
-    def eval_angles(self, theta_i, phi_i, theta_r, phi_r, *, lobes=False, out=None,
-                    lobes_out=None):
+    def eval_angles(self, theta_i: "np.typing.ArrayLike", phi_i: "np.typing.ArrayLike",
+                    theta_r: "np.typing.ArrayLike", phi_r: "np.typing.ArrayLike", *,
+                    lobes: bool = False, out: "np.ndarray | None" = None,
+                    lobes_out: "np.ndarray | None" = None
+                    ) -> "np.ndarray | Tuple[np.ndarray, np.ndarray]":
         """S for directions given as fiber-frame angles in radians: omega_i =
         (theta_i, phi_i) towards the light, omega_r = (theta_r, phi_r) towards
         the eye; theta in [-pi/2, pi/2] from the normal plane towards the tip.
@@ -98,7 +101,11 @@ class Model(Owned):
         return self._run(shape, names, flats, 1, lobes, out, lobes_out, call,
                          "marschner_eval_angles_batch")
 
-    def eval_dirs(self, wi, wr, tangent, v=None, *, lobes=False, out=None, lobes_out=None):
+    def eval_dirs(self, wi: "np.typing.ArrayLike", wr: "np.typing.ArrayLike",
+                  tangent: "np.typing.ArrayLike", v: "np.typing.ArrayLike | None" = None, *,
+                  lobes: bool = False, out: "np.ndarray | None" = None,
+                  lobes_out: "np.ndarray | None" = None
+                  ) -> "np.ndarray | Tuple[np.ndarray, np.ndarray]":
         """S for world-space vectors of shape (..., 3): wi towards the light, wr
         towards the eye, the fiber tangent (root to tip) and, for an elliptical
         fiber, v, the axis that orients its cross section (the major axis; its

@@ -113,7 +113,7 @@ class Params:
 
     __slots__ = ("_struct",)
 
-    def __init__(self, **fields):
+    def __init__(self, **fields: object) -> None:
         object.__setattr__(self, "_struct", _new_struct())
         self._set_all(fields)
 
@@ -129,7 +129,7 @@ class Params:
         return params
 
     @classmethod
-    def from_json(cls, path):
+    def from_json(cls, path: "os.PathLike[str] | str") -> "Params":
         """The parameters in a file written by marschner-fit (docs/fit.md): the
         model's fields in library units (or "melanin": [eumelanin, pheomelanin] in
         place of sigma_a); its stddev_* and fit_* entries, the fit's record, are
@@ -210,11 +210,11 @@ class Params:
             _write_text_atomically(path, text)
         return text
 
-    def validate(self):
+    def validate(self) -> None:
         """Raises the library's error for the first wrong field, if any."""
         check(lib.marschner_params_validate(self._struct), "marschner_params_validate")
 
-    def tie_lobes(self):
+    def tie_lobes(self) -> "Params":
         """Ties TT and TRT to R as the paper does (alpha_TT = -alpha_R / 2,
         alpha_TRT = -3 alpha_R / 2, beta_TT = beta_R / 2, beta_TRT = 2 beta_R);
         returns self."""
@@ -224,12 +224,12 @@ class Params:
         ffi.memmove(self._struct, trial._struct, ffi.sizeof(_STRUCT))
         return self
 
-    def copy(self):
+    def copy(self) -> "Params":
         struct = ffi.new(f"{_STRUCT} *")
         ffi.memmove(struct, self._struct, ffi.sizeof(_STRUCT))
         return Params._from_struct(struct)
 
-    def replace(self, **fields):
+    def replace(self, **fields: object) -> "Params":
         """A copy with the given fields changed together (validated once, so that
         fields whose bounds depend on each other can change at once)."""
         params = self.copy()
@@ -246,7 +246,7 @@ class Params:
             FIELDS[name].write(self._struct, value)
         self.validate()
 
-    def to_dict(self):
+    def to_dict(self) -> dict:
         """{field: value}; enum fields as their IntEnum, arrays as tuples."""
         return {name: field.read(self._struct) for name, field in FIELDS.items()}
 
@@ -323,7 +323,7 @@ def _write_text_atomically(path, text):
         raise
 
 
-def sigma_a_from_melanin(eumelanin, pheomelanin):
+def sigma_a_from_melanin(eumelanin: float, pheomelanin: float) -> "tuple[float, float, float]":
     """sigma_a (RGB, 1/radius) from melanin concentrations, as a tuple of 3 floats:
     eumelanin (0.419, 0.697, 1.37) + pheomelanin (0.187, 0.4, 1.05) (d'Eon et al.
     2011). Negative or non-finite concentrations raise InvalidMelaninError."""
