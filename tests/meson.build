@@ -24,7 +24,8 @@ foreach t : public_tests
   version_arg = '-DMARSCHNER_PROJECT_VERSION="@0@"'.format(meson.project_version())
   exe = executable(t, t + '.c', dependencies : [marschner_dep, m_dep],
     c_args : t == 'test_version' ? [version_arg] : [])
-  test(t, exe, suite : 'core')
+  # Generous: the furnace's quadrature takes 28 s alone, more beside other tests.
+  test(t, exe, suite : 'core', timeout : 300)
 endforeach
 
 internal_tests = [

@@ -20,6 +20,11 @@ LD_LIBRARY_PATH=$libdir "$root/consumer"
 
 # The installed tools start without LD_LIBRARY_PATH and load the installed
 # library (their run path is $ORIGIN/../libdir), from any prefix.
+# A build without the tools (-Dtools=disabled, the core alone) installs none.
+if [ ! -f "$build/tools/marschner-eval/marschner-eval" ]; then
+  echo "installed tools: none (built without them)"
+  exit 0
+fi
 bindir=$(dirname "$(find "$root" -name marschner-eval -type f | head -n 1)")
 [ -x "$bindir/marschner-eval" ] || { echo "marschner-eval was not installed" >&2; exit 1; }
 for tool in "$bindir"/marschner-*; do
