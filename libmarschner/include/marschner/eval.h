@@ -9,10 +9,20 @@
 
 MARSCHNER_EXTERN_C_BEGIN
 
-/* All calls write S = sum_p M_p N_p / cos^2(theta_d) per channel (RGB) into rgb,
+/* The radiance-form BCSDF is S' = S / 2: a renderer computes
+ * L_r = integral of S' L_i cos(theta_i) d omega_i (docs/tracer.md derives it), and the
+ * white furnace is the integral of S' cos(theta_r) d omega_r. The model is
+ * far-field: S is integrated over the fiber's width, so the offset h across the
+ * fiber where a renderer's ray hit it is not an input (pbrt's HairBxDF is
+ * near-field: it takes h and follows each lobe's one path at it). Use it where a
+ * fiber is about a pixel wide or less, or average many hits.
+ *
+ * All calls write S = sum_p M_p N_p / cos^2(theta_d) per channel (RGB) into rgb,
  * and, when `lobes` is not NULL, each lobe's share: lobes[9 * i + 3 * p + c] for
  * item i, lobe p (enum marschner_lobe) and channel c. S is in 1/sr, radiance out
- * per irradiance on the fiber's projected width.
+ * per irradiance on the fiber's projected width. With MARSCHNER_LONGITUDINAL_DEON
+ * S = 2 sum_p M_p N_p / cos(theta_r) (params.h); MARSCHNER_FEATURE_RESIDUAL's lobe
+ * is added into TRT's share.
  *
  * Angles are in the fiber frame (u along the fiber root to tip, v and w across):
  * theta in [-pi/2, pi/2] from the normal plane towards u, phi any finite value,
