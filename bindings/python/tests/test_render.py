@@ -178,3 +178,20 @@ def test_bad_render_arguments(model, kwargs, message):
 def test_bad_strands(model, strand, message):
     with pytest.raises(ValueError, match=message):
         render_module.render_strands(model, [strand])
+
+
+def test_radiance_is_the_radiance_form():
+    # L = E S' cos(theta_i) with S' = S / 2 (docs/tracer.md): one straight strand
+    # through the centre of column 100, its S taken from eval_dirs here, by hand.
+    c = -1.0 + 100.5 * 2.0 / SIZE
+    strand = np.array([[c, 0.9, 0.0], [c, -0.9, 0.0]])
+    light = np.array([0.3, 0.5, 0.8])
+    tangent = np.array([0.0, -1.0, 0.0])
+    with marschner.Model() as m:
+        image = render_module.render_strands(m, [strand], width=SIZE, height=SIZE,
+                                             light=light, supersample=1, irradiance=2.0)
+        s = m.eval_dirs(light, [0.0, 0.0, 1.0], tangent)
+    sin_i = tangent @ (light / np.linalg.norm(light))
+    want = 0.5 * 2.0 * s * math.sqrt(1.0 - sin_i * sin_i)
+    assert image.coverage[100, 100] == 1.0
+    np.testing.assert_allclose(image.radiance[100, 100], want, rtol=1e-12)

@@ -5,8 +5,9 @@ The camera looks along -z, so the direction to the eye is +z everywhere; the
 window (x_min, x_max, y_min, y_max) of the plane z = 0 fills the image. Strands
 are rasterised with a depth test as lines `strand_width` pixels wide on a grid
 `supersample` times finer, then box-filtered. The radiance of a strand pixel is
-L = E S(omega_i, omega_r) cos(theta_i) (Marschner 2003, eq. 1 for a directional
-light of irradiance E). There is no shadowing and no multiple scattering: it is
+L = E S'(omega_i, omega_r) cos(theta_i) for a directional light of irradiance E,
+with S' = S / 2 the radiance-form BCSDF (docs/tracer.md) that every renderer of the
+library's S uses. There is no shadowing and no multiple scattering: it is
 a picture of the single-scattering BCSDF, not of a hair volume.
 """
 
@@ -145,7 +146,7 @@ def render_strands(model: Model, strands, *, width=320, height=320, light=DEFAUL
                                  lobes=True)
     sin_theta_i = u @ light
     cos_theta_i = np.sqrt(np.maximum(0.0, 1.0 - sin_theta_i * sin_theta_i))
-    factor = (irradiance * cos_theta_i)[:, None]
+    factor = (0.5 * irradiance * cos_theta_i)[:, None]  # S' = S / 2
 
     fine_rgb = np.zeros((H * W, 3))
     fine_lobes = np.zeros((H * W, lobes.shape[1], 3))
