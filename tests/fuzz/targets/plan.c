@@ -121,8 +121,10 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     FUZZ_REQUIRE(fuzz_finite_nonnegative(a, 3), "the plan's model gave a non-finite or negative S");
     for (int c = 0; c < 3; ++c) {
         double scale = b[c] > s.floor ? b[c] : s.floor;
-        /* the two S carry their own rounding, a few ulps of S */
-        FUZZ_REQUIRE(fabs(a[c] - b[c]) <= (info.error_bound + 8 * DBL_EPSILON) * scale,
+        /* The two S carry their own rounding, a few ulps of S; the bound, formed in
+         * double over the scene's cells, was seen exceeded by 2.4e-9 of itself (an
+         * input now in the corpus): 1e-6 of it is allowed. */
+        FUZZ_REQUIRE(fabs(a[c] - b[c]) <= (info.error_bound * (1.0 + 1e-6) + 8 * DBL_EPSILON) * scale,
                      "error %.17g above the bound %.17g (channel %d)", fabs(a[c] - b[c]) / scale,
                      info.error_bound, c);
     }

@@ -89,7 +89,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         pi_[i] = fuzz_in_range(&in, -7.0, 7.0);
         pr[i] = fuzz_in_range(&in, -7.0, 7.0);
         angles_ok &= fabs(ti[i]) <= FUZZ_HALF_PI;
-        double td = fabs(tr[i] - ti[i]) / 2.0;
+        /* the table's axis: |theta_d|, or |theta_i| with d'Eon's lobe (table.h) */
+        double td = p.longitudinal == MARSCHNER_LONGITUDINAL_DEON ? fabs(ti[i])
+                                                                   : fabs(tr[i] - ti[i]) / 2.0;
         /* within an ulp of the range either answer is right */
         if (fuzz_near(td, info.theta_d_min) || fuzz_near(td, info.theta_d_max)) inside = -1;
         else if (inside == 1) inside = td >= info.theta_d_min && td <= info.theta_d_max;
