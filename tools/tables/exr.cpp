@@ -16,6 +16,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <exception>
 #include <map>
 
@@ -176,11 +177,16 @@ Table read_exr(const std::string &path)
         Imath::Box2i dw = h.dataWindow();
         long width = static_cast<long>(dw.max.x) - dw.min.x + 1;
         long height = static_cast<long>(dw.max.y) - dw.min.y + 1;
-        long want_h = static_cast<long>(axes[1].count) * axes[2].count * axes[3].count;
-        if (width != axes[0].count || height != want_h)
+        // The product of three counts can pass long's range (a fuzzer found it): in
+        // double, exact wherever it could equal a height, which is below 2^33.
+        double want_h = static_cast<double>(axes[1].count) * axes[2].count * axes[3].count;
+        if (width != axes[0].count || static_cast<double>(height) != want_h) {
+            char need[64];
+            std::snprintf(need, sizeof need, "%.17g", want_h);
             throw TableError(path + ": the image is " + std::to_string(width) + " x " +
                              std::to_string(height) + " pixels but the axes need " +
-                             std::to_string(axes[0].count) + " x " + std::to_string(want_h));
+                             std::to_string(axes[0].count) + " x " + need);
+        }
 
         int present_values = 0, present_sigmas = 0;
         for (auto it = h.channels().begin(); it != h.channels().end(); ++it) {
