@@ -21,6 +21,32 @@ void glint_params_init(glint_params *g, int on, double scale, double width, doub
     g->inv_two_erf = 0.5 / erf(MARSCHNER_PI / (1.41421356237309504880 * width));
 }
 
+double glint_strength(const exit_map *m, const glint_params *g, double *one_minus_t)
+{
+    /* Past eta' = 2 the glint fades out: t = 1 - smoothstep(2, 2 + d_eta', eta').
+     * eta' = 2 itself is the common limit of both branches and takes the caustic
+     * one, with gamma_c = 0. */
+    if (!g->on) {
+        *one_minus_t = 1.0;
+        return 0.0;
+    }
+    if (m->caustic) {
+        *one_minus_t = 0.0;
+        return 1.0;
+    }
+    double s = clamp01((1.0 / m->x - 2.0) / g->fade);
+    *one_minus_t = s * s * (3.0 - 2.0 * s);
+    return 1.0 - *one_minus_t;
+}
+
+double glint_extent(const exit_map *m, const glint_params *g)
+{
+    /* dh = min(dh_M, 2 sqrt(2 w_c / |d2phi/dh2(h_c)|)) */
+    if (m->curvature * g->limit * g->limit > 8.0 * g->width)
+        return 2.0 * sqrt(2.0 * g->width / m->curvature);
+    return g->limit;
+}
+
 double azimuthal_r(const refraction *r, double gap)
 {
     /* phi = -2 gamma_i, |dphi/dh| = 2 / cos gamma_i: N_R = F cos(phi/2) / 4, with
@@ -150,18 +176,7 @@ void azimuthal_trt(const exit_map *m, const refraction *r, double phi, const dou
     int n = exit_map_roots(m, phi, roots, cos_roots);
     out[0] = out[1] = out[2] = 0.0;
     derivatives_clear(d);
-    /* Past eta' = 2 the glint fades out: t = 1 - smoothstep(2, 2 + d_eta', eta').
-     * eta' = 2 itself is the common limit of both branches and takes the caustic
-     * one, with gamma_c = 0. */
-    double t = 1.0, one_minus_t = 0.0;
-    if (!g->on) {
-        t = 0.0;
-        one_minus_t = 1.0;
-    } else if (!m->caustic) {
-        double s = clamp01((1.0 / m->x - 2.0) / g->fade);
-        one_minus_t = s * s * (3.0 - 2.0 * s);
-        t = 1.0 - one_minus_t;
-    }
+    double one_minus_t, t = glint_strength(m, g, &one_minus_t);
     for (int j = 0; j < n; ++j)
         add_path(r, 2, cos_roots[j],
                  trt_weight(m, g, t, one_minus_t, phi, roots[j], cos_roots[j]), sigma_a, out,
@@ -175,9 +190,7 @@ void azimuthal_trt(const exit_map *m, const refraction *r, double phi, const dou
     if (t > 0.0 && (g->scale > 0.0 || d)) {
         /* The glint: t k_G A(2, h_c) dh (g(w_c; phi - phi_c) + g(w_c; phi + phi_c))
          * with dh = min(dh_M, 2 sqrt(2 w_c / |d2phi/dh2(h_c)|)). */
-        double dh = g->limit;
-        if (m->curvature * g->limit * g->limit > 8.0 * g->width)
-            dh = 2.0 * sqrt(2.0 * g->width / m->curvature);
+        double dh = glint_extent(m, g);
         double dp = wrap_angle(phi - m->phi_c), dm = wrap_angle(phi + m->phi_c);
         double lobe = g->norm * (exp(-dp * dp * g->inv_two_var) + exp(-dm * dm * g->inv_two_var));
         add_path(r, 2, m->cos_gamma_c, t * g->scale * dh * lobe, sigma_a, out,

@@ -27,6 +27,13 @@ typedef struct glint_params {
 void glint_params_init(glint_params *g, int on, double scale, double width, double fade,
                        double limit, int conserve);
 
+/* The glint's strength t of the TRT map m (1 with a caustic, fading to 0 past
+ * eta' = 2; 0 with glints off) and, in *one_minus_t, 1 - t formed exactly. */
+double glint_strength(const exit_map *m, const glint_params *g, double *one_minus_t);
+
+/* The glint's extent dh in h: min(dh_M, 2 sqrt(2 w_c / |d2phi/dh2(h_c)|)). */
+double glint_extent(const exit_map *m, const glint_params *g);
+
 /* N_R(phi): exact, gamma_i = -phi/2; given gap = pi - |phi|, which keeps its
  * accuracy where N_R vanishes. */
 double azimuthal_r(const refraction *r, double gap);
