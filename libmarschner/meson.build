@@ -12,12 +12,16 @@ core_sources = files(
   'src/exit_cubic.c',
   'src/exit_exact.c',
   'src/exit_ellipse.c',
+  'src/frame.c',
   'src/longitudinal.c',
   'src/model.c',
+  'src/normal.c',
   'src/params.c',
   'src/plan.c',
   'src/power.c',
+  'src/proposal.c',
   'src/result.c',
+  'src/sample.c',
   'src/table.c',
   'src/version.c',
 )
@@ -59,6 +63,7 @@ install_headers(
   'include/marschner/gradient.h',
   'include/marschner/plan.h',
   'include/marschner/table.h',
+  'include/marschner/sample.h',
   subdir : 'marschner')
 
 marschner_dep = declare_dependency(

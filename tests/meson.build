@@ -39,6 +39,8 @@ foreach t : internal_tests
   test(t, exe, suite : 'core', timeout : 120)
 endforeach
 
+subdir('sampling')
+
 # A program built against the installed header and .pc reproduces the numbers
 # (where pkg-config and bash are there to build it).
 if find_program('pkg-config', required : false).found() and find_program('bash', required : false).found()

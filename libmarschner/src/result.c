@@ -63,6 +63,7 @@ static const result_text texts[] = {
      "a melanin concentration must be finite and >= 0"},
     {"MARSCHNER_ERROR_UNSUPPORTED_OPTION",
      "this call does not support an option the model uses (see the call's header)"},
+    {"MARSCHNER_ERROR_INVALID_UNIFORM", "a sampling uniform is NaN or outside [0, 1)"},
 };
 
 #define TEXT_COUNT ((int)(sizeof texts / sizeof texts[0]))

@@ -1,7 +1,7 @@
 # Every public header compiles alone, and marschner.h with all of them, as C99,
 # C11 and C++17 with -Wall -Wextra -Werror -pedantic; C++ callers get C linkage.
 header_names = ['export.h', 'version.h', 'result.h', 'params.h', 'model.h', 'eval.h',
-                'gradient.h', 'plan.h', 'table.h', 'marschner.h']
+                'gradient.h', 'plan.h', 'table.h', 'sample.h', 'marschner.h']
 header_include_dir = meson.project_source_root() / 'libmarschner/include'
 header_compilers = {'c99' : cc, 'c11' : cc}
 if add_languages('cpp', required : false, native : false)

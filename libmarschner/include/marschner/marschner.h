@@ -11,5 +11,6 @@
 #include "gradient.h"
 #include "plan.h"
 #include "table.h"
+#include "sample.h"
 
 #endif /* MARSCHNER_H */

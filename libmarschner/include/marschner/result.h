@@ -51,8 +51,9 @@ enum marschner_result_code {
                                                   marschner_longitudinal (1.3) */
     MARSCHNER_ERROR_INVALID_GLINT_MODE = 27,  /* glint_mode is not an enum marschner_glint_mode (1.3) */
     MARSCHNER_ERROR_INVALID_MELANIN = 28,     /* a melanin concentration not finite or negative (1.3) */
-    MARSCHNER_ERROR_UNSUPPORTED_OPTION = 29   /* the call cannot serve an option the model
+    MARSCHNER_ERROR_UNSUPPORTED_OPTION = 29,  /* the call cannot serve an option the model
                                                  uses (1.3; see the call's header) */
+    MARSCHNER_ERROR_INVALID_UNIFORM = 30      /* a sampling uniform NaN or outside [0, 1) (1.3) */
 };
 
 /* Returns a static, NUL-terminated English sentence describing `result`, never

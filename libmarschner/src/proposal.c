@@ -1,0 +1,323 @@
+/* The sampling density: lobe choice from each lobe's power at theta_r, theta_h from
+ * a truncated Gaussian, the azimuth from a uniform h through the exit-angle map
+ * (docs/sampling.md). */
+#include <float.h>
+#include <math.h>
+
+#include "angles.h"
+#include "attenuation.h"
+#include "azimuthal.h"
+#include "model_internal.h"
+#include "normal.h"
+#include "numeric.h"
+#include "proposal.h"
+
+/* The uniform sphere's share for elliptical fibers, whose lobes can leave where the
+ * circular proposal never goes: it keeps the pdf > 0 wherever S is. */
+#define ELLIPSE_UNIFORM_SHARE 0.1
+
+/* The glint component's share of TRT from its power G against the lobe's (about
+ * 1 in h): G / (1 + G). For conserved glints G is taken as half the strength t. */
+#define CONSERVED_GLINT_POWER 0.5
+
+static const double INV_FOUR_PI = 0.07957747154594766788;
+static const double INV_PI_SQUARED = 0.10132118364233777144;
+
+static double component_alpha(const marschner_model_t *m, int c)
+{
+    return c == PROPOSAL_RESIDUAL ? 0.0 : m->params.alpha[c];
+}
+
+static double component_beta(const marschner_model_t *m, int c)
+{
+    return c == PROPOSAL_RESIDUAL ? m->params.beta[MARSCHNER_LOBE_TRT] : m->params.beta[c];
+}
+
+static const longitudinal_lobe *component_lobe(const marschner_model_t *m, int c)
+{
+    return c == PROPOSAL_RESIDUAL ? &m->residual_lobe : &m->lobe[c];
+}
+
+/* d'Eon's M(theta_i, theta_r - 2 alpha), the density of the vMF draw per unit solid
+ * angle: his lobe (symmetric in its angles) with the shift on theta_r. */
+static double deon_proposal(const marschner_model_t *m, int c, double theta_i, double theta_r)
+{
+    longitudinal_lobe unshifted = *component_lobe(m, c);
+    unshifted.alpha = unshifted.two_alpha = 0.0;
+    return longitudinal_deon(&unshifted, theta_r - 2.0 * component_alpha(m, c), theta_i,
+                             cos(theta_i));
+}
+
+/* theta_i from d'Eon's lobe about theta_r - 2 alpha (u1, and w for the vMF's own
+ * azimuth): 1 - cos of the angle to the mean is d = -v ln(u + (1 - u) e^{-2/v}),
+ * the log taken as log1p(-(1 - u)(1 - e^{-2/v})) so it keeps its accuracy near the mean. */
+static double deon_draw(const marschner_model_t *m, int c, double theta_r, double u1, double w)
+{
+    const longitudinal_lobe *lobe = component_lobe(m, c);
+    double v = 1.0 / lobe->inv_v;
+    double d = fmin(2.0, -v * log1p(-(1.0 - u1) * -expm1(-2.0 * lobe->inv_v)));
+    double y = theta_r - 2.0 * component_alpha(m, c);
+    double s = -(1.0 - d) * sin(y) + sqrt(d * (2.0 - d)) * cos(MARSCHNER_TWO_PI * w) * cos(y);
+    return asin(s < -1.0 ? -1.0 : (s > 1.0 ? 1.0 : s));
+}
+
+static int component_on(const marschner_model_t *m, int c)
+{
+    return c == PROPOSAL_RESIDUAL ? m->residual : m->lobe_on[c];
+}
+
+void proposal_table_init(proposal_table *t, const marschner_model_t *m)
+{
+    /* A_p averaged over h at the two Gauss-Legendre nodes of [0, 1] and over RGB. */
+    static const double h_nodes[2] = {0.21132486540518711775, 0.78867513459481288225};
+    for (int k = 0; k < PROPOSAL_TABLE_NODES; ++k) {
+        double theta = MARSCHNER_HALF_PI * k / (PROPOSAL_TABLE_NODES - 1);
+        double sn = sin(theta), cn = cos(theta); /* cos fl(pi/2) = 6e-17 > 0 */
+        refraction r;
+        refraction_init(&r, m->params.eta, m->params.eta - 1.0, sn, cn);
+        double *power = t->power[k];
+        for (int c = 0; c < PROPOSAL_COMPONENTS; ++c) power[c] = 0.0;
+        for (int j = 0; j < 2; ++j) {
+            double h = h_nodes[j], cos_gi = sqrt((1.0 - h) * (1.0 + h));
+            double cos_gt = refraction_cos_gamma_t(&r, cos_gi), f, tf;
+            fresnel(&r, cos_gi, cos_gt, &f, &tf);
+            power[MARSCHNER_LOBE_R] += 0.5 * f;
+            for (int ch = 0; ch < 3; ++ch) {
+                double x = -2.0 * m->sigma_a[ch] * cos_gt / r.cos_theta_t;
+                double tr = exp(x), tt = tf * tf * tr, trt = tt * f * tr;
+                power[MARSCHNER_LOBE_TT] += tt / 6.0;
+                power[MARSCHNER_LOBE_TRT] += trt / 6.0;
+                /* The series F T / (1 - F T), with 1 - F T = (1 - F) + F (1 - T)
+                 * formed exactly: where it vanishes (grazing, no absorption) so does
+                 * 1 - F in trt. */
+                double rest = tf + f * -expm1(x);
+                if (rest > 0.0) power[PROPOSAL_RESIDUAL] += trt * f * tr / rest / 6.0;
+            }
+        }
+    }
+}
+
+/* Component c's power at refraction angle theta, linear in |theta| between nodes. */
+static double table_power(const proposal_table *t, int c, double theta)
+{
+    double x = fabs(theta) * ((PROPOSAL_TABLE_NODES - 1) / MARSCHNER_HALF_PI);
+    int k = (int)x;
+    if (k >= PROPOSAL_TABLE_NODES - 1) return t->power[PROPOSAL_TABLE_NODES - 1][c];
+    double f = x - k;
+    return (1.0 - f) * t->power[k][c] + f * t->power[k + 1][c];
+}
+
+/* Each component's power for omega_r, over the angles its N_p refracts at across
+ * its spread: theta_d = theta_r - alpha -+ beta for the Gaussian, theta_i =
+ * 2 alpha - theta_r -+ 2 beta for d'Eon's (angles.h), weighted 1/4, 1/2, 1/4. */
+static void component_powers(const marschner_model_t *m, double theta_r, double power[4])
+{
+    int deon = m->params.longitudinal == MARSCHNER_LONGITUDINAL_DEON;
+    for (int c = 0; c < PROPOSAL_COMPONENTS; ++c) {
+        double alpha = component_alpha(m, c), beta = component_beta(m, c);
+        double centre = deon ? 2.0 * alpha - theta_r : theta_r - alpha;
+        double spread = deon ? 2.0 * beta : beta;
+        double lo = fmax(-MARSCHNER_HALF_PI, centre - spread);
+        double hi = fmin(MARSCHNER_HALF_PI, centre + spread);
+        centre = fmin(MARSCHNER_HALF_PI, fmax(-MARSCHNER_HALF_PI, centre));
+        power[c] = 0.25 * table_power(&m->proposal, c, lo) +
+                   0.5 * table_power(&m->proposal, c, centre) +
+                   0.25 * table_power(&m->proposal, c, hi);
+    }
+}
+
+void proposal_init(proposal *pr, const marschner_model_t *m, double theta_r)
+{
+    pr->theta_r = theta_r;
+    pr->deon = m->params.longitudinal == MARSCHNER_LONGITUDINAL_DEON;
+    pr->uniform = 0.0;
+    for (int c = 0; c < PROPOSAL_COMPONENTS; ++c) pr->choice[c] = pr->height[c] = 0.0;
+    if (m->kajiya_kay) return;
+    double power[PROPOSAL_COMPONENTS], mass[PROPOSAL_COMPONENTS], total = 0.0;
+    component_powers(m, theta_r, power);
+    /* theta_i in [-pi/2, pi/2] is theta_h in [(theta_r - pi/2) / 2, (theta_r + pi/2) / 2]. */
+    double lo = 0.5 * (theta_r - MARSCHNER_HALF_PI), hi = 0.5 * (theta_r + MARSCHNER_HALF_PI);
+    for (int c = 0; c < PROPOSAL_COMPONENTS; ++c) {
+        mass[c] = 0.0;
+        if (!component_on(m, c)) continue;
+        if (pr->deon) { /* the vMF draw covers all of [-pi/2, pi/2] */
+            mass[c] = 1.0;
+        } else {
+            double alpha = component_alpha(m, c), beta = component_beta(m, c);
+            pr->a[c] = (lo - alpha) / beta;
+            pr->b[c] = (hi - alpha) / beta;
+            mass[c] = normal_mass(pr->a[c], pr->b[c]);
+        }
+        total += power[c] * mass[c];
+    }
+    if (!(total > 0.0 && total <= DBL_MAX)) { /* no lobe carries power here (opaque, lobes off) */
+        pr->uniform = 1.0;
+        return;
+    }
+    for (int c = 0; c < PROPOSAL_COMPONENTS; ++c) {
+        if (!(mass[c] > 0.0)) continue;
+        pr->choice[c] = power[c] * mass[c] / total;
+        /* choice / (2 beta mass): the density of theta_i = 2 theta_h - theta_r */
+        pr->height[c] = power[c] / (2.0 * component_beta(m, c) * total);
+    }
+    if (m->elliptical) pr->uniform = ELLIPSE_UNIFORM_SHARE;
+}
+
+/* The glint component's share of the TRT azimuth for this map. */
+static double glint_share(const marschner_model_t *m, const exit_map *trt)
+{
+    double one_minus_t, t = glint_strength(trt, &m->glint, &one_minus_t);
+    if (!(t > 0.0)) return 0.0;
+    double g = m->glint.conserve ? CONSERVED_GLINT_POWER * t
+                                 : 2.0 * t * m->glint.scale * glint_extent(trt, &m->glint);
+    return g / (1.0 + g);
+}
+
+/* The wrapped glint offset's density: a Gaussian of width w_c cut to [-pi, pi]. */
+static double glint_offset_density(const glint_params *g, double d)
+{
+    return 2.0 * g->norm * g->inv_two_erf * exp(-d * d * g->inv_two_var);
+}
+
+/* The density in phi of h uniform on [-1, 1] through the map: sum over the paths
+ * to phi of (1/2) dh/dphi = cos gamma / (2 |dphi/dgamma|). */
+static double pushforward_density(const exit_map *map, double phi)
+{
+    double roots[EXIT_MAX_ROOTS], cos_roots[EXIT_MAX_ROOTS], sum = 0.0;
+    int n = exit_map_roots(map, phi, roots, cos_roots);
+    for (int j = 0; j < n; ++j) {
+        double slope = fabs(exit_map_slope(map, roots[j], cos_roots[j]));
+        sum += cos_roots[j] / (2.0 * fmax(slope, BARE_SLOPE_FLOOR));
+    }
+    return sum;
+}
+
+/* The refraction the model's N_p uses for this pair (angles.h), with eta itself:
+ * elliptical fibers take the circular proposal. */
+static void proposal_refraction(const marschner_model_t *m, double theta_i, double theta_r,
+                                refraction *r)
+{
+    double sin_n, cos_n;
+    refraction_angle(m->params.longitudinal == MARSCHNER_LONGITUDINAL_DEON, theta_i, theta_r,
+                     &sin_n, &cos_n);
+    refraction_init(r, m->params.eta, m->params.eta - 1.0, sin_n, cos_n);
+}
+
+/* Component c's azimuthal density at the relative azimuth az, given theta_i. */
+static double component_azimuth(const marschner_model_t *m, int c, const refraction *r,
+                                azimuth az)
+{
+    exit_map map;
+    switch (c) {
+    case MARSCHNER_LOBE_R: /* phi = -2 gamma_i: (1/2) cos(gamma_i) / 2 */
+        return 0.25 * sin(0.5 * az.gap);
+    case MARSCHNER_LOBE_TT:
+        exit_map_init(&map, r, 1, m->exact);
+        return pushforward_density(&map, az.phi);
+    case MARSCHNER_LOBE_TRT: {
+        exit_map_init(&map, r, 2, m->exact);
+        double q = glint_share(m, &map), density = (1.0 - q) * pushforward_density(&map, az.phi);
+        if (q > 0.0)
+            density += 0.5 * q *
+                       (glint_offset_density(&m->glint, wrap_angle(az.phi - map.phi_c)) +
+                        glint_offset_density(&m->glint, wrap_angle(az.phi + map.phi_c)));
+        return density;
+    }
+    default: /* the residual: uniform */
+        return 1.0 / MARSCHNER_TWO_PI;
+    }
+}
+
+double proposal_pdf(const proposal *pr, const marschner_model_t *m, double theta_i,
+                    double phi_i, double phi_r)
+{
+    double cos_i = cos(theta_i); /* |theta_i| <= fl(pi/2): >= 6e-17 */
+    if (m->kajiya_kay) return cos_i * INV_PI_SQUARED;
+    if (pr->uniform >= 1.0) return INV_FOUR_PI;
+    azimuth az = relative_azimuth(reduce_angle(phi_i), reduce_angle(phi_r));
+    refraction r;
+    proposal_refraction(m, theta_i, pr->theta_r, &r);
+    double theta_h = 0.5 * (theta_i + pr->theta_r), sum = 0.0;
+    for (int c = 0; c < PROPOSAL_COMPONENTS; ++c) {
+        if (!(pr->choice[c] > 0.0)) continue;
+        double longitudinal; /* per unit solid angle: d omega = cos theta_i d theta_i d phi_i */
+        if (pr->deon) {
+            longitudinal = pr->choice[c] * deon_proposal(m, c, theta_i, pr->theta_r);
+        } else {
+            double x = (theta_h - component_alpha(m, c)) / component_beta(m, c);
+            longitudinal = pr->height[c] * MARSCHNER_INV_SQRT_TWO_PI * exp(-0.5 * x * x) / cos_i;
+        }
+        if (longitudinal > 0.0) sum += longitudinal * component_azimuth(m, c, &r, az);
+    }
+    return (1.0 - pr->uniform) * sum + pr->uniform * INV_FOUR_PI;
+}
+
+/* The relative azimuth phi = phi_r - phi_i drawn for component c from u2 (and u3,
+ * TRT's choice between its lobe and its glints). */
+static double draw_azimuth(const marschner_model_t *m, int c, const refraction *r, double u2,
+                           double u3)
+{
+    /* h in (-1, 1), never the grazing edge itself, where every lobe's density and S
+     * vanish together: 2 u - 1 + 2^-53 does not round to +-1 for u in [0, 1). */
+    double gamma = asin(2.0 * u2 - 1.0 + 0x1p-53);
+    exit_map map;
+    switch (c) {
+    case MARSCHNER_LOBE_R:
+        return -2.0 * gamma;
+    case MARSCHNER_LOBE_TT:
+        exit_map_init(&map, r, 1, m->exact);
+        return wrap_angle(exit_map_odd(&map, gamma) + MARSCHNER_PI);
+    case MARSCHNER_LOBE_TRT: {
+        exit_map_init(&map, r, 2, m->exact);
+        double q = glint_share(m, &map);
+        if (u3 < q) {
+            double w = m->glint.width, mass;
+            double d = w * normal_truncated_draw(-MARSCHNER_PI / w, MARSCHNER_PI / w, u2, &mass);
+            return wrap_angle((u3 < 0.5 * q ? map.phi_c : -map.phi_c) + d);
+        }
+        return wrap_angle(exit_map_odd(&map, gamma) + MARSCHNER_TWO_PI);
+    }
+    default:
+        return MARSCHNER_PI * (2.0 * u2 - 1.0);
+    }
+}
+
+void proposal_draw(const proposal *pr, const marschner_model_t *m, double phi_r,
+                   const double u[4], double *theta_i, double *phi_i)
+{
+    double phi;
+    if (m->kajiya_kay) {
+        /* cos theta_i / pi^2 per solid angle: sin theta_i is the x of a point uniform
+         * in the unit disc, whose density (2/pi) sqrt(1 - x^2) it has. */
+        *theta_i = asin(sqrt(u[1]) * cos(MARSCHNER_TWO_PI * u[2]));
+        phi = MARSCHNER_PI * (2.0 * u[0] - 1.0);
+    } else if (u[0] < pr->uniform) {
+        *theta_i = asin(2.0 * u[1] - 1.0);
+        phi = MARSCHNER_PI * (2.0 * u[2] - 1.0);
+    } else {
+        double v = pr->uniform > 0.0 ? (u[0] - pr->uniform) / (1.0 - pr->uniform) : u[0];
+        int c = -1;
+        double below = 0.0;
+        for (int k = 0; k < PROPOSAL_COMPONENTS; ++k) {
+            if (!(pr->choice[k] > 0.0)) continue;
+            c = k; /* the last one with a share takes what rounding leaves */
+            below += pr->choice[k];
+            if (v < below) break;
+        }
+        if (pr->deon) {
+            /* what v leaves of component c's share is uniform again: the vMF's azimuth */
+            double rest = (v - (below - pr->choice[c])) / pr->choice[c];
+            *theta_i = deon_draw(m, c, pr->theta_r, u[1], rest < 0.0 ? 0.0 : (rest >= 1.0 ? 0.0 : rest));
+        } else {
+            double mass, x = normal_truncated_draw(pr->a[c], pr->b[c], u[1], &mass);
+            double theta_h = component_alpha(m, c) + component_beta(m, c) * x;
+            double t = 2.0 * theta_h - pr->theta_r;
+            *theta_i = t < -MARSCHNER_HALF_PI ? -MARSCHNER_HALF_PI
+                                              : (t > MARSCHNER_HALF_PI ? MARSCHNER_HALF_PI : t);
+        }
+        refraction r;
+        proposal_refraction(m, *theta_i, pr->theta_r, &r);
+        phi = draw_azimuth(m, c, &r, u[2], u[3]);
+    }
+    *phi_i = wrap_angle(reduce_angle(phi_r) - phi);
+}

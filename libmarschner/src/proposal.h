@@ -1,0 +1,53 @@
+/* The density the sampler draws omega_i from, given omega_r (docs/sampling.md): a
+ * mixture over the model's lobes, each a truncated Gaussian in theta_h times the
+ * azimuth that a uniform offset h across the fiber takes through the lobe's
+ * exit-angle map. Sampling (sample.c) and the pdf calls both use it, so the pdf
+ * is the density of what was drawn. Internal. */
+#ifndef MARSCHNER_PROPOSAL_H
+#define MARSCHNER_PROPOSAL_H
+
+#include "marschner/model.h"
+
+/* The mixture's components: the three lobes and the p >= 3 residual. */
+enum { PROPOSAL_RESIDUAL = 3, PROPOSAL_COMPONENTS = 4 };
+
+/* Nodes of the power table, even in |theta| from 0 to pi/2. */
+#define PROPOSAL_TABLE_NODES 33
+
+/* Each component's power (its A_p over h, RGB-averaged) against the angle its N_p
+ * refracts at: what the lobe choice weighs, made with the model. */
+typedef struct proposal_table {
+    double power[PROPOSAL_TABLE_NODES][PROPOSAL_COMPONENTS];
+} proposal_table;
+
+/* What depends on theta_r alone: which component is drawn how often, and how.
+ * The Gaussian lobes draw theta_h from g(beta; theta_h - alpha) cut to the range
+ * theta_i allows; d'Eon's draw theta_i from M(theta_i, theta_r - 2 alpha) cos theta_i
+ * (his lobe with the shift moved onto theta_r), exactly as pbrt-v3 does: the
+ * projection of a von Mises-Fisher direction. */
+typedef struct proposal {
+    double theta_r;
+    int deon;
+    double choice[PROPOSAL_COMPONENTS]; /* probability of each component */
+    double a[PROPOSAL_COMPONENTS], b[PROPOSAL_COMPONENTS]; /* Gaussian: the theta_h range,
+                                                              standardised */
+    double height[PROPOSAL_COMPONENTS]; /* Gaussian: choice / (2 beta mass), the scale of
+                                           its theta_i density */
+    double uniform;                     /* the uniform sphere's share (defensive, elliptical) */
+} proposal;
+
+/* Fills the table of a Marschner-kind model m (its params and sigma_a set). */
+void proposal_table_init(proposal_table *t, const marschner_model_t *m);
+
+void proposal_init(proposal *pr, const marschner_model_t *m, double theta_r);
+
+/* The density per unit solid angle of omega_i (theta_i, phi_i) for the omega_r of
+ * pr (theta_r, phi_r): > 0 wherever S is. */
+double proposal_pdf(const proposal *pr, const marschner_model_t *m, double theta_i,
+                    double phi_i, double phi_r);
+
+/* Draws (theta_i, phi_i) from four uniforms in [0, 1); phi_i in (-pi, pi]. */
+void proposal_draw(const proposal *pr, const marschner_model_t *m, double phi_r,
+                   const double u[4], double *theta_i, double *phi_i);
+
+#endif /* MARSCHNER_PROPOSAL_H */

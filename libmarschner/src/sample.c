@@ -1,0 +1,162 @@
+/* The sampling calls (sample.h): checks, then the proposal's draw and density and
+ * the model's S for the weight. */
+#include <math.h>
+#include <stddef.h>
+
+#include "marschner/sample.h"
+#include "eval_internal.h"
+#include "frame.h"
+#include "model_internal.h"
+#include "numeric.h"
+#include "proposal.h"
+
+static int uniforms_ok(const double *u)
+{
+    for (int k = 0; k < 4; ++k)
+        if (!(u[k] >= 0.0 && u[k] < 1.0)) return 0;
+    return 1;
+}
+
+static int outgoing_ok(double theta_r, double phi_r)
+{
+    return fabs(theta_r) <= MARSCHNER_HALF_PI && isfinite(phi_r);
+}
+
+static void sample_item(const marschner_model_t *m, double theta_r, double phi_r,
+                        const double u[4], double *theta_i, double *phi_i, double *pdf,
+                        double weight[3])
+{
+    proposal pr;
+    proposal_init(&pr, m, theta_r);
+    proposal_draw(&pr, m, phi_r, u, theta_i, phi_i);
+    double p = proposal_pdf(&pr, m, *theta_i, *phi_i, phi_r), rgb[3];
+    eval_item(m, *theta_i, *phi_i, theta_r, phi_r, rgb, NULL, NULL);
+    double scale = 0.5 * cos(*theta_i) / p; /* S' cos theta_i / pdf, S' = S / 2 */
+    for (int c = 0; c < 3; ++c) weight[c] = rgb[c] * scale;
+    *pdf = p;
+}
+
+static double pdf_item(const marschner_model_t *m, double theta_i, double phi_i,
+                       double theta_r, double phi_r)
+{
+    proposal pr;
+    proposal_init(&pr, m, theta_r);
+    return proposal_pdf(&pr, m, theta_i, phi_i, phi_r);
+}
+
+marschner_result_t marschner_sample_angles_batch(const marschner_model_t *model, size_t n,
+                                                 const double *theta_r, const double *phi_r,
+                                                 const double *u, double *theta_i,
+                                                 double *phi_i, double *pdf, double *weight)
+{
+    if (!model) return MARSCHNER_ERROR_NULL_ARGUMENT;
+    if (n == 0) return MARSCHNER_SUCCESS;
+    if (!theta_r || !phi_r || !u || !theta_i || !phi_i || !pdf || !weight)
+        return MARSCHNER_ERROR_NULL_ARGUMENT;
+    for (size_t i = 0; i < n; ++i) {
+        if (!outgoing_ok(theta_r[i], phi_r[i])) return MARSCHNER_ERROR_INVALID_ANGLE;
+        if (!uniforms_ok(u + 4 * i)) return MARSCHNER_ERROR_INVALID_UNIFORM;
+    }
+    for (size_t i = 0; i < n; ++i)
+        sample_item(model, theta_r[i], phi_r[i], u + 4 * i, theta_i + i, phi_i + i, pdf + i,
+                    weight + 3 * i);
+    return MARSCHNER_SUCCESS;
+}
+
+marschner_result_t marschner_pdf_angles_batch(const marschner_model_t *model, size_t n,
+                                              const double *theta_i, const double *phi_i,
+                                              const double *theta_r, const double *phi_r,
+                                              double *pdf)
+{
+    if (!model) return MARSCHNER_ERROR_NULL_ARGUMENT;
+    if (n == 0) return MARSCHNER_SUCCESS;
+    if (!theta_i || !phi_i || !theta_r || !phi_r || !pdf) return MARSCHNER_ERROR_NULL_ARGUMENT;
+    for (size_t i = 0; i < n; ++i)
+        if (!eval_angles_ok(theta_i[i], phi_i[i], theta_r[i], phi_r[i]))
+            return MARSCHNER_ERROR_INVALID_ANGLE;
+    for (size_t i = 0; i < n; ++i)
+        pdf[i] = pdf_item(model, theta_i[i], phi_i[i], theta_r[i], phi_r[i]);
+    return MARSCHNER_SUCCESS;
+}
+
+marschner_result_t marschner_sample_dirs_batch(const marschner_model_t *model, size_t n,
+                                               const double *wr, const double *tangent,
+                                               const double *v, const double *u, double *wi,
+                                               double *pdf, double *weight)
+{
+    if (!model) return MARSCHNER_ERROR_NULL_ARGUMENT;
+    if (n == 0) return MARSCHNER_SUCCESS;
+    if (!wr || !tangent || !u || !wi || !pdf || !weight) return MARSCHNER_ERROR_NULL_ARGUMENT;
+    if (!v && model->elliptical) return MARSCHNER_ERROR_INVALID_FRAME;
+    frame f;
+    for (size_t i = 0; i < n; ++i) {
+        if (!direction_ok(wr + 3 * i)) return MARSCHNER_ERROR_INVALID_DIRECTION;
+        if (!frame_make(tangent + 3 * i, v ? v + 3 * i : NULL, &f))
+            return MARSCHNER_ERROR_INVALID_FRAME;
+        if (!uniforms_ok(u + 4 * i)) return MARSCHNER_ERROR_INVALID_UNIFORM;
+    }
+    for (size_t i = 0; i < n; ++i) {
+        double tr, pr, ti, pi_;
+        frame_make(tangent + 3 * i, v ? v + 3 * i : NULL, &f);
+        frame_to_angles(&f, wr + 3 * i, &tr, &pr);
+        sample_item(model, tr, pr, u + 4 * i, &ti, &pi_, pdf + i, weight + 3 * i);
+        frame_from_angles(&f, ti, pi_, wi + 3 * i);
+    }
+    return MARSCHNER_SUCCESS;
+}
+
+marschner_result_t marschner_pdf_dirs_batch(const marschner_model_t *model, size_t n,
+                                            const double *wi, const double *wr,
+                                            const double *tangent, const double *v,
+                                            double *pdf)
+{
+    if (!model) return MARSCHNER_ERROR_NULL_ARGUMENT;
+    if (n == 0) return MARSCHNER_SUCCESS;
+    if (!wi || !wr || !tangent || !pdf) return MARSCHNER_ERROR_NULL_ARGUMENT;
+    if (!v && model->elliptical) return MARSCHNER_ERROR_INVALID_FRAME;
+    frame f;
+    for (size_t i = 0; i < n; ++i) {
+        if (!direction_ok(wi + 3 * i) || !direction_ok(wr + 3 * i))
+            return MARSCHNER_ERROR_INVALID_DIRECTION;
+        if (!frame_make(tangent + 3 * i, v ? v + 3 * i : NULL, &f))
+            return MARSCHNER_ERROR_INVALID_FRAME;
+    }
+    for (size_t i = 0; i < n; ++i) {
+        double ti, pi_, tr, pr;
+        frame_make(tangent + 3 * i, v ? v + 3 * i : NULL, &f);
+        frame_to_angles(&f, wi + 3 * i, &ti, &pi_);
+        frame_to_angles(&f, wr + 3 * i, &tr, &pr);
+        pdf[i] = pdf_item(model, ti, pi_, tr, pr);
+    }
+    return MARSCHNER_SUCCESS;
+}
+
+marschner_result_t marschner_sample_angles(const marschner_model_t *model, double theta_r,
+                                           double phi_r, const double u[4], double *theta_i,
+                                           double *phi_i, double *pdf, double weight[3])
+{
+    return marschner_sample_angles_batch(model, 1, &theta_r, &phi_r, u, theta_i, phi_i, pdf,
+                                         weight);
+}
+
+marschner_result_t marschner_pdf_angles(const marschner_model_t *model, double theta_i,
+                                        double phi_i, double theta_r, double phi_r,
+                                        double *pdf)
+{
+    return marschner_pdf_angles_batch(model, 1, &theta_i, &phi_i, &theta_r, &phi_r, pdf);
+}
+
+marschner_result_t marschner_sample_dirs(const marschner_model_t *model, const double wr[3],
+                                         const double tangent[3], const double v[3],
+                                         const double u[4], double wi[3], double *pdf,
+                                         double weight[3])
+{
+    return marschner_sample_dirs_batch(model, 1, wr, tangent, v, u, wi, pdf, weight);
+}
+
+marschner_result_t marschner_pdf_dirs(const marschner_model_t *model, const double wi[3],
+                                      const double wr[3], const double tangent[3],
+                                      const double v[3], double *pdf)
+{
+    return marschner_pdf_dirs_batch(model, 1, wi, wr, tangent, v, pdf);
+}

@@ -1,0 +1,50 @@
+/* The normal tail and quantile of the sampler (normal.h) against long double:
+ * Phi(x) = erfcl(-x / sqrt 2) / 2 and the quantile's inverse through it. */
+#include <math.h>
+#include <stdio.h>
+
+#include "../check.h"
+#include "normal.h"
+
+int main(void)
+{
+    double worst_lower = 0.0, worst_quantile = 0.0;
+    /* Phi's relative condition number is about x^2 (d ln Phi / dx ~ |x|), so the
+     * bound is a few ulp times 1 + x^2; down to x = -37.5, above the subnormals. */
+    for (int k = 0; k <= 4000; ++k) {
+        double x = -37.5 + 37.5 * k / 4000.0;
+        long double ref = 0.5L * erfcl(-(long double)x / sqrtl(2.0L));
+        double got = normal_lower(x);
+        double rel = (double)fabsl((got - ref) / ref) / (1.0 + x * x);
+        worst_lower = fmax(worst_lower, rel / 2.220446049250313e-16);
+        CHECK(rel < 8.0 * 2.220446049250313e-16, "Phi(%g) = %.17g, long double %.20Lg", x, got,
+              ref);
+    }
+    /* The quantile: Phi(q(p)) = p, measured as the error in x, relative to the
+     * conditioning dx = dp / phi(x) of one ulp of p. */
+    for (int k = 1; k <= 3000; ++k) {
+        double p = k <= 1500 ? pow(10.0, -300.0 * k / 1500.0) : 0.5 * (k - 1500) / 1500.0;
+        if (p <= 0.0 || p > 0.5) continue; /* the domain (0, 0.5] */
+        double x = normal_lower_quantile(p);
+        long double px = 0.5L * erfcl(-(long double)x / sqrtl(2.0L));
+        long double dens = expl(-0.5L * (long double)x * x) / sqrtl(2.0L * 3.14159265358979323846L);
+        double err_x = (double)fabsl((px - p) / dens);
+        double ulp_x = fmax(fabs(x), 1.0) * 2.220446049250313e-16;
+        worst_quantile = fmax(worst_quantile, err_x / ulp_x);
+        CHECK(err_x <= 16.0 * ulp_x && x <= 0.0, "quantile(%g) = %.17g: off by %g in x", p, x,
+              err_x);
+    }
+    double mass;
+    CHECK(normal_truncated_draw(-1.0, 2.0, 0.0, &mass) == -1.0, "u = 0 draws a");
+    CHECK(fabs(mass - 0.8185946141203637) < 1e-15, "mass of [-1, 2]: %.17g", mass);
+    CHECK(normal_truncated_draw(40.0, 41.0, 0.5, &mass) == 40.0 && mass == 0.0,
+          "underflowed mass: the end nearest 0");
+    double x = normal_truncated_draw(8.0, 9.0, 0.5, &mass);
+    long double lo = 0.5L * erfcl(8.0L / sqrtl(2.0L)), hi = 0.5L * erfcl(9.0L / sqrtl(2.0L));
+    long double mid = 0.5L * erfcl((long double)x / sqrtl(2.0L));
+    CHECK(fabsl((mid - hi) / (lo - hi) - 0.5L) < 1e-12, "upper-tail median: %.17g", x);
+    CHECK(fabsl((mass - (lo - hi)) / (lo - hi)) < 1e-14, "upper-tail mass %.17g", mass);
+    printf("Phi within %.1f ulp (1 + x^2) on [-37.5, 0]; quantile within %.1f ulp of x on [1e-300, 0.5]\n",
+           worst_lower, worst_quantile);
+    return check_finish("test_normal");
+}

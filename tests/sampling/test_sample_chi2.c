@@ -1,0 +1,167 @@
+/* Chi-square goodness of fit of the sampler, as pbrt-v4's and Mitsuba's BSDF tests
+ * do it: a histogram over (sin theta_i, phi_i) of 1e6 draws against the integral of
+ * marschner_pdf_angles over each cell (sphere_quadrature.h), cells of expected
+ * count below 5 pooled. The p-values must all exceed 0.01 after Sidak's correction
+ * for the number of setups. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+#include "../check.h"
+#include "../rng.h"
+#include "setups.h"
+#include "sphere_quadrature.h"
+
+#define CELLS_S 24
+#define CELLS_PHI 48
+#define DRAWS 1000000
+#define CHUNK 4096
+#define PI 3.14159265358979323846
+#define PHI_R 0.7
+
+static const marschner_model_t *g_model;
+static double g_theta_r;
+
+static double pdf_at(double theta, double phi, void *context)
+{
+    double p = 0.0;
+    (void)context;
+    marschner_result_t r = marschner_pdf_angles(g_model, theta, phi, g_theta_r, PHI_R, &p);
+    if (r != MARSCHNER_SUCCESS || !isfinite(p) || p < 0.0) {
+        fprintf(stderr, "pdf failed at theta %.17g phi %.17g: %d %g\n", theta, phi, r, p);
+        exit(2);
+    }
+    return p;
+}
+
+/* Q(k/2, x/2), the chi-square distribution's upper tail (Numerical Recipes' gammq:
+ * series below a + 1, Lentz's continued fraction above). */
+static double chi2_upper(double dof, double x)
+{
+    double a = 0.5 * dof, z = 0.5 * x;
+    if (z <= 0.0) return 1.0;
+    double lg = lgamma(a);
+    if (z < a + 1.0) {
+        double sum = 1.0 / a, term = sum;
+        for (int n = 1; n < 100000; ++n) {
+            term *= z / (a + n);
+            sum += term;
+            if (fabs(term) < fabs(sum) * 1e-15) break;
+        }
+        return 1.0 - sum * exp(-z + a * log(z) - lg);
+    }
+    double b = z + 1.0 - a, c = 1e300, d = 1.0 / b, h = d;
+    for (int i = 1; i < 100000; ++i) {
+        double an = -i * (i - a);
+        b += 2.0;
+        d = an * d + b;
+        if (fabs(d) < 1e-300) d = 1e-300;
+        c = b + an / c;
+        if (fabs(c) < 1e-300) c = 1e-300;
+        d = 1.0 / d;
+        double del = d * c;
+        h *= del;
+        if (fabs(del - 1.0) < 1e-15) break;
+    }
+    return exp(-z + a * log(z) - lg) * h;
+}
+
+static double run_setup(const sampling_setup *s, double *total_mass)
+{
+    marschner_model_t *m = sampling_model(s);
+    g_model = m;
+    g_theta_r = s->theta_r_deg * DEG;
+    static double observed[CELLS_S * CELLS_PHI], expected[CELLS_S * CELLS_PHI];
+    for (int k = 0; k < CELLS_S * CELLS_PHI; ++k) observed[k] = expected[k] = 0.0;
+
+    rng r = {0x5eed0000u + (uint64_t)(s - sampling_setups)};
+    static double tr[CHUNK], pr[CHUNK], u[4 * CHUNK], ti[CHUNK], pi_[CHUNK], pdf[CHUNK],
+        w[3 * CHUNK];
+    for (int k = 0; k < CHUNK; ++k) tr[k] = g_theta_r, pr[k] = PHI_R;
+    for (int done = 0; done < DRAWS; done += CHUNK) {
+        int n = DRAWS - done < CHUNK ? DRAWS - done : CHUNK;
+        for (int k = 0; k < 4 * n; ++k) u[k] = rng_uniform(&r);
+        marschner_result_t res =
+            marschner_sample_angles_batch(m, (size_t)n, tr, pr, u, ti, pi_, pdf, w);
+        if (res != MARSCHNER_SUCCESS) {
+            fprintf(stderr, "%s: sample failed: %s\n", s->name, marschner_result_message(res));
+            exit(2);
+        }
+        for (int k = 0; k < n; ++k) {
+            int is = (int)floor((sin(ti[k]) + 1.0) * 0.5 * CELLS_S);
+            int ip = (int)floor((pi_[k] + PI) / (2.0 * PI) * CELLS_PHI);
+            if (is < 0) is = 0;
+            if (is >= CELLS_S) is = CELLS_S - 1;
+            if (ip < 0) ip = 0;
+            if (ip >= CELLS_PHI) ip = CELLS_PHI - 1;
+            observed[is * CELLS_PHI + ip] += 1.0;
+        }
+    }
+
+    /* Expected counts: int pdf cos theta dtheta dphi over each cell. */
+    double mass = 0.0;
+    sphere_integrand g = {pdf_at, NULL, 0.0};
+    for (int is = 0; is < CELLS_S; ++is) {
+        double t0 = asin(-1.0 + 2.0 * is / CELLS_S), t1 = asin(-1.0 + 2.0 * (is + 1) / CELLS_S);
+        for (int k = 0; k < 6; ++k) {
+            double wgt;
+            sphere_node(t0, t1, k, &g.theta, &wgt);
+            for (int ip = 0; ip < CELLS_PHI; ++ip) {
+                double p0 = -PI + 2.0 * PI * ip / CELLS_PHI;
+                double e = wgt * cos(g.theta) *
+                           sphere_integrate_phi(&g, p0, p0 + 2.0 * PI / CELLS_PHI, 1e-7);
+                expected[is * CELLS_PHI + ip] += e * DRAWS;
+                mass += e;
+            }
+        }
+    }
+    *total_mass = mass;
+
+    /* Pool the cells expected below 5 into one. */
+    double chi2 = 0.0, pooled_obs = 0.0, pooled_exp = 0.0;
+    int bins = 0;
+    for (int k = 0; k < CELLS_S * CELLS_PHI; ++k) {
+        if (expected[k] < 5.0) {
+            pooled_obs += observed[k];
+            pooled_exp += expected[k];
+            continue;
+        }
+        double d = observed[k] - expected[k];
+        chi2 += d * d / expected[k];
+        ++bins;
+    }
+    if (pooled_exp >= 5.0) {
+        double d = pooled_obs - pooled_exp;
+        chi2 += d * d / pooled_exp;
+        ++bins;
+    } else if (pooled_obs > 0.0 && pooled_exp <= 0.0) {
+        chi2 = INFINITY; /* draws where the pdf says none can land */
+    }
+    marschner_model_destroy(m);
+    double p = chi2_upper(bins - 1, chi2);
+    printf("%-28s theta_r %6.1f: chi2 %10.1f over %4d bins, p = %.4g, pdf mass %.6f\n",
+           s->name, s->theta_r_deg, chi2, bins, p, mass);
+    return p;
+}
+
+int main(int argc, char **argv)
+{
+    /* `--fast` leaves out the exact ellipse, whose evaluations take 22 us each. */
+    int fast = argc > 1 && argv[1][0] == '-';
+    int count = 0;
+    for (int i = 0; i < SAMPLING_SETUP_COUNT; ++i) count += !(fast && sampling_setups[i].slow);
+    /* Sidak: each p must exceed 1 - (1 - 0.01)^(1/count). */
+    double threshold = 1.0 - pow(0.99, 1.0 / count), p_min = 1.0, p_max = 0.0;
+    for (int i = 0; i < SAMPLING_SETUP_COUNT; ++i) {
+        if (fast && sampling_setups[i].slow) continue;
+        double mass, p = run_setup(&sampling_setups[i], &mass);
+        CHECK(p > threshold, "%s: p = %g <= %g", sampling_setups[i].name, p, threshold);
+        CHECK(fabs(mass - 1.0) < 1e-3, "%s: the pdf integrates to %.8f", sampling_setups[i].name,
+              mass);
+        p_min = fmin(p_min, p);
+        p_max = fmax(p_max, p);
+    }
+    printf("p-values from %.4g to %.4g over %d setups (threshold %.3g)\n", p_min, p_max, count,
+           threshold);
+    return check_finish("test_sample_chi2");
+}
