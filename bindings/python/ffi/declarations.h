@@ -44,7 +44,8 @@ enum marschner_result_code {
     MARSCHNER_ERROR_INVALID_LONGITUDINAL = ...,
     MARSCHNER_ERROR_INVALID_GLINT_MODE = ...,
     MARSCHNER_ERROR_INVALID_MELANIN = ...,
-    MARSCHNER_ERROR_UNSUPPORTED_OPTION = ...
+    MARSCHNER_ERROR_UNSUPPORTED_OPTION = ...,
+    MARSCHNER_ERROR_INVALID_UNIFORM = ...
 };
 const char *marschner_result_message(marschner_result_t result);
 const char *marschner_result_name(marschner_result_t result);
@@ -141,6 +142,20 @@ marschner_result_t marschner_eval_angles(const marschner_model_t *model, double 
 marschner_result_t marschner_eval_dirs(const marschner_model_t *model, const double wi[3],
                                        const double wr[3], const double tangent[3],
                                        const double v[3], double rgb[3], double lobes[9]);
+
+/* sample.h (since 1.3) */
+marschner_result_t marschner_sample_angles_batch(
+    const marschner_model_t *model, size_t n, const double *theta_r, const double *phi_r,
+    const double *u, double *theta_i, double *phi_i, double *pdf, double *weight);
+marschner_result_t marschner_pdf_angles_batch(
+    const marschner_model_t *model, size_t n, const double *theta_i, const double *phi_i,
+    const double *theta_r, const double *phi_r, double *pdf);
+marschner_result_t marschner_sample_dirs_batch(
+    const marschner_model_t *model, size_t n, const double *wr, const double *tangent,
+    const double *v, const double *u, double *wi, double *pdf, double *weight);
+marschner_result_t marschner_pdf_dirs_batch(
+    const marschner_model_t *model, size_t n, const double *wi, const double *wr,
+    const double *tangent, const double *v, double *pdf);
 
 /* gradient.h (since 1.2) */
 enum marschner_param {

@@ -321,3 +321,59 @@ class CTable:
 
     def close(self):
         _dll.marschner_table_destroy(self._handle)
+
+
+# -- 1.3: sampling, through ctypes alone --------------------------------------
+
+_dll.marschner_sample_angles_batch.argtypes = [_vp, ctypes.c_size_t] + [_double_p] * 7
+_dll.marschner_sample_angles_batch.restype = ctypes.c_int32
+_dll.marschner_pdf_angles_batch.argtypes = [_vp, ctypes.c_size_t] + [_double_p] * 5
+_dll.marschner_pdf_angles_batch.restype = ctypes.c_int32
+_dll.marschner_sample_dirs_batch.argtypes = [_vp, ctypes.c_size_t] + [_double_p] * 7
+_dll.marschner_sample_dirs_batch.restype = ctypes.c_int32
+_dll.marschner_pdf_dirs_batch.argtypes = [_vp, ctypes.c_size_t] + [_double_p] * 5
+_dll.marschner_pdf_dirs_batch.restype = ctypes.c_int32
+
+
+def _flat3(vectors):
+    return _doubles(x for vec in vectors for x in vec)
+
+
+def sample_angles(model, theta_r, phi_r, u):
+    """(theta_i, phi_i, pdf, weight (n, 3)) of marschner_sample_angles_batch; u is
+    a list of 4-tuples."""
+    n = len(theta_r)
+    ti, pi_, pdf = ((ctypes.c_double * n)() for _ in range(3))
+    w = (ctypes.c_double * (3 * n))()
+    _checked(_dll.marschner_sample_angles_batch(
+        model._handle, n, _doubles(theta_r), _doubles(phi_r),
+        _doubles(x for q in u for x in q), ti, pi_, pdf, w))
+    return np.array(ti[:]), np.array(pi_[:]), np.array(pdf[:]), np.array(w[:]).reshape(n, 3)
+
+
+def pdf_angles(model, theta_i, phi_i, theta_r, phi_r):
+    n = len(theta_i)
+    pdf = (ctypes.c_double * n)()
+    _checked(_dll.marschner_pdf_angles_batch(
+        model._handle, n, _doubles(theta_i), _doubles(phi_i), _doubles(theta_r),
+        _doubles(phi_r), pdf))
+    return np.array(pdf[:])
+
+
+def sample_dirs(model, wr, tangent, v, u):
+    n = len(wr)
+    wi, w = (ctypes.c_double * (3 * n))(), (ctypes.c_double * (3 * n))()
+    pdf = (ctypes.c_double * n)()
+    _checked(_dll.marschner_sample_dirs_batch(
+        model._handle, n, _flat3(wr), _flat3(tangent), None if v is None else _flat3(v),
+        _doubles(x for q in u for x in q), wi, pdf, w))
+    return np.array(wi[:]).reshape(n, 3), np.array(pdf[:]), np.array(w[:]).reshape(n, 3)
+
+
+def pdf_dirs(model, wi, wr, tangent, v=None):
+    n = len(wi)
+    pdf = (ctypes.c_double * n)()
+    _checked(_dll.marschner_pdf_dirs_batch(
+        model._handle, n, _flat3(wi), _flat3(wr), _flat3(tangent),
+        None if v is None else _flat3(v), pdf))
+    return np.array(pdf[:])

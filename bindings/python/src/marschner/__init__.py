@@ -47,6 +47,7 @@ from .errors import (
     TableUnsupportedError,
     UnknownResultError,
     UnsupportedOptionError,
+    InvalidUniformError,
 )
 from .model import Model
 from .params import Params, sigma_a_from_melanin
@@ -80,6 +81,6 @@ __all__ = [
     "OutsideSceneError", "InvalidTableError", "TableUnsupportedError", "TableToleranceError",
     "OutsideTableError", "UnknownResultError", "LibraryVersionError",
     "InvalidLongitudinalError", "InvalidGlintModeError", "InvalidMelaninError",
-    "UnsupportedOptionError", "Feature", "Param", "Plan", "PlanInfo", "Table", "TableInfo",
+    "UnsupportedOptionError", "InvalidUniformError", "Feature", "Param", "Plan", "PlanInfo", "Table", "TableInfo",
     "SampleTable", "TableFileError", "read_table", "write_table", "__version__",
 ]

@@ -109,6 +109,10 @@ class UnsupportedOptionError(MarschnerInputError):
     """The call cannot serve an option the model uses (since 1.3)."""
 
 
+class InvalidUniformError(MarschnerInputError):
+    """A sampling uniform is NaN or outside [0, 1) (since 1.3)."""
+
+
 class InvalidSceneError(MarschnerInputError):
     """A scene range is NaN, reversed or out of range, or its tolerance or floor
     is wrong (since 1.2)."""
@@ -186,6 +190,7 @@ ERROR_CLASSES = {
     "MARSCHNER_ERROR_INVALID_GLINT_MODE": InvalidGlintModeError,
     "MARSCHNER_ERROR_INVALID_MELANIN": InvalidMelaninError,
     "MARSCHNER_ERROR_UNSUPPORTED_OPTION": UnsupportedOptionError,
+    "MARSCHNER_ERROR_INVALID_UNIFORM": InvalidUniformError,
 }
 
 _SUCCESS = lib.MARSCHNER_SUCCESS

@@ -132,6 +132,123 @@ class Model(Owned):
         return self._run(shape, names, flats, 3, lobes, out, lobes_out, call,
                          "marschner_eval_dirs_batch")
 
+    # -- since 1.3: importance sampling ----------------------------------------
+
+    def sample(self, theta_r: "np.typing.ArrayLike", phi_r: "np.typing.ArrayLike",
+               u: "np.typing.ArrayLike"
+               ) -> "Tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]":
+        """Draws omega_i towards the light for omega_r = (theta_r, phi_r) towards
+        the eye (fiber-frame angles in radians), from u, uniforms in [0, 1) of
+        shape (..., 4): four an item.
+
+        theta_r, phi_r and u's leading shape broadcast to B. Returns (theta_i,
+        phi_i, pdf, weight): the drawn angles (B), pdf (B) the density per unit
+        solid angle, weight (B + (3,)) = S' cos(theta_i) / pdf with S' = S / 2,
+        the radiance-form BCSDF (sample.h)."""
+        tr = _arrays.as_real_array("theta_r", theta_r)
+        pr = _arrays.as_real_array("phi_r", phi_r)
+        ua = _arrays.as_real_array("u", u)
+        if ua.ndim == 0 or ua.shape[-1] != 4:
+            raise ValueError(f"u must have shape (..., 4), got {ua.shape}")
+        shape = _arrays.broadcast_shape(("theta_r", "phi_r", "u"),
+                                        [tr.shape, pr.shape, ua.shape[:-1]])
+        n = int(np.prod(shape, dtype=np.int64))
+        flats = [_arrays.flat_float64(tr, shape), _arrays.flat_float64(pr, shape),
+                 _arrays.flat_float64(ua, shape + (4,))]
+        ins = [_arrays.double_buffer(nm, f, k * n)
+               for nm, f, k in zip(("theta_r", "phi_r", "u"), flats, (1, 1, 4))]
+        theta_i, phi_i, pdf = np.empty(shape), np.empty(shape), np.empty(shape)
+        weight = np.empty(shape + (_CHANNELS,))
+        outs = [_arrays.double_buffer(nm, a.reshape(-1), k * n, writable=True)
+                for nm, a, k in (("theta_i", theta_i, 1), ("phi_i", phi_i, 1),
+                                 ("pdf", pdf, 1), ("weight", weight, _CHANNELS))]
+        handle = self._acquire()
+        try:
+            code = lib.marschner_sample_angles_batch(handle, n, *ins, *outs)
+        finally:
+            self._release()
+        check(code, "marschner_sample_angles_batch")
+        return theta_i, phi_i, pdf, weight
+
+    def pdf(self, theta_i: "np.typing.ArrayLike", phi_i: "np.typing.ArrayLike",
+            theta_r: "np.typing.ArrayLike", phi_r: "np.typing.ArrayLike") -> np.ndarray:
+        """The density per unit solid angle with which sample() draws omega_i =
+        (theta_i, phi_i) for omega_r = (theta_r, phi_r), angles in radians
+        broadcasting to B; returns shape B."""
+        shape, flats = _arrays.angle_inputs((theta_i, phi_i, theta_r, phi_r))
+        n = int(np.prod(shape, dtype=np.int64))
+        pdf = np.empty(shape)
+        ins = _arrays.angle_buffers(flats, n)
+        out = _arrays.double_buffer("pdf", pdf.reshape(-1), n, writable=True)
+        handle = self._acquire()
+        try:
+            code = lib.marschner_pdf_angles_batch(handle, n, *ins, out)
+        finally:
+            self._release()
+        check(code, "marschner_pdf_angles_batch")
+        return pdf
+
+    def sample_dirs(self, wr: "np.typing.ArrayLike", tangent: "np.typing.ArrayLike",
+                    v: "np.typing.ArrayLike | None", u: "np.typing.ArrayLike"
+                    ) -> "Tuple[np.ndarray, np.ndarray, np.ndarray]":
+        """sample() from world vectors of shape (..., 3) (as eval_dirs; v may be
+        None for a circular fiber) and u of shape (..., 4). Returns (wi, pdf,
+        weight): wi (B + (3,)) the unit direction drawn towards the light, pdf
+        (B), weight (B + (3,)) = S' cos(theta_i) / pdf."""
+        named = [("wr", wr, 3), ("tangent", tangent, 3)]
+        if v is not None:
+            named.append(("v", v, 3))
+        named.append(("u", u, 4))
+        arrays = [_arrays.as_real_array(nm, x) for nm, x, _ in named]
+        for (nm, _, k), a in zip(named, arrays):
+            if a.ndim == 0 or a.shape[-1] != k:
+                raise ValueError(f"{nm} must have shape (..., {k}), got {a.shape}")
+        shape = _arrays.broadcast_shape([nm for nm, _, _ in named],
+                                        [a.shape[:-1] for a in arrays])
+        n = int(np.prod(shape, dtype=np.int64))
+        ins = [_arrays.double_buffer(nm, _arrays.flat_float64(a, shape + (k,)), k * n)
+               for (nm, _, k), a in zip(named, arrays)]
+        if v is None:
+            ins.insert(2, ffi.NULL)
+        wi, pdf = np.empty(shape + (3,)), np.empty(shape)
+        weight = np.empty(shape + (_CHANNELS,))
+        outs = [_arrays.double_buffer(nm, a.reshape(-1), k * n, writable=True)
+                for nm, a, k in (("wi", wi, 3), ("pdf", pdf, 1), ("weight", weight, _CHANNELS))]
+        handle = self._acquire()
+        try:
+            code = lib.marschner_sample_dirs_batch(handle, n, *ins, *outs)
+        finally:
+            self._release()
+        check(code, "marschner_sample_dirs_batch")
+        return wi, pdf, weight
+
+    def pdf_dirs(self, wi: "np.typing.ArrayLike", wr: "np.typing.ArrayLike",
+                 tangent: "np.typing.ArrayLike", v: "np.typing.ArrayLike | None" = None
+                 ) -> np.ndarray:
+        """pdf() from world vectors of shape (..., 3), as eval_dirs; returns B."""
+        named = [("wi", wi), ("wr", wr), ("tangent", tangent)]
+        if v is not None:
+            named.append(("v", v))
+        arrays = [_arrays.as_real_array(nm, x) for nm, x in named]
+        for (nm, _), a in zip(named, arrays):
+            if a.ndim == 0 or a.shape[-1] != 3:
+                raise ValueError(f"{nm} must have shape (..., 3), got {a.shape}")
+        shape = _arrays.broadcast_shape([nm for nm, _ in named], [a.shape[:-1] for a in arrays])
+        n = int(np.prod(shape, dtype=np.int64))
+        ins = [_arrays.double_buffer(nm, _arrays.flat_float64(a, shape + (3,)), 3 * n)
+               for (nm, _), a in zip(named, arrays)]
+        if v is None:
+            ins.append(ffi.NULL)
+        pdf = np.empty(shape)
+        out = _arrays.double_buffer("pdf", pdf.reshape(-1), n, writable=True)
+        handle = self._acquire()
+        try:
+            code = lib.marschner_pdf_dirs_batch(handle, n, *ins, out)
+        finally:
+            self._release()
+        check(code, "marschner_pdf_dirs_batch")
+        return pdf
+
     def _run(self, shape, names, flats, per_item, want_lobes, out, lobes_out, call, name):
         n = int(np.prod(shape, dtype=np.int64))
         rgb_shape = shape + (_CHANNELS,)
