@@ -16,6 +16,7 @@ fuzz_targets = {
   'eval-gradient' : {'sources' : files('targets/eval_gradient.c'),
                      'dependencies' : [marschner_dep, m_dep]},
   'plan' : {'sources' : files('targets/plan.c'), 'dependencies' : [marschner_dep, m_dep]},
+  'sample' : {'sources' : files('targets/sample.c'), 'dependencies' : [marschner_dep, m_dep]},
   'table-eval' : {'sources' : files('targets/table_eval.c'),
                   'dependencies' : [marschner_dep, m_dep]},
 }

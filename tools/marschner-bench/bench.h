@@ -14,4 +14,7 @@ static inline double bench_uniform(double lo, double hi)
 /* ns per evaluation for every combination of params.features (features.c). */
 int bench_features(int repeats);
 
+/* ns per sample and per pdf beside ns per evaluation (sampling.c). */
+int bench_sampling(int repeats);
+
 #endif /* MARSCHNER_BENCH_H */
