@@ -12,7 +12,9 @@ meson test -C build-test --print-errorlogs
 # that sees Debian's packages (Debian's python3 is externally managed).
 bash scripts/python-venv.sh build-test
 rc=0
-build-test/python-venv/bin/python -m pytest -p no:cacheprovider bindings/python/tests || rc=$?
+# mitsuba comes from PyPI (python-venv.sh); here its tests fail, not skip, without it.
+MARSCHNER_REQUIRE_MITSUBA=1 build-test/python-venv/bin/python -m pytest -p no:cacheprovider \
+  bindings/python/tests || rc=$?
 if [ "$rc" -eq 5 ]; then
   echo "run-tests.sh: pytest collected no tests from bindings/python/tests" >&2
   exit 1

@@ -11,7 +11,9 @@ cd "$(dirname "$0")/.."
 work=$(mktemp -d "${TMPDIR:-/tmp}/marschner-wheel.XXXXXX")
 trap 'rm -rf "$work"' EXIT
 git clone --quiet --no-local . "$work/clone"
-unset LD_LIBRARY_PATH PYTHONPATH
+# The wheel's venvs are bare and get no mitsuba: tests/test_mitsuba.py skips here,
+# saying so (scripts/run-tests.sh runs it, required, in the build's venv).
+unset LD_LIBRARY_PATH PYTHONPATH MARSCHNER_REQUIRE_MITSUBA
 pip_flags=(--quiet --disable-pip-version-check --retries 2 --timeout 60)
 
 # The user's command, timed, in a bare venv.
