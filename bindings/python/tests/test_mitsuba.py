@@ -81,18 +81,25 @@ def _np(v):
     return np.array([v[0], v[1], v[2]], dtype=np.float64)
 
 
-@pytest.mark.parametrize("kind", ["bsplinecurve", "linearcurve"])
-def test_eval_is_radiance_form_with_the_longitudinal_cosine(mi, tmp_path, kind, rng):
-    params = marschner.Params(eta=1.55, sigma_a=(0.3, 0.6, 1.2), azimuthal="exact")
-    bsdf = mi.load_dict({"type": "marschner", "eta": 1.55, "sigma_a": [0.3, 0.6, 1.2],
-                         "azimuthal": "exact"})
+@pytest.mark.parametrize("kind, major_axis", [("bsplinecurve", None), ("linearcurve", None),
+                                              ("bsplinecurve", (0.3, -0.2, 0.9))])
+def test_eval_is_radiance_form_with_the_longitudinal_cosine(mi, tmp_path, kind, major_axis,
+                                                            rng):
+    fields = {"eta": 1.55, "sigma_a": (0.3, 0.6, 1.2), "azimuthal": "exact"}
+    props = {"type": "marschner", "eta": 1.55, "sigma_a": [0.3, 0.6, 1.2],
+             "azimuthal": "exact"}
+    if major_axis is not None:  # an elliptical fiber, its cross section set in world space
+        fields["eccentricity"] = props["eccentricity"] = 0.85
+        props["major_axis"] = list(major_axis)
+    params = marschner.Params(**fields)
+    bsdf = mi.load_dict(props)
     # A tilted fiber hit off-centre, so that neither frame axis is along it.
     scene, si, tangent, wr = _hit(mi, tmp_path, kind, (0.8, 0.5, -0.3), (0.07, -0.05, 4.0), bsdf)
     ctx = mi.BSDFContext()
     wi = rng.normal(size=(64, 3))
     wi /= np.linalg.norm(wi, axis=1, keepdims=True)
     with Model(params) as model:
-        s = model.eval_dirs(wi, wr, tangent)
+        s = model.eval_dirs(wi, wr, tangent, major_axis)
     expected = 0.5 * s * np.sqrt(1.0 - (wi @ tangent) ** 2)[:, None]
     got = np.array([_np(bsdf.eval(ctx, si, si.to_local(mi.Vector3f(*w)))) for w in wi])
     assert expected.max() > 0.05, "the directions probe no lobe"
