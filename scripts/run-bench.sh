@@ -9,3 +9,4 @@ meson compile -C build-bench marschner-bench
 mkdir -p docs/bench
 ./build-bench/tools/marschner-bench/marschner-bench --out docs/bench "$@" | tee docs/bench/bench.txt
 /usr/bin/python3 tools/marschner-bench/plot.py docs/bench/bench.json docs/bench/bench.png
+./build-bench/tools/marschner-bench/marschner-bench --sampling | tee docs/bench/sampling.txt

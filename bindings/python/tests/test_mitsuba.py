@@ -210,6 +210,10 @@ def _swatch_scene(mi, tmp_path, bsdf, emitter_samples, bsdf_samples, spp, seed):
         y = -0.6 + 1.2 * k / 9
         curves.append([(x, y + 0.03 * math.sin(3 * x + k), 0.1 * math.cos(2 * x + k), 0.045)
                        for x in np.linspace(-1.2, 1.2, 6)])
+    # Mitsuba 3.9.1's bsplinecurve indexes one segment past the end for a hit at the
+    # very end of its last curve (clamped upstream since): a tiny curve far away ends
+    # the file, so that no path reaches that end.
+    curves.append([(50.0, 50.0 + 0.1 * k, 50.0, 1e-4) for k in range(4)])
     path = tmp_path / "strands.txt"
     if not path.exists():
         _write_curves(path, curves)
