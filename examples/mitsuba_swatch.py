@@ -37,6 +37,10 @@ def write_strands(path, count=120, seed=7):
             z = z0 + 0.5 * amplitude * math.cos(3.0 * y + phase)
             lines.append(f"{x:.5f} {y:.5f} {z:.5f} 0.01")
         lines.append("")
+    # Mitsuba 3.9.1's bsplinecurve indexes one segment past the end for a hit at the
+    # very end of its last curve (clamped upstream since), which crashes it: a tiny
+    # curve far away ends the file, so that no path reaches that end.
+    lines += [f"50 {50 + 0.1 * k:.1f} 50 0.0001" for k in range(4)] + [""]
     pathlib.Path(path).write_text("\n".join(lines))
 
 
