@@ -79,18 +79,21 @@ static void derivatives_clear(azimuthal_derivatives *d)
 }
 
 void azimuthal_tt(const exit_map *m, const refraction *r, double phi, const double sigma_a[3],
-                  double out[3], azimuthal_derivatives *d)
+                  double out[3], azimuthal_derivatives *d, double *bare)
 {
-    double roots[EXIT_MAX_ROOTS], cos_roots[EXIT_MAX_ROOTS];
+    double roots[EXIT_MAX_ROOTS], cos_roots[EXIT_MAX_ROOTS], sum = 0.0;
     int n = exit_map_roots(m, phi, roots, cos_roots);
     out[0] = out[1] = out[2] = 0.0;
     derivatives_clear(d);
     for (int j = 0; j < n; ++j) {
         /* |dphi/dgamma| >= 2 - 2/eta' > 0 (exact) or >= |a1| > 0 (cubic, with
          * eta' > 2/sqrt(3)): TT never meets a caustic. */
-        double w = cos_roots[j] / (2.0 * fabs(exit_map_slope(m, roots[j], cos_roots[j])));
+        double slope = exit_map_slope(m, roots[j], cos_roots[j]);
+        double w = cos_roots[j] / (2.0 * fabs(slope));
         add_path(r, 1, cos_roots[j], w, sigma_a, out, d ? d->sigma_a : NULL);
+        if (bare) sum += pushforward_term(cos_roots[j], slope);
     }
+    if (bare) *bare = sum;
 }
 
 /* S / |gamma - gamma_0| for one suppression factor S = 1 - g(w_c; d)/g(w_c; 0) of
@@ -170,7 +173,8 @@ static void conserved_glint(const exit_map *m, const refraction *r, double phi,
 }
 
 void azimuthal_trt(const exit_map *m, const refraction *r, double phi, const double sigma_a[3],
-                   const glint_params *g, double out[3], azimuthal_derivatives *d)
+                   const glint_params *g, double out[3], azimuthal_derivatives *d,
+                   double *bare)
 {
     double roots[EXIT_MAX_ROOTS], cos_roots[EXIT_MAX_ROOTS];
     int n = exit_map_roots(m, phi, roots, cos_roots);
@@ -181,6 +185,12 @@ void azimuthal_trt(const exit_map *m, const refraction *r, double phi, const dou
         add_path(r, 2, cos_roots[j],
                  trt_weight(m, g, t, one_minus_t, phi, roots[j], cos_roots[j]), sigma_a, out,
                  d ? d->sigma_a : NULL);
+    if (bare) {
+        double sum = 0.0;
+        for (int j = 0; j < n; ++j)
+            sum += pushforward_term(cos_roots[j], exit_map_slope(m, roots[j], cos_roots[j]));
+        *bare = sum;
+    }
 
     if (t > 0.0 && g->conserve) {
         conserved_glint(m, r, phi, sigma_a, g, t, out, d);

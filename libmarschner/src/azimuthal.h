@@ -3,6 +3,8 @@
 #ifndef MARSCHNER_AZIMUTHAL_H
 #define MARSCHNER_AZIMUTHAL_H
 
+#include <math.h>
+
 #include "attenuation.h"
 #include "exit_angle.h"
 #include "exit_ellipse.h"
@@ -44,16 +46,27 @@ typedef struct azimuthal_derivatives {
     double glint_scale[3]; /* dN_TRT,c / dk_G: the glint term at k_G = 1 (0 for TT) */
 } azimuthal_derivatives;
 
+/* The density in phi of h uniform on [-1, 1] through an exit map, one path's
+ * term: (1/2) dh/dphi = cos gamma / (2 |dphi/dgamma|), the slope floored as the
+ * bare lobe's. The sampler's azimuth (proposal.c); N_p without its attenuation. */
+static inline double pushforward_term(double cos_gamma, double slope)
+{
+    return cos_gamma / (2.0 * fmax(fabs(slope), BARE_SLOPE_FLOOR));
+}
+
 /* N_TT(phi) per channel, from the TT map (p = 1) of the same refraction; d (or
- * NULL) receives its derivatives. */
+ * NULL) receives its derivatives, bare (or NULL) the sum of pushforward_term over
+ * the paths to phi. */
 void azimuthal_tt(const exit_map *m, const refraction *r, double phi, const double sigma_a[3],
-                  double out[3], azimuthal_derivatives *d);
+                  double out[3], azimuthal_derivatives *d, double *bare);
 
 /* N_TRT(phi) per channel with the caustic replaced by glints (or, with g->on = 0,
- * the bare lobe), from the TRT map; d (or NULL) receives its derivatives. With
+ * the bare lobe), from the TRT map; d (or NULL) receives its derivatives, bare (or
+ * NULL) the sum of pushforward_term over the paths to phi. With
  * g->conserve the glint's height is the power the suppression removes (power.h). */
 void azimuthal_trt(const exit_map *m, const refraction *r, double phi, const double sigma_a[3],
-                   const glint_params *g, double out[3], azimuthal_derivatives *d);
+                   const glint_params *g, double out[3], azimuthal_derivatives *d,
+                   double *bare);
 
 /* The same for an elliptical fiber traced exactly (exit_ellipse.h), per
  * intercepted power: N_TT and N_TRT from their maps, the TRT's glints around each

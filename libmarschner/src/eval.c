@@ -44,18 +44,25 @@ static void eval_kajiya_kay(const marschner_model_t *m, double theta_i, double t
  * eta*(phi_h) in TRT (the cubic's approximation). */
 static void eval_circle_or_eta_star(const marschner_model_t *m, const refraction *r, double pi_r,
                                     double pr_r, double sin_n, double cos_n, azimuth az,
-                                    double n[][3], azimuthal_derivatives *dn, int want_d)
+                                    double n[][3], azimuthal_derivatives *dn, int want_d,
+                                    eval_azimuths *za)
 {
     double phi = az.phi;
+    if (za) {
+        za->ok = !m->elliptical; /* eta*(phi_h) is not the circular proposal's map */
+        za->az = az;
+    }
     if (m->lobe_on[MARSCHNER_LOBE_R]) {
         double nr = azimuthal_r(r, az.gap);
         n[MARSCHNER_LOBE_R][0] = n[MARSCHNER_LOBE_R][1] = n[MARSCHNER_LOBE_R][2] = nr;
+        if (za) za->bare[MARSCHNER_LOBE_R] = 0.25 * sin(0.5 * az.gap);
     }
     if (m->lobe_on[MARSCHNER_LOBE_TT]) {
         exit_map tt;
         exit_map_init(&tt, r, 1, m->exact);
         azimuthal_tt(&tt, r, phi, m->sigma_a, n[MARSCHNER_LOBE_TT],
-                     want_d ? &dn[MARSCHNER_LOBE_TT] : NULL);
+                     want_d ? &dn[MARSCHNER_LOBE_TT] : NULL,
+                     za ? &za->bare[MARSCHNER_LOBE_TT] : NULL);
     }
     if (m->lobe_on[MARSCHNER_LOBE_TRT]) {
         const refraction *r_trt = r;
@@ -74,7 +81,9 @@ static void eval_circle_or_eta_star(const marschner_model_t *m, const refraction
         exit_map trt;
         exit_map_init(&trt, r_trt, 2, m->exact);
         azimuthal_trt(&trt, r_trt, phi, m->sigma_a, &m->glint, n[MARSCHNER_LOBE_TRT],
-                      want_d ? &dn[MARSCHNER_LOBE_TRT] : NULL);
+                      want_d ? &dn[MARSCHNER_LOBE_TRT] : NULL,
+                      za ? &za->bare[MARSCHNER_LOBE_TRT] : NULL);
+        if (za) za->trt = trt;
     }
 }
 
@@ -122,9 +131,11 @@ static void add_residual(const marschner_model_t *m, const refraction *r,
     }
 }
 
-void eval_item(const marschner_model_t *m, double theta_i, double phi_i, double theta_r,
-               double phi_r, double *rgb, double *lobes, eval_derivatives *d)
+static void eval_item_full(const marschner_model_t *m, double theta_i, double phi_i,
+                           double theta_r, double phi_r, double *rgb, double *lobes,
+                           eval_derivatives *d, eval_azimuths *za)
 {
+    if (za) za->ok = 0;
     double pi_r = reduce_angle(phi_i), pr_r = reduce_angle(phi_r);
     azimuth az = relative_azimuth(pi_r, pr_r);
     if (d) { /* R does not depend on sigma_a or k_G, nor does Kajiya-Kay */
@@ -156,7 +167,7 @@ void eval_item(const marschner_model_t *m, double theta_i, double phi_i, double 
     if (m->ellipse_exact) {
         eval_ellipse(m, &r, pi_r, az, n, dn, d != NULL);
     } else {
-        eval_circle_or_eta_star(m, &r, pi_r, pr_r, sin_n, cos_n, az, n, dn, d != NULL);
+        eval_circle_or_eta_star(m, &r, pi_r, pr_r, sin_n, cos_n, az, n, dn, d != NULL, za);
     }
 
     rgb[0] = rgb[1] = rgb[2] = 0.0;
@@ -177,6 +188,18 @@ void eval_item(const marschner_model_t *m, double theta_i, double phi_i, double 
         }
     }
     if (m->residual) add_residual(m, &r, &lg, rgb, lobes, d);
+}
+
+void eval_item(const marschner_model_t *m, double theta_i, double phi_i, double theta_r,
+               double phi_r, double *rgb, double *lobes, eval_derivatives *d)
+{
+    eval_item_full(m, theta_i, phi_i, theta_r, phi_r, rgb, lobes, d, NULL);
+}
+
+void eval_item_azimuths(const marschner_model_t *m, double theta_i, double phi_i,
+                        double theta_r, double phi_r, double *rgb, eval_azimuths *za)
+{
+    eval_item_full(m, theta_i, phi_i, theta_r, phi_r, rgb, NULL, NULL, za);
 }
 
 int eval_angles_ok(double theta_i, double phi_i, double theta_r, double phi_r)

@@ -5,6 +5,9 @@
 
 #include "marschner/model.h"
 
+#include "angles.h"
+#include "exit_angle.h"
+
 typedef struct eval_derivatives {
     double sigma_a[9];     /* d S_p,c / d sigma_a,c at [3 p + c]; 0 for R */
     double glint_scale[3]; /* d S_c / d k_G (TRT's glint term at k_G = 1) */
@@ -19,5 +22,20 @@ int eval_angles_ok(double theta_i, double phi_i, double theta_r, double phi_r);
  * NULL, the derivatives above, for angles that eval_angles_ok accepts. */
 void eval_item(const marschner_model_t *m, double theta_i, double phi_i, double theta_r,
                double phi_r, double *rgb, double *lobes, eval_derivatives *d);
+
+/* What the sampler's density (proposal.c) takes from an evaluation of a circular
+ * fiber, so that a sample finds the exit-map roots once: the pair's azimuth, each
+ * lobe's pushforward density there (R: cos(gamma_i) / 4; TT, TRT: the sum of
+ * pushforward_term over the paths, azimuthal.h) and the TRT map. */
+typedef struct eval_azimuths {
+    int ok;                            /* 0 for an elliptical fiber or Kajiya-Kay: unset */
+    azimuth az;
+    double bare[MARSCHNER_LOBE_COUNT]; /* of the lobes the model computes */
+    exit_map trt;                      /* when TRT is computed */
+} eval_azimuths;
+
+/* eval_item (rgb only) that also fills *za. */
+void eval_item_azimuths(const marschner_model_t *m, double theta_i, double phi_i,
+                        double theta_r, double phi_r, double *rgb, eval_azimuths *za);
 
 #endif /* MARSCHNER_EVAL_INTERNAL_H */

@@ -34,48 +34,37 @@ double normal_lower_quantile(double p)
     return x;
 }
 
-/* The three cases of [a, b] against 0, each from the tails that stay accurate:
- * P(X <= a), P(X >= b), and the mass between. */
-typedef struct interval {
-    double lower; /* Phi(a) */
-    double upper; /* 1 - Phi(b) */
-    double mass;
-} interval;
-
 /* Below it a tail is under 2^-54, and of an interval about 0 (whose mass is then
  * at least 1/2) it is taken as 0. */
 #define NEGLIGIBLE_TAIL -8.3
 
-static interval interval_of(double a, double b)
+void normal_interval_init(normal_interval *s, double a, double b)
 {
-    interval s;
     int about_zero = a < 0.0 && b > 0.0;
-    s.lower = about_zero && a < NEGLIGIBLE_TAIL ? 0.0 : normal_lower(a);
-    s.upper = about_zero && -b < NEGLIGIBLE_TAIL ? 0.0 : normal_lower(-b);
+    s->a = a;
+    s->b = b;
+    s->lower = about_zero && a < NEGLIGIBLE_TAIL ? 0.0 : normal_lower(a);
+    s->upper = about_zero && -b < NEGLIGIBLE_TAIL ? 0.0 : normal_lower(-b);
     if (b <= 0.0)
-        s.mass = normal_lower(b) - s.lower;
+        s->mass = normal_lower(b) - s->lower;
     else if (a >= 0.0)
-        s.mass = normal_lower(-a) - s.upper;
+        s->mass = normal_lower(-a) - s->upper;
     else
-        s.mass = (0.5 - s.lower) + (0.5 - s.upper);
-    if (s.mass < 0.0) s.mass = 0.0;
-    return s;
+        s->mass = (0.5 - s->lower) + (0.5 - s->upper);
+    if (s->mass < 0.0) s->mass = 0.0;
 }
 
-double normal_mass(double a, double b)
+double normal_interval_draw(const normal_interval *s, double u)
 {
-    return interval_of(a, b).mass;
-}
-
-double normal_truncated_draw(double a, double b, double u, double *mass)
-{
-    interval s = interval_of(a, b);
-    *mass = s.mass;
-    if (!(s.mass > 0.0)) return a > 0.0 ? a : (b < 0.0 ? b : 0.0);
-    /* P(X <= x) = Phi(a) + u mass; past one half the same point as the upper tail
-     * 1 - Phi(b) + (1 - u) mass, so the quantile is always taken of a tail. */
-    double p = s.lower + u * s.mass;
+    double a = s->a, b = s->b;
+    if (!(s->mass > 0.0)) return a > 0.0 ? a : (b < 0.0 ? b : 0.0);
+    /* u in [0, 1) taken into [2^-54, 1 - 2^-53]: never a cut end itself, where the
+     * density can underflow to 0 (a cut 1e8 standard deviations out). */
+    double v = 0x1p-54 + u * (1.0 - 0x1p-53);
+    /* P(X <= x) = Phi(a) + v mass; past one half the same point as the upper tail
+     * 1 - Phi(b) + (1 - v) mass, so the quantile is always taken of a tail. */
+    double p = s->lower + v * s->mass;
     double x = p <= 0.5 ? normal_lower_quantile(p)
-                        : -normal_lower_quantile(s.upper + (1.0 - u) * s.mass);
+                        : -normal_lower_quantile(s->upper + (1.0 - v) * s->mass);
     return x < a ? a : (x > b ? b : x);
 }

@@ -11,13 +11,18 @@ double normal_lower(double x);
  * p = 0 (tests/test_normal.c checks it against long double). */
 double normal_lower_quantile(double p);
 
-/* A draw from the standard normal truncated to [a, b] (a < b, either may be
- * infinite) by inversion of u in [0, 1), monotone in u; *mass receives
- * Phi(b) - Phi(a), formed from the tail that keeps it accurate. Where the mass
- * underflows to 0 the draw is the end nearest 0 and *mass = 0. */
-double normal_truncated_draw(double a, double b, double u, double *mass);
+/* An interval [a, b] (a < b) of the standard normal: its tails P(X <= a) and
+ * P(X >= b) and the mass between, each formed from the tail that keeps it accurate. */
+typedef struct normal_interval {
+    double a, b;
+    double lower, upper, mass;
+} normal_interval;
 
-/* Phi(b) - Phi(a), as normal_truncated_draw forms it. */
-double normal_mass(double a, double b);
+void normal_interval_init(normal_interval *s, double a, double b);
+
+/* A draw from the normal truncated to the interval by inversion of u in [0, 1),
+ * monotone in u, never at a cut end (u is taken into [2^-54, 1 - 2^-53]). Where
+ * the mass underflows to 0 the draw is the end nearest 0. */
+double normal_interval_draw(const normal_interval *s, double u);
 
 #endif /* MARSCHNER_NORMAL_H */

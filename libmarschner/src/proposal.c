@@ -5,6 +5,7 @@
 #include <math.h>
 
 #include "angles.h"
+#include "eval_internal.h"
 #include "attenuation.h"
 #include "azimuthal.h"
 #include "model_internal.h"
@@ -49,13 +50,19 @@ static double deon_proposal(const marschner_model_t *m, int c, double theta_i, d
 }
 
 /* theta_i from d'Eon's lobe about theta_r - 2 alpha (u1, and w for the vMF's own
- * azimuth): 1 - cos of the angle to the mean is d = -v ln(u + (1 - u) e^{-2/v}),
- * the log taken as log1p(-(1 - u)(1 - e^{-2/v})) so it keeps its accuracy near the mean. */
+ * azimuth): 1 - cos of the angle to the mean is d = -v ln(u + (1 - u) e^{-2/v}). */
 static double deon_draw(const marschner_model_t *m, int c, double theta_r, double u1, double w)
 {
     const longitudinal_lobe *lobe = component_lobe(m, c);
     double v = 1.0 / lobe->inv_v;
-    double d = fmin(2.0, -v * log1p(-(1.0 - u1) * -expm1(-2.0 * lobe->inv_v)));
+    /* u1 taken into [2^-54, 1 - 2^-53]: never the antipode, where M underflows for a
+     * narrow lobe. */
+    double u = 0x1p-54 + u1 * (1.0 - 0x1p-53);
+    /* Near u = 1 the log of a sum near 1 keeps its accuracy as log1p; below 1/2 the
+     * sum is formed directly (1 - u would round to 1 for u = 2^-54). */
+    double log_sum = u >= 0.5 ? log1p(-(1.0 - u) * -expm1(-2.0 * lobe->inv_v))
+                              : log(u + (1.0 - u) * exp(-2.0 * lobe->inv_v));
+    double d = fmin(2.0, -v * log_sum);
     double y = theta_r - 2.0 * component_alpha(m, c);
     double s = -(1.0 - d) * sin(y) + sqrt(d * (2.0 - d)) * cos(MARSCHNER_TWO_PI * w) * cos(y);
     return asin(s < -1.0 ? -1.0 : (s > 1.0 ? 1.0 : s));
@@ -66,64 +73,77 @@ static int component_on(const marschner_model_t *m, int c)
     return c == PROPOSAL_RESIDUAL ? m->residual : m->lobe_on[c];
 }
 
-void proposal_table_init(proposal_table *t, const marschner_model_t *m)
+/* Each component's A_p averaged over h at the two Gauss-Legendre nodes of [0, 1]
+ * and over RGB, at refraction angle theta. */
+static void refracted_powers(const marschner_model_t *m, double theta, double power[4])
 {
-    /* A_p averaged over h at the two Gauss-Legendre nodes of [0, 1] and over RGB. */
     static const double h_nodes[2] = {0.21132486540518711775, 0.78867513459481288225};
-    for (int k = 0; k < PROPOSAL_TABLE_NODES; ++k) {
-        double theta = MARSCHNER_HALF_PI * k / (PROPOSAL_TABLE_NODES - 1);
-        double sn = sin(theta), cn = cos(theta); /* cos fl(pi/2) = 6e-17 > 0 */
-        refraction r;
-        refraction_init(&r, m->params.eta, m->params.eta - 1.0, sn, cn);
-        double *power = t->power[k];
-        for (int c = 0; c < PROPOSAL_COMPONENTS; ++c) power[c] = 0.0;
-        for (int j = 0; j < 2; ++j) {
-            double h = h_nodes[j], cos_gi = sqrt((1.0 - h) * (1.0 + h));
-            double cos_gt = refraction_cos_gamma_t(&r, cos_gi), f, tf;
-            fresnel(&r, cos_gi, cos_gt, &f, &tf);
-            power[MARSCHNER_LOBE_R] += 0.5 * f;
-            for (int ch = 0; ch < 3; ++ch) {
-                double x = -2.0 * m->sigma_a[ch] * cos_gt / r.cos_theta_t;
-                double tr = exp(x), tt = tf * tf * tr, trt = tt * f * tr;
-                power[MARSCHNER_LOBE_TT] += tt / 6.0;
-                power[MARSCHNER_LOBE_TRT] += trt / 6.0;
-                /* The series F T / (1 - F T), with 1 - F T = (1 - F) + F (1 - T)
-                 * formed exactly: where it vanishes (grazing, no absorption) so does
-                 * 1 - F in trt. */
-                double rest = tf + f * -expm1(x);
-                if (rest > 0.0) power[PROPOSAL_RESIDUAL] += trt * f * tr / rest / 6.0;
-            }
+    refraction r;
+    refraction_init(&r, m->params.eta, m->params.eta - 1.0, fabs(sin(theta)), cos(theta));
+    for (int c = 0; c < PROPOSAL_COMPONENTS; ++c) power[c] = 0.0;
+    for (int j = 0; j < 2; ++j) {
+        double h = h_nodes[j], cos_gi = sqrt((1.0 - h) * (1.0 + h));
+        double cos_gt = refraction_cos_gamma_t(&r, cos_gi), f, tf;
+        fresnel(&r, cos_gi, cos_gt, &f, &tf);
+        power[MARSCHNER_LOBE_R] += 0.5 * f;
+        for (int ch = 0; ch < 3; ++ch) {
+            double x = -2.0 * m->sigma_a[ch] * cos_gt / r.cos_theta_t;
+            double tr = exp(x), tt = tf * tf * tr, trt = tt * f * tr;
+            power[MARSCHNER_LOBE_TT] += tt / 6.0;
+            power[MARSCHNER_LOBE_TRT] += trt / 6.0;
+            /* The series F T / (1 - F T), with 1 - F T = (1 - F) + F (1 - T) formed
+             * exactly: where it vanishes (grazing, no absorption) so does 1 - F. */
+            double rest = tf + f * -expm1(x);
+            if (rest > 0.0) power[PROPOSAL_RESIDUAL] += trt * f * tr / rest / 6.0;
         }
     }
 }
 
-/* Component c's power at refraction angle theta, linear in |theta| between nodes. */
-static double table_power(const proposal_table *t, int c, double theta)
+/* Component c's power at refraction angle theta from the table of refracted
+ * powers, linear in |theta| between its nodes. */
+static double refracted_power(const proposal_table *t, int c, double theta)
 {
-    double x = fabs(theta) * ((PROPOSAL_TABLE_NODES - 1) / MARSCHNER_HALF_PI);
+    double x = fabs(theta) * ((PROPOSAL_REFRACTED_NODES - 1) / MARSCHNER_HALF_PI);
     int k = (int)x;
-    if (k >= PROPOSAL_TABLE_NODES - 1) return t->power[PROPOSAL_TABLE_NODES - 1][c];
+    if (k >= PROPOSAL_REFRACTED_NODES - 1) return t->refracted[PROPOSAL_REFRACTED_NODES - 1][c];
     double f = x - k;
-    return (1.0 - f) * t->power[k][c] + f * t->power[k + 1][c];
+    return (1.0 - f) * t->refracted[k][c] + f * t->refracted[k + 1][c];
 }
 
-/* Each component's power for omega_r, over the angles its N_p refracts at across
- * its spread: theta_d = theta_r - alpha -+ beta for the Gaussian, theta_i =
- * 2 alpha - theta_r -+ 2 beta for d'Eon's (angles.h), weighted 1/4, 1/2, 1/4. */
+void proposal_table_init(proposal_table *t, const marschner_model_t *m)
+{
+    for (int k = 0; k < PROPOSAL_REFRACTED_NODES; ++k)
+        refracted_powers(m, MARSCHNER_HALF_PI * k / (PROPOSAL_REFRACTED_NODES - 1),
+                         t->refracted[k]);
+    /* Over the angles its N_p refracts at across its spread: theta_d = theta_r -
+     * alpha -+ beta for the Gaussian, theta_i = 2 alpha - theta_r -+ 2 beta for
+     * d'Eon's (angles.h), weighted 1/4, 1/2, 1/4. */
+    int deon = m->params.longitudinal == MARSCHNER_LONGITUDINAL_DEON;
+    for (int k = 0; k < PROPOSAL_TABLE_NODES; ++k) {
+        double theta_r = MARSCHNER_PI * k / (PROPOSAL_TABLE_NODES - 1) - MARSCHNER_HALF_PI;
+        for (int c = 0; c < PROPOSAL_COMPONENTS; ++c) {
+            double alpha = component_alpha(m, c), beta = component_beta(m, c);
+            double centre = deon ? 2.0 * alpha - theta_r : theta_r - alpha;
+            double spread = deon ? 2.0 * beta : beta, sum = 0.0;
+            for (int j = -1; j <= 1; ++j) {
+                double theta = fmin(MARSCHNER_HALF_PI, fmax(-MARSCHNER_HALF_PI, centre + j * spread));
+                sum += (j == 0 ? 0.5 : 0.25) * refracted_power(t, c, theta);
+            }
+            t->power[k][c] = sum;
+        }
+    }
+}
+
+/* Each component's power for omega_r: the table, linear in theta_r between nodes. */
 static void component_powers(const marschner_model_t *m, double theta_r, double power[4])
 {
-    int deon = m->params.longitudinal == MARSCHNER_LONGITUDINAL_DEON;
-    for (int c = 0; c < PROPOSAL_COMPONENTS; ++c) {
-        double alpha = component_alpha(m, c), beta = component_beta(m, c);
-        double centre = deon ? 2.0 * alpha - theta_r : theta_r - alpha;
-        double spread = deon ? 2.0 * beta : beta;
-        double lo = fmax(-MARSCHNER_HALF_PI, centre - spread);
-        double hi = fmin(MARSCHNER_HALF_PI, centre + spread);
-        centre = fmin(MARSCHNER_HALF_PI, fmax(-MARSCHNER_HALF_PI, centre));
-        power[c] = 0.25 * table_power(&m->proposal, c, lo) +
-                   0.5 * table_power(&m->proposal, c, centre) +
-                   0.25 * table_power(&m->proposal, c, hi);
-    }
+    double x = (theta_r + MARSCHNER_HALF_PI) * ((PROPOSAL_TABLE_NODES - 1) / MARSCHNER_PI);
+    int k = (int)x;
+    if (k > PROPOSAL_TABLE_NODES - 2) k = PROPOSAL_TABLE_NODES - 2;
+    if (k < 0) k = 0;
+    double f = x - k;
+    for (int c = 0; c < PROPOSAL_COMPONENTS; ++c)
+        power[c] = (1.0 - f) * m->proposal.power[k][c] + f * m->proposal.power[k + 1][c];
 }
 
 void proposal_init(proposal *pr, const marschner_model_t *m, double theta_r)
@@ -144,9 +164,8 @@ void proposal_init(proposal *pr, const marschner_model_t *m, double theta_r)
             mass[c] = 1.0;
         } else {
             double alpha = component_alpha(m, c), beta = component_beta(m, c);
-            pr->a[c] = (lo - alpha) / beta;
-            pr->b[c] = (hi - alpha) / beta;
-            mass[c] = normal_mass(pr->a[c], pr->b[c]);
+            normal_interval_init(&pr->range[c], (lo - alpha) / beta, (hi - alpha) / beta);
+            mass[c] = pr->range[c].mass;
         }
         total += power[c] * mass[c];
     }
@@ -179,16 +198,14 @@ static double glint_offset_density(const glint_params *g, double d)
     return 2.0 * g->norm * g->inv_two_erf * exp(-d * d * g->inv_two_var);
 }
 
-/* The density in phi of h uniform on [-1, 1] through the map: sum over the paths
- * to phi of (1/2) dh/dphi = cos gamma / (2 |dphi/dgamma|). */
+/* The density in phi of h uniform on [-1, 1] through the map, as the evaluation
+ * forms it (azimuthal.h): the sum of pushforward_term over the paths to phi. */
 static double pushforward_density(const exit_map *map, double phi)
 {
     double roots[EXIT_MAX_ROOTS], cos_roots[EXIT_MAX_ROOTS], sum = 0.0;
     int n = exit_map_roots(map, phi, roots, cos_roots);
-    for (int j = 0; j < n; ++j) {
-        double slope = fabs(exit_map_slope(map, roots[j], cos_roots[j]));
-        sum += cos_roots[j] / (2.0 * fmax(slope, BARE_SLOPE_FLOOR));
-    }
+    for (int j = 0; j < n; ++j)
+        sum += pushforward_term(cos_roots[j], exit_map_slope(map, roots[j], cos_roots[j]));
     return sum;
 }
 
@@ -203,40 +220,48 @@ static void proposal_refraction(const marschner_model_t *m, double theta_i, doub
     refraction_init(r, m->params.eta, m->params.eta - 1.0, sin_n, cos_n);
 }
 
-/* Component c's azimuthal density at the relative azimuth az, given theta_i. */
-static double component_azimuth(const marschner_model_t *m, int c, const refraction *r,
-                                azimuth az)
+/* Component c's azimuthal density from the lobes' pushforward densities. */
+static double component_azimuth(const marschner_model_t *m, int c, const eval_azimuths *za)
 {
-    exit_map map;
-    switch (c) {
-    case MARSCHNER_LOBE_R: /* phi = -2 gamma_i: (1/2) cos(gamma_i) / 2 */
-        return 0.25 * sin(0.5 * az.gap);
-    case MARSCHNER_LOBE_TT:
-        exit_map_init(&map, r, 1, m->exact);
-        return pushforward_density(&map, az.phi);
-    case MARSCHNER_LOBE_TRT: {
-        exit_map_init(&map, r, 2, m->exact);
-        double q = glint_share(m, &map), density = (1.0 - q) * pushforward_density(&map, az.phi);
-        if (q > 0.0)
-            density += 0.5 * q *
-                       (glint_offset_density(&m->glint, wrap_angle(az.phi - map.phi_c)) +
-                        glint_offset_density(&m->glint, wrap_angle(az.phi + map.phi_c)));
-        return density;
+    if (c == PROPOSAL_RESIDUAL) return 1.0 / MARSCHNER_TWO_PI;
+    if (c != MARSCHNER_LOBE_TRT) return za->bare[c];
+    double q = glint_share(m, &za->trt), density = (1.0 - q) * za->bare[c];
+    if (q > 0.0) {
+        double phi = za->az.phi, phi_c = za->trt.phi_c;
+        density += 0.5 * q * (glint_offset_density(&m->glint, wrap_angle(phi - phi_c)) +
+                              glint_offset_density(&m->glint, wrap_angle(phi + phi_c)));
     }
-    default: /* the residual: uniform */
-        return 1.0 / MARSCHNER_TWO_PI;
+    return density;
+}
+
+/* The circular fiber's azimuths as the evaluation finds them, for the components
+ * drawn: R's cos(gamma_i) / 4 at phi = -2 gamma_i, TT's and TRT's pushforward. */
+static void proposal_azimuths(const proposal *pr, const marschner_model_t *m, double theta_i,
+                              double phi_i, double phi_r, eval_azimuths *za)
+{
+    za->ok = 1;
+    za->az = relative_azimuth(reduce_angle(phi_i), reduce_angle(phi_r));
+    refraction r;
+    proposal_refraction(m, theta_i, pr->theta_r, &r);
+    if (pr->choice[MARSCHNER_LOBE_R] > 0.0)
+        za->bare[MARSCHNER_LOBE_R] = 0.25 * sin(0.5 * za->az.gap);
+    if (pr->choice[MARSCHNER_LOBE_TT] > 0.0) {
+        exit_map tt;
+        exit_map_init(&tt, &r, 1, m->exact);
+        za->bare[MARSCHNER_LOBE_TT] = pushforward_density(&tt, za->az.phi);
+    }
+    if (pr->choice[MARSCHNER_LOBE_TRT] > 0.0) {
+        exit_map_init(&za->trt, &r, 2, m->exact);
+        za->bare[MARSCHNER_LOBE_TRT] = pushforward_density(&za->trt, za->az.phi);
     }
 }
 
-double proposal_pdf(const proposal *pr, const marschner_model_t *m, double theta_i,
-                    double phi_i, double phi_r)
+double proposal_pdf_from(const proposal *pr, const marschner_model_t *m, double theta_i,
+                         const eval_azimuths *za)
 {
     double cos_i = cos(theta_i); /* |theta_i| <= fl(pi/2): >= 6e-17 */
     if (m->kajiya_kay) return cos_i * INV_PI_SQUARED;
     if (pr->uniform >= 1.0) return INV_FOUR_PI;
-    azimuth az = relative_azimuth(reduce_angle(phi_i), reduce_angle(phi_r));
-    refraction r;
-    proposal_refraction(m, theta_i, pr->theta_r, &r);
     double theta_h = 0.5 * (theta_i + pr->theta_r), sum = 0.0;
     for (int c = 0; c < PROPOSAL_COMPONENTS; ++c) {
         if (!(pr->choice[c] > 0.0)) continue;
@@ -247,9 +272,18 @@ double proposal_pdf(const proposal *pr, const marschner_model_t *m, double theta
             double x = (theta_h - component_alpha(m, c)) / component_beta(m, c);
             longitudinal = pr->height[c] * MARSCHNER_INV_SQRT_TWO_PI * exp(-0.5 * x * x) / cos_i;
         }
-        if (longitudinal > 0.0) sum += longitudinal * component_azimuth(m, c, &r, az);
+        if (longitudinal > 0.0) sum += longitudinal * component_azimuth(m, c, za);
     }
     return (1.0 - pr->uniform) * sum + pr->uniform * INV_FOUR_PI;
+}
+
+double proposal_pdf(const proposal *pr, const marschner_model_t *m, double theta_i,
+                    double phi_i, double phi_r)
+{
+    eval_azimuths za;
+    if (!m->kajiya_kay && pr->uniform < 1.0)
+        proposal_azimuths(pr, m, theta_i, phi_i, phi_r, &za);
+    return proposal_pdf_from(pr, m, theta_i, &za);
 }
 
 /* The relative azimuth phi = phi_r - phi_i drawn for component c from u2 (and u3,
@@ -271,8 +305,10 @@ static double draw_azimuth(const marschner_model_t *m, int c, const refraction *
         exit_map_init(&map, r, 2, m->exact);
         double q = glint_share(m, &map);
         if (u3 < q) {
-            double w = m->glint.width, mass;
-            double d = w * normal_truncated_draw(-MARSCHNER_PI / w, MARSCHNER_PI / w, u2, &mass);
+            double w = m->glint.width;
+            normal_interval cut;
+            normal_interval_init(&cut, -MARSCHNER_PI / w, MARSCHNER_PI / w);
+            double d = w * normal_interval_draw(&cut, u2);
             return wrap_angle((u3 < 0.5 * q ? map.phi_c : -map.phi_c) + d);
         }
         return wrap_angle(exit_map_odd(&map, gamma) + MARSCHNER_TWO_PI);
@@ -309,7 +345,7 @@ void proposal_draw(const proposal *pr, const marschner_model_t *m, double phi_r,
             double rest = (v - (below - pr->choice[c])) / pr->choice[c];
             *theta_i = deon_draw(m, c, pr->theta_r, u[1], rest < 0.0 ? 0.0 : (rest >= 1.0 ? 0.0 : rest));
         } else {
-            double mass, x = normal_truncated_draw(pr->a[c], pr->b[c], u[1], &mass);
+            double x = normal_interval_draw(&pr->range[c], u[1]);
             double theta_h = component_alpha(m, c) + component_beta(m, c) * x;
             double t = 2.0 * theta_h - pr->theta_r;
             *theta_i = t < -MARSCHNER_HALF_PI ? -MARSCHNER_HALF_PI

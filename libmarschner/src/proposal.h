@@ -8,15 +8,22 @@
 
 #include "marschner/model.h"
 
+#include "eval_internal.h"
+#include "normal.h"
+
 /* The mixture's components: the three lobes and the p >= 3 residual. */
 enum { PROPOSAL_RESIDUAL = 3, PROPOSAL_COMPONENTS = 4 };
 
-/* Nodes of the power table, even in |theta| from 0 to pi/2. */
-#define PROPOSAL_TABLE_NODES 33
+/* Nodes of the power tables: even in theta_r from -pi/2 to pi/2, and in the
+ * refraction angle from 0 to pi/2. */
+#define PROPOSAL_TABLE_NODES 65
+#define PROPOSAL_REFRACTED_NODES 33
 
-/* Each component's power (its A_p over h, RGB-averaged) against the angle its N_p
- * refracts at: what the lobe choice weighs, made with the model. */
+/* What the lobe choice weighs, made with the model: each component's power (its
+ * A_p over h, RGB-averaged) against the angle its N_p refracts at, and from it,
+ * averaged over the angles across the lobe, against theta_r. */
 typedef struct proposal_table {
+    double refracted[PROPOSAL_REFRACTED_NODES][PROPOSAL_COMPONENTS];
     double power[PROPOSAL_TABLE_NODES][PROPOSAL_COMPONENTS];
 } proposal_table;
 
@@ -29,8 +36,7 @@ typedef struct proposal {
     double theta_r;
     int deon;
     double choice[PROPOSAL_COMPONENTS]; /* probability of each component */
-    double a[PROPOSAL_COMPONENTS], b[PROPOSAL_COMPONENTS]; /* Gaussian: the theta_h range,
-                                                              standardised */
+    normal_interval range[PROPOSAL_COMPONENTS]; /* Gaussian: the theta_h range, standardised */
     double height[PROPOSAL_COMPONENTS]; /* Gaussian: choice / (2 beta mass), the scale of
                                            its theta_i density */
     double uniform;                     /* the uniform sphere's share (defensive, elliptical) */
@@ -45,6 +51,12 @@ void proposal_init(proposal *pr, const marschner_model_t *m, double theta_r);
  * pr (theta_r, phi_r): > 0 wherever S is. */
 double proposal_pdf(const proposal *pr, const marschner_model_t *m, double theta_i,
                     double phi_i, double phi_r);
+
+/* The same from the pushforward densities an evaluation at the pair found
+ * (eval_item_azimuths, za->ok set): bit for bit proposal_pdf's value, without
+ * finding the exit-map roots again. */
+double proposal_pdf_from(const proposal *pr, const marschner_model_t *m, double theta_i,
+                         const eval_azimuths *za);
 
 /* Draws (theta_i, phi_i) from four uniforms in [0, 1); phi_i in (-pi, pi]. */
 void proposal_draw(const proposal *pr, const marschner_model_t *m, double phi_r,

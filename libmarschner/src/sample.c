@@ -29,8 +29,12 @@ static void sample_item(const marschner_model_t *m, double theta_r, double phi_r
     proposal pr;
     proposal_init(&pr, m, theta_r);
     proposal_draw(&pr, m, phi_r, u, theta_i, phi_i);
-    double p = proposal_pdf(&pr, m, *theta_i, *phi_i, phi_r), rgb[3];
-    eval_item(m, *theta_i, *phi_i, theta_r, phi_r, rgb, NULL, NULL);
+    /* S, and for a circular fiber the azimuths the pdf needs, from one evaluation. */
+    double rgb[3];
+    eval_azimuths za;
+    eval_item_azimuths(m, *theta_i, *phi_i, theta_r, phi_r, rgb, &za);
+    double p = za.ok ? proposal_pdf_from(&pr, m, *theta_i, &za)
+                     : proposal_pdf(&pr, m, *theta_i, *phi_i, phi_r);
     double scale = 0.5 * cos(*theta_i) / p; /* S' cos theta_i / pdf, S' = S / 2 */
     for (int c = 0; c < 3; ++c) weight[c] = rgb[c] * scale;
     *pdf = p;

@@ -81,9 +81,9 @@ static void exact_lobe(const marschner_model_t *m, const refraction *r, int p, d
     exit_map map;
     exit_map_init(&map, r, p, m->exact);
     if (p == MARSCHNER_LOBE_TT)
-        azimuthal_tt(&map, r, phi, m->sigma_a, out, NULL);
+        azimuthal_tt(&map, r, phi, m->sigma_a, out, NULL, NULL);
     else
-        azimuthal_trt(&map, r, phi, m->sigma_a, &m->glint, out, NULL);
+        azimuthal_trt(&map, r, phi, m->sigma_a, &m->glint, out, NULL, NULL);
 }
 
 static void refraction_at(const marschner_model_t *m, double abs_theta_d, refraction *r)

@@ -34,12 +34,21 @@ int main(void)
         CHECK(err_x <= 16.0 * ulp_x && x <= 0.0, "quantile(%g) = %.17g: off by %g in x", p, x,
               err_x);
     }
-    double mass;
-    CHECK(normal_truncated_draw(-1.0, 2.0, 0.0, &mass) == -1.0, "u = 0 draws a");
-    CHECK(fabs(mass - 0.8185946141203637) < 1e-15, "mass of [-1, 2]: %.17g", mass);
-    CHECK(normal_truncated_draw(40.0, 41.0, 0.5, &mass) == 40.0 && mass == 0.0,
+    normal_interval s;
+    normal_interval_init(&s, -1.0, 2.0);
+    double at_zero = normal_interval_draw(&s, 0.0);
+    CHECK(at_zero > -1.0 && at_zero < -1.0 + 1e-15, "u = 0 draws just above a: %.17g", at_zero);
+    normal_interval_init(&s, -1e8, 1.0);
+    at_zero = normal_interval_draw(&s, 0.0);
+    CHECK(at_zero > -9.0 && exp(-0.5 * at_zero * at_zero) > 0.0,
+          "u = 0 with a cut 1e8 out: %.17g, inside the density", at_zero);
+    normal_interval_init(&s, -1.0, 2.0);
+    CHECK(fabs(s.mass - 0.8185946141203637) < 1e-15, "mass of [-1, 2]: %.17g", s.mass);
+    normal_interval_init(&s, 40.0, 41.0);
+    CHECK(normal_interval_draw(&s, 0.5) == 40.0 && s.mass == 0.0,
           "underflowed mass: the end nearest 0");
-    double x = normal_truncated_draw(8.0, 9.0, 0.5, &mass);
+    normal_interval_init(&s, 8.0, 9.0);
+    double x = normal_interval_draw(&s, 0.5), mass = s.mass;
     long double lo = 0.5L * erfcl(8.0L / sqrtl(2.0L)), hi = 0.5L * erfcl(9.0L / sqrtl(2.0L));
     long double mid = 0.5L * erfcl((long double)x / sqrtl(2.0L));
     CHECK(fabsl((mid - hi) / (lo - hi) - 0.5L) < 1e-12, "upper-tail median: %.17g", x);

@@ -38,12 +38,15 @@ static double fuzz_uniform(fuzz_bytes *in)
     }
 }
 
-/* The drawn item's promises. */
-static void require_draw(double ti, double pi_, double pdf, const double w[3])
+/* The drawn item's promises, for the draw from theta_r, phi_r and u. */
+static void require_draw(double ti, double pi_, double pdf, const double w[3], double tr,
+                         double pr, const double *u)
 {
     FUZZ_REQUIRE(fabs(ti) <= FUZZ_HALF_PI && pi_ > -FUZZ_PI && pi_ <= FUZZ_PI,
                  "drawn angles %.17g %.17g", ti, pi_);
-    FUZZ_REQUIRE(isfinite(pdf) && pdf > 0.0, "pdf %g", pdf);
+    FUZZ_REQUIRE(isfinite(pdf) && pdf > 0.0,
+                 "pdf %g at theta_i %.17g phi_i %.17g, from theta_r %.17g phi_r %.17g u %.17g "
+                 "%.17g %.17g %.17g", pdf, ti, pi_, tr, pr, u[0], u[1], u[2], u[3]);
     for (int c = 0; c < 3; ++c)
         FUZZ_REQUIRE(isfinite(w[c]) && w[c] >= 0.0, "weight %g", w[c]);
 }
@@ -97,7 +100,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     FUZZ_REQUIRE(marschner_pdf_angles_batch(model, n, ti, pi_, tr, pr, again) == MARSCHNER_SUCCESS,
                  "pdf refused the sample's angles");
     for (size_t i = 0; i < n; ++i) {
-        require_draw(ti[i], pi_[i], pdf[i], w + 3 * i);
+        require_draw(ti[i], pi_[i], pdf[i], w + 3 * i, tr[i], pr[i], u + 4 * i);
         FUZZ_REQUIRE(memcmp(&again[i], &pdf[i], sizeof pdf[i]) == 0,
                      "item %zu: pdf %.17g from sample, %.17g from pdf (theta_r %.17g phi_r "
                      "%.17g u %.17g %.17g %.17g %.17g)", i, pdf[i], again[i], tr[i], pr[i],
@@ -112,7 +115,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         FUZZ_REQUIRE(marschner_sample_dirs(model, wr, tangent, v, u + 4 * i, wi, &pdf_d, w_d) ==
                          MARSCHNER_SUCCESS, "sample_dirs refused item %zu", i);
         double ti_d = atan2(wi[2], hypot(wi[0], wi[1]));
-        require_draw(ti_d, 0.0, pdf_d, w_d);
+        require_draw(ti_d, 0.0, pdf_d, w_d, tr[i], pr[i], u + 4 * i);
         FUZZ_REQUIRE(marschner_pdf_dirs(model, wi, wr, tangent, v, &back) == MARSCHNER_SUCCESS &&
                          isfinite(back) && back >= 0.0, "pdf_dirs of the drawn wi: %g", back);
     }
