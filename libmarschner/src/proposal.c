@@ -93,6 +93,7 @@ static void refracted_powers(const marschner_model_t *m, double theta, double po
             power[MARSCHNER_LOBE_TRT] += trt / 6.0;
             /* The series F T / (1 - F T), with 1 - F T = (1 - F) + F (1 - T) formed
              * exactly: where it vanishes (grazing, no absorption) so does 1 - F. */
+            if (!m->residual) continue;
             double rest = tf + f * -expm1(x);
             if (rest > 0.0) power[PROPOSAL_RESIDUAL] += trt * f * tr / rest / 6.0;
         }
@@ -140,8 +141,7 @@ static void component_powers(const marschner_model_t *m, double theta_r, double 
     double x = (theta_r + MARSCHNER_HALF_PI) * ((PROPOSAL_TABLE_NODES - 1) / MARSCHNER_PI);
     int k = (int)x;
     if (k > PROPOSAL_TABLE_NODES - 2) k = PROPOSAL_TABLE_NODES - 2;
-    if (k < 0) k = 0;
-    double f = x - k;
+    double f = x - k; /* theta_r >= -fl(pi/2) > -pi/2: k >= 0 */
     for (int c = 0; c < PROPOSAL_COMPONENTS; ++c)
         power[c] = (1.0 - f) * m->proposal.power[k][c] + f * m->proposal.power[k + 1][c];
 }

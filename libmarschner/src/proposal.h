@@ -14,14 +14,14 @@
 /* The mixture's components: the three lobes and the p >= 3 residual. */
 enum { PROPOSAL_RESIDUAL = 3, PROPOSAL_COMPONENTS = 4 };
 
-/* Nodes of the power tables: even in theta_r from -pi/2 to pi/2, and in the
- * refraction angle from 0 to pi/2. */
-#define PROPOSAL_TABLE_NODES 65
-#define PROPOSAL_REFRACTED_NODES 33
+/* Nodes of the power tables: even in the refraction angle from 0 to pi/2, and in
+ * theta_r from -pi/2 to pi/2. */
+#define PROPOSAL_REFRACTED_NODES 17
+#define PROPOSAL_TABLE_NODES 33
 
-/* What the lobe choice weighs, made with the model: each component's power (its
- * A_p over h, RGB-averaged) against the angle its N_p refracts at, and from it,
- * averaged over the angles across the lobe, against theta_r. */
+/* What the lobe choice weighs, made with the model (42 000 instructions): each component's
+ * power (its A_p over h, RGB-averaged) against the angle its N_p refracts at, and
+ * from it, averaged over the angles across the lobe, against theta_r. */
 typedef struct proposal_table {
     double refracted[PROPOSAL_REFRACTED_NODES][PROPOSAL_COMPONENTS];
     double power[PROPOSAL_TABLE_NODES][PROPOSAL_COMPONENTS];
