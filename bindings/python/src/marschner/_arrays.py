@@ -87,3 +87,18 @@ def angle_inputs(values):
 def angle_buffers(flats, n):
     """`double *` onto each of angle_inputs' arrays."""
     return [double_buffer(name, f, n) for name, f in zip(ANGLE_NAMES, flats)]
+
+
+def vector_inputs(named):
+    """Arguments of shape (..., k), as (name, value, k) triples (value None is left
+    out), broadcast over their leading shapes: (shape B, names, flat C-contiguous
+    float64 arrays of B's size times k, and the k of each)."""
+    named = [(n, x, k) for n, x, k in named if x is not None]
+    arrays = [as_real_array(n, x) for n, x, _ in named]
+    for (n, _, k), a in zip(named, arrays):
+        if a.ndim == 0 or a.shape[-1] != k:
+            raise ValueError(f"{n} must have shape (..., {k}), got {a.shape}")
+    names = [n for n, _, _ in named]
+    shape = broadcast_shape(names, [a.shape[:-1] for a in arrays])
+    flats = [flat_float64(a, shape + (k,)) for (_, _, k), a in zip(named, arrays)]
+    return shape, names, flats, [k for _, _, k in named]

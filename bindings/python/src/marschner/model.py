@@ -145,18 +145,13 @@ class Model(Owned):
         phi_i, pdf, weight): the drawn angles (B), pdf (B) the density per unit
         solid angle, weight (B + (3,)) = S' cos(theta_i) / pdf with S' = S / 2,
         the radiance-form BCSDF (sample.h)."""
-        tr = _arrays.as_real_array("theta_r", theta_r)
-        pr = _arrays.as_real_array("phi_r", phi_r)
-        ua = _arrays.as_real_array("u", u)
-        if ua.ndim == 0 or ua.shape[-1] != 4:
-            raise ValueError(f"u must have shape (..., 4), got {ua.shape}")
-        shape = _arrays.broadcast_shape(("theta_r", "phi_r", "u"),
-                                        [tr.shape, pr.shape, ua.shape[:-1]])
+        # The angles as vectors of one component, broadcast with u's leading shape.
+        tr = _arrays.as_real_array("theta_r", theta_r)[..., None]
+        pr = _arrays.as_real_array("phi_r", phi_r)[..., None]
+        shape, names, flats, widths = _arrays.vector_inputs(
+            [("theta_r", tr, 1), ("phi_r", pr, 1), ("u", u, 4)])
         n = int(np.prod(shape, dtype=np.int64))
-        flats = [_arrays.flat_float64(tr, shape), _arrays.flat_float64(pr, shape),
-                 _arrays.flat_float64(ua, shape + (4,))]
-        ins = [_arrays.double_buffer(nm, f, k * n)
-               for nm, f, k in zip(("theta_r", "phi_r", "u"), flats, (1, 1, 4))]
+        ins = [_arrays.double_buffer(nm, f, k * n) for nm, f, k in zip(names, flats, widths)]
         theta_i, phi_i, pdf = np.empty(shape), np.empty(shape), np.empty(shape)
         weight = np.empty(shape + (_CHANNELS,))
         outs = [_arrays.double_buffer(nm, a.reshape(-1), k * n, writable=True)
@@ -195,19 +190,10 @@ class Model(Owned):
         None for a circular fiber) and u of shape (..., 4). Returns (wi, pdf,
         weight): wi (B + (3,)) the unit direction drawn towards the light, pdf
         (B), weight (B + (3,)) = S' cos(theta_i) / pdf."""
-        named = [("wr", wr, 3), ("tangent", tangent, 3)]
-        if v is not None:
-            named.append(("v", v, 3))
-        named.append(("u", u, 4))
-        arrays = [_arrays.as_real_array(nm, x) for nm, x, _ in named]
-        for (nm, _, k), a in zip(named, arrays):
-            if a.ndim == 0 or a.shape[-1] != k:
-                raise ValueError(f"{nm} must have shape (..., {k}), got {a.shape}")
-        shape = _arrays.broadcast_shape([nm for nm, _, _ in named],
-                                        [a.shape[:-1] for a in arrays])
+        shape, names, flats, widths = _arrays.vector_inputs(
+            [("wr", wr, 3), ("tangent", tangent, 3), ("v", v, 3), ("u", u, 4)])
         n = int(np.prod(shape, dtype=np.int64))
-        ins = [_arrays.double_buffer(nm, _arrays.flat_float64(a, shape + (k,)), k * n)
-               for (nm, _, k), a in zip(named, arrays)]
+        ins = [_arrays.double_buffer(nm, f, k * n) for nm, f, k in zip(names, flats, widths)]
         if v is None:
             ins.insert(2, ffi.NULL)
         wi, pdf = np.empty(shape + (3,)), np.empty(shape)
@@ -226,17 +212,10 @@ class Model(Owned):
                  tangent: "np.typing.ArrayLike", v: "np.typing.ArrayLike | None" = None
                  ) -> np.ndarray:
         """pdf() from world vectors of shape (..., 3), as eval_dirs; returns B."""
-        named = [("wi", wi), ("wr", wr), ("tangent", tangent)]
-        if v is not None:
-            named.append(("v", v))
-        arrays = [_arrays.as_real_array(nm, x) for nm, x in named]
-        for (nm, _), a in zip(named, arrays):
-            if a.ndim == 0 or a.shape[-1] != 3:
-                raise ValueError(f"{nm} must have shape (..., 3), got {a.shape}")
-        shape = _arrays.broadcast_shape([nm for nm, _ in named], [a.shape[:-1] for a in arrays])
+        shape, names, flats, _ = _arrays.vector_inputs(
+            [("wi", wi, 3), ("wr", wr, 3), ("tangent", tangent, 3), ("v", v, 3)])
         n = int(np.prod(shape, dtype=np.int64))
-        ins = [_arrays.double_buffer(nm, _arrays.flat_float64(a, shape + (3,)), 3 * n)
-               for (nm, _), a in zip(named, arrays)]
+        ins = [_arrays.double_buffer(nm, f, 3 * n) for nm, f in zip(names, flats)]
         if v is None:
             ins.append(ffi.NULL)
         pdf = np.empty(shape)
