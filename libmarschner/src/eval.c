@@ -178,6 +178,14 @@ void eval_item(const marschner_model_t *m, double theta_i, double phi_i, double 
     if (m->residual) add_residual(m, &r, &lg, rgb, lobes, d);
 }
 
+void eval_block(const marschner_model_t *m, size_t n, const double *theta_i, const double *phi_i,
+                const double *theta_r, const double *phi_r, double *rgb, double *lobes)
+{
+    for (size_t i = 0; i < n; ++i)
+        eval_item(m, theta_i[i], phi_i[i], theta_r[i], phi_r[i], rgb + 3 * i,
+                  lobes ? lobes + 9 * i : NULL, NULL);
+}
+
 int eval_angles_ok(double theta_i, double phi_i, double theta_r, double phi_r)
 {
     return fabs(theta_i) <= MARSCHNER_HALF_PI && fabs(theta_r) <= MARSCHNER_HALF_PI &&
@@ -195,9 +203,7 @@ marschner_result_t marschner_eval_angles_batch(const marschner_model_t *model, s
     for (size_t i = 0; i < n; ++i)
         if (!eval_angles_ok(theta_i[i], phi_i[i], theta_r[i], phi_r[i]))
             return MARSCHNER_ERROR_INVALID_ANGLE;
-    for (size_t i = 0; i < n; ++i)
-        eval_item(model, theta_i[i], phi_i[i], theta_r[i], phi_r[i], rgb + 3 * i,
-                  lobes ? lobes + 9 * i : NULL, NULL);
+    eval_block(model, n, theta_i, phi_i, theta_r, phi_r, rgb, lobes);
     return MARSCHNER_SUCCESS;
 }
 
