@@ -20,17 +20,51 @@ core_sources = files(
   'src/result.c',
   'src/table.c',
   'src/version.c',
+  'src/simd/dispatch.c',
 )
 
 version_script = meson.current_source_dir() / 'src/libmarschner.map'
 
+# The vector kernels (src/simd/kernels.c), compiled once per x86-64 instruction set
+# and all linked in; dispatch.c picks one at model creation. Elsewhere, or with
+# -Dsimd=disabled, only the scalar path is built. -fno-math-errno lets sqrt
+# vectorise (the kernels call no other libm function); -fno-trapping-math lets gcc
+# if-convert a select on a comparison of doubles (an ordered compare may raise
+# FE_INVALID; without it every ternary is a branch and no lane loop vectorises);
+# neither changes a value. Never -ffast-math, which would reorder the
+# cancellation-free formulas and break NaN and inf.
+simd_objects = []
+core_args = ['-DMARSCHNER_BUILDING_LIBRARY']
+simd_isas = [
+  ['sse2', ['-msse2']],
+  ['avx2', ['-mavx2', '-mfma', '-ffp-contract=fast']],
+  ['avx512', ['-mavx512f', '-mavx512dq', '-mavx512vl', '-mfma', '-mprefer-vector-width=512',
+              '-ffp-contract=fast']],
+]
+simd_common = ['-fopenmp-simd', '-fno-math-errno', '-fno-trapping-math']
+if get_option('simd') == 'auto' and host_machine.cpu_family() == 'x86_64' and \
+   cc.get_argument_syntax() == 'gcc' and cc.has_multi_arguments(simd_common + simd_isas[2][1])
+  foreach isa : simd_isas
+    kernel_lib = static_library('marschner_simd_' + isa[0], 'src/simd/kernels.c',
+      include_directories : [core_inc, include_directories('src')],
+      dependencies : m_dep,
+      gnu_symbol_visibility : 'hidden',
+      c_args : core_args + simd_common + isa[1] + ['-DSIMD_ISA=' + isa[0]],
+      pic : true,
+      install : false)
+    simd_objects += kernel_lib.extract_all_objects(recursive : false)
+  endforeach
+  core_args += ['-DMARSCHNER_SIMD']
+endif
+
 # Objects built once, hidden by default; the shared library takes them whole and
 # the tests of internal pieces link them directly.
 core_static = static_library('marschner_core', core_sources,
-  include_directories : core_inc,
+  objects : simd_objects,
+  include_directories : [core_inc, include_directories('src')],
   dependencies : m_dep,
   gnu_symbol_visibility : 'hidden',
-  c_args : ['-DMARSCHNER_BUILDING_LIBRARY'],
+  c_args : core_args,
   pic : true,
   install : false)
 

@@ -29,6 +29,8 @@ foreach t : public_tests
 endforeach
 
 internal_tests = [
+  'test_simd',
+  'test_vmath',
   'test_exit_roots',
   'test_longitudinal',
   'test_power',

@@ -181,6 +181,10 @@ void eval_item(const marschner_model_t *m, double theta_i, double phi_i, double 
 void eval_block(const marschner_model_t *m, size_t n, const double *theta_i, const double *phi_i,
                 const double *theta_r, const double *phi_r, double *rgb, double *lobes)
 {
+    if (m->block_kernel) {
+        m->block_kernel(m, n, theta_i, phi_i, theta_r, phi_r, rgb, lobes);
+        return;
+    }
     for (size_t i = 0; i < n; ++i)
         eval_item(m, theta_i[i], phi_i[i], theta_r[i], phi_r[i], rgb + 3 * i,
                   lobes ? lobes + 9 * i : NULL, NULL);

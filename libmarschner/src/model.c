@@ -49,6 +49,8 @@ marschner_result_t marschner_model_create(const marschner_params_t *params,
     /* Exact mode traces the ellipse itself; the cubic keeps the paper's eta*. */
     m->ellipse_exact = m->elliptical && m->exact;
     ellipse_axes(a, &m->axis_major, &m->axis_minor);
+    /* Last: the kernel's choice reads the configuration above. */
+    m->block_kernel = simd_select(m, &m->isa);
 
     *out = m;
     return MARSCHNER_SUCCESS;

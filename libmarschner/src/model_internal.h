@@ -6,6 +6,7 @@
 
 #include "azimuthal.h"
 #include "longitudinal.h"
+#include "simd/kernels.h"
 
 struct marschner_model {
     marschner_params_t params;           /* as validated, at this library's size */
@@ -24,6 +25,8 @@ struct marschner_model {
     int lobe_on[MARSCHNER_LOBE_COUNT];   /* params.features' lobe bits: a lobe off is skipped */
     int residual;                        /* MARSCHNER_FEATURE_RESIDUAL: the p >= 3 lobe, in TRT's share */
     longitudinal_lobe residual_lobe;     /* its M: alpha 0, beta_TRT */
+    eval_block_fn block_kernel;          /* eval_block's vector kernel, NULL: eval_item's loop */
+    const char *isa;                     /* the path it runs: scalar, sse2, avx2, avx512 */
 };
 
 #endif /* MARSCHNER_MODEL_INTERNAL_H */

@@ -1,0 +1,171 @@
+/* The vector kernels (libmarschner/src/simd) against the scalar path, eval_item,
+ * item by item: every instruction set this CPU runs, chosen through MARSCHNER_ISA
+ * as a user would, over random and stiff inputs (theta at +-pi/2, phi at 0 and +-pi,
+ * azimuths beyond a turn, the TRT caustic, eta near its bound and large, sigma_a 0
+ * and huge), batch sizes that are and are not multiples of the block, lobes NULL
+ * and not. The reference is the scalar path, which the other tests check against
+ * the quad-precision model; the bounds are the ones docs/simd.md states. */
+#define _POSIX_C_SOURCE 200112L /* setenv */
+#include <stdlib.h>
+#include <string.h>
+
+#include <marschner/marschner.h>
+
+#include "check.h"
+#include "eval_internal.h"
+#include "model_internal.h"
+#include "rng.h"
+
+#define PI 3.14159265358979323846
+#define N 4099 /* not a multiple of the block */
+
+static double ti[N], pi_[N], tr[N], pr[N];
+static double rgb[3 * N], lob[9 * N], rgb_nolobes[3 * N], ref[3 * N], ref_lob[9 * N];
+
+static const char *const isas[] = {"sse2", "avx2", "avx512"};
+
+/* Random and stiff directions; kind cycles over the stiff places. */
+static void make_inputs(rng *r)
+{
+    for (int k = 0; k < N; ++k) {
+        double e = pow(10.0, -rng_range(r, 1, 16)) * (rng_uniform(r) < 0.5 ? -1 : 1);
+        ti[k] = rng_range(r, -PI / 2, PI / 2);
+        tr[k] = rng_range(r, -PI / 2, PI / 2);
+        pi_[k] = rng_range(r, -PI, PI);
+        pr[k] = rng_range(r, -PI, PI);
+        switch (k % 10) {
+        case 0: ti[k] = (e > 0 ? 1 : -1) * (PI / 2 - fabs(e)); break;       /* theta_i at the pole */
+        case 1: ti[k] = tr[k] = (e > 0 ? 1 : -1) * (PI / 2 - fabs(e)); break; /* along the fiber */
+        case 2: ti[k] = -tr[k]; break;                                       /* the specular cone */
+        case 3: pr[k] = pi_[k] + e; break;                                   /* phi near 0 */
+        case 4: pr[k] = pi_[k] + PI - fabs(e); break;                        /* phi near pi */
+        case 5: pr[k] = pi_[k] - PI + fabs(e); break;                        /* phi near -pi */
+        case 6: pr[k] = rng_range(r, -4 * PI, 4 * PI); pi_[k] = rng_range(r, -2 * PI, 2 * PI); break;
+        case 7: ti[k] = PI / 2; tr[k] = (e > 0 ? 1 : -1) * PI / 2; break;    /* fl(pi/2) itself */
+        default: break;
+        }
+    }
+}
+
+/* The condition of a value v = K e^x in x's rounding: 1 + |x|. Kajiya-Kay's
+ * sin^p = e^(p/2 ln sin^2) carries the rounding of p/2 ln sin^2, relative to its
+ * size; its R lobe is K_s e^x, and S = K_d + K_s e^x no more. */
+static double kk_condition(const marschner_model_t *m, size_t k, int c)
+{
+    double ks = m->params.kk_specular[c], spec = ref_lob[9 * k + 3 * MARSCHNER_LOBE_R + c];
+    return m->kajiya_kay && spec > 0.0 && ks > 0.0 ? 1.0 + fabs(log(spec / ks)) : 1.0;
+}
+
+/* Max over items of |kernel - scalar| / max(|scalar|, floor), rgb and lobes, each
+ * divided by its condition (kk_condition). */
+static double compare(const marschner_model_t *m, size_t n, double floor)
+{
+    for (size_t k = 0; k < n; ++k)
+        eval_item(m, ti[k], pi_[k], tr[k], pr[k], ref + 3 * k, ref_lob + 9 * k, NULL);
+    eval_block(m, n, ti, pi_, tr, pr, rgb, lob);
+    eval_block(m, n, ti, pi_, tr, pr, rgb_nolobes, NULL);
+    double worst = 0.0;
+    size_t at = 0;
+    for (size_t k = 0; k < n; ++k) {
+        for (int c = 0; c < 3; ++c) {
+            /* The same kernel with lobes NULL writes the same S. */
+            CHECK(rgb[3 * k + c] == rgb_nolobes[3 * k + c], "item %zu: lobes NULL changes S", k);
+            double s = ref[3 * k + c], v = rgb[3 * k + c];
+            CHECK(isfinite(v) && v >= 0.0, "item %zu: S = %g", k, v);
+            double e = fabs(v - s) / fmax(fabs(s), floor) / kk_condition(m, k, c);
+            if (!(e <= worst)) worst = e, at = k;
+        }
+        for (int j = 0; j < 9; ++j) {
+            double s = ref_lob[9 * k + j], v = lob[9 * k + j];
+            double e = fabs(v - s) / fmax(fabs(s), floor) / kk_condition(m, k, j % 3);
+            if (!(e <= worst)) worst = e, at = k;
+        }
+    }
+    if (worst > 0.0 && n == N && getenv("TEST_SIMD_VERBOSE"))
+        printf("    worst at item %zu: ti %.17g pi %.17g tr %.17g pr %.17g\n", at, ti[at], pi_[at],
+               tr[at], pr[at]);
+    return worst;
+}
+
+/* Creates the model under MARSCHNER_ISA = isa; NULL (and a note) where this CPU or
+ * build lacks it. */
+static marschner_model_t *model_on(const marschner_params_t *p, const char *isa, int expect_kernel)
+{
+    setenv("MARSCHNER_ISA", isa, 1);
+    marschner_model_t *m = NULL;
+    marschner_result_t rc = marschner_model_create(p, &m);
+    unsetenv("MARSCHNER_ISA");
+    CHECK(rc == MARSCHNER_SUCCESS, "model_create: %s", marschner_result_message(rc));
+    if (rc != MARSCHNER_SUCCESS) return NULL;
+    if (expect_kernel && strcmp(m->isa, isa) != 0) {
+        marschner_model_destroy(m);
+        return NULL;
+    }
+    return m;
+}
+
+typedef struct config {
+    const char *name;
+    marschner_params_t params;
+    double bound; /* relative, docs/simd.md */
+    double floor; /* S below it is compared at this scale */
+} config;
+
+static int isas_run = 0;
+
+static void run_config(const config *cfg)
+{
+    /* The scalar cap gives the scalar loop itself. */
+    marschner_model_t *scalar = model_on(&cfg->params, "scalar", 0);
+    if (scalar) {
+        CHECK(scalar->block_kernel == NULL && !strcmp(scalar->isa, "scalar"),
+              "%s: MARSCHNER_ISA=scalar still picks %s", cfg->name, scalar->isa);
+        marschner_model_destroy(scalar);
+    }
+    for (size_t i = 0; i < sizeof isas / sizeof isas[0]; ++i) {
+        marschner_model_t *m = model_on(&cfg->params, isas[i], 1);
+        if (!m) {
+            printf("  %-28s %-7s not on this CPU or build: skipped\n", cfg->name, isas[i]);
+            continue;
+        }
+        ++isas_run;
+        static const size_t sizes[] = {1, 2, 31, 32, 33, 100, N};
+        double worst = 0.0;
+        for (size_t s = 0; s < sizeof sizes / sizeof sizes[0]; ++s) {
+            double e = compare(m, sizes[s], cfg->floor);
+            worst = fmax(worst, e);
+        }
+        printf("  %-28s %-7s max relative difference to scalar %.3g (bound %.3g)\n", cfg->name,
+               isas[i], worst, cfg->bound);
+        CHECK(worst <= cfg->bound, "%s on %s: %g > %g", cfg->name, isas[i], worst, cfg->bound);
+        marschner_model_destroy(m);
+    }
+}
+
+int main(void)
+{
+    rng r = {20261218};
+    make_inputs(&r);
+
+    config kk[3];
+    double exponents[3] = {1.0, 40.0, 1e4};
+    for (int k = 0; k < 3; ++k) {
+        config *c = &kk[k];
+        MARSCHNER_PARAMS_INIT(&c->params);
+        c->params.kind = MARSCHNER_KIND_KAJIYA_KAY;
+        c->params.kk_exponent = exponents[k];
+        c->name = k == 0 ? "kajiya-kay p=1" : k == 1 ? "kajiya-kay p=40" : "kajiya-kay p=1e4";
+        /* pow(x, p/2) amplifies x's relative rounding p/2 times, and e^y that of y
+         * |y| times (kk_condition; docs/simd.md). */
+        c->bound = 1e-15 * (4.0 + 0.5 * exponents[k]);
+        c->floor = 1e-300;
+        run_config(c);
+    }
+    /* Without the variable the widest path: the same as the widest that ran above. */
+    marschner_model_t *m = NULL;
+    marschner_model_create(&kk[1].params, &m);
+    printf("  dispatched path without MARSCHNER_ISA: %s\n", m->isa);
+    marschner_model_destroy(m);
+    printf("  %d (configuration, ISA) pairs run\n", isas_run);
+    return check_finish("test_simd");
+}
