@@ -37,11 +37,13 @@ simd_objects = []
 core_args = ['-DMARSCHNER_BUILDING_LIBRARY']
 simd_isas = [
   ['sse2', ['-msse2']],
-  ['avx2', ['-mavx2', '-mfma', '-ffp-contract=fast']],
-  ['avx512', ['-mavx512f', '-mavx512dq', '-mavx512vl', '-mfma', '-mprefer-vector-width=512',
-              '-ffp-contract=fast']],
+  ['avx2', ['-mavx2', '-mfma']],
+  ['avx512', ['-mavx512f', '-mavx512dq', '-mavx512vl', '-mfma', '-mprefer-vector-width=512']],
 ]
-simd_common = ['-fopenmp-simd', '-fno-math-errno', '-fno-trapping-math']
+# -ffp-contract=off (c99's default in gcc, written out): a * b + c fused on the FMA
+# ISAs measured up to 5e-12 from the scalar path on values near 1e-143 (the
+# exponents of M_p and A round differently), 2e-13 unfused, as on SSE2.
+simd_common = ['-fopenmp-simd', '-fno-math-errno', '-fno-trapping-math', '-ffp-contract=off']
 if get_option('simd') == 'auto' and host_machine.cpu_family() == 'x86_64' and \
    cc.get_argument_syntax() == 'gcc' and cc.has_multi_arguments(simd_common + simd_isas[2][1])
   foreach isa : simd_isas

@@ -13,6 +13,7 @@
 
 #include "check.h"
 #include "eval_internal.h"
+#include "exit_angle.h"
 #include "model_internal.h"
 #include "rng.h"
 
@@ -47,18 +48,47 @@ static void make_inputs(rng *r)
     }
 }
 
-/* The condition of a value v = K e^x in x's rounding: 1 + |x|. Kajiya-Kay's
- * sin^p = e^(p/2 ln sin^2) carries the rounding of p/2 ln sin^2, relative to its
- * size; its R lobe is K_s e^x, and S = K_d + K_s e^x no more. */
+/* Items 8 and 9 of every ten moved to within 1e-16..1e-1 of the TRT caustic's
+ * azimuth phi_c of this eta at their theta_d (exit_cubic.c's map), where roots merge
+ * and the glint peaks. */
+static void aim_at_caustics(rng *r, double eta)
+{
+    for (int k = 8; k < N; k += 10) {
+        for (int j = k; j < k + 2 && j < N; ++j) {
+            double td = 0.5 * (tr[j] - ti[j]);
+            refraction rf;
+            refraction_init(&rf, eta, eta - 1.0, fabs(sin(td)), cos(td));
+            exit_map em;
+            exit_map_init(&em, &rf, 2, 0);
+            if (!em.caustic) continue;
+            double e = pow(10.0, -rng_range(r, 1, 16)) * (rng_uniform(r) < 0.5 ? -1 : 1);
+            pr[j] = pi_[j] + (j == k ? em.phi_c : -em.phi_c) + e;
+        }
+    }
+}
+
+/* The condition of a value v = K e^x in x's rounding: 1 + |x|. Every value here is
+ * a product of such factors (M_p's Gaussian, the absorption e^(-sigma_a l),
+ * Kajiya-Kay's sin^p = e^(p/2 ln sin^2)), whose exponents the kernel and libm round
+ * differently by an ulp or so: a value of 1e-143 carries |x| ~ 330 of them.
+ * Kajiya-Kay's R lobe is K_s e^x, and S = K_d + K_s e^x no more; the Marschner
+ * model's x is bounded by |ln v| (every other factor is of order 1). */
 static double kk_condition(const marschner_model_t *m, size_t k, int c)
 {
+    if (!m->kajiya_kay) return 1.0;
     double ks = m->params.kk_specular[c], spec = ref_lob[9 * k + 3 * MARSCHNER_LOBE_R + c];
-    return m->kajiya_kay && spec > 0.0 && ks > 0.0 ? 1.0 + fabs(log(spec / ks)) : 1.0;
+    return spec > 0.0 && ks > 0.0 ? 1.0 + fabs(log(spec / ks)) : 1.0;
+}
+
+static double condition(const marschner_model_t *m, size_t k, int c, double s)
+{
+    if (m->kajiya_kay) return kk_condition(m, k, c);
+    return s > 0.0 && s < 1.0 ? 1.0 - log(s) : 1.0;
 }
 
 /* Max over items of |kernel - scalar| / max(|scalar|, floor), rgb and lobes, each
  * divided by its condition (kk_condition). */
-static double compare(const marschner_model_t *m, size_t n, double floor)
+static double compare(const marschner_model_t *m, size_t n, double floor, double *worst_caustic)
 {
     for (size_t k = 0; k < n; ++k)
         eval_item(m, ti[k], pi_[k], tr[k], pr[k], ref + 3 * k, ref_lob + 9 * k, NULL);
@@ -67,18 +97,20 @@ static double compare(const marschner_model_t *m, size_t n, double floor)
     double worst = 0.0;
     size_t at = 0;
     for (size_t k = 0; k < n; ++k) {
+        /* The bare TRT lobe at the caustic apart (worst_caustic not NULL): run_config. */
+        double *w = worst_caustic && k % 10 >= 8 ? worst_caustic : &worst;
         for (int c = 0; c < 3; ++c) {
             /* The same kernel with lobes NULL writes the same S. */
             CHECK(rgb[3 * k + c] == rgb_nolobes[3 * k + c], "item %zu: lobes NULL changes S", k);
             double s = ref[3 * k + c], v = rgb[3 * k + c];
             CHECK(isfinite(v) && v >= 0.0, "item %zu: S = %g", k, v);
-            double e = fabs(v - s) / fmax(fabs(s), floor) / kk_condition(m, k, c);
-            if (!(e <= worst)) worst = e, at = k;
+            double e = fabs(v - s) / fmax(fabs(s), floor) / condition(m, k, c, s);
+            if (!(e <= *w)) *w = e, at = k;
         }
         for (int j = 0; j < 9; ++j) {
             double s = ref_lob[9 * k + j], v = lob[9 * k + j];
-            double e = fabs(v - s) / fmax(fabs(s), floor) / kk_condition(m, k, j % 3);
-            if (!(e <= worst)) worst = e, at = k;
+            double e = fabs(v - s) / fmax(fabs(s), floor) / condition(m, k, j % 3, s);
+            if (!(e <= *w)) *w = e, at = k;
         }
     }
     if (worst > 0.0 && n == N && getenv("TEST_SIMD_VERBOSE"))
@@ -108,6 +140,7 @@ typedef struct config {
     const char *name;
     marschner_params_t params;
     double bound; /* relative, docs/simd.md */
+    double caustic_bound; /* > 0: the bound for the items aimed at the caustic */
     double floor; /* S below it is compared at this scale */
 } config;
 
@@ -115,6 +148,9 @@ static int isas_run = 0;
 
 static void run_config(const config *cfg)
 {
+    rng r = {20261218};
+    make_inputs(&r);
+    if (cfg->params.kind == MARSCHNER_KIND_MARSCHNER) aim_at_caustics(&r, cfg->params.eta);
     /* The scalar cap gives the scalar loop itself. */
     marschner_model_t *scalar = model_on(&cfg->params, "scalar", 0);
     if (scalar) {
@@ -130,23 +166,26 @@ static void run_config(const config *cfg)
         }
         ++isas_run;
         static const size_t sizes[] = {1, 2, 31, 32, 33, 100, N};
-        double worst = 0.0;
+        double worst = 0.0, worst_caustic = 0.0;
         for (size_t s = 0; s < sizeof sizes / sizeof sizes[0]; ++s) {
-            double e = compare(m, sizes[s], cfg->floor);
+            double e = compare(m, sizes[s], cfg->floor, cfg->caustic_bound > 0 ? &worst_caustic : NULL);
             worst = fmax(worst, e);
         }
         printf("  %-28s %-7s max relative difference to scalar %.3g (bound %.3g)\n", cfg->name,
                isas[i], worst, cfg->bound);
         CHECK(worst <= cfg->bound, "%s on %s: %g > %g", cfg->name, isas[i], worst, cfg->bound);
+        if (cfg->caustic_bound > 0) {
+            printf("  %-28s %-7s   at the caustic %.3g (bound %.3g)\n", cfg->name, isas[i],
+                   worst_caustic, cfg->caustic_bound);
+            CHECK(worst_caustic <= cfg->caustic_bound, "%s on %s at the caustic: %g > %g",
+                  cfg->name, isas[i], worst_caustic, cfg->caustic_bound);
+        }
         marschner_model_destroy(m);
     }
 }
 
 int main(void)
 {
-    rng r = {20261218};
-    make_inputs(&r);
-
     config kk[3];
     double exponents[3] = {1.0, 40.0, 1e4};
     for (int k = 0; k < 3; ++k) {
@@ -158,8 +197,65 @@ int main(void)
         /* pow(x, p/2) amplifies x's relative rounding p/2 times, and e^y that of y
          * |y| times (kk_condition; docs/simd.md). */
         c->bound = 1e-15 * (4.0 + 0.5 * exponents[k]);
+        c->caustic_bound = 0.0;
         c->floor = 1e-300;
         run_config(c);
+    }
+    /* The cubic circular fiber: default, glints off, lobe subsets, eta near its bound
+     * and large, sigma_a 0 and huge, narrow lobes. */
+    static config cubic[13];
+    int nc = 0;
+    for (int k = 0; k < 13; ++k) {
+        config *c = &cubic[nc++];
+        marschner_params_t *p = &c->params;
+        MARSCHNER_PARAMS_INIT(p);
+        p->eccentricity = 1.0;
+        /* Measured up to 9e-14 (eta 1e3) with the condition above (docs/simd.md). */
+        c->bound = 2e-13;
+        c->caustic_bound = 0.0;
+        c->floor = 1e-300;
+        switch (k) {
+        case 0: c->name = "cubic default"; break;
+        case 1:
+            /* The bare TRT lobe is infinite at the caustic; both paths floor the slope
+             * at sqrt(eps), where the double root is resolved only to sqrt(eps): the
+             * value there is rounding in either path, its difference of order
+             * eps / slope^2 (measured 3.9e-3). */
+            c->name = "cubic glints off";
+            p->features &= ~(uint32_t)MARSCHNER_FEATURE_GLINTS;
+            c->caustic_bound = 1e-2;
+            break;
+        case 2: c->name = "cubic R only"; p->features = MARSCHNER_FEATURE_R; break;
+        case 3: c->name = "cubic TT+TRT"; p->features &= ~(uint32_t)MARSCHNER_FEATURE_R; break;
+        case 4: c->name = "cubic eta 1.16"; p->eta = 1.16; break;
+        case 5: c->name = "cubic eta 3"; p->eta = 3.0; break;
+        case 6: c->name = "cubic eta 1e3"; p->eta = 1e3; break;
+        case 7: c->name = "cubic sigma_a 0"; p->sigma_a[0] = p->sigma_a[1] = p->sigma_a[2] = 0.0; break;
+        case 8: c->name = "cubic sigma_a 1e6, inf"; p->sigma_a[0] = 1e6; p->sigma_a[1] = INFINITY; break;
+        case 9: c->name = "cubic beta 1e-3, k_G 5"; p->beta[0] = 1e-3; marschner_params_tie_lobes(p); p->glint_scale = 5; break;
+        case 10: c->name = "cubic elliptical a 0.8"; p->eccentricity = 0.8; break;
+        case 11: c->name = "cubic residual"; p->features |= MARSCHNER_FEATURE_RESIDUAL; break;
+        case 12:
+            c->name = "cubic CONSERVE, glints off";
+            p->glint_mode = MARSCHNER_GLINT_CONSERVE;
+            p->features &= ~(uint32_t)MARSCHNER_FEATURE_GLINTS;
+            c->caustic_bound = 1e-2; /* the bare lobe, as "glints off" */
+            break;
+        }
+        run_config(c);
+    }
+    /* What the kernels do not cover stays on the scalar loop, whatever the ISA. */
+    for (int k = 0; k < 3; ++k) {
+        marschner_params_t p;
+        MARSCHNER_PARAMS_INIT(&p);
+        if (k == 0) p.azimuthal = MARSCHNER_AZIMUTHAL_EXACT;
+        if (k == 1) p.longitudinal = MARSCHNER_LONGITUDINAL_DEON;
+        if (k == 2) p.glint_mode = MARSCHNER_GLINT_CONSERVE;
+        marschner_model_t *m = NULL;
+        marschner_model_create(&p, &m);
+        CHECK(m && m->block_kernel == NULL && !strcmp(m->isa, "scalar"),
+              "configuration %d (exact, d'Eon, CONSERVE) has no kernel", k);
+        marschner_model_destroy(m);
     }
     /* Without the variable the widest path: the same as the widest that ran above. */
     marschner_model_t *m = NULL;

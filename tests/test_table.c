@@ -141,9 +141,14 @@ static void check_nodes_and_exact_lobes(void)
             }
             double trgb[3], tlobes[9];
             marschner_table_eval_angles_batch(table, 1, &ti, &zero, &tr, &phi, trgb, tlobes);
-            for (int c = 0; c < 3; ++c)
-                CHECK(tlobes[3 * MARSCHNER_LOBE_R + c] == lobes[3 * MARSCHNER_LOBE_R + c],
+            /* The model's own formula; the eval call may run a vector kernel, which is
+             * within 2e-13 of it times the exponent's size (docs/simd.md). */
+            for (int c = 0; c < 3; ++c) {
+                double want = lobes[3 * MARSCHNER_LOBE_R + c], got = tlobes[3 * MARSCHNER_LOBE_R + c];
+                double cond = want > 0.0 && want < 1.0 ? 1.0 - log(want) : 1.0;
+                CHECK(fabs(got - want) <= 2e-13 * cond * fabs(want),
                       "R not tabulated is the model's own at node %d %d", i, j);
+            }
         }
     /* 1e-12 of the weight's own rounding beside float's 6e-8. */
     CHECK(worst < 1.2e-7, "node values are N_TT to float rounding: %g", worst);

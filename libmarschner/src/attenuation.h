@@ -32,25 +32,36 @@ void refraction_init(refraction *r, double eta, double eta_minus_1, double sin_t
  * refraction angle gamma_t (cos_gt): F = (r_s^2 + r_p^2) / 2 and its complement
  * 1 - F, each formed without cancellation. Equal, by Stokes' relations, to the
  * internal factor F(1/eta', 1/eta'', gamma_t). */
-static inline void fresnel(const refraction *r, double cos_gi, double cos_gt, double *f,
-                           double *one_minus_f)
+static inline void fresnel_terms(double x, double eta_pp, double one_minus_x2,
+                                 double eta2_minus_1, double cos_gi, double cos_gt, double *f,
+                                 double *one_minus_f)
 {
-    double x = r->inv_eta_prime;
     double as = x * cos_gi, bs = cos_gt;         /* r_s = (as - bs)/(as + bs) */
-    double ap = r->eta_pp * cos_gi, bp = cos_gt; /* r_p = (ap - bp)/(ap + bp) */
+    double ap = eta_pp * cos_gi, bp = cos_gt;    /* r_p = (ap - bp)/(ap + bp) */
     double ds = as + bs, dp = ap + bp;
     /* The differences, with cos^2 gamma_t = (1 - x^2) + x^2 cos^2 gamma_i and
      * eta''^2 - x^2 = x^2 (eta^4 - 1): as - bs = -(1 - x^2) / ds and
      * ap - bp = (x^2 (eta^4 - 1) cos^2 gamma_i - (1 - x^2)) / dp, exact as eta -> 1. */
-    double ns = -r->one_minus_x2;
-    double np = x * x * r->eta2_minus_1 * (r->eta2_minus_1 + 2.0) * cos_gi * cos_gi - r->one_minus_x2;
-    /* Both sums vanish only at grazing with eta' = 1 in rounding: the limit F = 1. */
-    double rs = ds > 0.0 ? ns / (ds * ds) : 1.0;
-    double rp = dp > 0.0 ? np / (dp * dp) : 1.0;
-    double ts = ds > 0.0 ? 4.0 * as * bs / (ds * ds) : 0.0; /* 1 - r_s^2 */
-    double tp = dp > 0.0 ? 4.0 * ap * bp / (dp * dp) : 0.0; /* 1 - r_p^2 */
+    double ns = -one_minus_x2;
+    double np = x * x * eta2_minus_1 * (eta2_minus_1 + 2.0) * cos_gi * cos_gi - one_minus_x2;
+    /* Both sums vanish only at grazing with eta' = 1 in rounding: the limit F = 1.
+     * Each quotient is formed unconditionally and then selected, so that a vector
+     * lane loop if-converts it. */
+    double qs = ns / (ds * ds), qp = np / (dp * dp);
+    double us = 4.0 * as * bs / (ds * ds), up = 4.0 * ap * bp / (dp * dp);
+    double rs = ds > 0.0 ? qs : 1.0;
+    double rp = dp > 0.0 ? qp : 1.0;
+    double ts = ds > 0.0 ? us : 0.0; /* 1 - r_s^2 */
+    double tp = dp > 0.0 ? up : 0.0; /* 1 - r_p^2 */
     *f = 0.5 * (rs * rs + rp * rp);
     *one_minus_f = 0.5 * (ts + tp);
+}
+
+static inline void fresnel(const refraction *r, double cos_gi, double cos_gt, double *f,
+                           double *one_minus_f)
+{
+    fresnel_terms(r->inv_eta_prime, r->eta_pp, r->one_minus_x2, r->eta2_minus_1, cos_gi, cos_gt,
+                  f, one_minus_f);
 }
 
 /* cos gamma_t from cos gamma_i (sin gamma_t = sin gamma_i / eta'):

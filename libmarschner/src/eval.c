@@ -121,6 +121,20 @@ static void add_residual(const marschner_model_t *m, const refraction *r,
     }
 }
 
+void eval_add_residual(const marschner_model_t *m, double theta_i, double theta_r, double *rgb,
+                       double *lobes)
+{
+    /* eval_item's geometry for the paper's Gaussian M_p, which the kernels take. */
+    double cos_td = cos_theta_d(theta_i, theta_r);
+    longitudinal_geometry lg;
+    longitudinal_geometry_init(&lg, 0, theta_i, theta_r, cos_td);
+    double sin_n, cos_n;
+    refraction_angle(0, theta_i, theta_r, &sin_n, &cos_n);
+    refraction r;
+    refraction_init(&r, m->params.eta, m->params.eta - 1.0, sin_n, cos_n);
+    add_residual(m, &r, &lg, rgb, lobes, NULL);
+}
+
 void eval_item(const marschner_model_t *m, double theta_i, double phi_i, double theta_r,
                double phi_r, double *rgb, double *lobes, eval_derivatives *d)
 {

@@ -22,6 +22,12 @@ int eval_angles_ok(double theta_i, double phi_i, double theta_r, double phi_r);
 void eval_item(const marschner_model_t *m, double theta_i, double phi_i, double theta_r,
                double phi_r, double *rgb, double *lobes, eval_derivatives *d);
 
+/* Adds the residual lobe (MARSCHNER_FEATURE_RESIDUAL) to an item's S and TRT share,
+ * as eval_item does last, for a model with the Gaussian M_p: the vector kernels'
+ * scalar tail. */
+void eval_add_residual(const marschner_model_t *m, double theta_i, double theta_r, double *rgb,
+                       double *lobes);
+
 /* S (and lobes, or NULL) of n items whose angles eval_angles_ok accepts; the batch calls'
  * common core: dispatches to the model's vector kernel when it has one. */
 void eval_block(const marschner_model_t *m, size_t n, const double *theta_i, const double *phi_i,

@@ -134,7 +134,7 @@ marschner_result_t marschner_eval_gradient_batch(const marschner_model_t *model,
         double s[3], lobes[9];
         eval_derivatives d;
         eval_item(model, theta_i[i], phi_i[i], theta_r[i], phi_r[i], s, lobes, &d);
-        if (rgb) memcpy(rgb + 3 * i, s, sizeof s);
+        if (rgb && !model->block_kernel) memcpy(rgb + 3 * i, s, sizeof s);
         if (!wanted) continue;
         double theta_h = 0.5 * (theta_i[i] + theta_r[i]);
         for (int c = 0; c < 3; ++c) {
@@ -186,5 +186,8 @@ marschner_result_t marschner_eval_gradient_batch(const marschner_model_t *model,
         }
     }
     for (size_t j = 0; j < n_diffs; ++j) difference_free(&diffs[j]);
+    /* S as the eval call gives it, bit for bit, where that runs a vector kernel
+     * (eval_block); the derivatives above are the scalar path's. */
+    if (rgb && model->block_kernel) eval_block(model, n, theta_i, phi_i, theta_r, phi_r, rgb, NULL);
     return MARSCHNER_SUCCESS;
 }

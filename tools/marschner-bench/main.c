@@ -7,7 +7,7 @@
  * repeats on one thread; the mode's total error against the quad-precision exact
  * model, and its implementation error against the quad-precision evaluation of the
  * same mode. Prints a table; --out DIR also writes bench.csv and bench.json. */
-#define _POSIX_C_SOURCE 199309L /* clock_gettime */
+#define _POSIX_C_SOURCE 200112L /* clock_gettime, setenv */
 #include <errno.h>
 #include <float.h>
 #include <math.h>
@@ -299,14 +299,41 @@ static int close_out(FILE *f, const char *tmp, const char *final)
     return 1;
 }
 
+/* --isa-compare: each mode's batch call on the scalar path (MARSCHNER_ISA=scalar)
+ * beside the path the library dispatches to (MARSCHNER_ISA as the caller set it),
+ * models made afresh for each, in one run. */
+static int bench_isa(workload *loads, int repeats)
+{
+    const char *caller = getenv("MARSCHNER_ISA");
+    char saved[64] = "";
+    if (caller) snprintf(saved, sizeof saved, "%s", caller);
+    printf("batch ns per evaluation (median of %d), scalar path against the dispatched one (MARSCHNER_ISA=%s)\n",
+           repeats, caller ? saved : "unset");
+    printf("%-8s %-10s %10s %10s %8s %11s\n", "workload", "mode", "scalar", "dispatched", "speedup", "impl max");
+    for (int l = 0; l < 2; ++l) {
+        compute_references(&loads[l]);
+        for (int mode = 0; mode < MODES; ++mode) {
+            setenv("MARSCHNER_ISA", "scalar", 1);
+            row s = measure(&loads[l], mode, 1, repeats);
+            if (caller) setenv("MARSCHNER_ISA", saved, 1);
+            else unsetenv("MARSCHNER_ISA");
+            row d = measure(&loads[l], mode, 1, repeats);
+            printf("%-8s %-10s %10.1f %10.1f %8.2f %11.2e\n", s.workload, s.mode, s.median, d.median,
+                   s.median / d.median, d.impl_max);
+        }
+    }
+    return 0;
+}
+
 int main(int argc, char **argv)
 {
     const char *out_dir = NULL;
-    int repeats = 11, worst = 0, features = 0;
+    int repeats = 11, worst = 0, features = 0, isa = 0;
     for (int k = 1; k < argc; ++k) {
         if (!strcmp(argv[k], "--out") && k + 1 < argc) out_dir = argv[++k];
         else if (!strcmp(argv[k], "--worst")) worst = 1;
         else if (!strcmp(argv[k], "--features")) features = 1;
+        else if (!strcmp(argv[k], "--isa-compare")) isa = 1;
         else if (!strcmp(argv[k], "--repeats") && k + 1 < argc) {
             repeats = atoi(argv[++k]);
             if (repeats < 1 || repeats > 64) {
@@ -314,9 +341,10 @@ int main(int argc, char **argv)
                 return 2;
             }
         } else {
-            fprintf(stderr, "usage: marschner-bench [--out DIR] [--repeats N (1-64, default 11)] [--worst] [--features]\n"
-                            "  --worst     also print where each row's largest implementation error was seen\n"
-                            "  --features  only ns per evaluation for every combination of params.features\n");
+            fprintf(stderr, "usage: marschner-bench [--out DIR] [--repeats N (1-64, default 11)] [--worst] [--features] [--isa-compare]\n"
+                            "  --worst        also print where each row's largest implementation error was seen\n"
+                            "  --features     only ns per evaluation for every combination of params.features\n"
+                            "  --isa-compare  only the batch calls, scalar path against the dispatched vector one\n");
             return 2;
         }
     }
@@ -324,6 +352,7 @@ int main(int argc, char **argv)
     static workload loads[2];
     make_typical(&loads[0]);
     make_stiff(&loads[1]);
+    if (isa) return bench_isa(loads, repeats);
     row rows[2 * MODES * 2];
     int n_rows = 0;
     for (int l = 0; l < 2; ++l) {

@@ -32,13 +32,15 @@ static int isa_supported(void)
 }
 #endif
 
-/* The cubic kernel's configuration: circular fiber (or eccentricity off), the
- * paper's Gaussian M_p, glints scaled by k_G (or off), no residual lobe. */
+/* The cubic kernel's configuration: the cubic map (circular fiber, or elliptical
+ * with the paper's eta* in TRT), the paper's Gaussian M_p, glints scaled by k_G or
+ * off (CONSERVE with glints off is the bare lobe too); the residual lobe is added
+ * by the scalar code after the kernel's lobes. */
 static int cubic_kernel_fits(const marschner_model_t *m)
 {
-    return !m->kajiya_kay && !m->exact && !m->elliptical &&
-           m->params.longitudinal == MARSCHNER_LONGITUDINAL_GAUSSIAN && !m->glint.conserve &&
-           !m->residual;
+    return !m->kajiya_kay && !m->exact &&
+           m->params.longitudinal == MARSCHNER_LONGITUDINAL_GAUSSIAN &&
+           !(m->glint.conserve && m->glint.on);
 }
 
 eval_block_fn simd_select(const marschner_model_t *m, const char **isa)

@@ -8,6 +8,7 @@
  * after the block: the scalar path stays the reference and the fallback. */
 #include <math.h>
 #include <stddef.h>
+#include <string.h>
 
 #include "angles.h"
 #include "eval_internal.h"
@@ -24,6 +25,9 @@
 
 #define BLOCK 32
 #define LANES _Pragma("omp simd") for (int l = 0; l < BLOCK; ++l)
+/* Inner loops of a lane (channels, roots, lobes) unrolled completely, so that the
+ * lane loop has no loop inside it left to stop its vectorisation. */
+#define UNROLL _Pragma("GCC unroll 8")
 
 /* One block's inputs, the tail padded with a harmless direction. */
 typedef struct block_in {
@@ -139,4 +143,387 @@ static void kajiya_kay_block(const marschner_model_t *m, size_t n, const double 
     }
 }
 
-const simd_kernels ISA_NAME(simd_kernels) = {STR(SIMD_ISA), kajiya_kay_block, NULL};
+/* ---- The cubic circular fiber ------------------------------------------- */
+
+#define TWO_THIRDS_PI (MARSCHNER_TWO_PI / 3.0)
+
+/* wrap_angle (numeric.h) for |x| <= 3 pi: its loops run at most once each, here
+ * as selects, the same subtractions in the same order. */
+VM_INLINE double wrap_once(double x)
+{
+    x = x > MARSCHNER_PI ? x - MARSCHNER_TWO_PI : x;
+    return x <= -MARSCHNER_PI ? x + MARSCHNER_TWO_PI : x;
+}
+
+/* The same for |x| <= 11 pi: five times each way. */
+VM_INLINE double wrap_five(double x)
+{
+    x = x > MARSCHNER_PI ? x - MARSCHNER_TWO_PI : x;
+    x = x > MARSCHNER_PI ? x - MARSCHNER_TWO_PI : x;
+    x = x > MARSCHNER_PI ? x - MARSCHNER_TWO_PI : x;
+    x = x > MARSCHNER_PI ? x - MARSCHNER_TWO_PI : x;
+    x = x > MARSCHNER_PI ? x - MARSCHNER_TWO_PI : x;
+    x = x <= -MARSCHNER_PI ? x + MARSCHNER_TWO_PI : x;
+    x = x <= -MARSCHNER_PI ? x + MARSCHNER_TWO_PI : x;
+    x = x <= -MARSCHNER_PI ? x + MARSCHNER_TWO_PI : x;
+    x = x <= -MARSCHNER_PI ? x + MARSCHNER_TWO_PI : x;
+    return x <= -MARSCHNER_PI ? x + MARSCHNER_TWO_PI : x;
+}
+
+/* asinh(z) = sign(z) log1p(|z| + z^2 / (1 + sqrt(1 + z^2))), log(2|z|) where z^2
+ * would overflow. */
+VM_INLINE double lane_asinh(double z)
+{
+    double az = fabs(z);
+    double near = vm_log1p(az + az * az / (1.0 + sqrt(1.0 + az * az)));
+    double far = vm_log(az) + 6.93147180559945309417e-01;
+    double r = az > 1e150 ? far : near;
+    return z < 0.0 ? -r : r;
+}
+
+/* sinh(w) = (E + E / (E + 1)) / 2, E = expm1(|w|): no cancellation near 0. */
+VM_INLINE double lane_sinh(double w)
+{
+    double e = vm_expm1(fabs(w));
+    double r = 0.5 * (e + e / (e + 1.0));
+    return w < 0.0 ? -r : r;
+}
+
+/* acosh(y), y >= 1: log1p(t + sqrt(2t + t^2)), t = y - 1. */
+VM_INLINE double lane_acosh(double y)
+{
+    double t = y - 1.0;
+    double near = vm_log1p(t + sqrt(2.0 * t + t * t));
+    double far = vm_log(y) + 6.93147180559945309417e-01;
+    return y > 1e150 ? far : near;
+}
+
+VM_INLINE double lane_cosh(double w)
+{
+    double e = vm_exp(fabs(w));
+    return 0.5 * (e + 1.0 / e);
+}
+
+/* cubic.c's polish: one Newton step on a3 x^3 + a1 x + a0, kept where it lowers the
+ * residual. */
+VM_INLINE double lane_polish(double a3, double a1, double a0, double x)
+{
+    double f = (a3 * x * x + a1) * x + a0;
+    double df = 3.0 * a3 * x * x + a1;
+    double y = x - f / df;
+    double g = (a3 * y * y + a1) * y + a0;
+    int keep = (df != 0.0) & (f != 0.0) & (fabs(g) < fabs(f));
+    return keep ? y : x;
+}
+
+/* cubic_solve_depressed (cubic.c) with a3 != 0 and a1 != 0, every form computed and
+ * selected: the roots in x0, x1, x2, of which x1 and x2 exist where *three is 1. */
+VM_INLINE void lane_cubic(double a3, double a1, double a0, double *x0, double *x1, double *x2,
+                          int *three)
+{
+    double P = a1 / a3, Q = a0 / a3;
+    double m = 2.0 * sqrt(fabs(P) / 3.0);
+    double z = 3.0 * (Q / P) / m;
+    /* One real root, P > 0: -m sinh(asinh(z) / 3). */
+    double hyper = -m * lane_sinh(lane_asinh(z) / 3.0);
+    /* One real root, P < 0 and |z| > 1: -sign(Q) m cosh(acosh(|z|) / 3). */
+    double az = fabs(z);
+    double ch = m * lane_cosh(lane_acosh(az > 1.0 ? az : 1.0) / 3.0);
+    ch = Q > 0.0 ? -ch : ch;
+    /* Three, P < 0 and |z| <= 1: m cos(acos(z)/3 - 2 pi k / 3). */
+    double zc = az > 1.0 ? 1.0 : z;
+    double t = vm_acos(zc) / 3.0;
+    double c0 = vm_cos(t), c1 = vm_cos(t - TWO_THIRDS_PI), c2 = vm_cos(t - 2.0 * TWO_THIRDS_PI);
+    int is_three = (P < 0.0) & (az <= 1.0);
+    double one = P > 0.0 ? hyper : ch;
+    *x0 = lane_polish(a3, a1, a0, is_three ? m * c0 : one);
+    *x1 = lane_polish(a3, a1, a0, m * c1);
+    *x2 = lane_polish(a3, a1, a0, m * c2);
+    *three = is_three;
+}
+
+/* One lane's refraction (attenuation.h's struct, as scalars the lane loop keeps in
+ * registers). */
+/* refraction_cos_gamma_t (attenuation.h). */
+VM_INLINE double lane_cos_gamma_t(double x, double one_minus_x2, double cos_gi)
+{
+    return sqrt(one_minus_x2 + x * x * cos_gi * cos_gi);
+}
+
+/* add_path's A(p, h) per channel at cos gamma_i (azimuthal.c, attenuation.c). */
+VM_INLINE void lane_attenuation(double x, double eta_pp, double one_minus_x2,
+                                double eta2_minus_1, double cos_theta_t, int p, double cos_gi,
+                                const double sigma_a[3], double *a0, double *a1, double *a2)
+{
+    double f, tf, cos_gt = lane_cos_gamma_t(x, one_minus_x2, cos_gi);
+    fresnel_terms(x, eta_pp, one_minus_x2, eta2_minus_1, cos_gi, cos_gt, &f, &tf);
+    double surface = tf * tf;
+    if (p == 2) surface *= f;
+    double path = (double)p * 2.0 * cos_gt / cos_theta_t;
+    *a0 = surface * vm_exp(-sigma_a[0] * path);
+    *a1 = surface * vm_exp(-sigma_a[1] * path);
+    *a2 = surface * vm_exp(-sigma_a[2] * path);
+}
+
+/* suppressed_over_distance (azimuthal.c), both of its forms selected. */
+VM_INLINE double lane_suppressed(const glint_params *g, double a3, double dist, double far)
+{
+    double d = a3 * dist * dist * far;
+    double x = d * d * g->inv_two_var;
+    double omx = -vm_expm1(-x) / x;
+    omx = x > 1e-300 ? omx : 1.0;
+    double near = omx * a3 * a3 * dist * dist * dist * far * far * g->inv_two_var;
+    /* |d| <= |a3| (pi/2 + gamma_c)^2 (pi/2 + 2 gamma_c) < 28: five turns suffice. */
+    double dw = wrap_five(d);
+    double wrapped = -vm_expm1(-dw * dw * g->inv_two_var) / dist;
+    return fabs(d) <= MARSCHNER_PI ? near : wrapped;
+}
+
+/* One TRT root's share, added to acc0..2 where use: trt_weight (azimuthal.c) for
+ * the bare lobe, past the caustic and at it, times A(2, h). */
+VM_INLINE void lane_trt_root(const glint_params *g, double gamma, int use, double a1, double a3,
+                             double gc, double t, double one_minus_t, double phi,
+                             double x, double eta_pp, double omx2, double eta2_minus_1,
+                             double cos_tt, const double sigma_a[3], double *acc0, double *acc1,
+                             double *acc2)
+{
+    double cos_g = vm_cos(gamma);
+    double slope = fabs(a1 + 3.0 * a3 * gamma * gamma);
+    double bare = cos_g / (2.0 * (slope > BARE_SLOPE_FLOOR ? slope : BARE_SLOPE_FLOOR));
+    double sup = one_minus_t + t * -vm_expm1(-phi * phi * g->inv_two_var);
+    double past = cos_g * sup * sup / (2.0 * slope);
+    double fp = lane_suppressed(g, a3, fabs(gamma - gc), gamma + 2.0 * gc);
+    double fm = lane_suppressed(g, a3, fabs(gamma + gc), gamma - 2.0 * gc);
+    double at = cos_g * fp * fm / (6.0 * fabs(a3));
+    /* The caustic's test as a comparison of doubles here: gcc 12 does not vectorise a
+     * select on an int mask passed in. */
+    double w_on = a1 >= 0.0 ? at : past;
+    double w = g->on ? w_on : bare;
+    double a0, a1c, a2;
+    lane_attenuation(x, eta_pp, omx2, eta2_minus_1, cos_tt, 2, cos_g, sigma_a, &a0, &a1c, &a2);
+    *acc0 = use ? *acc0 + w * a0 : *acc0;
+    *acc1 = use ? *acc1 + w * a1c : *acc1;
+    *acc2 = use ? *acc2 + w * a2 : *acc2;
+}
+
+/* refraction_init (attenuation.c) for one lane, into its block's arrays. */
+VM_INLINE void lane_refraction_init(double eta, double eta_minus_1, double eta2_minus_1,
+                                    double sin_td, double cos_td, double *x_out,
+                                    double *eta_pp, double *cos_theta_t, double *one_minus_x2,
+                                    double *cos_c, double *c_minus_pi6, double *c)
+{
+    double eta_minus_s = eta_minus_1 + cos_td * cos_td / (1.0 + sin_td);
+    double root = sqrt(eta_minus_s * (eta + sin_td));
+    double x = cos_td / root;
+    *x_out = x;
+    *eta_pp = eta * eta * x;
+    *cos_theta_t = root / eta;
+    double omx2 = eta2_minus_1 / (root * root);
+    *one_minus_x2 = omx2;
+    double cc = sqrt(omx2);
+    *cos_c = cc;
+    double d = vm_asin((x - 0.5) * (x + 0.5) / (0.86602540378443864676 * x + 0.5 * cc));
+    *c_minus_pi6 = d;
+    double c_low = vm_asin(x);
+    *c = x >= 0.5 ? 0.52359877559829887308 + d : c_low;
+}
+
+/* One block's intermediates, structure of arrays. */
+typedef struct cubic_block {
+    double phi[BLOCK], gap[BLOCK], mp[MARSCHNER_LOBE_COUNT][BLOCK];
+    double n[MARSCHNER_LOBE_COUNT][3][BLOCK];
+    /* refraction's fields, one array each */
+    double x[BLOCK], eta_pp[BLOCK], cos_theta_t[BLOCK], one_minus_x2[BLOCK], c[BLOCK],
+        c_minus_pi6[BLOCK], cos_c[BLOCK];
+    double sin_td[BLOCK], cos_td[BLOCK];
+    /* TRT's (eta* on an elliptical fiber) */
+    double t_x[BLOCK], t_eta_pp[BLOCK], t_cos_theta_t[BLOCK], t_one_minus_x2[BLOCK],
+        t_c[BLOCK], t_c_minus_pi6[BLOCK], t_cos_c[BLOCK], t_eta2_minus_1[BLOCK];
+} cubic_block;
+
+/* eval_item (eval.c) for the configurations simd_select gives this kernel. */
+static void cubic_block_eval(const marschner_model_t *m, size_t n, const double *theta_i,
+                             const double *phi_i, const double *theta_r, const double *phi_r,
+                             double *rgb, double *lobes)
+{
+    const double eta = m->params.eta, eta_minus_1 = m->params.eta - 1.0;
+    const double eta2_minus_1 = eta_minus_1 * (eta + 1.0);
+    const int elliptical = m->elliptical;
+    const double b_min = m->eta_star_b_min, b_span = m->eta_star_b_span;
+    const glint_params *g = &m->glint;
+    const int glints_on = g->on != 0;
+    const double *sigma_a = m->sigma_a;
+    const int on_r = m->lobe_on[MARSCHNER_LOBE_R], on_tt = m->lobe_on[MARSCHNER_LOBE_TT],
+              on_trt = m->lobe_on[MARSCHNER_LOBE_TRT];
+    double alpha[MARSCHNER_LOBE_COUNT], norm[MARSCHNER_LOBE_COUNT],
+        neg_half_inv_var[MARSCHNER_LOBE_COUNT];
+    for (int p = 0; p < MARSCHNER_LOBE_COUNT; ++p) {
+        alpha[p] = m->lobe[p].alpha;
+        norm[p] = m->lobe[p].norm;
+        neg_half_inv_var[p] = m->lobe[p].neg_half_inv_var;
+    }
+    block_in b;
+    cubic_block cb;
+    for (size_t first = 0; first < n; first += BLOCK) {
+        size_t nb = n - first < BLOCK ? n - first : BLOCK;
+        load_block(&b, nb, theta_i + first, phi_i + first, theta_r + first, phi_r + first);
+        /* Geometry: azimuth, M_p / cos^2 theta_d, the refraction at theta_d. */
+        LANES {
+            lane_azimuth(b.pi[l], b.pr[l], &cb.phi[l], &cb.gap[l], &b.scalar[l]);
+            double ti = b.ti[l], tr = b.tr[l];
+            const double half_pi_hi = 1.5707963267948966, half_pi_lo = 6.123233995736766e-17;
+            double hi = ti > tr ? ti : tr, lo = ti > tr ? tr : ti;
+            double q = 0.5 * (((half_pi_hi - hi) + half_pi_lo) + ((half_pi_hi + lo) + half_pi_lo));
+            double cos_td = vm_sin(q);
+            double inv_cos2 = 1.0 / (cos_td * cos_td);
+            double theta_h = 0.5 * (ti + tr);
+            UNROLL for (int p = 0; p < MARSCHNER_LOBE_COUNT; ++p) {
+                double x = theta_h - alpha[p];
+                cb.mp[p][l] = norm[p] * vm_exp(neg_half_inv_var[p] * x * x) * inv_cos2;
+            }
+            double sin_td = fabs(vm_sin(0.5 * (tr - ti)));
+            cb.sin_td[l] = sin_td;
+            cb.cos_td[l] = cos_td;
+            lane_refraction_init(eta, eta_minus_1, eta2_minus_1, sin_td, cos_td, &cb.x[l],
+                                 &cb.eta_pp[l], &cb.cos_theta_t[l], &cb.one_minus_x2[l],
+                                 &cb.cos_c[l], &cb.c_minus_pi6[l], &cb.c[l]);
+        }
+        /* TRT's refraction: the same, or an elliptical fiber's eta*(phi_h) (eval.c's
+         * eval_circle_or_eta_star). */
+        if (on_trt && elliptical) {
+            LANES {
+                double ch = vm_cos(0.5 * (b.pi[l] + b.pr[l]));
+                double star_minus_1 = eta_minus_1 * (b_min + 2.0 * ch * ch * b_span);
+                double eta_s = 1.0 + star_minus_1, eta2m1 = star_minus_1 * (eta_s + 1.0);
+                cb.t_eta2_minus_1[l] = eta2m1;
+                lane_refraction_init(eta_s, star_minus_1, eta2m1, cb.sin_td[l], cb.cos_td[l],
+                                     &cb.t_x[l], &cb.t_eta_pp[l], &cb.t_cos_theta_t[l],
+                                     &cb.t_one_minus_x2[l], &cb.t_cos_c[l],
+                                     &cb.t_c_minus_pi6[l], &cb.t_c[l]);
+            }
+        } else if (on_trt) {
+            memcpy(cb.t_x, cb.x, sizeof cb.x);
+            memcpy(cb.t_eta_pp, cb.eta_pp, sizeof cb.x);
+            memcpy(cb.t_cos_theta_t, cb.cos_theta_t, sizeof cb.x);
+            memcpy(cb.t_one_minus_x2, cb.one_minus_x2, sizeof cb.x);
+            memcpy(cb.t_cos_c, cb.cos_c, sizeof cb.x);
+            memcpy(cb.t_c_minus_pi6, cb.c_minus_pi6, sizeof cb.x);
+            memcpy(cb.t_c, cb.c, sizeof cb.x);
+            for (int l = 0; l < BLOCK; ++l) cb.t_eta2_minus_1[l] = eta2_minus_1;
+        }
+        if (on_r) LANES {
+            /* azimuthal_r: F cos(phi/2) / 4, cos(phi/2) = sin(gap/2). */
+            double x = cb.x[l], eta_pp = cb.eta_pp[l], omx2 = cb.one_minus_x2[l];
+            double cos_gi = vm_sin(0.5 * cb.gap[l]);
+            double f, tf;
+            fresnel_terms(x, eta_pp, omx2, eta2_minus_1, cos_gi, lane_cos_gamma_t(x, omx2, cos_gi),
+                          &f, &tf);
+            double nr = 0.25 * f * cos_gi;
+            UNROLL for (int c = 0; c < 3; ++c) cb.n[MARSCHNER_LOBE_R][c][l] = nr;
+        }
+        if (on_tt) LANES {
+            /* azimuthal_tt on the cubic map p = 1 (exit_cubic.c): a1 < 0 for
+             * eta' > 2/sqrt(3), so one root, of the target phi - pi alone. */
+            double x = cb.x[l], eta_pp = cb.eta_pp[l], omx2 = cb.one_minus_x2[l],
+                   cos_tt = cb.cos_theta_t[l];
+            double d = vm_asin((x - 0.86602540378443864676) * (x + 0.86602540378443864676) /
+                               (0.5 * x + 0.86602540378443864676 * cb.cos_c[l]));
+            double a1 = 6.0 * 1 / MARSCHNER_PI * d;
+            double a3 = -8.0 * 1 * cb.c[l] / (MARSCHNER_PI * MARSCHNER_PI * MARSCHNER_PI);
+            double o_max = fabs(2.0 * 1 * cb.c[l] - MARSCHNER_PI);
+            b.scalar[l] = a1 >= 0.0 ? 1.0 : b.scalar[l];
+            double target = wrap_once(cb.phi[l] - MARSCHNER_PI);
+            double gamma, x1, x2;
+            int three;
+            lane_cubic(a3, a1, -target, &gamma, &x1, &x2, &three);
+            int use = (fabs(target) <= o_max) & (fabs(gamma) <= MARSCHNER_HALF_PI);
+            double cos_g = vm_cos(gamma);
+            double w = cos_g / (2.0 * fabs(a1 + 3.0 * a3 * gamma * gamma));
+            double t0, t1, t2;
+            lane_attenuation(x, eta_pp, omx2, eta2_minus_1, cos_tt, 1, cos_g, sigma_a, &t0, &t1, &t2);
+            cb.n[MARSCHNER_LOBE_TT][0][l] = use ? 0.0 + w * t0 : 0.0;
+            cb.n[MARSCHNER_LOBE_TT][1][l] = use ? 0.0 + w * t1 : 0.0;
+            cb.n[MARSCHNER_LOBE_TT][2][l] = use ? 0.0 + w * t2 : 0.0;
+        }
+        if (on_trt) LANES {
+            /* azimuthal_trt on the cubic map p = 2, glints scaled by k_G or off. */
+            double x = cb.t_x[l], eta_pp = cb.t_eta_pp[l], omx2 = cb.t_one_minus_x2[l],
+                   cos_tt = cb.t_cos_theta_t[l], eta2_minus_1 = cb.t_eta2_minus_1[l];
+            double a1 = 6.0 * 2 / MARSCHNER_PI * cb.t_c_minus_pi6[l];
+            double a3 = -8.0 * 2 * cb.t_c[l] / (MARSCHNER_PI * MARSCHNER_PI * MARSCHNER_PI);
+            double o_end = 2.0 * 2 * cb.t_c[l] - MARSCHNER_PI;
+            int caustic = a1 >= 0.0;
+            double gc_any = sqrt(-a1 / (3.0 * a3));
+            double gc = caustic ? gc_any : 0.0;
+            double o_turn = 2.0 / 3.0 * a1 * gc;
+            double phi_c = wrap_once(o_turn);
+            double cos_gc = vm_cos(gc);
+            double curvature = 6.0 * fabs(a3) * gc / (cos_gc * cos_gc);
+            double o_max = fabs(o_end) > o_turn ? fabs(o_end) : o_turn;
+            double phi = cb.phi[l];
+            double target = wrap_once(phi - 2.0 * MARSCHNER_PI);
+            /* The targets target -+ 2 pi (O beyond a half turn, eta' near 1) and a1 = 0
+             * in rounding are left to the scalar path. */
+            int other = o_max >= MARSCHNER_TWO_PI - fabs(target);
+            b.scalar[l] = (other | (a1 == 0.0)) ? 1.0 : b.scalar[l];
+            double t = glints_on ? 1.0 : 0.0, one_minus_t = glints_on ? 0.0 : 1.0;
+            double s = (1.0 / x - 2.0) / g->fade;
+            s = s < 0.0 ? 0.0 : (s > 1.0 ? 1.0 : s);
+            double fade = s * s * (3.0 - 2.0 * s);
+            int fading = glints_on & (caustic == 0);
+            one_minus_t = fading ? fade : one_minus_t;
+            t = fading ? 1.0 - fade : t;
+            double x0, x1, x2;
+            int three;
+            lane_cubic(a3, a1, -target, &x0, &x1, &x2, &three);
+            int in_range = fabs(target) <= o_max;
+            double acc0 = 0.0, acc1 = 0.0, acc2 = 0.0;
+            lane_trt_root(g, x0, in_range & (fabs(x0) <= MARSCHNER_HALF_PI), a1, a3, gc,
+                          t, one_minus_t, phi, x, eta_pp, omx2, eta2_minus_1, cos_tt, sigma_a,
+                          &acc0, &acc1, &acc2);
+            lane_trt_root(g, x1, in_range & three & (fabs(x1) <= MARSCHNER_HALF_PI), a1, a3, gc,
+                          t, one_minus_t, phi, x, eta_pp, omx2, eta2_minus_1, cos_tt,
+                          sigma_a, &acc0, &acc1, &acc2);
+            lane_trt_root(g, x2, in_range & three & (fabs(x2) <= MARSCHNER_HALF_PI), a1, a3, gc,
+                          t, one_minus_t, phi, x, eta_pp, omx2, eta2_minus_1, cos_tt,
+                          sigma_a, &acc0, &acc1, &acc2);
+            /* The glint: t k_G A(2, h_c) dh (g(phi - phi_c) + g(phi + phi_c)). */
+            double dh_curved = 2.0 * sqrt(2.0 * g->width / curvature);
+            double dh = curvature * g->limit * g->limit > 8.0 * g->width ? dh_curved : g->limit;
+            double dp = wrap_once(phi - phi_c), dm = wrap_once(phi + phi_c);
+            double lobe = g->norm * (vm_exp(-dp * dp * g->inv_two_var) + vm_exp(-dm * dm * g->inv_two_var));
+            double g0, g1, g2;
+            lane_attenuation(x, eta_pp, omx2, eta2_minus_1, cos_tt, 2, cos_gc, sigma_a, &g0, &g1, &g2);
+            /* Where the scalar path adds no glint (t = 0 or k_G = 0) the weight is 0 and
+             * the finite A(2, h_c) adds an exact 0 to the non-negative sum. */
+            double weight = t * g->scale * dh * lobe;
+            cb.n[MARSCHNER_LOBE_TRT][0][l] = acc0 + weight * g0;
+            cb.n[MARSCHNER_LOBE_TRT][1][l] = acc1 + weight * g1;
+            cb.n[MARSCHNER_LOBE_TRT][2][l] = acc2 + weight * g2;
+        }
+        /* S = sum_p M_p N_p over the lobes on, in eval_item's order. */
+        for (size_t l = 0; l < nb; ++l) {
+            double *out = rgb + 3 * (first + l);
+            double *lo = lobes ? lobes + 9 * (first + l) : NULL;
+            for (int c = 0; c < 3; ++c) {
+                double sum = 0.0;
+                for (int p = 0; p < MARSCHNER_LOBE_COUNT; ++p) {
+                    double v = 0.0;
+                    if (m->lobe_on[p]) {
+                        v = cb.mp[p][l] * cb.n[p][c][l];
+                        sum += v;
+                    }
+                    if (lo) lo[3 * p + c] = v;
+                }
+                out[c] = sum;
+            }
+        }
+        if (m->residual)
+            for (size_t l = 0; l < nb; ++l)
+                eval_add_residual(m, b.ti[l], b.tr[l], rgb + 3 * (first + l),
+                                  lobes ? lobes + 9 * (first + l) : NULL);
+        fix_scalar_lanes(m, &b, nb, first, rgb, lobes);
+    }
+}
+
+const simd_kernels ISA_NAME(simd_kernels) = {STR(SIMD_ISA), kajiya_kay_block, cubic_block_eval};
