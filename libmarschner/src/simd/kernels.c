@@ -170,38 +170,19 @@ VM_INLINE double wrap_five(double x)
     return x <= -MARSCHNER_PI ? x + MARSCHNER_TWO_PI : x;
 }
 
-/* asinh(z) = sign(z) log1p(|z| + z^2 / (1 + sqrt(1 + z^2))), log(2|z|) where z^2
- * would overflow. */
-VM_INLINE double lane_asinh(double z)
+/* The one-root forms' w = asinh(|z|) / 3 (P > 0) or acosh(|z|) / 3 (P < 0, |z| > 1)
+ * with one log1p: asinh(y) = log1p(y + y^2 / (1 + sqrt(1 + y^2))) and
+ * acosh(y) = log1p(t + sqrt(2t + t^2)), t = y - 1; log(2y) = log1p(y) + ln 2 where
+ * y^2 would overflow. */
+VM_INLINE double lane_hyperbolic_arg(double az, int asinh_form)
 {
-    double az = fabs(z);
-    double near = vm_log1p(az + az * az / (1.0 + sqrt(1.0 + az * az)));
-    double far = vm_log(az) + 6.93147180559945309417e-01;
-    double r = az > 1e150 ? far : near;
-    return z < 0.0 ? -r : r;
-}
-
-/* sinh(w) = (E + E / (E + 1)) / 2, E = expm1(|w|): no cancellation near 0. */
-VM_INLINE double lane_sinh(double w)
-{
-    double e = vm_expm1(fabs(w));
-    double r = 0.5 * (e + e / (e + 1.0));
-    return w < 0.0 ? -r : r;
-}
-
-/* acosh(y), y >= 1: log1p(t + sqrt(2t + t^2)), t = y - 1. */
-VM_INLINE double lane_acosh(double y)
-{
-    double t = y - 1.0;
-    double near = vm_log1p(t + sqrt(2.0 * t + t * t));
-    double far = vm_log(y) + 6.93147180559945309417e-01;
-    return y > 1e150 ? far : near;
-}
-
-VM_INLINE double lane_cosh(double w)
-{
-    double e = vm_exp(fabs(w));
-    return 0.5 * (e + 1.0 / e);
+    double t = az - 1.0;
+    double as = az + az * az / (1.0 + sqrt(1.0 + az * az));
+    double ac = t + sqrt(2.0 * t + t * t);
+    int huge = az > 1e150;
+    double arg = huge ? az : (asinh_form ? as : ac);
+    double r = vm_log1p(arg);
+    return huge ? r + 6.93147180559945309417e-01 : r;
 }
 
 /* cubic.c's polish: one Newton step on a3 x^3 + a1 x + a0, kept where it lowers the
@@ -217,33 +198,43 @@ VM_INLINE double lane_polish(double a3, double a1, double a0, double x)
 }
 
 /* cubic_solve_depressed (cubic.c) with a3 != 0 and a1 != 0, every form computed and
- * selected: the roots in x0, x1, x2, of which x1 and x2 exist where *three is 1. */
-VM_INLINE void lane_cubic(double a3, double a1, double a0, double *x0, double *x1, double *x2,
-                          int *three)
+ * selected: the roots in x0, x1, x2, of which x1 and x2 exist where *three is 1.
+ * With one_form the caller knows P > 0 (one root, the sinh form) in every lane it
+ * keeps, and the other forms are not formed. */
+VM_INLINE void lane_cubic(double a3, double a1, double a0, int one_form, double *x0, double *x1,
+                          double *x2, int *three)
 {
     double P = a1 / a3, Q = a0 / a3;
     double m = 2.0 * sqrt(fabs(P) / 3.0);
     double z = 3.0 * (Q / P) / m;
-    /* One real root, P > 0: -m sinh(asinh(z) / 3). */
-    double hyper = -m * lane_sinh(lane_asinh(z) / 3.0);
-    /* One real root, P < 0 and |z| > 1: -sign(Q) m cosh(acosh(|z|) / 3). */
     double az = fabs(z);
-    double ch = m * lane_cosh(lane_acosh(az > 1.0 ? az : 1.0) / 3.0);
-    ch = Q > 0.0 ? -ch : ch;
+    /* One real root: -m sinh(asinh(z) / 3) for P > 0; -sign(Q) m cosh(acosh(|z|) / 3)
+     * for P < 0 and |z| > 1. sinh w = (E + E / (E + 1)) / 2 and
+     * cosh w = ((E + 1) + 1 / (E + 1)) / 2 from one E = expm1(w), w >= 0. */
+    int positive = one_form | (P > 0.0);
+    double w = lane_hyperbolic_arg(az, positive) / 3.0;
+    double e = vm_expm1(w);
+    double sh = 0.5 * (e + e / (e + 1.0)), ch = 0.5 * ((e + 1.0) + 1.0 / (e + 1.0));
+    double hyper = z < 0.0 ? m * sh : -m * sh; /* -m sinh(asinh(z)/3), odd in z */
+    double cosh_root = Q > 0.0 ? -m * ch : m * ch;
+    double one = positive ? hyper : cosh_root;
+    if (one_form) {
+        *x0 = lane_polish(a3, a1, a0, one);
+        *x1 = *x2 = 0.0;
+        *three = 0;
+        return;
+    }
     /* Three, P < 0 and |z| <= 1: m cos(acos(z)/3 - 2 pi k / 3). */
     double zc = az > 1.0 ? 1.0 : z;
     double t = vm_acos(zc) / 3.0;
     double c0 = vm_cos(t), c1 = vm_cos(t - TWO_THIRDS_PI), c2 = vm_cos(t - 2.0 * TWO_THIRDS_PI);
     int is_three = (P < 0.0) & (az <= 1.0);
-    double one = P > 0.0 ? hyper : ch;
     *x0 = lane_polish(a3, a1, a0, is_three ? m * c0 : one);
     *x1 = lane_polish(a3, a1, a0, m * c1);
     *x2 = lane_polish(a3, a1, a0, m * c2);
     *three = is_three;
 }
 
-/* One lane's refraction (attenuation.h's struct, as scalars the lane loop keeps in
- * registers). */
 /* refraction_cos_gamma_t (attenuation.h). */
 VM_INLINE double lane_cos_gamma_t(double x, double one_minus_x2, double cos_gi)
 {
@@ -265,24 +256,24 @@ VM_INLINE void lane_attenuation(double x, double eta_pp, double one_minus_x2,
     *a2 = surface * vm_exp(-sigma_a[2] * path);
 }
 
-/* suppressed_over_distance (azimuthal.c), both of its forms selected. */
+/* suppressed_over_distance (azimuthal.c), both of its forms from one expm1. */
 VM_INLINE double lane_suppressed(const glint_params *g, double a3, double dist, double far)
 {
     double d = a3 * dist * dist * far;
     double x = d * d * g->inv_two_var;
-    double omx = -vm_expm1(-x) / x;
-    omx = x > 1e-300 ? omx : 1.0;
-    double near = omx * a3 * a3 * dist * dist * dist * far * far * g->inv_two_var;
     /* |d| <= |a3| (pi/2 + gamma_c)^2 (pi/2 + 2 gamma_c) < 28: five turns suffice. */
     double dw = wrap_five(d);
-    double wrapped = -vm_expm1(-dw * dw * g->inv_two_var) / dist;
-    return fabs(d) <= MARSCHNER_PI ? near : wrapped;
+    int near = fabs(d) <= MARSCHNER_PI;
+    double e = vm_expm1(near ? -x : -dw * dw * g->inv_two_var);
+    double omx = x > 1e-300 ? -e / x : 1.0;
+    double near_v = omx * a3 * a3 * dist * dist * dist * far * far * g->inv_two_var;
+    return near ? near_v : -e / dist;
 }
 
 /* One TRT root's share, added to acc0..2 where use: trt_weight (azimuthal.c) for
  * the bare lobe, past the caustic and at it, times A(2, h). */
 VM_INLINE void lane_trt_root(const glint_params *g, double gamma, int use, double a1, double a3,
-                             double gc, double t, double one_minus_t, double phi,
+                             double gc, double sup,
                              double x, double eta_pp, double omx2, double eta2_minus_1,
                              double cos_tt, const double sigma_a[3], double *acc0, double *acc1,
                              double *acc2)
@@ -290,7 +281,6 @@ VM_INLINE void lane_trt_root(const glint_params *g, double gamma, int use, doubl
     double cos_g = vm_cos(gamma);
     double slope = fabs(a1 + 3.0 * a3 * gamma * gamma);
     double bare = cos_g / (2.0 * (slope > BARE_SLOPE_FLOOR ? slope : BARE_SLOPE_FLOOR));
-    double sup = one_minus_t + t * -vm_expm1(-phi * phi * g->inv_two_var);
     double past = cos_g * sup * sup / (2.0 * slope);
     double fp = lane_suppressed(g, a3, fabs(gamma - gc), gamma + 2.0 * gc);
     double fm = lane_suppressed(g, a3, fabs(gamma + gc), gamma - 2.0 * gc);
@@ -435,7 +425,7 @@ static void cubic_block_eval(const marschner_model_t *m, size_t n, const double 
             double target = wrap_once(cb.phi[l] - MARSCHNER_PI);
             double gamma, x1, x2;
             int three;
-            lane_cubic(a3, a1, -target, &gamma, &x1, &x2, &three);
+            lane_cubic(a3, a1, -target, 1, &gamma, &x1, &x2, &three);
             int use = (fabs(target) <= o_max) & (fabs(gamma) <= MARSCHNER_HALF_PI);
             double cos_g = vm_cos(gamma);
             double w = cos_g / (2.0 * fabs(a1 + 3.0 * a3 * gamma * gamma));
@@ -475,17 +465,19 @@ static void cubic_block_eval(const marschner_model_t *m, size_t n, const double 
             t = fading ? 1.0 - fade : t;
             double x0, x1, x2;
             int three;
-            lane_cubic(a3, a1, -target, &x0, &x1, &x2, &three);
+            lane_cubic(a3, a1, -target, 0, &x0, &x1, &x2, &three);
             int in_range = fabs(target) <= o_max;
+            /* Past the caustic: S = (1 - t) + t (1 - g/g0), the same for every root. */
+            double sup = one_minus_t + t * -vm_expm1(-phi * phi * g->inv_two_var);
             double acc0 = 0.0, acc1 = 0.0, acc2 = 0.0;
             lane_trt_root(g, x0, in_range & (fabs(x0) <= MARSCHNER_HALF_PI), a1, a3, gc,
-                          t, one_minus_t, phi, x, eta_pp, omx2, eta2_minus_1, cos_tt, sigma_a,
+                          sup, x, eta_pp, omx2, eta2_minus_1, cos_tt, sigma_a,
                           &acc0, &acc1, &acc2);
             lane_trt_root(g, x1, in_range & three & (fabs(x1) <= MARSCHNER_HALF_PI), a1, a3, gc,
-                          t, one_minus_t, phi, x, eta_pp, omx2, eta2_minus_1, cos_tt,
+                          sup, x, eta_pp, omx2, eta2_minus_1, cos_tt,
                           sigma_a, &acc0, &acc1, &acc2);
             lane_trt_root(g, x2, in_range & three & (fabs(x2) <= MARSCHNER_HALF_PI), a1, a3, gc,
-                          t, one_minus_t, phi, x, eta_pp, omx2, eta2_minus_1, cos_tt,
+                          sup, x, eta_pp, omx2, eta2_minus_1, cos_tt,
                           sigma_a, &acc0, &acc1, &acc2);
             /* The glint: t k_G A(2, h_c) dh (g(phi - phi_c) + g(phi + phi_c)). */
             double dh_curved = 2.0 * sqrt(2.0 * g->width / curvature);
