@@ -161,7 +161,7 @@ static void run_config(const config *cfg)
     for (size_t i = 0; i < sizeof isas / sizeof isas[0]; ++i) {
         marschner_model_t *m = model_on(&cfg->params, isas[i], 1);
         if (!m) {
-            printf("  %-28s %-7s not on this CPU or build: skipped\n", cfg->name, isas[i]);
+            printf("  %-28s %-7s no kernel on this CPU, ISA or build: skipped\n", cfg->name, isas[i]);
             continue;
         }
         ++isas_run;

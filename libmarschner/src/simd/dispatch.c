@@ -30,7 +30,6 @@ static int isa_supported(void)
     if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) return ISA_AVX2;
     return ISA_SSE2; /* the x86-64 baseline */
 }
-#endif
 
 /* The cubic kernel's configuration: the cubic map (circular fiber, or elliptical
  * with the paper's eta* in TRT), the paper's Gaussian M_p, glints scaled by k_G or
@@ -42,6 +41,7 @@ static int cubic_kernel_fits(const marschner_model_t *m)
            m->params.longitudinal == MARSCHNER_LONGITUDINAL_GAUSSIAN &&
            !(m->glint.conserve && m->glint.on);
 }
+#endif
 
 eval_block_fn simd_select(const marschner_model_t *m, const char **isa)
 {
@@ -55,7 +55,11 @@ eval_block_fn simd_select(const marschner_model_t *m, const char **isa)
                             : level == ISA_SSE2 ? &simd_kernels_sse2
                                                 : NULL;
     if (!k) return NULL;
-    eval_block_fn fn = m->kajiya_kay ? k->kajiya_kay : cubic_kernel_fits(m) ? k->cubic : NULL;
+    /* SSE2's two lanes do not pay for the cubic kernel's every-branch work: it measured
+     * 4300 instructions and 840 ns per evaluation against the scalar loop's 2650 and
+     * 460 (docs/simd.md), so the cubic stays scalar there. */
+    eval_block_fn cubic = level == ISA_SSE2 ? NULL : k->cubic;
+    eval_block_fn fn = m->kajiya_kay ? k->kajiya_kay : cubic_kernel_fits(m) ? cubic : NULL;
     if (fn) *isa = k->isa;
     return fn;
 #else
