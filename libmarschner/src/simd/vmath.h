@@ -288,14 +288,16 @@ VM_INLINE double vm_high_half(double s)
     return vm_double(vm_bits(s) & UINT64_C(0xffffffff00000000));
 }
 
-/* fdlibm's e_asin.c, every branch formed and the right one selected. */
+/* fdlibm's e_asin.c, every branch formed and the right one selected; one R for
+ * both, of x^2 below 0.5 and of (1 - |x|) / 2 above. */
 VM_INLINE double vm_asin(double x)
 {
     double ax = fabs(x);
-    double small = x + x * vm_asin_r(x * x);
+    int small_x = ax < 0.5;
     double t = (1.0 - ax) * 0.5; /* exact for ax >= 0.5 */
+    double r = vm_asin_r(small_x ? x * x : t);
+    double small = x + x * r;
     double s = sqrt(t);
-    double r = vm_asin_r(t);
     double near_one = VM_PIO2_HI - (2.0 * (s + s * r) - VM_PIO2_LO);
     /* 0.5 <= |x| < 0.975: s split in halves, so that pi/4 - s is formed exactly. */
     double df = vm_high_half(s);
@@ -307,16 +309,17 @@ VM_INLINE double vm_asin(double x)
     double mid = VM_PIO4_HI - (p - q);
     double big = ax >= 0.975 ? near_one : mid;
     big = x < 0.0 ? -big : big;
-    return ax < 0.5 ? small : big;
+    return small_x ? small : big;
 }
 
 /* fdlibm's e_acos.c, likewise. */
 VM_INLINE double vm_acos(double x)
 {
-    double small = VM_PIO2_HI - (x - (VM_PIO2_LO - x * vm_asin_r(x * x)));
+    int small_x = fabs(x) < 0.5;
     double t = (1.0 - fabs(x)) * 0.5;
+    double r = vm_asin_r(small_x ? x * x : t);
+    double small = VM_PIO2_HI - (x - (VM_PIO2_LO - x * r));
     double s = sqrt(t);
-    double r = vm_asin_r(t);
     double negative = 3.14159265358979311600e+00 - 2.0 * (s + (r * s - VM_PIO2_LO));
     double df = vm_high_half(s);
     double den = s + df;
@@ -324,7 +327,7 @@ VM_INLINE double vm_acos(double x)
     double c = den > 0.0 ? c_any : 0.0;
     double positive = 2.0 * (df + (r * s + c));
     double big = x < 0.0 ? negative : positive;
-    return fabs(x) < 0.5 ? small : big;
+    return small_x ? small : big;
 }
 
 #endif /* MARSCHNER_SIMD_VMATH_H */
