@@ -131,6 +131,20 @@ static void add_residual(const marschner_model_t *m, const refraction *r,
     }
 }
 
+void eval_add_residual(const marschner_model_t *m, double theta_i, double theta_r, double *rgb,
+                       double *lobes)
+{
+    /* eval_item's geometry for the paper's Gaussian M_p, which the kernels take. */
+    double cos_td = cos_theta_d(theta_i, theta_r);
+    longitudinal_geometry lg;
+    longitudinal_geometry_init(&lg, 0, theta_i, theta_r, cos_td);
+    double sin_n, cos_n;
+    refraction_angle(0, theta_i, theta_r, &sin_n, &cos_n);
+    refraction r;
+    refraction_init(&r, m->params.eta, m->params.eta - 1.0, sin_n, cos_n);
+    add_residual(m, &r, &lg, rgb, lobes, NULL);
+}
+
 static void eval_item_full(const marschner_model_t *m, double theta_i, double phi_i,
                            double theta_r, double phi_r, double *rgb, double *lobes,
                            eval_derivatives *d, eval_azimuths *za)
@@ -202,6 +216,18 @@ void eval_item_azimuths(const marschner_model_t *m, double theta_i, double phi_i
     eval_item_full(m, theta_i, phi_i, theta_r, phi_r, rgb, NULL, NULL, za);
 }
 
+void eval_block(const marschner_model_t *m, size_t n, const double *theta_i, const double *phi_i,
+                const double *theta_r, const double *phi_r, double *rgb, double *lobes)
+{
+    if (m->block_kernel) {
+        m->block_kernel(m, n, theta_i, phi_i, theta_r, phi_r, rgb, lobes);
+        return;
+    }
+    for (size_t i = 0; i < n; ++i)
+        eval_item(m, theta_i[i], phi_i[i], theta_r[i], phi_r[i], rgb + 3 * i,
+                  lobes ? lobes + 9 * i : NULL, NULL);
+}
+
 int eval_angles_ok(double theta_i, double phi_i, double theta_r, double phi_r)
 {
     return fabs(theta_i) <= MARSCHNER_HALF_PI && fabs(theta_r) <= MARSCHNER_HALF_PI &&
@@ -219,9 +245,7 @@ marschner_result_t marschner_eval_angles_batch(const marschner_model_t *model, s
     for (size_t i = 0; i < n; ++i)
         if (!eval_angles_ok(theta_i[i], phi_i[i], theta_r[i], phi_r[i]))
             return MARSCHNER_ERROR_INVALID_ANGLE;
-    for (size_t i = 0; i < n; ++i)
-        eval_item(model, theta_i[i], phi_i[i], theta_r[i], phi_r[i], rgb + 3 * i,
-                  lobes ? lobes + 9 * i : NULL, NULL);
+    eval_block(model, n, theta_i, phi_i, theta_r, phi_r, rgb, lobes);
     return MARSCHNER_SUCCESS;
 }
 

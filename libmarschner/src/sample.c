@@ -22,6 +22,8 @@ static int outgoing_ok(double theta_r, double phi_r)
     return fabs(theta_r) <= MARSCHNER_HALF_PI && isfinite(phi_r);
 }
 
+/* One item, with S and the pdf from one evaluation (eval_item_azimuths): the path
+ * of a model without a vector kernel, bit for bit its evaluation's S. */
 static void sample_item(const marschner_model_t *m, double theta_r, double phi_r,
                         const double u[4], double *theta_i, double *phi_i, double *pdf,
                         double weight[3])
@@ -38,6 +40,32 @@ static void sample_item(const marschner_model_t *m, double theta_r, double phi_r
     double scale = 0.5 * cos(*theta_i) / p; /* S' cos theta_i / pdf, S' = S / 2 */
     for (int c = 0; c < 3; ++c) weight[c] = rgb[c] * scale;
     *pdf = p;
+}
+
+/* n items of checked angles and uniforms. With a vector kernel S comes from
+ * eval_block over the drawn directions, as the eval calls take it, so the weight
+ * is S' cos theta_i / pdf with the eval call's S to the last bit. */
+static void sample_block(const marschner_model_t *m, size_t n, const double *theta_r,
+                         const double *phi_r, const double *u, double *theta_i, double *phi_i,
+                         double *pdf, double *weight)
+{
+    if (!m->block_kernel) {
+        for (size_t i = 0; i < n; ++i)
+            sample_item(m, theta_r[i], phi_r[i], u + 4 * i, theta_i + i, phi_i + i, pdf + i,
+                        weight + 3 * i);
+        return;
+    }
+    for (size_t i = 0; i < n; ++i) {
+        proposal pr;
+        proposal_init(&pr, m, theta_r[i]);
+        proposal_draw(&pr, m, phi_r[i], u + 4 * i, theta_i + i, phi_i + i);
+        pdf[i] = proposal_pdf(&pr, m, theta_i[i], phi_i[i], phi_r[i]);
+    }
+    eval_block(m, n, theta_i, phi_i, theta_r, phi_r, weight, NULL);
+    for (size_t i = 0; i < n; ++i) {
+        double scale = 0.5 * cos(theta_i[i]) / pdf[i];
+        for (int c = 0; c < 3; ++c) weight[3 * i + c] *= scale;
+    }
 }
 
 static double pdf_item(const marschner_model_t *m, double theta_i, double phi_i,
@@ -61,9 +89,7 @@ marschner_result_t marschner_sample_angles_batch(const marschner_model_t *model,
         if (!outgoing_ok(theta_r[i], phi_r[i])) return MARSCHNER_ERROR_INVALID_ANGLE;
         if (!uniforms_ok(u + 4 * i)) return MARSCHNER_ERROR_INVALID_UNIFORM;
     }
-    for (size_t i = 0; i < n; ++i)
-        sample_item(model, theta_r[i], phi_r[i], u + 4 * i, theta_i + i, phi_i + i, pdf + i,
-                    weight + 3 * i);
+    sample_block(model, n, theta_r, phi_r, u, theta_i, phi_i, pdf, weight);
     return MARSCHNER_SUCCESS;
 }
 
