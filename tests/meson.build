@@ -8,6 +8,7 @@ public_tests = [
   'test_continuity',
   'test_bad_input',
   'test_batch',
+  'test_check_batch',
   'test_version',
   'test_kajiya_kay',
   'test_gradient',
@@ -30,6 +31,7 @@ endforeach
 
 internal_tests = [
   'test_exit_roots',
+  'test_frame',
   'test_longitudinal',
   'test_power',
 ]

@@ -1,6 +1,6 @@
 /* Evaluation: S = sum_p M_p(theta_h) N_p(phi) / cos^2(theta_d) (or d'Eon's
- * 2 sum_p M_p(theta_i, theta_r) N_p(phi) / cos theta_r), from angles or from vectors
- * in a fiber frame. */
+ * 2 sum_p M_p(theta_i, theta_r) N_p(phi) / cos theta_r) from angles; from vectors
+ * in a fiber frame in eval_dirs.c. */
 #include <math.h>
 #include <stddef.h>
 
@@ -184,6 +184,30 @@ int eval_angles_ok(double theta_i, double phi_i, double theta_r, double phi_r)
            isfinite(phi_i) && isfinite(phi_r);
 }
 
+void eval_block(const marschner_model_t *m, size_t n, const double *theta_i, const double *phi_i,
+                const double *theta_r, const double *phi_r, double *rgb, double *lobes)
+{
+    for (size_t i = 0; i < n; ++i)
+        eval_item(m, theta_i[i], phi_i[i], theta_r[i], phi_r[i], rgb + 3 * i,
+                  lobes ? lobes + 9 * i : NULL, NULL);
+}
+
+marschner_result_t marschner_check_angles_batch(size_t n, const double *theta_i,
+                                                const double *phi_i, const double *theta_r,
+                                                const double *phi_r, size_t *bad_index)
+{
+    if (!bad_index) return MARSCHNER_ERROR_NULL_ARGUMENT;
+    *bad_index = n;
+    if (n == 0) return MARSCHNER_SUCCESS;
+    if (!theta_i || !phi_i || !theta_r || !phi_r) return MARSCHNER_ERROR_NULL_ARGUMENT;
+    for (size_t i = 0; i < n; ++i)
+        if (!eval_angles_ok(theta_i[i], phi_i[i], theta_r[i], phi_r[i])) {
+            *bad_index = i;
+            return MARSCHNER_ERROR_INVALID_ANGLE;
+        }
+    return MARSCHNER_SUCCESS;
+}
+
 marschner_result_t marschner_eval_angles_batch(const marschner_model_t *model, size_t n,
                                                const double *theta_i, const double *phi_i,
                                                const double *theta_r, const double *phi_r,
@@ -195,9 +219,7 @@ marschner_result_t marschner_eval_angles_batch(const marschner_model_t *model, s
     for (size_t i = 0; i < n; ++i)
         if (!eval_angles_ok(theta_i[i], phi_i[i], theta_r[i], phi_r[i]))
             return MARSCHNER_ERROR_INVALID_ANGLE;
-    for (size_t i = 0; i < n; ++i)
-        eval_item(model, theta_i[i], phi_i[i], theta_r[i], phi_r[i], rgb + 3 * i,
-                  lobes ? lobes + 9 * i : NULL, NULL);
+    eval_block(model, n, theta_i, phi_i, theta_r, phi_r, rgb, lobes);
     return MARSCHNER_SUCCESS;
 }
 
@@ -207,111 +229,4 @@ marschner_result_t marschner_eval_angles(const marschner_model_t *model, double 
 {
     return marschner_eval_angles_batch(model, 1, &theta_i, &phi_i, &theta_r, &phi_r, rgb,
                                        lobes);
-}
-
-/* ---- Directions in a fiber frame ---------------------------------------- */
-
-typedef struct frame {
-    double u[3], v[3], w[3]; /* orthonormal: u along the fiber, w = u x v */
-} frame;
-
-/* x / |x| with scaling so that huge or tiny components neither overflow nor
- * underflow; 0 for a zero or non-finite vector. */
-static int normalize(const double *x, double out[3])
-{
-    /* Each component on its own: fmax drops NaN, and a sum of finite ones can
-     * overflow. */
-    if (!isfinite(x[0]) || !isfinite(x[1]) || !isfinite(x[2])) return 0;
-    double m = fmax(fabs(x[0]), fmax(fabs(x[1]), fabs(x[2])));
-    if (!(m > 0.0)) return 0;
-    double y[3] = {x[0] / m, x[1] / m, x[2] / m};
-    double len = sqrt(y[0] * y[0] + y[1] * y[1] + y[2] * y[2]);
-    for (int k = 0; k < 3; ++k) out[k] = y[k] / len;
-    return 1;
-}
-
-static double dot3(const double *a, const double *b)
-{
-    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-
-static void cross3(const double *a, const double *b, double out[3])
-{
-    out[0] = a[1] * b[2] - a[2] * b[1];
-    out[1] = a[2] * b[0] - a[0] * b[2];
-    out[2] = a[0] * b[1] - a[1] * b[0];
-}
-
-/* Builds the frame; returns 0 if the tangent or v cannot make one. With v NULL
- * (circular fibers only) v is any fixed perpendicular. */
-static int frame_make(const double *tangent, const double *v, frame *f)
-{
-    if (!normalize(tangent, f->u)) return 0;
-    double vn[3];
-    if (v) {
-        if (!normalize(v, vn)) return 0;
-    } else {
-        /* The coordinate axis least aligned with u. */
-        int k = 0;
-        for (int j = 1; j < 3; ++j)
-            if (fabs(f->u[j]) < fabs(f->u[k])) k = j;
-        vn[0] = vn[1] = vn[2] = 0.0;
-        vn[k] = 1.0;
-    }
-    double along = dot3(vn, f->u);
-    double perp[3] = {vn[0] - along * f->u[0], vn[1] - along * f->u[1],
-                      vn[2] - along * f->u[2]};
-    /* Parallel within 1e-9 rad leaves a frame that is mostly rounding. */
-    if (sqrt(dot3(perp, perp)) < 1e-9 || !normalize(perp, f->v)) return 0;
-    cross3(f->u, f->v, f->w);
-    return 1;
-}
-
-static int direction_ok(const double *d)
-{
-    double unit[3];
-    return normalize(d, unit);
-}
-
-/* theta from the normal plane towards u, phi from v towards w. */
-static void to_angles(const frame *f, const double *d, double *theta, double *phi)
-{
-    double x[3];
-    normalize(d, x);
-    double s = dot3(x, f->u), pv = dot3(x, f->v), pw = dot3(x, f->w);
-    *theta = atan2(s, sqrt(pv * pv + pw * pw)); /* accurate near +-pi/2, unlike asin */
-    *phi = atan2(pw, pv);                       /* 0 along the fiber */
-}
-
-marschner_result_t marschner_eval_dirs_batch(const marschner_model_t *model, size_t n,
-                                             const double *wi, const double *wr,
-                                             const double *tangent, const double *v,
-                                             double *rgb, double *lobes)
-{
-    if (!model) return MARSCHNER_ERROR_NULL_ARGUMENT;
-    if (n == 0) return MARSCHNER_SUCCESS;
-    if (!wi || !wr || !tangent || !rgb) return MARSCHNER_ERROR_NULL_ARGUMENT;
-    if (!v && model->elliptical) return MARSCHNER_ERROR_INVALID_FRAME;
-    frame f;
-    for (size_t i = 0; i < n; ++i) {
-        if (!direction_ok(wi + 3 * i) || !direction_ok(wr + 3 * i))
-            return MARSCHNER_ERROR_INVALID_DIRECTION;
-        if (!frame_make(tangent + 3 * i, v ? v + 3 * i : NULL, &f))
-            return MARSCHNER_ERROR_INVALID_FRAME;
-    }
-    for (size_t i = 0; i < n; ++i) {
-        double ti, pi_, tr, pr;
-        frame_make(tangent + 3 * i, v ? v + 3 * i : NULL, &f);
-        to_angles(&f, wi + 3 * i, &ti, &pi_);
-        to_angles(&f, wr + 3 * i, &tr, &pr);
-        eval_item(model, ti, pi_, tr, pr, rgb + 3 * i, lobes ? lobes + 9 * i : NULL, NULL);
-    }
-    return MARSCHNER_SUCCESS;
-}
-
-marschner_result_t marschner_eval_dirs(const marschner_model_t *model, const double wi[3],
-                                       const double wr[3], const double tangent[3],
-                                       const double v[3], double rgb[3], double lobes[9])
-{
-    return marschner_eval_dirs_batch(model, 1, wi, wr, tangent, v, rgb, lobes);
 }

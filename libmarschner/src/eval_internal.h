@@ -3,6 +3,8 @@
 #ifndef MARSCHNER_EVAL_INTERNAL_H
 #define MARSCHNER_EVAL_INTERNAL_H
 
+#include <stddef.h>
+
 #include "marschner/model.h"
 
 typedef struct eval_derivatives {
@@ -19,5 +21,10 @@ int eval_angles_ok(double theta_i, double phi_i, double theta_r, double phi_r);
  * NULL, the derivatives above, for angles that eval_angles_ok accepts. */
 void eval_item(const marschner_model_t *m, double theta_i, double phi_i, double theta_r,
                double phi_r, double *rgb, double *lobes, eval_derivatives *d);
+
+/* S (and lobes, or NULL) of n items whose angles eval_angles_ok accepts; the batch calls'
+ * common core: dispatches to the model's vector kernel when it has one. */
+void eval_block(const marschner_model_t *m, size_t n, const double *theta_i, const double *phi_i,
+                const double *theta_r, const double *phi_r, double *rgb, double *lobes);
 
 #endif /* MARSCHNER_EVAL_INTERNAL_H */

@@ -342,6 +342,38 @@ static void table_item(const marschner_table_t *t, double theta_i, double phi_i,
     }
 }
 
+/* An item's error, or MARSCHNER_SUCCESS: its angles, then the table's range. */
+static marschner_result_t table_item_check(const marschner_table_t *table, double theta_i,
+                                           double phi_i, double theta_r, double phi_r)
+{
+    if (!eval_angles_ok(theta_i, phi_i, theta_r, phi_r)) return MARSCHNER_ERROR_INVALID_ANGLE;
+    double abs_td = table_axis_angle(&table->model, theta_i, theta_r);
+    if (abs_td < table->info.theta_d_min || abs_td > table->info.theta_d_max)
+        return MARSCHNER_ERROR_OUTSIDE_TABLE;
+    return MARSCHNER_SUCCESS;
+}
+
+marschner_result_t marschner_table_check_angles_batch(const marschner_table_t *table, size_t n,
+                                                      const double *theta_i,
+                                                      const double *phi_i,
+                                                      const double *theta_r,
+                                                      const double *phi_r, size_t *bad_index)
+{
+    if (!bad_index) return MARSCHNER_ERROR_NULL_ARGUMENT;
+    *bad_index = n;
+    if (!table) return MARSCHNER_ERROR_NULL_ARGUMENT;
+    if (n == 0) return MARSCHNER_SUCCESS;
+    if (!theta_i || !phi_i || !theta_r || !phi_r) return MARSCHNER_ERROR_NULL_ARGUMENT;
+    for (size_t i = 0; i < n; ++i) {
+        marschner_result_t rc = table_item_check(table, theta_i[i], phi_i[i], theta_r[i], phi_r[i]);
+        if (rc != MARSCHNER_SUCCESS) {
+            *bad_index = i;
+            return rc;
+        }
+    }
+    return MARSCHNER_SUCCESS;
+}
+
 marschner_result_t marschner_table_eval_angles_batch(const marschner_table_t *table, size_t n,
                                                      const double *theta_i, const double *phi_i,
                                                      const double *theta_r, const double *phi_r,
@@ -350,13 +382,11 @@ marschner_result_t marschner_table_eval_angles_batch(const marschner_table_t *ta
     if (!table) return MARSCHNER_ERROR_NULL_ARGUMENT;
     if (n == 0) return MARSCHNER_SUCCESS;
     if (!theta_i || !phi_i || !theta_r || !phi_r || !rgb) return MARSCHNER_ERROR_NULL_ARGUMENT;
-    for (size_t i = 0; i < n; ++i)
-        if (!eval_angles_ok(theta_i[i], phi_i[i], theta_r[i], phi_r[i]))
-            return MARSCHNER_ERROR_INVALID_ANGLE;
+    /* One checking pass over the inputs (both tests an item), then one evaluating
+     * pass: nothing is written before every item is checked. */
     for (size_t i = 0; i < n; ++i) {
-        double abs_td = table_axis_angle(&table->model, theta_i[i], theta_r[i]);
-        if (abs_td < table->info.theta_d_min || abs_td > table->info.theta_d_max)
-            return MARSCHNER_ERROR_OUTSIDE_TABLE;
+        marschner_result_t rc = table_item_check(table, theta_i[i], phi_i[i], theta_r[i], phi_r[i]);
+        if (rc != MARSCHNER_SUCCESS) return rc;
     }
     for (size_t i = 0; i < n; ++i)
         table_item(table, theta_i[i], phi_i[i], theta_r[i], phi_r[i], rgb + 3 * i,

@@ -14,4 +14,7 @@ static inline double bench_uniform(double lo, double hi)
 /* ns per evaluation for every combination of params.features (features.c). */
 int bench_features(int repeats);
 
+/* ns per evaluation of the direction batch call against the angle batch call (dirs.c). */
+int bench_dirs(int repeats);
+
 #endif /* MARSCHNER_BENCH_H */

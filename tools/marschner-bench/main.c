@@ -302,11 +302,12 @@ static int close_out(FILE *f, const char *tmp, const char *final)
 int main(int argc, char **argv)
 {
     const char *out_dir = NULL;
-    int repeats = 11, worst = 0, features = 0;
+    int repeats = 11, worst = 0, features = 0, dirs = 0;
     for (int k = 1; k < argc; ++k) {
         if (!strcmp(argv[k], "--out") && k + 1 < argc) out_dir = argv[++k];
         else if (!strcmp(argv[k], "--worst")) worst = 1;
         else if (!strcmp(argv[k], "--features")) features = 1;
+        else if (!strcmp(argv[k], "--dirs")) dirs = 1;
         else if (!strcmp(argv[k], "--repeats") && k + 1 < argc) {
             repeats = atoi(argv[++k]);
             if (repeats < 1 || repeats > 64) {
@@ -314,13 +315,15 @@ int main(int argc, char **argv)
                 return 2;
             }
         } else {
-            fprintf(stderr, "usage: marschner-bench [--out DIR] [--repeats N (1-64, default 11)] [--worst] [--features]\n"
+            fprintf(stderr, "usage: marschner-bench [--out DIR] [--repeats N (1-64, default 11)] [--worst] [--features] [--dirs]\n"
                             "  --worst     also print where each row's largest implementation error was seen\n"
-                            "  --features  only ns per evaluation for every combination of params.features\n");
+                            "  --features  only ns per evaluation for every combination of params.features\n"
+                            "  --dirs      only ns per evaluation of eval_dirs_batch against eval_angles_batch\n");
             return 2;
         }
     }
     if (features) return bench_features(repeats);
+    if (dirs) return bench_dirs(repeats);
     static workload loads[2];
     make_typical(&loads[0]);
     make_stiff(&loads[1]);

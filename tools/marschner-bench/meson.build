@@ -1,4 +1,4 @@
-marschner_bench_exe = executable('marschner-bench', 'main.c', 'features.c',
+marschner_bench_exe = executable('marschner-bench', 'main.c', 'features.c', 'dirs.c',
   include_directories : include_directories('../common'),
   dependencies : [marschner_dep, model_quad_dep, m_dep],
   install_rpath : tools_rpath,

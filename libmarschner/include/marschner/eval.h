@@ -69,6 +69,38 @@ MARSCHNER_API marschner_result_t marschner_eval_dirs(const marschner_model_t *mo
                                                      const double v[3], double rgb[3],
                                                      double lobes[9]);
 
+/* Which item of a batch is bad (since 1.3). A batch call that fails writes nothing
+ * and names no item; these take the same inputs and return the code that the batch
+ * call returns (MARSCHNER_SUCCESS where it would succeed) with *bad_index the first
+ * item at fault: the item whose single-item call fails with that code. *bad_index is
+ * n when no item is at fault (success, or an error of the arguments as a whole: a
+ * NULL array, v NULL for an elliptical fiber). bad_index NULL is
+ * MARSCHNER_ERROR_NULL_ARGUMENT.
+ *
+ * Separate calls rather than batch variants with an index out-parameter: the batch
+ * calls keep one form, a renderer that has checked its inputs pays nothing, one
+ * that has not calls the checker only after a batch fails (errors are rare and the
+ * check costs a few ns an item, no atan2, roots or evaluation), and every batch
+ * that takes the same inputs (the angle calls of eval, gradient and pdf, the
+ * direction calls of eval and pdf) shares one checker instead of each growing a
+ * twin.
+ *
+ * The angles: theta_i, phi_i, theta_r, phi_r as marschner_eval_angles_batch takes
+ * them; the code is MARSCHNER_ERROR_INVALID_ANGLE for a bad item. */
+MARSCHNER_API marschner_result_t marschner_check_angles_batch(
+    size_t n, const double *theta_i, const double *phi_i, const double *theta_r,
+    const double *phi_r, size_t *bad_index);
+
+/* The vectors as marschner_eval_dirs_batch takes them: the code is
+ * MARSCHNER_ERROR_INVALID_DIRECTION for a bad wi or wr, else
+ * MARSCHNER_ERROR_INVALID_FRAME for a tangent and v that make no frame. */
+MARSCHNER_API marschner_result_t marschner_check_dirs_batch(const marschner_model_t *model,
+                                                            size_t n, const double *wi,
+                                                            const double *wr,
+                                                            const double *tangent,
+                                                            const double *v,
+                                                            size_t *bad_index);
+
 MARSCHNER_EXTERN_C_END
 
 #endif /* MARSCHNER_EVAL_H */

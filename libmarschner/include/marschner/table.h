@@ -97,10 +97,20 @@ MARSCHNER_API marschner_result_t marschner_table_get(const marschner_table_t *ta
 /* As marschner_eval_angles_batch (eval.h), for the table's model, with each
  * tabulated N_p interpolated bilinearly at (|theta_d|, |phi|).
  * MARSCHNER_ERROR_OUTSIDE_TABLE if an item's |theta_d| lies outside the table's
- * range; nothing is written on any error. Since 1.2. */
+ * range; nothing is written on any error. The code is the first bad item's (since
+ * 1.3; 1.2 returned MARSCHNER_ERROR_INVALID_ANGLE for any batch with a bad angle,
+ * even one after an item outside the range). Since 1.2. */
 MARSCHNER_API marschner_result_t marschner_table_eval_angles_batch(
     const marschner_table_t *table, size_t n, const double *theta_i, const double *phi_i,
     const double *theta_r, const double *phi_r, double *rgb, double *lobes);
+
+/* The first bad item of a batch marschner_table_eval_angles_batch would refuse,
+ * as marschner_check_angles_batch (eval.h): MARSCHNER_ERROR_INVALID_ANGLE or
+ * MARSCHNER_ERROR_OUTSIDE_TABLE, with *bad_index that item's index (n when no item
+ * is at fault). Since 1.3. */
+MARSCHNER_API marschner_result_t marschner_table_check_angles_batch(
+    const marschner_table_t *table, size_t n, const double *theta_i, const double *phi_i,
+    const double *theta_r, const double *phi_r, size_t *bad_index);
 
 MARSCHNER_EXTERN_C_END
 
