@@ -135,6 +135,13 @@ marschner_result_t marschner_eval_dirs_batch(const marschner_model_t *model, siz
                                              const double *wi, const double *wr,
                                              const double *tangent, const double *v,
                                              double *rgb, double *lobes);
+marschner_result_t marschner_check_angles_batch(size_t n, const double *theta_i,
+                                                const double *phi_i, const double *theta_r,
+                                                const double *phi_r, size_t *bad_index);
+marschner_result_t marschner_check_dirs_batch(const marschner_model_t *model, size_t n,
+                                              const double *wi, const double *wr,
+                                              const double *tangent, const double *v,
+                                              size_t *bad_index);
 marschner_result_t marschner_eval_angles(const marschner_model_t *model, double theta_i,
                                          double phi_i, double theta_r, double phi_r,
                                          double rgb[3], double lobes[9]);
@@ -249,3 +256,6 @@ marschner_result_t marschner_table_get(const marschner_table_t *table, int32_t l
 marschner_result_t marschner_table_eval_angles_batch(
     const marschner_table_t *table, size_t n, const double *theta_i, const double *phi_i,
     const double *theta_r, const double *phi_r, double *rgb, double *lobes);
+marschner_result_t marschner_table_check_angles_batch(
+    const marschner_table_t *table, size_t n, const double *theta_i, const double *phi_i,
+    const double *theta_r, const double *phi_r, size_t *bad_index);

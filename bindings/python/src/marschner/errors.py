@@ -13,12 +13,15 @@ class MarschnerError(Exception):
     """An error reported by libmarschner, or raised on its behalf.
 
     `code` is the library's result code (None for errors the library did not
-    return, such as a version mismatch) and `name` its C name."""
+    return, such as a version mismatch) and `name` its C name. `index` is, for
+    a batch refused over one bad item, that item's index into the inputs'
+    broadcast shape (a tuple; the first bad item in C order), else None."""
 
-    def __init__(self, message, code=None, name=None):
+    def __init__(self, message, code=None, name=None, index=None):
         super().__init__(message)
         self.code = code
         self.name = name
+        self.index = index
 
 
 class MarschnerInputError(MarschnerError, ValueError):
@@ -211,3 +214,31 @@ def check(code, context=None):
     """Raises the exception for `code` unless it is MARSCHNER_SUCCESS."""
     if code != _SUCCESS:
         raise error_for(code, context)
+
+
+def check_batch(code, context, locate, shape):
+    """As check, for a batch call: on an error, `locate()` runs the library's
+    checker over the same inputs and returns (code, flat index); an index below
+    the batch's size names the first bad item, which goes into the message and
+    the exception's `index` (as an index into `shape`)."""
+    if code == _SUCCESS:
+        return
+    n = 1
+    for extent in shape:
+        n *= extent
+    found, flat = locate()
+    if found != code or flat >= n:
+        raise error_for(code, context)
+    index = tuple(int(k) for k in _unravel(flat, shape))
+    error = error_for(code, f"{context}: item {index}" if shape else context)
+    error.index = index
+    raise error
+
+
+def _unravel(flat, shape):
+    """The C-order index into `shape` of flat position `flat`."""
+    index = []
+    for extent in reversed(shape):
+        flat, k = divmod(flat, extent)
+        index.append(k)
+    return reversed(index)

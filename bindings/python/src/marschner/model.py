@@ -14,7 +14,7 @@ import numpy.typing  # noqa: F401  (annotations)
 from . import _arrays
 from ._handle import Owned
 from ._native import ffi, lib
-from .errors import check
+from .errors import check, check_batch
 from .params import Params
 
 if TYPE_CHECKING:
@@ -98,8 +98,11 @@ class Model(Owned):
         def call(handle, n, ins, rgb, lob):
             return lib.marschner_eval_angles_batch(handle, n, *ins, rgb, lob)
 
+        def locate(handle, n, ins, index):
+            return lib.marschner_check_angles_batch(n, *ins, index)
+
         return self._run(shape, names, flats, 1, lobes, out, lobes_out, call,
-                         "marschner_eval_angles_batch")
+                         "marschner_eval_angles_batch", locate)
 
     def eval_dirs(self, wi: "np.typing.ArrayLike", wr: "np.typing.ArrayLike",
                   tangent: "np.typing.ArrayLike", v: "np.typing.ArrayLike | None" = None, *,
@@ -129,10 +132,16 @@ class Model(Owned):
             return lib.marschner_eval_dirs_batch(handle, n, ins[0], ins[1], ins[2], v_buffer,
                                                  rgb, lob)
 
-        return self._run(shape, names, flats, 3, lobes, out, lobes_out, call,
-                         "marschner_eval_dirs_batch")
+        def locate(handle, n, ins, index):
+            v_buffer = ins[3] if len(ins) == 4 else ffi.NULL
+            return lib.marschner_check_dirs_batch(handle, n, ins[0], ins[1], ins[2], v_buffer,
+                                                  index)
 
-    def _run(self, shape, names, flats, per_item, want_lobes, out, lobes_out, call, name):
+        return self._run(shape, names, flats, 3, lobes, out, lobes_out, call,
+                         "marschner_eval_dirs_batch", locate)
+
+    def _run(self, shape, names, flats, per_item, want_lobes, out, lobes_out, call, name,
+             locate=None):
         n = int(np.prod(shape, dtype=np.int64))
         rgb_shape = shape + (_CHANNELS,)
         lobes_shape = shape + (_LOBES, _CHANNELS)
@@ -160,9 +169,15 @@ class Model(Owned):
         handle = self._acquire()
         try:
             code = call(handle, n, ins, rgb_buffer, lobes_buffer)
+            if code != lib.MARSCHNER_SUCCESS and locate is not None:
+                # Rare: the checker names the bad item for the exception.
+                index = ffi.new("size_t *")
+                found = (locate(handle, n, ins, index), index[0])
+            else:
+                found = (code, n)
         finally:
             self._release()
-        check(code, name)
+        check_batch(code, name, lambda: found, shape)
         return (rgb, lobes_arr) if want_lobes else rgb
 
     # -- since 1.2: the gradient; models made by a plan -----------------------

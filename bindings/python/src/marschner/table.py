@@ -16,7 +16,7 @@ from . import _arrays
 from ._handle import Owned
 from ._native import ffi, lib
 from .enums import Feature, Lobe
-from .errors import check
+from .errors import check, check_batch
 
 _DESC = "marschner_table_desc_t"
 _INFO = "marschner_table_info_t"
@@ -138,8 +138,15 @@ class Table(Owned):
         if lobes:
             lobes_buffer = _arrays.double_buffer("lobes", lobes_arr.reshape(-1),
                                                  n * _LOBES * _CHANNELS, True)
-        check(self._call(lib.marschner_table_eval_angles_batch, n, *ins, rgb_buffer,
-                         lobes_buffer), "marschner_table_eval_angles_batch")
+        code = self._call(lib.marschner_table_eval_angles_batch, n, *ins, rgb_buffer,
+                          lobes_buffer)
+
+        def locate():
+            index = ffi.new("size_t *")
+            found = self._call(lib.marschner_table_check_angles_batch, n, *ins, index)
+            return found, index[0]
+
+        check_batch(code, "marschner_table_eval_angles_batch", locate, shape)
         return (rgb, lobes_arr) if lobes else rgb
 
     def __repr__(self):
