@@ -1,13 +1,19 @@
-/* marschner-bench: error against run time for every evaluation mode.
+/* marschner-bench: error against run time for every evaluation path.
  *
- * Two fixed, seeded workloads: typical hair (fibers drawn in the typical ranges,
- * directions uniform on the sphere) and the stiff set (the model's stiff places).
- * For each mode (Kajiya-Kay fitted to the exact model, the paper's cubic, exact
- * Snell) and call (single, batch): median, min and max ns per evaluation over
- * repeats on one thread; the mode's total error against the quad-precision exact
- * model, and its implementation error against the quad-precision evaluation of the
- * same mode. Prints a table; --out DIR also writes bench.csv and bench.json. */
-#define _POSIX_C_SOURCE 199309L /* clock_gettime */
+ * Three fixed, seeded workloads: typical hair (fibers drawn in the typical ranges,
+ * directions uniform on the sphere), the same fibers made circular (which tables
+ * need), and the stiff set (the model's stiff places). Every path is a row: each
+ * mode (Kajiya-Kay fitted to the exact model, the paper's cubic, exact Snell)
+ * through the angle batch, single, direction batch and scalar-ISA batch calls,
+ * and tables of the exact model at three tolerances. Per row: median, min and max
+ * ns per evaluation over repeats on one thread; the implementation error against
+ * the quad-precision evaluation of the same mode; the approximation error against
+ * the quad-precision exact model, as max and rms relative error and as an
+ * energy-weighted relative L1 (sum |S - S_exact| / sum S_exact over the
+ * workload); and the error against physics, the relative L1 against a traced
+ * table of one fiber (--trace FILE, bin-averaged). Prints a table; --out DIR also
+ * writes bench.csv and bench.json. */
+#define _POSIX_C_SOURCE 200112L /* clock_gettime, setenv */
 #include <errno.h>
 #include <float.h>
 #include <math.h>
@@ -37,7 +43,9 @@ typedef struct workload {
     double *ti[FIBERS], *pi_[FIBERS], *tr[FIBERS], *pr[FIBERS];
     double *ref_exact[FIBERS];      /* 3 per point: the quad exact model */
     double *ref_cubic[FIBERS];      /* 3 per point: the quad cubic model */
+    double *wi[FIBERS], *wr[FIBERS], *tg[FIBERS], *vv[FIBERS]; /* the same, as vectors */
     double floor_scale;             /* errors below this S are measured at this scale */
+    int circular;                   /* every fiber has a = 1: tables apply */
 } workload;
 
 static void *xmalloc(size_t n)
@@ -59,11 +67,45 @@ static void alloc_fiber(workload *w, int f, int n)
     w->pr[f] = xmalloc(n * sizeof(double));
     w->ref_exact[f] = xmalloc(3 * n * sizeof(double));
     w->ref_cubic[f] = xmalloc(3 * n * sizeof(double));
+    w->wi[f] = xmalloc(3 * n * sizeof(double));
+    w->wr[f] = xmalloc(3 * n * sizeof(double));
+    w->tg[f] = xmalloc(3 * n * sizeof(double));
+    w->vv[f] = xmalloc(3 * n * sizeof(double));
 }
 
-static void make_typical(workload *w)
+/* Each point's directions in a frame of its own: a fixed-seed rotation, the
+ * tangent and v at scales that are not 1. */
+static void make_vectors(workload *w)
 {
-    w->name = "typical";
+    bench_seed(777);
+    for (int f = 0; f < w->fibers; ++f)
+        for (int k = 0; k < w->n[f]; ++k) {
+            double u[3], a[3], v[3], x[3], len;
+            do {
+                for (int j = 0; j < 3; ++j) a[j] = bench_uniform(-1, 1), x[j] = bench_uniform(-1, 1);
+                len = sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
+            } while (len < 0.1 || len > 1);
+            for (int j = 0; j < 3; ++j) u[j] = a[j] / len;
+            double along = x[0] * u[0] + x[1] * u[1] + x[2] * u[2];
+            for (int j = 0; j < 3; ++j) v[j] = x[j] - along * u[j];
+            len = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+            if (len < 1e-3) v[0] = -u[1], v[1] = u[0], v[2] = 0, len = sqrt(u[0] * u[0] + u[1] * u[1]);
+            for (int j = 0; j < 3; ++j) v[j] /= len;
+            double ww[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+            double ti = w->ti[f][k], pi_ = w->pi_[f][k], tr = w->tr[f][k], pr = w->pr[f][k];
+            for (int j = 0; j < 3; ++j) {
+                w->wi[f][3 * k + j] = sin(ti) * u[j] + cos(ti) * (cos(pi_) * v[j] + sin(pi_) * ww[j]);
+                w->wr[f][3 * k + j] = 2.0 * (sin(tr) * u[j] + cos(tr) * (cos(pr) * v[j] + sin(pr) * ww[j]));
+                w->tg[f][3 * k + j] = 3.0 * u[j];
+                w->vv[f][3 * k + j] = 0.5 * v[j];
+            }
+        }
+}
+
+static void make_typical(workload *w, int circular)
+{
+    w->name = circular ? "circular" : "typical";
+    w->circular = circular;
     w->fibers = FIBERS;
     bench_seed(20261214);
     for (int f = 0; f < FIBERS; ++f) {
@@ -78,6 +120,7 @@ static void make_typical(workload *w)
         p->glint_scale = bench_uniform(0.5, 5);
         p->glint_width = bench_uniform(10, 25) * DEG;
         p->glint_fade = bench_uniform(0.2, 0.4);
+        if (circular) p->eccentricity = 1.0;
         alloc_fiber(w, f, PER_FIBER);
         for (int k = 0; k < PER_FIBER; ++k) { /* uniform on the sphere */
             w->ti[f][k] = asin(bench_uniform(-1, 1));
@@ -92,6 +135,7 @@ static void make_typical(workload *w)
 static void make_stiff(workload *w)
 {
     w->name = "stiff";
+    w->circular = 0;
     w->fibers = 3;
     bench_seed(424242);
     for (int f = 0; f < 3; ++f) {
@@ -156,11 +200,37 @@ static void compute_references(workload *w)
 enum { MODE_KK, MODE_CUBIC, MODE_EXACT, MODES };
 static const char *mode_names[MODES] = {"kajiya-kay", "cubic", "exact"};
 
+/* How a path evaluates: the angle batch, its single call, the direction batch,
+ * the angle batch with the SIMD path capped to scalar (MARSCHNER_ISA, read at model
+ * creation), or a table of N_p (of the exact model) at a tolerance. */
+enum { CALL_BATCH, CALL_SINGLE, CALL_DIRS, CALL_SCALAR, CALL_TABLE };
+
+typedef struct path {
+    int mode, call;
+    double tolerance; /* tables only */
+    const char *name; /* the call's column */
+} path;
+
+static const path paths[] = {
+    {MODE_KK, CALL_BATCH, 0, "batch"},      {MODE_KK, CALL_SINGLE, 0, "single"},
+    {MODE_KK, CALL_DIRS, 0, "dirs"},        {MODE_CUBIC, CALL_BATCH, 0, "batch"},
+    {MODE_CUBIC, CALL_SINGLE, 0, "single"}, {MODE_CUBIC, CALL_DIRS, 0, "dirs"},
+    {MODE_CUBIC, CALL_SCALAR, 0, "scalar"}, {MODE_EXACT, CALL_BATCH, 0, "batch"},
+    {MODE_EXACT, CALL_SINGLE, 0, "single"}, {MODE_EXACT, CALL_DIRS, 0, "dirs"},
+    {MODE_EXACT, CALL_SCALAR, 0, "scalar"}, {MODE_EXACT, CALL_TABLE, 1e-1, "table 1e-1"},
+    {MODE_EXACT, CALL_TABLE, 1e-2, "table 1e-2"}, {MODE_EXACT, CALL_TABLE, 1e-3, "table 1e-3"},
+    /* Sampling (marschner_sample_angles_batch) and the scene plans of examples/
+     * (marschner_plan_create) get their rows here once measured. */
+};
+#define PATHS ((int)(sizeof paths / sizeof paths[0]))
+
 typedef struct row {
     const char *workload, *mode, *call;
     double median, min, max;        /* ns per evaluation */
     double total_max, total_rms;    /* against the quad exact model */
+    double total_l1;                /* energy-weighted: sum |S - S_exact| / sum S_exact */
     double impl_max, impl_rms;      /* against the quad model of the same mode */
+    double phys_l1;                 /* against the traced fiber; NaN if not measured */
     int worst_fiber, worst_point;   /* where impl_max was seen */
 } row;
 
@@ -214,71 +284,6 @@ static void fit_kajiya_kay(const workload *w, int f, marschner_params_t *p)
     *p = trial;
 }
 
-static row measure(const workload *w, int mode, int batch, int repeats)
-{
-    row r = {w->name, mode_names[mode], batch ? "batch" : "single", 0, 0, 0, 0, 0, 0, 0, 0, 0};
-    marschner_model_t *models[FIBERS];
-    double *out[FIBERS];
-    int total = 0;
-    for (int f = 0; f < w->fibers; ++f) {
-        marschner_params_t p = w->params[f];
-        if (mode == MODE_KK) fit_kajiya_kay(w, f, &p);
-        p.azimuthal = mode == MODE_EXACT ? MARSCHNER_AZIMUTHAL_EXACT : MARSCHNER_AZIMUTHAL_CUBIC;
-        marschner_result_t rc = marschner_model_create(&p, &models[f]);
-        if (rc != MARSCHNER_SUCCESS) {
-            fprintf(stderr, "marschner-bench: %s\n", marschner_result_message(rc));
-            exit(1);
-        }
-        out[f] = xmalloc(3 * w->n[f] * sizeof(double));
-        total += w->n[f];
-    }
-    double times[64];
-    for (int rep = 0; rep < repeats; ++rep) {
-        double t0 = timing_now_ns();
-        for (int f = 0; f < w->fibers; ++f) {
-            if (batch) {
-                marschner_eval_angles_batch(models[f], w->n[f], w->ti[f], w->pi_[f], w->tr[f], w->pr[f], out[f], NULL);
-            } else {
-                for (int k = 0; k < w->n[f]; ++k)
-                    marschner_eval_angles(models[f], w->ti[f][k], w->pi_[f][k], w->tr[f][k], w->pr[f][k],
-                                          out[f] + 3 * k, NULL);
-            }
-        }
-        times[rep] = (timing_now_ns() - t0) / total;
-    }
-    qsort(times, repeats, sizeof times[0], timing_cmp_double);
-    r.median = times[repeats / 2], r.min = times[0], r.max = times[repeats - 1];
-
-    double sum_t = 0, sum_i = 0;
-    int count = 0;
-    for (int f = 0; f < w->fibers; ++f) {
-        for (int k = 0; k < w->n[f]; ++k)
-            for (int c = 0; c < 3; ++c) {
-                double s = out[f][3 * k + c], ex = w->ref_exact[f][3 * k + c];
-                double et = fabs(s - ex) / fmax(ex, w->floor_scale);
-                double own;
-                if (mode == MODE_KK) { /* Kajiya-Kay's own value, in long double */
-                    marschner_params_t p;
-                    p.size = sizeof p;
-                    marschner_model_get_params(models[f], &p);
-                    own = p.kk_diffuse[c] + p.kk_specular[c] * kk_specular(w->ti[f][k], w->pi_[f][k], w->tr[f][k],
-                                                                           w->pr[f][k], p.kk_exponent);
-                } else {
-                    own = mode == MODE_EXACT ? ex : w->ref_cubic[f][3 * k + c];
-                }
-                double ei = own > 0 ? fabs(s - own) / own : fabs(s);
-                r.total_max = fmax(r.total_max, et);
-                if (ei > r.impl_max) r.impl_max = ei, r.worst_fiber = f, r.worst_point = k;
-                sum_t += et * et, sum_i += ei * ei;
-                ++count;
-            }
-        marschner_model_destroy(models[f]);
-        free(out[f]);
-    }
-    r.total_rms = sqrt(sum_t / count), r.impl_rms = sqrt(sum_i / count);
-    return r;
-}
-
 /* Writes path through a temporary file and a rename, so no half-written file. */
 static FILE *open_out(const char *dir, const char *name, char *tmp, char *final, size_t size)
 {
@@ -299,12 +304,281 @@ static int close_out(FILE *f, const char *tmp, const char *final)
     return 1;
 }
 
+/* An evaluator for one path and fiber: its model (and table), made from params. */
+typedef struct evaluator {
+    marschner_model_t *model;
+    marschner_table_t *table;
+} evaluator;
+
+static void fail(marschner_result_t rc, const char *what)
+{
+    fprintf(stderr, "marschner-bench: %s: %s\n", what, marschner_result_message(rc));
+    exit(1);
+}
+
+/* params as the path needs them; Kajiya-Kay is fitted beforehand by the caller. */
+static evaluator evaluator_make(const path *pa, const marschner_params_t *params)
+{
+    evaluator e = {NULL, NULL};
+    marschner_params_t p = *params;
+    p.azimuthal = pa->mode == MODE_EXACT ? MARSCHNER_AZIMUTHAL_EXACT : MARSCHNER_AZIMUTHAL_CUBIC;
+    if (pa->call == CALL_SCALAR) setenv("MARSCHNER_ISA", "scalar", 1);
+    marschner_result_t rc = marschner_model_create(&p, &e.model);
+    if (pa->call == CALL_SCALAR) unsetenv("MARSCHNER_ISA");
+    if (rc != MARSCHNER_SUCCESS) fail(rc, "model");
+    if (pa->call == CALL_TABLE) {
+        marschner_table_desc_t d;
+        marschner_table_desc_init(&d, sizeof d);
+        d.tolerance = pa->tolerance;
+        rc = marschner_table_create(e.model, &d, &e.table);
+        if (rc != MARSCHNER_SUCCESS) {
+            fprintf(stderr, "marschner-bench: table at tolerance %g, eta %g: %s\n", pa->tolerance, p.eta,
+                    marschner_result_message(rc));
+            exit(1);
+        }
+    }
+    return e;
+}
+
+static void evaluator_destroy(evaluator *e)
+{
+    marschner_table_destroy(e->table);
+    marschner_model_destroy(e->model);
+}
+
+static void evaluate(const path *pa, const evaluator *e, int n, const double *ti, const double *pi_,
+                     const double *tr, const double *pr, const double *wi, const double *wr,
+                     const double *tg, const double *vv, double *out)
+{
+    marschner_result_t rc = MARSCHNER_SUCCESS;
+    switch (pa->call) {
+    case CALL_SINGLE:
+        for (int k = 0; k < n && rc == MARSCHNER_SUCCESS; ++k)
+            rc = marschner_eval_angles(e->model, ti[k], pi_[k], tr[k], pr[k], out + 3 * k, NULL);
+        break;
+    case CALL_DIRS: rc = marschner_eval_dirs_batch(e->model, n, wi, wr, tg, vv, out, NULL); break;
+    case CALL_TABLE: rc = marschner_table_eval_angles_batch(e->table, n, ti, pi_, tr, pr, out, NULL); break;
+    default: rc = marschner_eval_angles_batch(e->model, n, ti, pi_, tr, pr, out, NULL); break;
+    }
+    if (rc != MARSCHNER_SUCCESS) fail(rc, "evaluation");
+}
+
+/* The traced fiber: a table of S from marschner-trace (data/README.md), its
+ * fiber's model parameters, and the points its bins are averaged over. */
+#define TRACE_SUB 3 /* points per bin and axis */
+typedef struct trace_data {
+    int bins;                    /* rows of the table */
+    double *ti, *pi_, *tr, *pr;  /* bin centres, radians */
+    double *s, *sigma;           /* 3 per bin: traced S and its standard error */
+    double d_theta, d_phi;       /* bin widths */
+    marschner_params_t params;
+    workload points;             /* one fiber: TRACE_SUB^2 points per bin */
+} trace_data;
+
+static double header_value(const char *line, const char *key, double *out3)
+{
+    size_t k = strlen(key);
+    if (strncmp(line, key, k) || strncmp(line + k, " = ", 3)) return NAN;
+    const char *v = line + k + 3;
+    if (out3) {
+        if (sscanf(v, "%lf,%lf,%lf", &out3[0], &out3[1], &out3[2]) != 3) return NAN;
+        return out3[0];
+    }
+    return strtod(v, NULL);
+}
+
+/* Reads the CSV; 0 if it cannot. */
+static int trace_load(const char *file, trace_data *t)
+{
+    FILE *f = fopen(file, "r");
+    if (!f) {
+        fprintf(stderr, "marschner-bench: cannot read %s: %s\n", file, strerror(errno));
+        return 0;
+    }
+    char line[512];
+    double eta = NAN, sigma[3] = {NAN, NAN, NAN}, ratio = NAN, tilt = NAN, rough = NAN, tb = NAN, pb = NAN;
+    int cap = 8192;
+    t->bins = 0;
+    t->ti = xmalloc(cap * sizeof(double)), t->pi_ = xmalloc(cap * sizeof(double));
+    t->tr = xmalloc(cap * sizeof(double)), t->pr = xmalloc(cap * sizeof(double));
+    t->s = xmalloc(3 * cap * sizeof(double)), t->sigma = xmalloc(3 * cap * sizeof(double));
+    while (fgets(line, sizeof line, f)) {
+        if (line[0] == '#') {
+            const char *h = line + 2;
+            double x;
+            if (!isnan(x = header_value(h, "eta", NULL))) eta = x;
+            if (!isnan(header_value(h, "sigma_a", sigma))) {}
+            if (!isnan(x = header_value(h, "axis_ratio", NULL))) ratio = x;
+            if (!isnan(x = header_value(h, "tilt_deg", NULL))) tilt = x;
+            if (!isnan(x = header_value(h, "roughness_deg", NULL))) rough = x;
+            if (!isnan(x = header_value(h, "theta_bins", NULL))) tb = x;
+            if (!isnan(x = header_value(h, "phi_bins", NULL))) pb = x;
+            continue;
+        }
+        double v[10];
+        if (sscanf(line, "%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf", &v[0], &v[1], &v[2], &v[3], &v[4], &v[5],
+                   &v[6], &v[7], &v[8], &v[9]) != 10)
+            continue; /* the column names */
+        if (t->bins == cap) break;
+        int b = t->bins++;
+        t->ti[b] = v[0] * DEG, t->pi_[b] = v[1] * DEG, t->tr[b] = v[2] * DEG, t->pr[b] = v[3] * DEG;
+        for (int c = 0; c < 3; ++c) t->s[3 * b + c] = v[4 + c], t->sigma[3 * b + c] = v[7 + c];
+    }
+    fclose(f);
+    if (t->bins == 0 || isnan(eta) || isnan(sigma[2]) || isnan(ratio) || isnan(tilt) || isnan(rough) ||
+        isnan(tb) || isnan(pb)) {
+        fprintf(stderr, "marschner-bench: %s is not a marschner-trace table of S\n", file);
+        return 0;
+    }
+    t->d_theta = PI / tb, t->d_phi = 2 * PI / pb;
+    /* The fiber as the model sees it: the tilt is alpha_R, the roughness beta_R
+     * (docs/fit.md: fits recover them within 3 and 2 deg), the lobes tied. */
+    marschner_params_t *p = &t->params;
+    MARSCHNER_PARAMS_INIT(p);
+    p->eta = eta, p->eccentricity = ratio;
+    for (int c = 0; c < 3; ++c) p->sigma_a[c] = sigma[c];
+    p->alpha[0] = tilt * DEG, p->beta[0] = rough * DEG;
+    marschner_params_tie_lobes(p);
+    /* The sub-points: TRACE_SUB^2 per bin, at the centres of equal parts. */
+    workload *w = &t->points;
+    memset(w, 0, sizeof *w);
+    w->name = "traced";
+    w->fibers = 1;
+    w->params[0] = *p;
+    alloc_fiber(w, 0, t->bins * TRACE_SUB * TRACE_SUB);
+    for (int b = 0; b < t->bins; ++b)
+        for (int j = 0; j < TRACE_SUB * TRACE_SUB; ++j) {
+            int k = b * TRACE_SUB * TRACE_SUB + j;
+            double dt = ((j / TRACE_SUB) + 0.5) / TRACE_SUB - 0.5, dp = ((j % TRACE_SUB) + 0.5) / TRACE_SUB - 0.5;
+            w->ti[0][k] = t->ti[b], w->pi_[0][k] = t->pi_[b];
+            w->tr[0][k] = t->tr[b] + dt * t->d_theta, w->pr[0][k] = t->pr[b] + dp * t->d_phi;
+        }
+    make_vectors(w);
+    return 1;
+}
+
+/* The relative L1 of the path's bin-averaged S against the traced S, each bin
+ * weighted by its solid angle (cos theta_r). */
+static double trace_error(const trace_data *t, const path *pa, const evaluator *e, double *noise)
+{
+    const workload *w = &t->points;
+    int n = w->n[0];
+    double *out = xmalloc(3 * n * sizeof(double));
+    evaluate(pa, e, n, w->ti[0], w->pi_[0], w->tr[0], w->pr[0], w->wi[0], w->wr[0], w->tg[0], w->vv[0], out);
+    double diff = 0, total = 0, sig = 0;
+    for (int b = 0; b < t->bins; ++b) {
+        double mean[3] = {0, 0, 0}, wsum = 0;
+        for (int j = 0; j < TRACE_SUB * TRACE_SUB; ++j) {
+            int k = b * TRACE_SUB * TRACE_SUB + j;
+            double cw = cos(w->tr[0][k]);
+            wsum += cw;
+            for (int c = 0; c < 3; ++c) mean[c] += cw * out[3 * k + c];
+        }
+        double solid = cos(t->tr[b]);
+        for (int c = 0; c < 3; ++c) {
+            diff += solid * fabs(mean[c] / wsum - t->s[3 * b + c]);
+            total += solid * t->s[3 * b + c];
+            sig += solid * t->sigma[3 * b + c];
+        }
+    }
+    free(out);
+    if (noise) *noise = sig / total;
+    return diff / total;
+}
+
+static row measure(const workload *w, const path *pa, int repeats)
+{
+    row r = {w->name, mode_names[pa->mode], pa->name, 0, 0, 0, 0, 0, 0, 0, 0, NAN, 0, 0};
+    evaluator ev[FIBERS];
+    double *out[FIBERS];
+    marschner_params_t used[FIBERS];
+    int total = 0;
+    for (int f = 0; f < w->fibers; ++f) {
+        used[f] = w->params[f];
+        if (pa->mode == MODE_KK) fit_kajiya_kay(w, f, &used[f]);
+        ev[f] = evaluator_make(pa, &used[f]);
+        out[f] = xmalloc(3 * w->n[f] * sizeof(double));
+        total += w->n[f];
+    }
+    double times[64];
+    for (int rep = 0; rep < repeats; ++rep) {
+        double t0 = timing_now_ns();
+        for (int f = 0; f < w->fibers; ++f)
+            evaluate(pa, &ev[f], w->n[f], w->ti[f], w->pi_[f], w->tr[f], w->pr[f], w->wi[f], w->wr[f], w->tg[f],
+                     w->vv[f], out[f]);
+        times[rep] = (timing_now_ns() - t0) / total;
+    }
+    qsort(times, repeats, sizeof times[0], timing_cmp_double);
+    r.median = times[repeats / 2], r.min = times[0], r.max = times[repeats - 1];
+
+    double sum_t = 0, sum_i = 0, l1 = 0, l1_ref = 0;
+    int count = 0;
+    for (int f = 0; f < w->fibers; ++f) {
+        for (int k = 0; k < w->n[f]; ++k)
+            for (int c = 0; c < 3; ++c) {
+                double s = out[f][3 * k + c], ex = w->ref_exact[f][3 * k + c];
+                double et = fabs(s - ex) / fmax(ex, w->floor_scale);
+                double own;
+                if (pa->mode == MODE_KK) { /* Kajiya-Kay's own value, in long double */
+                    const marschner_params_t *p = &used[f];
+                    own = p->kk_diffuse[c] + p->kk_specular[c] * kk_specular(w->ti[f][k], w->pi_[f][k], w->tr[f][k],
+                                                                             w->pr[f][k], p->kk_exponent);
+                } else {
+                    /* a table's own mode is the exact model it tabulates */
+                    own = pa->mode == MODE_EXACT ? ex : w->ref_cubic[f][3 * k + c];
+                }
+                double ei = own > 0 ? fabs(s - own) / own : fabs(s);
+                r.total_max = fmax(r.total_max, et);
+                if (ei > r.impl_max) r.impl_max = ei, r.worst_fiber = f, r.worst_point = k;
+                sum_t += et * et, sum_i += ei * ei;
+                l1 += fabs(s - ex), l1_ref += ex;
+                ++count;
+            }
+        free(out[f]);
+    }
+    r.total_rms = sqrt(sum_t / count), r.impl_rms = sqrt(sum_i / count);
+    r.total_l1 = l1 / l1_ref;
+    for (int f = 0; f < w->fibers; ++f) evaluator_destroy(&ev[f]);
+    return r;
+}
+
+/* The traced fiber's exact model (double: its 1e-10 does not matter here) at the
+ * sub-points, which Kajiya-Kay is fitted to. */
+static void trace_references(trace_data *t)
+{
+    workload *w = &t->points;
+    marschner_params_t p = t->params;
+    p.azimuthal = MARSCHNER_AZIMUTHAL_EXACT;
+    marschner_model_t *m;
+    marschner_result_t rc = marschner_model_create(&p, &m);
+    if (rc != MARSCHNER_SUCCESS) fail(rc, "traced fiber's model");
+    rc = marschner_eval_angles_batch(m, w->n[0], w->ti[0], w->pi_[0], w->tr[0], w->pr[0], w->ref_exact[0], NULL);
+    if (rc != MARSCHNER_SUCCESS) fail(rc, "traced fiber's model");
+    marschner_model_destroy(m);
+    double sum = 0;
+    for (int k = 0; k < w->n[0]; ++k) sum += log(fmax(w->ref_exact[0][3 * k], 1e-300));
+    w->floor_scale = 1e-3 * exp(sum / w->n[0]);
+}
+
+/* A path's error against the traced fiber; a table holds the fiber made circular. */
+static double physics(trace_data *t, const path *pa)
+{
+    marschner_params_t p = t->params;
+    if (pa->mode == MODE_KK) fit_kajiya_kay(&t->points, 0, &p);
+    if (pa->call == CALL_TABLE) p.eccentricity = 1.0;
+    evaluator e = evaluator_make(pa, &p);
+    double err = trace_error(t, pa, &e, NULL);
+    evaluator_destroy(&e);
+    return err;
+}
+
 int main(int argc, char **argv)
 {
-    const char *out_dir = NULL;
+    const char *out_dir = NULL, *trace_file = NULL;
     int repeats = 11, worst = 0, features = 0, dirs = 0;
     for (int k = 1; k < argc; ++k) {
         if (!strcmp(argv[k], "--out") && k + 1 < argc) out_dir = argv[++k];
+        else if (!strcmp(argv[k], "--trace") && k + 1 < argc) trace_file = argv[++k];
         else if (!strcmp(argv[k], "--worst")) worst = 1;
         else if (!strcmp(argv[k], "--features")) features = 1;
         else if (!strcmp(argv[k], "--dirs")) dirs = 1;
@@ -315,7 +589,9 @@ int main(int argc, char **argv)
                 return 2;
             }
         } else {
-            fprintf(stderr, "usage: marschner-bench [--out DIR] [--repeats N (1-64, default 11)] [--worst] [--features] [--dirs]\n"
+            fprintf(stderr, "usage: marschner-bench [--out DIR] [--trace TABLE.csv] [--repeats N (1-64, default 11)]\n"
+                            "                       [--worst] [--features] [--dirs]\n"
+                            "  --trace     a marschner-trace table of S: every path's error against it\n"
                             "  --worst     also print where each row's largest implementation error was seen\n"
                             "  --features  only ns per evaluation for every combination of params.features\n"
                             "  --dirs      only ns per evaluation of eval_dirs_batch against eval_angles_batch\n");
@@ -324,66 +600,103 @@ int main(int argc, char **argv)
     }
     if (features) return bench_features(repeats);
     if (dirs) return bench_dirs(repeats);
-    static workload loads[2];
-    make_typical(&loads[0]);
-    make_stiff(&loads[1]);
-    row rows[2 * MODES * 2];
-    int n_rows = 0;
-    for (int l = 0; l < 2; ++l) {
-        compute_references(&loads[l]);
-        for (int mode = 0; mode < MODES; ++mode)
-            for (int batch = 1; batch >= 0; --batch) rows[n_rows++] = measure(&loads[l], mode, batch, repeats);
+    static trace_data trace;
+    double phys[PATHS], noise = NAN;
+    for (int k = 0; k < PATHS; ++k) phys[k] = NAN;
+    if (trace_file) {
+        if (!trace_load(trace_file, &trace)) return 1;
+        trace_references(&trace);
+        path exact = {MODE_EXACT, CALL_BATCH, 0, "batch"};
+        evaluator e = evaluator_make(&exact, &trace.params);
+        trace_error(&trace, &exact, &e, &noise);
+        evaluator_destroy(&e);
+        for (int k = 0; k < PATHS; ++k) phys[k] = physics(&trace, &paths[k]);
     }
-    printf("libmarschner %s, %d repeats, one thread; ns per evaluation (median [min, max]);\n"
-           "total error vs the quad-precision exact model, implementation error vs the mode's own\n"
-           "quad-precision evaluation; relative, S below 1e-3 of the workload's geometric mean\n"
-           "compared at that scale (total error only)\n\n",
-           marschner_version_string(), repeats);
-    printf("%-8s %-10s %-6s %10s %21s %11s %11s %11s %11s\n", "workload", "mode", "call", "ns/eval",
-           "[min, max]", "total max", "total rms", "impl max", "impl rms");
+    enum { LOADS = 3 };
+    static workload loads[LOADS];
+    make_typical(&loads[0], 0);
+    make_typical(&loads[1], 1);
+    make_stiff(&loads[2]);
+    static row rows[LOADS * PATHS];
+    int n_rows = 0;
+    for (int l = 0; l < LOADS; ++l) {
+        make_vectors(&loads[l]);
+        compute_references(&loads[l]);
+        for (int k = 0; k < PATHS; ++k) {
+            if (paths[k].call == CALL_TABLE && !loads[l].circular) continue; /* tables: circular only */
+            rows[n_rows] = measure(&loads[l], &paths[k], repeats);
+            rows[n_rows].phys_l1 = phys[k];
+            ++n_rows;
+        }
+    }
+    printf("libmarschner %s, %d repeats, one thread; ns per evaluation (median [min, max]).\n"
+           "impl: against the mode's own quad-precision evaluation (a table: the exact model);\n"
+           "approx: against the quad-precision exact model; max and rms relative, S below 1e-3 of the\n"
+           "workload's geometric mean compared at that scale; L1: sum |S - S_exact| / sum S_exact;\n"
+           "physics: relative L1 of the bin-averaged S against the traced fiber %s%s\n\n",
+           marschner_version_string(), repeats, trace_file ? trace_file : "(not given)",
+           trace_file ? "" : "");
+    if (trace_file)
+        printf("traced fiber: %d bins; its own noise (sum sigma / sum S, solid-angle weighted) %.3g\n\n", trace.bins,
+               noise);
+    printf("%-8s %-10s %-10s %9s %19s %9s %9s %9s %9s %9s %9s\n", "workload", "mode", "call", "ns/eval",
+           "[min, max]", "impl max", "impl rms", "appr max", "appr rms", "appr L1", "phys L1");
     for (int k = 0; k < n_rows; ++k) {
         const row *r = &rows[k];
         char range[64];
         snprintf(range, sizeof range, "[%.1f, %.1f]", r->min, r->max);
-        printf("%-8s %-10s %-6s %10.1f %21s %11.2e %11.2e %11.2e %11.2e\n", r->workload, r->mode, r->call,
-               r->median, range, r->total_max, r->total_rms, r->impl_max, r->impl_rms);
+        printf("%-8s %-10s %-10s %9.1f %19s %9.2e %9.2e %9.2e %9.2e %9.2e %9.2e\n", r->workload, r->mode, r->call,
+               r->median, range, r->impl_max, r->impl_rms, r->total_max, r->total_rms, r->total_l1, r->phys_l1);
     }
     if (worst)
         for (int k = 0; k < n_rows; ++k) {
             const row *r = &rows[k];
-            const workload *w = r->workload == loads[0].name ? &loads[0] : &loads[1];
+            const workload *w = NULL;
+            for (int l = 0; l < LOADS; ++l)
+                if (r->workload == loads[l].name) w = &loads[l];
             int f = r->worst_fiber, i = r->worst_point;
             printf("worst %s %s %s: fiber %d, theta_i %.17g phi_i %.17g theta_r %.17g phi_r %.17g\n",
                    r->workload, r->mode, r->call, f, w->ti[f][i], w->pi_[f][i], w->tr[f][i], w->pr[f][i]);
         }
     /* Ratios within this run, side by side. */
-    printf("\nbatch speed ratios (median ns): ");
-    for (int l = 0; l < 2; ++l) {
-        const row *kk = &rows[l * 6 + 0], *cu = &rows[l * 6 + 2], *ex = &rows[l * 6 + 4];
-        printf("%s: exact/cubic %.2f, cubic/kajiya-kay %.2f%s", loads[l].name, ex->median / cu->median,
-               cu->median / kk->median, l ? "\n" : "; ");
+    printf("\nspeed ratios (median ns), typical:");
+    const row *kk = NULL, *cu = NULL, *ex = NULL, *cud = NULL, *exd = NULL;
+    for (int k = 0; k < n_rows; ++k) {
+        const row *r = &rows[k];
+        if (strcmp(r->workload, "typical")) continue;
+        int batch = !strcmp(r->call, "batch"), dir = !strcmp(r->call, "dirs");
+        if (!strcmp(r->mode, "kajiya-kay") && batch) kk = r;
+        if (!strcmp(r->mode, "cubic")) cu = batch ? r : cu, cud = dir ? r : cud;
+        if (!strcmp(r->mode, "exact")) ex = batch ? r : ex, exd = dir ? r : exd;
     }
+    if (kk && cu && ex && cud && exd)
+        printf(" exact/cubic %.2f, cubic/kajiya-kay %.2f, dirs/angles cubic %.2f, exact %.2f\n",
+               ex->median / cu->median, cu->median / kk->median, cud->median / cu->median, exd->median / ex->median);
     if (out_dir) {
         char tmp[4096], final[4096];
         FILE *f = open_out(out_dir, "bench.csv", tmp, final, sizeof tmp);
         if (!f) return 1;
-        fprintf(f, "workload,mode,call,ns_median,ns_min,ns_max,total_err_max,total_err_rms,impl_err_max,impl_err_rms\n");
+        fprintf(f, "workload,mode,call,ns_median,ns_min,ns_max,impl_err_max,impl_err_rms,total_err_max,total_err_rms,"
+                   "total_err_l1,phys_err_l1\n");
         for (int k = 0; k < n_rows; ++k) {
             const row *r = &rows[k];
-            fprintf(f, "%s,%s,%s,%.3f,%.3f,%.3f,%.6e,%.6e,%.6e,%.6e\n", r->workload, r->mode, r->call,
-                    r->median, r->min, r->max, r->total_max, r->total_rms, r->impl_max, r->impl_rms);
+            fprintf(f, "%s,%s,%s,%.3f,%.3f,%.3f,%.6e,%.6e,%.6e,%.6e,%.6e,%.6e\n", r->workload, r->mode, r->call,
+                    r->median, r->min, r->max, r->impl_max, r->impl_rms, r->total_max, r->total_rms, r->total_l1,
+                    r->phys_l1);
         }
         if (!close_out(f, tmp, final)) return 1;
         f = open_out(out_dir, "bench.json", tmp, final, sizeof tmp);
         if (!f) return 1;
-        fprintf(f, "{\n  \"library\": \"%s\",\n  \"repeats\": %d,\n  \"rows\": [\n", marschner_version_string(), repeats);
+        fprintf(f, "{\n  \"library\": \"%s\",\n  \"repeats\": %d,\n  \"trace\": \"%s\",\n  \"trace_noise_l1\": %.6e,\n  \"rows\": [\n",
+                marschner_version_string(), repeats, trace_file ? trace_file : "", isnan(noise) ? -1.0 : noise);
         for (int k = 0; k < n_rows; ++k) {
             const row *r = &rows[k];
             fprintf(f, "    {\"workload\": \"%s\", \"mode\": \"%s\", \"call\": \"%s\", \"ns_median\": %.3f, "
-                       "\"ns_min\": %.3f, \"ns_max\": %.3f, \"total_err_max\": %.6e, \"total_err_rms\": %.6e, "
-                       "\"impl_err_max\": %.6e, \"impl_err_rms\": %.6e}%s\n",
-                    r->workload, r->mode, r->call, r->median, r->min, r->max, r->total_max, r->total_rms,
-                    r->impl_max, r->impl_rms, k + 1 < n_rows ? "," : "");
+                       "\"ns_min\": %.3f, \"ns_max\": %.3f, \"impl_err_max\": %.6e, \"impl_err_rms\": %.6e, "
+                       "\"total_err_max\": %.6e, \"total_err_rms\": %.6e, \"total_err_l1\": %.6e, "
+                       "\"phys_err_l1\": %.6e}%s\n",
+                    r->workload, r->mode, r->call, r->median, r->min, r->max, r->impl_max, r->impl_rms, r->total_max,
+                    r->total_rms, r->total_l1, isnan(r->phys_l1) ? -1.0 : r->phys_l1, k + 1 < n_rows ? "," : "");
         }
         fprintf(f, "  ]\n}\n");
         if (!close_out(f, tmp, final)) return 1;

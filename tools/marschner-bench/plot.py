@@ -1,7 +1,10 @@
 #!/usr/bin/python3
-"""Plots error against run time from marschner-bench's bench.json: one point per
-evaluation mode and workload (batch calls), total error filled, implementation
-error hollow, log-log.
+"""Plots the error-against-run-time frontier from marschner-bench's bench.json:
+every path (mode and call) of the typical workload, and the tables on its
+circular twin, as a point of ns per evaluation against each error, log-log,
+four panels (implementation, approximation max relative, approximation
+energy-weighted L1, physics L1 against the traced fiber), with the Pareto front
+(no point both faster and more accurate) drawn through each.
 
 usage: plot.py BENCH_JSON OUT_PNG   (Debian's python3-matplotlib)
 """
@@ -14,8 +17,24 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-MARKERS = {"typical": "o", "stiff": "s"}
 COLOURS = {"kajiya-kay": "tab:orange", "cubic": "tab:blue", "exact": "tab:green"}
+MARKERS = {"batch": "o", "single": "^", "dirs": "D", "scalar": "x",
+           "table 1e-1": "s", "table 1e-2": "P", "table 1e-3": "*"}
+PANELS = [("impl_err_max", "implementation: max relative vs own quad"),
+          ("total_err_max", "approximation: max relative vs quad exact"),
+          ("total_err_l1", "approximation: energy-weighted L1 vs quad exact"),
+          ("phys_err_l1", "physics: L1 vs traced fiber (bin averages)")]
+FLOOR = 1e-17
+
+
+def frontier(points):
+    """The points no other point beats in both time and error, by time."""
+    front, best = [], float("inf")
+    for ns, err in sorted(points):
+        if err < best:
+            front.append((ns, err))
+            best = err
+    return front
 
 
 def main(argv):
@@ -23,25 +42,45 @@ def main(argv):
         sys.stderr.write(__doc__)
         return 2
     with open(argv[1], encoding="utf-8") as f:
-        rows = [r for r in json.load(f)["rows"] if r["call"] == "batch"]
+        bench = json.load(f)
+    rows = [r for r in bench["rows"]
+            if r["workload"] == "typical" or (r["workload"] == "circular"
+                                              and r["call"].startswith("table"))]
     if not rows:
-        sys.stderr.write(f"plot.py: {argv[1]} has no batch rows\n")
+        sys.stderr.write(f"plot.py: {argv[1]} has no typical rows\n")
         return 1
-    fig, ax = plt.subplots(figsize=(6.4, 4.4), dpi=100)
-    for r in rows:
-        m, c = MARKERS[r["workload"]], COLOURS[r["mode"]]
-        ax.scatter(r["ns_median"], max(r["total_err_max"], 1e-17), marker=m, color=c, s=60,
-                   label=f'{r["mode"]}, {r["workload"]}: total')
-        ax.scatter(r["ns_median"], max(r["impl_err_max"], 1e-17), marker=m, facecolors="none",
-                   edgecolors=c, s=60, label=f'{r["mode"]}, {r["workload"]}: implementation')
-    ax.set_xscale("log")
-    ax.set_yscale("log")
-    ax.set_xlabel("ns per evaluation (median, batch, one thread)")
-    ax.set_ylabel("max relative error")
-    ax.set_title("libmarschner: error against run time")
-    ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize=6, loc="center left", bbox_to_anchor=(1.0, 0.5))
-    fig.tight_layout()
+    fig, axes = plt.subplots(2, 2, figsize=(11, 8), dpi=100)
+    for ax, (key, title) in zip(axes.flat, PANELS):
+        points = []
+        for r in rows:
+            err = r[key]
+            if err < 0:  # not measured
+                continue
+            err = max(err, FLOOR)
+            points.append((r["ns_median"], err))
+            ax.scatter(r["ns_median"], err, color=COLOURS[r["mode"]],
+                       marker=MARKERS.get(r["call"], "o"), s=50,
+                       label=f'{r["mode"]} {r["call"]}')
+        if not points:
+            ax.set_visible(False)
+            continue
+        front = frontier(points)
+        ax.step([p[0] for p in front], [p[1] for p in front], where="post",
+                color="grey", alpha=0.6, linewidth=1)
+        if key == "phys_err_l1" and bench.get("trace_noise_l1", -1) > 0:
+            ax.axhline(bench["trace_noise_l1"], color="grey", linestyle=":", linewidth=1)
+            ax.text(ax.get_xlim()[0], bench["trace_noise_l1"], " trace noise", fontsize=7,
+                    va="bottom", color="grey")
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_title(title, fontsize=9)
+        ax.set_xlabel("ns per evaluation (median, one thread)", fontsize=8)
+        ax.grid(True, which="both", alpha=0.3)
+    handles, labels = axes.flat[0].get_legend_handles_labels()
+    fig.legend(handles, labels, fontsize=7, loc="center right")
+    fig.suptitle(f'libmarschner {bench["library"]}: error against run time '
+                 '(typical workload; tables on its circular twin)', fontsize=10)
+    fig.tight_layout(rect=(0, 0, 0.84, 0.96))
     tmp = argv[2] + ".tmp.png"
     fig.savefig(tmp)
     os.replace(tmp, argv[2])  # no half-written PNG
