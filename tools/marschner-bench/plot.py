@@ -1,7 +1,9 @@
 #!/usr/bin/python3
 """Plots the error-against-run-time frontier from marschner-bench's bench.json:
-every path (mode and call) of the typical workload, and the tables on its
-circular twin, as a point of ns per evaluation against each error, log-log,
+every path (mode and call) on the circular workload (the typical fibers made
+circular: tables apply, and the quad reference holds the same model there; on
+elliptical fibers the exact mode traces the cross section and the quad reference
+takes eta*), as a point of ns per evaluation against each error, log-log,
 four panels (implementation, approximation max relative, approximation
 energy-weighted L1, physics L1 against the traced fiber), with the Pareto front
 (no point both faster and more accurate) drawn through each.
@@ -43,11 +45,9 @@ def main(argv):
         return 2
     with open(argv[1], encoding="utf-8") as f:
         bench = json.load(f)
-    rows = [r for r in bench["rows"]
-            if r["workload"] == "typical" or (r["workload"] == "circular"
-                                              and r["call"].startswith("table"))]
+    rows = [r for r in bench["rows"] if r["workload"] == "circular"]
     if not rows:
-        sys.stderr.write(f"plot.py: {argv[1]} has no typical rows\n")
+        sys.stderr.write(f"plot.py: {argv[1]} has no circular rows\n")
         return 1
     fig, axes = plt.subplots(2, 2, figsize=(11, 8), dpi=100)
     for ax, (key, title) in zip(axes.flat, PANELS):
@@ -79,8 +79,8 @@ def main(argv):
     handles, labels = axes.flat[0].get_legend_handles_labels()
     fig.legend(handles, labels, fontsize=7, loc="center right")
     fig.suptitle(f'libmarschner {bench["library"]}: error against run time '
-                 '(typical workload; tables on its circular twin)', fontsize=10)
-    fig.tight_layout(rect=(0, 0, 0.84, 0.96))
+                 '(typical fibers made circular)', fontsize=10)
+    fig.subplots_adjust(left=0.07, right=0.84, top=0.92, bottom=0.07, hspace=0.3, wspace=0.25)
     tmp = argv[2] + ".tmp.png"
     fig.savefig(tmp)
     os.replace(tmp, argv[2])  # no half-written PNG
