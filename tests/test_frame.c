@@ -11,7 +11,8 @@
  *   rounding over that fraction, in any double computation of it);
  * - frame_ok refuses v within 1e-9 rad of the tangent's line and accepts v 1.01e-9
  *   rad and more from it; direction_scaled refuses NaN, inf and zero vectors and
- *   scales subnormal and huge ones exactly. */
+ *   scales subnormal and huge ones exactly; a direction along the fiber has theta
+ *   fl(pi/2) and azimuth 0. */
 #include <float.h>
 #include <math.h>
 
@@ -149,6 +150,21 @@ static void check_predicates(void)
         for (int j = 0; j < 3; ++j)
             if (good[k][j] != 0 && out[j] != 0)
                 CHECK(frexp(out[j], &(int){0}) == frexp(good[k][j], &(int){0}), "vector %d not scaled exactly", k);
+    }
+    /* A direction exactly along the fiber: theta fl(pi/2), azimuth 0 (eval.h),
+     * whatever the signs of its zero projections. */
+    {
+        double t[3] = {0.0, 0.0, 2.0}, v[3] = {-1.0, 0.0, 0.0}, d[3] = {0.0, 0.0, 5.0}, e[3] = {1.0, 1.0, 0.0};
+        double ts[3], vs[3], ds[3], es[3];
+        direction_scaled(t, ts), direction_scaled(v, vs), direction_scaled(d, ds), direction_scaled(e, es);
+        frame f;
+        frame_make(ts, vs, &f);
+        for (int absolute = 0; absolute < 2; ++absolute) {
+            double a, b, c, g;
+            frame_angles(&f, ds, es, absolute, &a, &b, &c, &g);
+            CHECK(a == 1.5707963267948966 && b == 0.0 && c == 0.0, "along the fiber: theta %.17g phi %.17g", a, b);
+            CHECK(fabs(g + 0.75 * (double)PI) < 1e-15, "the other's azimuth %.17g", g);
+        }
     }
     /* v at angle e from the tangent: refused at e <= 0.99e-9, accepted at >= 1.01e-9. */
     for (int k = 0; k < 20; ++k) {

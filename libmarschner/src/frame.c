@@ -67,6 +67,20 @@ static double theta_of(double s, double c)
     return fabs(s) <= c ? atan(s / c) : copysign(half_pi - atan(c / fabs(s)), s);
 }
 
+/* atan2(y, x) from atan of a ratio within [-1, 1] (cheaper than atan2), the half
+ * turn added as pi_hi + pi_lo so that angles near +-pi keep their last bits; 0 for
+ * (0, 0), a direction along the fiber (eval.h). */
+static double angle_of(double y, double x)
+{
+    static const double pi_hi = 3.141592653589793, pi_lo = 1.2246467991473532e-16;
+    static const double half_pi = 1.5707963267948966;
+    if (fabs(y) > fabs(x)) return copysign(half_pi, y) - atan(x / y);
+    if (x == 0.0) return 0.0; /* and y = 0 */
+    double a = atan(y / x);
+    if (x > 0.0) return a;
+    return y < 0.0 || (y == 0.0 && signbit(y)) ? (a - pi_lo) - pi_hi : (a + pi_lo) + pi_hi;
+}
+
 void frame_angles(const frame *f, const double *wi, const double *wr, int absolute,
                   double *theta_i, double *phi_i, double *theta_r, double *phi_r)
 {
@@ -76,10 +90,10 @@ void frame_angles(const frame *f, const double *wi, const double *wr, int absolu
     *theta_r = theta_of(dot3(wr, f->u), sqrt(vr * vr + wr_ * wr_));
     double cross = vi * wr_ - wi_ * vr, dot = vi * vr + wi_ * wr_;
     if (absolute || (cross == 0.0 && dot == 0.0)) { /* also where one lies along u */
-        *phi_i = atan2(wi_, vi);
-        *phi_r = atan2(wr_, vr);
+        *phi_i = angle_of(wi_, vi);
+        *phi_r = angle_of(wr_, vr);
         return;
     }
     *phi_i = 0.0;
-    *phi_r = atan2(cross, dot); /* the angle from the one projection to the other */
+    *phi_r = angle_of(cross, dot); /* the angle from the one projection to the other */
 }

@@ -47,10 +47,11 @@ static inline int frame_ok(const double *t, const double *v)
 void frame_make(const double *t, const double *v, frame *f);
 
 /* The four angles the evaluation takes, from wi and wr as direction_scaled left
- * them: theta_i and theta_r, and with `absolute` set phi_i and phi_r, each from its
- * own atan2; without it phi_i = 0 and phi_r = phi_r - phi_i from one atan2 of the
- * projections' cross and dot products (all a circular fiber's S depends on). A
- * direction along the fiber (projections 0) has azimuth 0. */
+ * them, each from one atan of a ratio within [-1, 1]: theta_i and theta_r, and with
+ * `absolute` set phi_i and phi_r; without it phi_i = 0 and phi_r = phi_r - phi_i,
+ * the angle between the projections from their cross and dot products (all a
+ * circular fiber's S depends on). A direction along the fiber (projections 0) has
+ * azimuth 0. */
 void frame_angles(const frame *f, const double *wi, const double *wr, int absolute,
                   double *theta_i, double *phi_i, double *theta_r, double *phi_r);
 
