@@ -13,6 +13,8 @@ fuzz_targets = {
                    'dependencies' : [marschner_dep, m_dep]},
   'eval-dirs' : {'sources' : files('targets/eval_dirs.c'),
                  'dependencies' : [marschner_dep, m_dep]},
+  'check-batch' : {'sources' : files('targets/check_batch.c'),
+                   'dependencies' : [marschner_dep, m_dep]},
   'eval-gradient' : {'sources' : files('targets/eval_gradient.c'),
                      'dependencies' : [marschner_dep, m_dep]},
   'plan' : {'sources' : files('targets/plan.c'), 'dependencies' : [marschner_dep, m_dep]},
