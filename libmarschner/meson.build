@@ -7,6 +7,7 @@ core_sources = files(
   'src/azimuthal_ellipse.c',
   'src/cubic.c',
   'src/eval.c',
+  'src/eval_dirs.c',
   'src/gradient.c',
   'src/exit_angle.c',
   'src/exit_cubic.c',

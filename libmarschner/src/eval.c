@@ -1,6 +1,6 @@
 /* Evaluation: S = sum_p M_p(theta_h) N_p(phi) / cos^2(theta_d) (or d'Eon's
- * 2 sum_p M_p(theta_i, theta_r) N_p(phi) / cos theta_r), from angles or from vectors
- * in a fiber frame. */
+ * 2 sum_p M_p(theta_i, theta_r) N_p(phi) / cos theta_r) from angles; from vectors
+ * in a fiber frame in eval_dirs.c. */
 #include <math.h>
 #include <stddef.h>
 
@@ -234,6 +234,22 @@ int eval_angles_ok(double theta_i, double phi_i, double theta_r, double phi_r)
            isfinite(phi_i) && isfinite(phi_r);
 }
 
+marschner_result_t marschner_check_angles_batch(size_t n, const double *theta_i,
+                                                const double *phi_i, const double *theta_r,
+                                                const double *phi_r, size_t *bad_index)
+{
+    if (!bad_index) return MARSCHNER_ERROR_NULL_ARGUMENT;
+    *bad_index = n;
+    if (n == 0) return MARSCHNER_SUCCESS;
+    if (!theta_i || !phi_i || !theta_r || !phi_r) return MARSCHNER_ERROR_NULL_ARGUMENT;
+    for (size_t i = 0; i < n; ++i)
+        if (!eval_angles_ok(theta_i[i], phi_i[i], theta_r[i], phi_r[i])) {
+            *bad_index = i;
+            return MARSCHNER_ERROR_INVALID_ANGLE;
+        }
+    return MARSCHNER_SUCCESS;
+}
+
 marschner_result_t marschner_eval_angles_batch(const marschner_model_t *model, size_t n,
                                                const double *theta_i, const double *phi_i,
                                                const double *theta_r, const double *phi_r,
@@ -255,37 +271,4 @@ marschner_result_t marschner_eval_angles(const marschner_model_t *model, double 
 {
     return marschner_eval_angles_batch(model, 1, &theta_i, &phi_i, &theta_r, &phi_r, rgb,
                                        lobes);
-}
-
-marschner_result_t marschner_eval_dirs_batch(const marschner_model_t *model, size_t n,
-                                             const double *wi, const double *wr,
-                                             const double *tangent, const double *v,
-                                             double *rgb, double *lobes)
-{
-    if (!model) return MARSCHNER_ERROR_NULL_ARGUMENT;
-    if (n == 0) return MARSCHNER_SUCCESS;
-    if (!wi || !wr || !tangent || !rgb) return MARSCHNER_ERROR_NULL_ARGUMENT;
-    if (!v && model->elliptical) return MARSCHNER_ERROR_INVALID_FRAME;
-    frame f;
-    for (size_t i = 0; i < n; ++i) {
-        if (!direction_ok(wi + 3 * i) || !direction_ok(wr + 3 * i))
-            return MARSCHNER_ERROR_INVALID_DIRECTION;
-        if (!frame_make(tangent + 3 * i, v ? v + 3 * i : NULL, &f))
-            return MARSCHNER_ERROR_INVALID_FRAME;
-    }
-    for (size_t i = 0; i < n; ++i) {
-        double ti, pi_, tr, pr;
-        frame_make(tangent + 3 * i, v ? v + 3 * i : NULL, &f);
-        frame_to_angles(&f, wi + 3 * i, &ti, &pi_);
-        frame_to_angles(&f, wr + 3 * i, &tr, &pr);
-        eval_item(model, ti, pi_, tr, pr, rgb + 3 * i, lobes ? lobes + 9 * i : NULL, NULL);
-    }
-    return MARSCHNER_SUCCESS;
-}
-
-marschner_result_t marschner_eval_dirs(const marschner_model_t *model, const double wi[3],
-                                       const double wr[3], const double tangent[3],
-                                       const double v[3], double rgb[3], double lobes[9])
-{
-    return marschner_eval_dirs_batch(model, 1, wi, wr, tangent, v, rgb, lobes);
 }

@@ -6,6 +6,7 @@
 #include <stddef.h>
 
 #include "marschner/model.h"
+#include "marschner/result.h"
 
 #include "angles.h"
 #include "exit_angle.h"
@@ -30,6 +31,13 @@ void eval_item(const marschner_model_t *m, double theta_i, double phi_i, double 
  * scalar tail. */
 void eval_add_residual(const marschner_model_t *m, double theta_i, double theta_r, double *rgb,
                        double *lobes);
+
+/* A direction item's error, or MARSCHNER_SUCCESS, in eval.h's order (wi or wr, then
+ * the frame), with the vectors scaled (frame.h) for frame_angles into a, b, t and
+ * vs; wi may be NULL (the sample calls draw it). */
+marschner_result_t dirs_item_scaled(const double *wi, const double *wr, const double *tangent,
+                                    const double *v, double a[3], double b[3], double t[3],
+                                    double vs[3]);
 
 /* S (and lobes, or NULL) of n items whose angles eval_angles_ok accepts; the batch calls'
  * common core: dispatches to the model's vector kernel when it has one. */

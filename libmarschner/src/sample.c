@@ -109,6 +109,37 @@ marschner_result_t marschner_pdf_angles_batch(const marschner_model_t *model, si
     return MARSCHNER_SUCCESS;
 }
 
+/* Items per block of the vector calls: 2 KiB of angles on the stack. */
+#define SAMPLE_DIRS_BLOCK 64
+
+/* Every item of the vector calls, in eval.h's order (wi, wr, the frame), then the
+ * uniforms; u NULL for the pdf call, wi NULL for the sample call. */
+static marschner_result_t dirs_all_ok(const marschner_model_t *m, size_t n, const double *wi,
+                                      const double *wr, const double *tangent, const double *v,
+                                      const double *u)
+{
+    if (!v && m->elliptical) return MARSCHNER_ERROR_INVALID_FRAME;
+    for (size_t i = 0; i < n; ++i) {
+        double a[3], b[3], t[3], vs[3];
+        marschner_result_t rc = dirs_item_scaled(wi ? wi + 3 * i : NULL, wr + 3 * i,
+                                                 tangent + 3 * i, v ? v + 3 * i : NULL, a, b,
+                                                 t, vs);
+        if (rc != MARSCHNER_SUCCESS) return rc;
+        if (u && !uniforms_ok(u + 4 * i)) return MARSCHNER_ERROR_INVALID_UNIFORM;
+    }
+    return MARSCHNER_SUCCESS;
+}
+
+/* An item's frame and its vectors scaled as the eval call scales them (the
+ * arguments checked). */
+static void dirs_frame(const double *wr, const double *tangent, const double *v, frame *f,
+                       double b[3])
+{
+    double t[3], vs[3];
+    dirs_item_scaled(NULL, wr, tangent, v, NULL, b, t, vs);
+    frame_make(t, v ? vs : NULL, f);
+}
+
 marschner_result_t marschner_sample_dirs_batch(const marschner_model_t *model, size_t n,
                                                const double *wr, const double *tangent,
                                                const double *v, const double *u, double *wi,
@@ -117,20 +148,36 @@ marschner_result_t marschner_sample_dirs_batch(const marschner_model_t *model, s
     if (!model) return MARSCHNER_ERROR_NULL_ARGUMENT;
     if (n == 0) return MARSCHNER_SUCCESS;
     if (!wr || !tangent || !u || !wi || !pdf || !weight) return MARSCHNER_ERROR_NULL_ARGUMENT;
-    if (!v && model->elliptical) return MARSCHNER_ERROR_INVALID_FRAME;
-    frame f;
-    for (size_t i = 0; i < n; ++i) {
-        if (!direction_ok(wr + 3 * i)) return MARSCHNER_ERROR_INVALID_DIRECTION;
-        if (!frame_make(tangent + 3 * i, v ? v + 3 * i : NULL, &f))
-            return MARSCHNER_ERROR_INVALID_FRAME;
-        if (!uniforms_ok(u + 4 * i)) return MARSCHNER_ERROR_INVALID_UNIFORM;
-    }
-    for (size_t i = 0; i < n; ++i) {
-        double tr, pr, ti, pi_;
-        frame_make(tangent + 3 * i, v ? v + 3 * i : NULL, &f);
-        frame_to_angles(&f, wr + 3 * i, &tr, &pr);
-        sample_item(model, tr, pr, u + 4 * i, &ti, &pi_, pdf + i, weight + 3 * i);
-        frame_from_angles(&f, ti, pi_, wi + 3 * i);
+    marschner_result_t rc = dirs_all_ok(model, n, NULL, wr, tangent, v, u);
+    if (rc != MARSCHNER_SUCCESS) return rc;
+    /* Each drawn wi is turned back into angles as the eval and pdf calls turn it,
+     * and S and the pdf are taken there: sample, pdf_dirs and eval_dirs then agree
+     * on the drawn wi to the last bit. */
+    double ti[SAMPLE_DIRS_BLOCK], pi_[SAMPLE_DIRS_BLOCK], tr[SAMPLE_DIRS_BLOCK],
+        pr[SAMPLE_DIRS_BLOCK];
+    for (size_t start = 0; start < n; start += SAMPLE_DIRS_BLOCK) {
+        size_t count = n - start < SAMPLE_DIRS_BLOCK ? n - start : SAMPLE_DIRS_BLOCK;
+        for (size_t k = 0; k < count; ++k) {
+            size_t i = start + k;
+            frame f;
+            double b[3], t_r, p_r, t_i, p_i, unused_t, unused_p;
+            dirs_frame(wr + 3 * i, tangent + 3 * i, v ? v + 3 * i : NULL, &f, b);
+            frame_angles(&f, b, b, 1, &t_r, &p_r, &unused_t, &unused_p);
+            proposal pr_draw;
+            proposal_init(&pr_draw, model, t_r);
+            proposal_draw(&pr_draw, model, p_r, u + 4 * i, &t_i, &p_i);
+            frame_from_angles(&f, t_i, p_i, wi + 3 * i);
+            frame_angles(&f, wi + 3 * i, b, model->elliptical, &ti[k], &pi_[k], &tr[k], &pr[k]);
+            /* theta_r comes from wr alone: the same bits, and the same proposal. */
+            if (tr[k] != t_r) proposal_init(&pr_draw, model, tr[k]);
+            pdf[start + k] = proposal_pdf(&pr_draw, model, ti[k], pi_[k], pr[k]);
+        }
+        double *w = weight + 3 * start;
+        eval_block(model, count, ti, pi_, tr, pr, w, NULL);
+        for (size_t k = 0; k < count; ++k) {
+            double scale = 0.5 * cos(ti[k]) / pdf[start + k]; /* S' cos theta_i / pdf */
+            for (int c = 0; c < 3; ++c) w[3 * k + c] *= scale;
+        }
     }
     return MARSCHNER_SUCCESS;
 }
@@ -143,19 +190,15 @@ marschner_result_t marschner_pdf_dirs_batch(const marschner_model_t *model, size
     if (!model) return MARSCHNER_ERROR_NULL_ARGUMENT;
     if (n == 0) return MARSCHNER_SUCCESS;
     if (!wi || !wr || !tangent || !pdf) return MARSCHNER_ERROR_NULL_ARGUMENT;
-    if (!v && model->elliptical) return MARSCHNER_ERROR_INVALID_FRAME;
-    frame f;
+    marschner_result_t rc = dirs_all_ok(model, n, wi, wr, tangent, v, NULL);
+    if (rc != MARSCHNER_SUCCESS) return rc;
     for (size_t i = 0; i < n; ++i) {
-        if (!direction_ok(wi + 3 * i) || !direction_ok(wr + 3 * i))
-            return MARSCHNER_ERROR_INVALID_DIRECTION;
-        if (!frame_make(tangent + 3 * i, v ? v + 3 * i : NULL, &f))
-            return MARSCHNER_ERROR_INVALID_FRAME;
-    }
-    for (size_t i = 0; i < n; ++i) {
-        double ti, pi_, tr, pr;
-        frame_make(tangent + 3 * i, v ? v + 3 * i : NULL, &f);
-        frame_to_angles(&f, wi + 3 * i, &ti, &pi_);
-        frame_to_angles(&f, wr + 3 * i, &tr, &pr);
+        double a[3], b[3], t[3], vs[3], ti, pi_, tr, pr;
+        dirs_item_scaled(wi + 3 * i, wr + 3 * i, tangent + 3 * i, v ? v + 3 * i : NULL, a, b,
+                         t, vs);
+        frame f;
+        frame_make(t, v ? vs : NULL, &f);
+        frame_angles(&f, a, b, model->elliptical, &ti, &pi_, &tr, &pr);
         pdf[i] = pdf_item(model, ti, pi_, tr, pr);
     }
     return MARSCHNER_SUCCESS;

@@ -242,22 +242,35 @@ static void check_finite_and_consistent(void)
                 res = marschner_sample_dirs(m, wr, tangent, v, u, wi, &pdf_d, w_d);
                 CHECK(res == MARSCHNER_SUCCESS, "%s: sample_dirs returned %d", s->name, res);
                 marschner_pdf_dirs(m, wi, wr, tangent, v, &pdf_back);
-                /* Within 1e-4 rad of the axis a vector's azimuth is ill-conditioned
-                 * (the frame's rounding over cos theta), so is the pdf there. */
-                double rel = fabs(pdf_back - pdf_d) / pdf_d;
-                int conditioned = fabs(tr) < HALF_PI - 1e-4 && fabs(ti) < HALF_PI - 1e-4 &&
-                                  k >= 16; /* edge uniforms draw where densities vanish */
-                if (conditioned) worst_dirs = fmax(worst_dirs, rel);
-                CHECK(rel < 1e-6 || !conditioned, "%s: pdf_dirs %.17g against the sample's %.17g (theta_i %.17g theta_r %.17g phi_r %.17g, angles pdf %.17g)",
-                      s->name, pdf_back, pdf_d, ti, tr, pr, pdf);
+                /* sample_dirs takes its pdf and S at the angles the pdf and eval calls
+                 * find for the wi it returns: the same bits, the axis included. */
+                CHECK(memcmp(&pdf_back, &pdf_d, sizeof pdf_d) == 0,
+                      "%s: pdf_dirs %.17g against the sample's %.17g (theta_i %.17g theta_r "
+                      "%.17g phi_r %.17g)", s->name, pdf_back, pdf_d, ti, tr, pr);
+                /* cos theta_i as the length of wi across the fiber, accurate near the axis */
+                double s_d[3], sin_i = 0.0, across[3];
+                marschner_eval_dirs(m, wi, wr, tangent, v, s_d, NULL);
+                for (int j = 0; j < 3; ++j) sin_i += wi[j] * uu[j];
+                for (int j = 0; j < 3; ++j) across[j] = wi[j] - sin_i * uu[j];
+                double cos_i = sqrt(across[0] * across[0] + across[1] * across[1] +
+                                    across[2] * across[2]);
+                for (int c = 0; c < 3; ++c) {
+                    double expect = 0.5 * s_d[c] * cos_i / pdf_d;
+                    double rel = fabs(w_d[c] - expect) / fmax(fabs(expect), 1e-300);
+                    if (fabs(ti) < HALF_PI - 1e-4) worst_dirs = fmax(worst_dirs, rel);
+                    CHECK(rel < 1e-12 || fabs(ti) >= HALF_PI - 1e-4 || w_d[c] == expect,
+                          "%s: weight from vectors %.17g, eval_dirs' S' cos / pdf %.17g", s->name,
+                          w_d[c], expect);
+                }
                 double norm = sqrt(wi[0] * wi[0] + wi[1] * wi[1] + wi[2] * wi[2]);
                 CHECK(fabs(norm - 1.0) < 1e-14, "%s: |wi| = %.17g", s->name, norm);
             }
         }
         marschner_model_destroy(m);
     }
-    printf("\n%d draws: weights finite, pdf > 0, sample's pdf = pdf() bit for bit; weight "
-           "within %.1e of S' cos / pdf; pdf_dirs within %.1e of the draw's pdf\n",
+    printf("\n%d draws: weights finite, pdf > 0, sample's pdf = pdf() bit for bit, from angles "
+           "and from vectors; weight within %.1e of S' cos / pdf (angles), %.1e (vectors, "
+           "cos theta_i from the tangent)\n",
            items, worst_weight, worst_dirs);
 }
 

@@ -17,4 +17,7 @@ int bench_features(int repeats);
 /* ns per sample and per pdf beside ns per evaluation (sampling.c). */
 int bench_sampling(int repeats);
 
+/* ns per evaluation of the direction batch call against the angle batch call (dirs.c). */
+int bench_dirs(int repeats);
+
 #endif /* MARSCHNER_BENCH_H */

@@ -25,7 +25,9 @@ MARSCHNER_EXTERN_C_BEGIN
  * spread uniformly over the sphere, so that pdf > 0 wherever S > 0. The
  * Kajiya-Kay kind draws cosine-weighted: pdf = cos(theta_i) / pi^2.
  * The pdf calls return the density the sample calls draw from: bit for bit the
- * pdf a sample call wrote, given the angles it wrote (to rounding from vectors).
+ * pdf a sample call wrote, given the angles or the wi it wrote, and the weight is
+ * S' cos(theta_i) / pdf with the S the eval calls give for them (the vector calls
+ * take S and the pdf at the angles the eval and pdf calls find for the wi drawn).
  *
  * Every input is checked before anything is computed, and on any error nothing is
  * written: theta_r and phi_r as in eval.h (MARSCHNER_ERROR_INVALID_ANGLE), each

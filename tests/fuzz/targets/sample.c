@@ -7,7 +7,8 @@
  * uniform NaN or outside [0, 1), the first such code, and nothing written;
  * otherwise success with theta_i in [-pi/2, pi/2], phi_i in (-pi, pi], pdf finite
  * and > 0, every weight finite and >= 0, marschner_pdf_angles_batch giving the
- * sample's pdf bit for bit, and the vector calls succeeding with the same promises. */
+ * sample's pdf bit for bit, and the vector calls succeeding with the same promises
+ * (marschner_pdf_dirs of the drawn wi the sample's pdf bit for bit). */
 #include <marschner/sample.h>
 
 #include "../fuzz_params.h"
@@ -117,7 +118,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         double ti_d = atan2(wi[2], hypot(wi[0], wi[1]));
         require_draw(ti_d, 0.0, pdf_d, w_d, tr[i], pr[i], u + 4 * i);
         FUZZ_REQUIRE(marschner_pdf_dirs(model, wi, wr, tangent, v, &back) == MARSCHNER_SUCCESS &&
-                         isfinite(back) && back >= 0.0, "pdf_dirs of the drawn wi: %g", back);
+                         memcmp(&back, &pdf_d, sizeof back) == 0,
+                     "item %zu: pdf_dirs of the drawn wi %.17g, the sample's %.17g", i, back, pdf_d);
     }
     marschner_model_destroy(model);
     return 0;
