@@ -24,12 +24,12 @@ failed=()
 step "valgrind memcheck (build-test)"
 [ -d build-test ] || meson setup build-test -Dwerror=true -Dabi_check=enabled -Dconsumer_rust=enabled
 meson compile -C build-test "${jobs[@]}"
-# Every test of the valgrind setup but these: test_exit_roots, test_frame and
-# test_longitudinal check against long double, which valgrind computes in double only; test_energy_integral,
+# Every test of the valgrind setup but these: test_exit_roots, test_frame,
+# test_longitudinal and test_vmath check against long double, which valgrind computes in double only; test_energy_integral,
 # fit_statistics, fit_traced, the furnace and the power integrals' tests need
 # minutes each under memcheck (the furnace 28 s, the power test 16 s natively).
 # All run under ASan + UBSan below.
-valgrind_skip=" test_exit_roots test_frame test_longitudinal test_energy_integral fit_statistics fit_traced test_furnace test_power test_power_energy tables_hostile "
+valgrind_skip=" test_exit_roots test_frame test_longitudinal test_vmath test_energy_integral fit_statistics fit_traced test_furnace test_power test_power_energy tables_hostile "
 valgrind_tests=()
 while read -r name; do
   [[ "$valgrind_skip" == *" $name "* ]] || valgrind_tests+=("$name")

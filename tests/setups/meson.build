@@ -8,9 +8,12 @@ hardening_script_suites = ['abi', 'headers', 'scripts', 'consumer', 'python', 'i
                            'tools']
 
 # Under memcheck a program runs 30 to 50 times slower: the tracer's Monte Carlo
-# tests, the stability suite and the model-against-tracer accuracy suite would
-# take most of CI's time there, so they run under the sanitizers only.
-valgrind_excluded_suites = hardening_script_suites + ['trace', 'stability', 'accuracy']
+# tests, the stability suite, the model-against-tracer accuracy suite and the
+# sampler's statistics (1e6 draws a setup; test_normal's long double, which
+# memcheck computes in double) would take most of CI's time there, so they run
+# under the sanitizers only.
+valgrind_excluded_suites = hardening_script_suites + ['trace', 'stability', 'accuracy',
+                                                      'sampling']
 
 valgrind = find_program('valgrind', required : false)
 if valgrind.found()
