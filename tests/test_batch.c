@@ -1,4 +1,6 @@
-/* The single-item calls equal the batch calls bit for bit; lobes add up to S
+#define _POSIX_C_SOURCE 200112L /* setenv */
+/* The single-item calls equal the batch calls bit for bit on the scalar path, and
+ * within the vector kernels' bound on the dispatched one; lobes add up to S
  * exactly; evaluation from vectors agrees with evaluation from the angles they
  * were built from, for any frame, scale and v NULL on a circular fiber. */
 #include <string.h>
@@ -37,7 +39,19 @@ static void random_frame(rng *r, double *u, double *v, double *w)
     w[2] = u[0] * v[1] - u[1] * v[0];
 }
 
-static void check_mode(int32_t azimuthal)
+/* Single calls against the batch: bit for bit on the scalar path (and for batches
+ * under 8 items, which always take it); with the vector kernels a batch of 8 or
+ * more is within their bound of the scalar single call (docs/simd.md: 2e-13
+ * times the size of the value's exponent, here 1e-11 for values above 1e-200). */
+static int matches(const double *a, const double *b, int count, int exact)
+{
+    if (exact) return !memcmp(a, b, sizeof(double) * (size_t)count);
+    for (int k = 0; k < count; ++k)
+        if (!(a[k] == b[k] || (fabs(a[k]) > 1e-200 && close_rel(a[k], b[k], 1e-11)))) return 0;
+    return 1;
+}
+
+static void check_mode(int32_t azimuthal, int exact)
 {
     marschner_params_t p;
     MARSCHNER_PARAMS_INIT(&p);
@@ -65,7 +79,7 @@ static void check_mode(int32_t azimuthal)
         for (int k = 0; k < N; ++k) {
             double one[3], lone[9];
             marschner_eval_angles(m, ti[k], pi_[k], tr[k], pr[k], one, lone);
-            same &= !memcmp(one, rgb + 3 * k, sizeof one) && !memcmp(lone, lob + 9 * k, sizeof lone);
+            same &= matches(one, rgb + 3 * k, 3, exact) && matches(lone, lob + 9 * k, 9, exact);
             for (int c = 0; c < 3; ++c)
                 sums &= (lob[9 * k + c] + lob[9 * k + 3 + c]) + lob[9 * k + 6 + c] == rgb[3 * k + c];
         }
@@ -115,7 +129,7 @@ static void check_mode(int32_t azimuthal)
     for (int k = 0; k < 64; ++k) {
         double one[3];
         marschner_eval_dirs(ellip, wi + 3 * k, wr + 3 * k, t + 3 * k, v + 3 * k, one, NULL);
-        same &= !memcmp(one, b + 3 * k, sizeof one);
+        same &= matches(one, b + 3 * k, 3, exact);
     }
     CHECK(same, "dirs single and batch differ");
     marschner_model_destroy(round);
@@ -124,7 +138,12 @@ static void check_mode(int32_t azimuthal)
 
 int main(void)
 {
-    check_mode(MARSCHNER_AZIMUTHAL_CUBIC);
-    check_mode(MARSCHNER_AZIMUTHAL_EXACT);
+    /* The dispatched path (vector kernels where the CPU has them), then the scalar
+     * one: models read MARSCHNER_ISA when they are made. */
+    check_mode(MARSCHNER_AZIMUTHAL_CUBIC, 0);
+    check_mode(MARSCHNER_AZIMUTHAL_EXACT, 0);
+    setenv("MARSCHNER_ISA", "scalar", 1);
+    check_mode(MARSCHNER_AZIMUTHAL_CUBIC, 1);
+    check_mode(MARSCHNER_AZIMUTHAL_EXACT, 1);
     return check_finish("test_batch");
 }

@@ -216,10 +216,14 @@ void eval_item_azimuths(const marschner_model_t *m, double theta_i, double phi_i
     eval_item_full(m, theta_i, phi_i, theta_r, phi_r, rgb, NULL, NULL, za);
 }
 
+/* Below it a batch runs the scalar path: a vector block of 8 lanes costs what 4 to
+ * 8 scalar items do (callgrind: 12 000 instructions for one cubic item against 2 900). */
+#define EVAL_KERNEL_MIN_BATCH 8
+
 void eval_block(const marschner_model_t *m, size_t n, const double *theta_i, const double *phi_i,
                 const double *theta_r, const double *phi_r, double *rgb, double *lobes)
 {
-    if (m->block_kernel) {
+    if (m->block_kernel && n >= EVAL_KERNEL_MIN_BATCH) {
         m->block_kernel(m, n, theta_i, phi_i, theta_r, phi_r, rgb, lobes);
         return;
     }

@@ -35,7 +35,10 @@ MARSCHNER_EXTERN_C_BEGIN
  *
  * Every input is checked before anything is computed; on any error nothing is
  * written. The single-item calls are the batch calls with n = 1 and give
- * bit-identical results. */
+ * bit-identical results. A batch of 8 items or more runs the model's vector kernel
+ * where the CPU and model have one (docs/simd.md), within 2e-13 relative (times the
+ * size of the value's exponent) of the scalar path that smaller batches, and every
+ * batch under MARSCHNER_ISA=scalar, take. */
 
 /* Batch over n items; each array has n entries. rgb has 3n doubles, lobes (or
  * NULL) 9n. n = 0 succeeds and writes nothing. Since 1.0. */

@@ -24,7 +24,10 @@
 #define STR(x) STR2(x)
 
 #define BLOCK 32
-#define LANES _Pragma("omp simd") for (int l = 0; l < BLOCK; ++l)
+/* The lanes of a block that carry items, rounded up to AVX-512's 8 (the padding is
+ * load_block's harmless direction): a batch of one pays for 8 lanes, not 32. */
+#define LANES_OF(nb) ((int)(((nb) + 7) & ~(size_t)7))
+#define LANES _Pragma("omp simd") for (int l = 0; l < lanes; ++l)
 /* Inner loops of a lane (channels, roots, lobes) unrolled completely, so that the
  * lane loop has no loop inside it left to stop its vectorisation. */
 #define UNROLL _Pragma("GCC unroll 8")
@@ -107,6 +110,7 @@ static void kajiya_kay_block(const marschner_model_t *m, size_t n, const double 
     double spec[BLOCK];
     for (size_t first = 0; first < n; first += BLOCK) {
         size_t nb = n - first < BLOCK ? n - first : BLOCK;
+        const int lanes = LANES_OF(nb);
         load_block(&b, nb, theta_i + first, phi_i + first, theta_r + first, phi_r + first);
         LANES {
             double phi, gap;
@@ -356,6 +360,7 @@ static void cubic_block_eval(const marschner_model_t *m, size_t n, const double 
     cubic_block cb;
     for (size_t first = 0; first < n; first += BLOCK) {
         size_t nb = n - first < BLOCK ? n - first : BLOCK;
+        const int lanes = LANES_OF(nb);
         load_block(&b, nb, theta_i + first, phi_i + first, theta_r + first, phi_r + first);
         /* Geometry: azimuth, M_p / cos^2 theta_d, the refraction at theta_d. */
         LANES {
