@@ -220,10 +220,15 @@ void eval_item_azimuths(const marschner_model_t *m, double theta_i, double phi_i
  * 8 scalar items do (callgrind: 12 000 instructions for one cubic item against 2 900). */
 #define EVAL_KERNEL_MIN_BATCH 8
 
+int eval_block_vectorised(const marschner_model_t *m, size_t n)
+{
+    return m->block_kernel && n >= EVAL_KERNEL_MIN_BATCH;
+}
+
 void eval_block(const marschner_model_t *m, size_t n, const double *theta_i, const double *phi_i,
                 const double *theta_r, const double *phi_r, double *rgb, double *lobes)
 {
-    if (m->block_kernel && n >= EVAL_KERNEL_MIN_BATCH) {
+    if (eval_block_vectorised(m, n)) {
         m->block_kernel(m, n, theta_i, phi_i, theta_r, phi_r, rgb, lobes);
         return;
     }

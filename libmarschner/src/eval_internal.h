@@ -39,6 +39,10 @@ marschner_result_t dirs_item_scaled(const double *wi, const double *wr, const do
                                     const double *v, double a[3], double b[3], double t[3],
                                     double vs[3]);
 
+/* Whether eval_block runs the model's vector kernel for a batch of n (else the loop
+ * over eval_item). */
+int eval_block_vectorised(const marschner_model_t *m, size_t n);
+
 /* S (and lobes, or NULL) of n items whose angles eval_angles_ok accepts; the batch calls'
  * common core: dispatches to the model's vector kernel when it has one. */
 void eval_block(const marschner_model_t *m, size_t n, const double *theta_i, const double *phi_i,

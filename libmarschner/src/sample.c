@@ -23,7 +23,7 @@ static int outgoing_ok(double theta_r, double phi_r)
 }
 
 /* One item, with S and the pdf from one evaluation (eval_item_azimuths): the path
- * of a model without a vector kernel, bit for bit its evaluation's S. */
+ * of a batch on the scalar path, bit for bit its evaluation's S. */
 static void sample_item(const marschner_model_t *m, double theta_r, double phi_r,
                         const double u[4], double *theta_i, double *phi_i, double *pdf,
                         double weight[3])
@@ -42,14 +42,14 @@ static void sample_item(const marschner_model_t *m, double theta_r, double phi_r
     *pdf = p;
 }
 
-/* n items of checked angles and uniforms. With a vector kernel S comes from
- * eval_block over the drawn directions, as the eval calls take it, so the weight
- * is S' cos theta_i / pdf with the eval call's S to the last bit. */
+/* n items of checked angles and uniforms. Where the batch runs a vector kernel S
+ * comes from eval_block over the drawn directions, as the eval calls take it, so
+ * the weight is S' cos theta_i / pdf with the eval call's S to the last bit. */
 static void sample_block(const marschner_model_t *m, size_t n, const double *theta_r,
                          const double *phi_r, const double *u, double *theta_i, double *phi_i,
                          double *pdf, double *weight)
 {
-    if (!m->block_kernel) {
+    if (!eval_block_vectorised(m, n)) {
         for (size_t i = 0; i < n; ++i)
             sample_item(m, theta_r[i], phi_r[i], u + 4 * i, theta_i + i, phi_i + i, pdf + i,
                         weight + 3 * i);
