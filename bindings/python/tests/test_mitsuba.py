@@ -25,11 +25,6 @@ from marschner.model import Model
 
 REQUIRED = os.environ.get("MARSCHNER_REQUIRE_MITSUBA") == "1"
 
-needs_sampling = pytest.mark.skipif(
-    not hasattr(Model, "sample_dirs"),
-    reason="Model.sample_dirs and pdf_dirs are not in this build of the bindings")
-
-
 @pytest.fixture(scope="module")
 def mi():
     try:
@@ -107,7 +102,6 @@ def test_eval_is_radiance_form_with_the_longitudinal_cosine(mi, tmp_path, kind, 
     np.testing.assert_allclose(got, expected, rtol=2e-3, atol=2e-5 * expected.max())
 
 
-@needs_sampling
 @pytest.mark.parametrize("fields", [{}, {"azimuthal": "exact", "glint_mode": "conserve"},
                                     {"longitudinal": "deon"}])
 def test_sample_agrees_with_eval_and_pdf(mi, tmp_path, rng, fields):
@@ -240,7 +234,6 @@ def _swatch_scene(mi, tmp_path, bsdf, emitter_samples, bsdf_samples, spp, seed):
 SKY = 0.1
 
 
-@needs_sampling
 def test_bsdf_sampling_and_emitter_sampling_agree(mi, tmp_path):
     """The same pixels by two estimators with independent samples: the per-pixel
     differences are independent, so their mean over the image has the standard
@@ -262,7 +255,6 @@ def test_bsdf_sampling_and_emitter_sampling_agree(mi, tmp_path):
     assert np.all(np.abs(z) < 4.0), z
 
 
-@needs_sampling
 def test_mitsubas_hair_bsdf_renders_the_same_scene(mi, tmp_path):
     # A sanity check of the scene beside Mitsuba's own fiber model (Chiang et al.
     # 2016); a different model, so only: it lights the strands, finitely.
