@@ -1,7 +1,6 @@
 #define _POSIX_C_SOURCE 200112L /* setenv */
-/* The single-item calls equal the batch calls bit for bit on the scalar path, and
- * within the vector kernels' bound on the dispatched one; lobes add up to S
- * exactly; evaluation from vectors agrees with evaluation from the angles they
+/* The single-item calls equal the batch calls bit for bit, on the dispatched path
+ * and on the scalar one; lobes add up to S exactly; evaluation from vectors agrees with evaluation from the angles they
  * were built from, for any frame, scale and v NULL on a circular fiber. */
 #include <string.h>
 
@@ -39,19 +38,7 @@ static void random_frame(rng *r, double *u, double *v, double *w)
     w[2] = u[0] * v[1] - u[1] * v[0];
 }
 
-/* Single calls against the batch: bit for bit on the scalar path (and for batches
- * under 8 items, which always take it); with the vector kernels a batch of 8 or
- * more is within their bound of the scalar single call (docs/simd.md: 2e-13
- * times the size of the value's exponent, here 1e-11 for values above 1e-200). */
-static int matches(const double *a, const double *b, int count, int exact)
-{
-    if (exact) return !memcmp(a, b, sizeof(double) * (size_t)count);
-    for (int k = 0; k < count; ++k)
-        if (!(a[k] == b[k] || (fabs(a[k]) > 1e-200 && close_rel(a[k], b[k], 1e-11)))) return 0;
-    return 1;
-}
-
-static void check_mode(int32_t azimuthal, int exact)
+static void check_mode(int32_t azimuthal)
 {
     marschner_params_t p;
     MARSCHNER_PARAMS_INIT(&p);
@@ -79,7 +66,7 @@ static void check_mode(int32_t azimuthal, int exact)
         for (int k = 0; k < N; ++k) {
             double one[3], lone[9];
             marschner_eval_angles(m, ti[k], pi_[k], tr[k], pr[k], one, lone);
-            same &= matches(one, rgb + 3 * k, 3, exact) && matches(lone, lob + 9 * k, 9, exact);
+            same &= !memcmp(one, rgb + 3 * k, sizeof one) && !memcmp(lone, lob + 9 * k, sizeof lone);
             for (int c = 0; c < 3; ++c)
                 sums &= (lob[9 * k + c] + lob[9 * k + 3 + c]) + lob[9 * k + 6 + c] == rgb[3 * k + c];
         }
@@ -129,7 +116,7 @@ static void check_mode(int32_t azimuthal, int exact)
     for (int k = 0; k < 64; ++k) {
         double one[3];
         marschner_eval_dirs(ellip, wi + 3 * k, wr + 3 * k, t + 3 * k, v + 3 * k, one, NULL);
-        same &= matches(one, b + 3 * k, 3, exact);
+        same &= !memcmp(one, b + 3 * k, sizeof one);
     }
     CHECK(same, "dirs single and batch differ");
     marschner_model_destroy(round);
@@ -140,10 +127,10 @@ int main(void)
 {
     /* The dispatched path (vector kernels where the CPU has them), then the scalar
      * one: models read MARSCHNER_ISA when they are made. */
-    check_mode(MARSCHNER_AZIMUTHAL_CUBIC, 0);
-    check_mode(MARSCHNER_AZIMUTHAL_EXACT, 0);
+    check_mode(MARSCHNER_AZIMUTHAL_CUBIC);
+    check_mode(MARSCHNER_AZIMUTHAL_EXACT);
     setenv("MARSCHNER_ISA", "scalar", 1);
-    check_mode(MARSCHNER_AZIMUTHAL_CUBIC, 1);
-    check_mode(MARSCHNER_AZIMUTHAL_EXACT, 1);
+    check_mode(MARSCHNER_AZIMUTHAL_CUBIC);
+    check_mode(MARSCHNER_AZIMUTHAL_EXACT);
     return check_finish("test_batch");
 }

@@ -216,13 +216,13 @@ void eval_item_azimuths(const marschner_model_t *m, double theta_i, double phi_i
     eval_item_full(m, theta_i, phi_i, theta_r, phi_r, rgb, NULL, NULL, za);
 }
 
-/* Below it a batch runs the scalar path: a vector block of 8 lanes costs what 4 to
- * 8 scalar items do (callgrind: 12 000 instructions for one cubic item against 2 900). */
-#define EVAL_KERNEL_MIN_BATCH 8
-
+/* Every batch size runs the kernel where the model has one, so that an item's S does
+ * not depend on the batch it is in (test_batch, the threads test, the fuzz targets):
+ * a batch of one pays for 8 lanes (12 000 instructions for one cubic item against
+ * the scalar path's 2 900; MARSCHNER_ISA=scalar for callers of single items). */
 int eval_block_vectorised(const marschner_model_t *m, size_t n)
 {
-    return m->block_kernel && n >= EVAL_KERNEL_MIN_BATCH;
+    return m->block_kernel && n > 0;
 }
 
 void eval_block(const marschner_model_t *m, size_t n, const double *theta_i, const double *phi_i,

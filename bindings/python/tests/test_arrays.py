@@ -13,17 +13,6 @@ import pytest
 import marschner
 
 
-@pytest.fixture
-def model(monkeypatch):
-    """The scalar path (MARSCHNER_ISA, read when a model is made): there an item's S
-    does not depend on its batch, so batches compare with single calls bit for bit.
-    Batches of 8 or more otherwise run the vector kernels, within 2e-13 of it
-    (docs/simd.md); test_values compares those with the C calls themselves."""
-    monkeypatch.setenv("MARSCHNER_ISA", "scalar")
-    with marschner.Model() as m:
-        yield m
-
-
 def one_by_one(model, theta_i, phi_i, theta_r, phi_r):
     b = np.broadcast_arrays(*(np.asarray(x, dtype=np.float64)
                               for x in (theta_i, phi_i, theta_r, phi_r)))

@@ -96,14 +96,12 @@ def test_broadcasting(rng):
         u = rng.uniform(0, 1, (5, 1, 4))
         ti, pi_, pdf, w = model.sample(np.linspace(-1, 1, 3), 0.2, u)
         assert ti.shape == pi_.shape == pdf.shape == (5, 3) and w.shape == (5, 3, 3)
-        # Each item as its own call: the same draw and pdf; the weight's S is the
-        # eval calls', from the vector kernel in a batch of 8 or more and the scalar
-        # path alone, within the kernels' bound of each other (docs/simd.md).
+        # Each item as its own call, bit for bit.
         for a in range(5):
             for b in range(3):
                 one = model.sample(np.linspace(-1, 1, 3)[b], 0.2, u[a, 0])
                 assert one[0] == ti[a, b] and one[2] == pdf[a, b]
-                np.testing.assert_allclose(one[3], w[a, b], rtol=1e-11, atol=0)
+                assert np.array_equal(one[3], w[a, b])
         assert model.pdf(ti, pi_, np.linspace(-1, 1, 3), 0.2).shape == (5, 3)
         wi, pdf_d, w_d = model.sample_dirs([0, 1, 0], [0, 0, 1], None, u)
         assert wi.shape == (5, 1, 3) and pdf_d.shape == (5, 1) and w_d.shape == (5, 1, 3)
