@@ -218,8 +218,8 @@ void eval_item_azimuths(const marschner_model_t *m, double theta_i, double phi_i
 
 /* Every batch size runs the kernel where the model has one, so that an item's S does
  * not depend on the batch it is in (test_batch, the threads test, the fuzz targets):
- * a batch of one pays for 8 lanes (12 000 instructions for one cubic item against
- * the scalar path's 2 900; MARSCHNER_ISA=scalar for callers of single items). */
+ * one cubic item costs 5 600 instructions there against the scalar path's 2 900
+ * (MARSCHNER_ISA=scalar for callers of single items). */
 int eval_block_vectorised(const marschner_model_t *m, size_t n)
 {
     return m->block_kernel && n > 0;

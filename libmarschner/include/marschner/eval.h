@@ -38,8 +38,8 @@ MARSCHNER_EXTERN_C_BEGIN
  * bit-identical results, and an item's S does not depend on the batch it is in.
  * Where the CPU and model have a vector kernel (docs/simd.md) every batch runs it,
  * within 2e-13 relative (times the size of the value's exponent) of the scalar
- * path that MARSCHNER_ISA=scalar selects; a single item costs a block of 8 lanes
- * there, so callers of single items may prefer the scalar path. */
+ * path that MARSCHNER_ISA=scalar selects; a single item costs about twice the scalar
+ * path's there, so callers of single items may prefer the scalar path. */
 
 /* Batch over n items; each array has n entries. rgb has 3n doubles, lobes (or
  * NULL) 9n. n = 0 succeeds and writes nothing. Since 1.0. */

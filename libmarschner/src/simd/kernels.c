@@ -24,9 +24,10 @@
 #define STR(x) STR2(x)
 
 #define BLOCK 32
-/* The lanes of a block that carry items, rounded up to AVX-512's 8 (the padding is
- * load_block's harmless direction): a batch of one pays for 8 lanes, not 32. */
-#define LANES_OF(nb) ((int)(((nb) + 7) & ~(size_t)7))
+/* The lanes of a block that carry items: a batch of one pays for one lane. The
+ * loop's vector body and its scalar remainder do the same IEEE operations (no
+ * contraction, no fast math), so a lane's S does not depend on where it falls. */
+#define LANES_OF(nb) ((int)(nb))
 #define LANES _Pragma("omp simd") for (int l = 0; l < lanes; ++l)
 /* Inner loops of a lane (channels, roots, lobes) unrolled completely, so that the
  * lane loop has no loop inside it left to stop its vectorisation. */
