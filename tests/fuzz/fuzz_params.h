@@ -289,4 +289,15 @@ static inline marschner_model_t *fuzz_create_valid_model(const marschner_params_
     return model;
 }
 
+/* The evaluation targets' model: valid parameters from bytes into *p, and their
+ * model where the whole domain is asserted finite (fuzz_evaluation_checked), else
+ * NULL (the input is skipped). */
+static inline marschner_model_t *fuzz_evaluable_model(fuzz_bytes *in, marschner_params_t *p)
+{
+    MARSCHNER_PARAMS_INIT(p);
+    fuzz_valid_params(in, p);
+    if (!fuzz_evaluation_checked(p)) return NULL;
+    return fuzz_create_valid_model(p);
+}
+
 #endif /* MARSCHNER_FUZZ_PARAMS_H */

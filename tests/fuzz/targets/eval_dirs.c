@@ -52,10 +52,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
     fuzz_bytes in = {data, size, 0};
     marschner_params_t p;
-    MARSCHNER_PARAMS_INIT(&p);
-    fuzz_valid_params(&in, &p);
-    if (!fuzz_evaluation_checked(&p)) return 0;
-    marschner_model_t *model = fuzz_create_valid_model(&p);
+    marschner_model_t *model = fuzz_evaluable_model(&in, &p);
+    if (!model) return 0;
 
     size_t n = 1 + fuzz_u8(&in) % MAX_ITEMS;
     int with_v = fuzz_u8(&in) & 1;
