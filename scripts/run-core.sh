@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # The core alone: builds and tests with -Dauto_features=disabled (a C compiler,
 # meson and libm; no tools, no Python, no C++), then checks that installing it
-# installs only the library, its headers and its .pc.
+# installs only the library, its headers and its .pc. Then the same core built
+# with -Dsimd=disabled, the scalar path alone (what other architectures build),
+# and its tests.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=build-core
@@ -20,3 +22,16 @@ if [ -n "$unexpected" ]; then
   exit 1
 fi
 echo "run-core.sh: core-only build, tests and install are fine"
+
+scalar=build-core-scalar
+[ -d "$scalar" ] || meson setup "$scalar" -Dauto_features=disabled -Dwerror=true -Dsimd=disabled
+meson compile -C "$scalar" -j 2
+# A scalar-only library holds no kernel table (kernels.h's simd_kernels_<isa>).
+lib="$scalar/libmarschner/libmarschner.so"
+symbols=$(nm "$lib")
+if grep -q 'simd_kernels_' <<<"$symbols"; then
+  echo "run-core.sh: $lib was built with -Dsimd=disabled but holds vector kernels" >&2
+  exit 1
+fi
+meson test -C "$scalar" --num-processes 2 --print-errorlogs
+echo "run-core.sh: the scalar-only build (-Dsimd=disabled) and its tests are fine"

@@ -7,6 +7,10 @@ bash scripts/install-deps.sh
 [ -d build-test ] || meson setup build-test -Dwerror=true -Dabi_check=enabled -Dconsumer_rust=enabled
 meson compile -C build-test
 meson test -C build-test --print-errorlogs
+# The same tests on the scalar path of the same library: MARSCHNER_ISA caps the
+# vector kernels when a model is made (docs/simd.md), so every model these tests
+# make evaluates item by item; the build without kernels runs in run-core.sh.
+MARSCHNER_ISA=scalar meson test -C build-test --no-rebuild --print-errorlogs
 
 # The Python bindings, built against the library above and installed into a venv
 # that sees Debian's packages (Debian's python3 is externally managed).
