@@ -4,7 +4,7 @@ quadmath_dep = cc.find_library('quadmath', required : false)
 have_model_quad = quadmath_dep.found() and cc.has_header('quadmath.h')
 if have_model_quad
   # __float128 and its Q constants are GNU C: this one target is gnu99, not pedantic.
-  model_quad = static_library('model_quad', 'model_quad.c',
+  model_quad = static_library('model_quad', 'model_quad.c', 'ellipse_quad.c',
     include_directories : include_directories('../libmarschner/include'),
     override_options : ['c_std=gnu99', 'warning_level=2'],
     dependencies : [quadmath_dep, m_dep])

@@ -1,6 +1,7 @@
 /* The quad-precision reference model (model_quad.h). */
 #include <quadmath.h>
 
+#include "ellipse_quad.h"
 #include "model_quad.h"
 
 typedef __float128 q;
@@ -146,7 +147,10 @@ static void azimuthal(const marschner_params_t *P, const lobe_geom *g, q phi, q 
     q r[8];
     int n = roots(g, phi, r);
     q gc = caustic(g), phic = 0, t = 1, w = P->glint_width;
-    if (g->p == 2) {
+    /* GLINTS off: the bare TRT lobe, no suppression and no glint (params.h). */
+    int glints = (P->features & MARSCHNER_FEATURE_GLINTS) != 0;
+    if (g->p == 2 && !glints) t = 0;
+    if (g->p == 2 && glints) {
         if (gc >= 0) phic = wrapq(odd(g, gc));
         else {
             q s = fminq(fmaxq((g->etap - 2) / (q)P->glint_fade, 0), 1);
@@ -167,7 +171,7 @@ static void azimuthal(const marschner_params_t *P, const lobe_geom *g, q phi, q 
         attenuation(g, P->sigma_a, r[k], a);
         for (int c = 0; c < 3; ++c) out[c] += weight * a[c];
     }
-    if (g->p == 2 && t > 0 && P->glint_scale > 0) {
+    if (g->p == 2 && glints && t > 0 && P->glint_scale > 0) {
         q g0 = gc >= 0 ? gc : 0;
         q hc = sinq(g0);
         /* d2phi/dh2 at h_c by the chain rule, slope = 0 there. */
@@ -197,7 +201,7 @@ void quad_eval(const marschner_params_t *P, int exact, q theta_i, q phi_i, q the
     q e1 = 2 * (eta - 1) * a * a - eta + 2, e2 = 2 * (eta - 1) / (a * a) - eta + 2;
     /* The paper's formula with its angle from the minor axis: phi_h - pi/2 from v,
      * the major axis (MODEL.md), so cos(2 phi_h) enters with its sign turned. */
-    q eta_star = a < 1 ? (e1 + e2) / 2 - cosq(phi_i + phi_r) * (e1 - e2) / 2 : eta;
+    q eta_star = a < 1 && !exact && (P->features & MARSCHNER_FEATURE_ECCENTRICITY) ? (e1 + e2) / 2 - cosq(phi_i + phi_r) * (e1 - e2) / 2 : eta;
     for (int p = 0; p < 3; ++p) {
         lobe_geom g;
         g.p = p;
@@ -211,7 +215,11 @@ void quad_eval(const marschner_params_t *P, int exact, q theta_i, q phi_i, q the
         g.a1 = 6 * p * g.c / QPI - 2;
         g.a3 = -8 * p * g.c / (QPI * QPI * QPI);
         q n[3];
-        azimuthal(P, &g, phi, n);
+        /* Exact mode traces an elliptical cross section (docs/model.md). */
+        if (exact && a < 1 && (P->features & MARSCHNER_FEATURE_ECCENTRICITY))
+            quad_ellipse_azimuthal(P, p, tn, phi_i, phi, n);
+        else
+            azimuthal(P, &g, phi, n);
         /* The factor of N_p: the Gaussian's M_p / cos^2 theta_d, d'Eon's 2 M_p / cos theta_r. */
         q m = P->longitudinal == MARSCHNER_LONGITUDINAL_DEON
                   ? 2 * deon(P->alpha[p], P->beta[p], theta_i, theta_r) / cosq(theta_r)

@@ -2,7 +2,9 @@
  * tests and the benchmark only: the yardstick of every error figure. Written from
  * the model's definitions (docs/model.md) in their plain forms, with roots found by
  * bisection-safeguarded Newton on each monotone piece, not by the library's closed
- * forms; the 3D Fresnel at the true incidence angle stands in for the 2D form. */
+ * forms; the 3D Fresnel at the true incidence angle stands in for the 2D form.
+ * Exact mode on an elliptical fiber (a < 1, ECCENTRICITY on) traces the ellipse
+ * (ellipse_quad.h); the cubic keeps the paper's eta* for TRT. */
 #ifndef MARSCHNER_MODEL_QUAD_H
 #define MARSCHNER_MODEL_QUAD_H
 

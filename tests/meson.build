@@ -58,6 +58,9 @@ if have_model_quad
   test_stability_exe = executable('test_stability', 'test_stability.c',
     dependencies : [marschner_dep, model_quad_dep, m_dep])
   test('test_stability', test_stability_exe, suite : 'stability', timeout : 300)
+  test_ellipse_quad_exe = executable('test_ellipse_quad', 'test_ellipse_quad.c',
+    dependencies : [marschner_dep, model_quad_dep, m_dep])
+  test('test_ellipse_quad', test_ellipse_quad_exe, suite : 'stability', timeout : 300)
 endif
 
 # The model against the traced fiber, where the tools' tracer is built.
