@@ -67,12 +67,13 @@ static void trace(const fiber *f, q s, path *out)
     q ci = cosq(f->phi_i), si = sinq(f->phi_i);
     q d[2] = {-ci, -si};            /* travelling towards the fiber */
     q h = f->R * sinq(s);
-    q o[2] = {-si * h - 4 * d[0], ci * h - 4 * d[1]}; /* on the ray, outside */
-    /* |X + t D|^2 = 1 in coordinates scaled to the unit circle; the first root. */
+    q o[2] = {-si * h, ci * h}; /* the ray's point nearest the axis */
+    /* |X + t D|^2 = 1 in coordinates scaled to the unit circle; the first root. Its
+     * discriminant (X.D)^2 - D.D (X.X - 1) is R^2 - h^2 = R^2 cos^2 s by Lagrange's
+     * identity (A B = 1, D.D = R^2), taken so to keep grazing rays exact. */
     q X[2] = {o[0] / f->A, o[1] / f->B}, D[2] = {d[0] / f->A, d[1] / f->B};
     q dd = D[0] * D[0] + D[1] * D[1], b = X[0] * D[0] + X[1] * D[1];
-    q c = X[0] * X[0] + X[1] * X[1] - 1, disc = fmaxq(b * b - dd * c, 0);
-    q t = (-b - sqrtq(disc)) / dd;
+    q t = (-b - f->R * fabsq(cosq(s))) / dd;
     q x[2] = {o[0] + t * d[0], o[1] + t * d[1]}, n[2];
     normal(f, x, n);
     q cos_g = fminq(fmaxq(-(d[0] * n[0] + d[1] * n[1]), 0), 1);
@@ -126,9 +127,11 @@ static q phi_near(const fiber *f, q s, q near, int *ok)
 /* dphi/ds: central, or second-order one-sided where a neighbour does not leave. */
 static q slope(const fiber *f, q s)
 {
-    int ok0, okp, okm;
-    q p0 = phi_near(f, s, 0, &ok0);
-    q pp = phi_near(f, s + STEP, p0, &okp), pm = phi_near(f, s - STEP, p0, &okm);
+    int ok0, okp = 0, okm = 0;
+    q p0 = phi_near(f, s, 0, &ok0), pp = 0, pm = 0;
+    /* Past s = +-pi/2, u = sin s turns back: the stencil stays inside. */
+    if (s + 2 * STEP <= QPI / 2) pp = phi_near(f, s + STEP, p0, &okp);
+    if (s - 2 * STEP >= -QPI / 2) pm = phi_near(f, s - STEP, p0, &okm);
     if (okp && okm) return (pp - pm) / (2 * STEP);
     if (okm) {
         q pm2 = phi_near(f, s - 2 * STEP, p0, &okm);
@@ -180,16 +183,17 @@ static int build_map(const fiber *f, node *nodes, q *caustic, int *n_caustics)
     qsort(nodes, n, sizeof nodes[0], by_s);
     for (int j = 1; j < n; ++j)
         if (nodes[j].ok && nodes[j - 1].ok) nodes[j].phi = nodes[j - 1].phi + wrap(nodes[j].phi - nodes[j - 1].phi);
-    /* Turning points: where the differences change sign, bisected on the slope. */
+    /* Turning points: where the slope at consecutive nodes changes sign (R's map is
+     * monotone), found by the Illinois method on the slope. */
     int base = n;
-    for (int j = 1; j + 1 < base; ++j) {
-        if (!nodes[j - 1].ok || !nodes[j].ok || !nodes[j + 1].ok) continue;
-        q d0 = nodes[j].phi - nodes[j - 1].phi, d1 = nodes[j + 1].phi - nodes[j].phi;
-        if ((d0 > 0) == (d1 > 0) || d0 == 0 || d1 == 0) continue;
-        /* The slope changes sign in [s_{j-1}, s_{j+1}]: the Illinois method on it. */
-        q lo = nodes[j - 1].s, hi = nodes[j + 1].s, flo = slope(f, lo), fhi = slope(f, hi);
+    q sl[MAX_NODES];
+    for (int j = 0; j < base; ++j) sl[j] = f->p > 0 && nodes[j].ok ? slope(f, nodes[j].s) : 0;
+    for (int j = 0; j + 1 < base; ++j) {
+        if (f->p == 0 || !nodes[j].ok || !nodes[j + 1].ok) continue;
+        if ((sl[j] > 0) == (sl[j + 1] > 0) || sl[j] == 0 || sl[j + 1] == 0) continue;
+        q lo = nodes[j].s, hi = nodes[j + 1].s, flo = sl[j], fhi = sl[j + 1];
         int side = 0;
-        for (int it = 0; it < 100 && hi - lo > 1e-30Q && (flo > 0) != (fhi > 0); ++it) {
+        for (int it = 0; it < 100 && hi - lo > 1e-30Q; ++it) {
             q mid = (lo * fhi - hi * flo) / (fhi - flo);
             if (!(mid > lo && mid < hi)) mid = (lo + hi) / 2;
             q fm = slope(f, mid);
