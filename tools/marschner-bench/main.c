@@ -28,12 +28,15 @@
 
 #include "bench.h"
 #include "model_quad.h"
+#include "scene_file.h"
 
 #define PI 3.14159265358979323846
 #define DEG (PI / 180.0)
 #define FIBERS 6
 #define PER_FIBER 1500
 #define N_MAX (FIBERS * PER_FIBER)
+#define TRACES 4 /* traced fibers at most (--trace, repeated) */
+#define SCENES 4 /* scene files at most (--scene, repeated) */
 
 typedef struct workload {
     const char *name;
@@ -46,6 +49,9 @@ typedef struct workload {
     double *wi[FIBERS], *wr[FIBERS], *tg[FIBERS], *vv[FIBERS]; /* the same, as vectors */
     double floor_scale;             /* errors below this S are measured at this scale */
     int circular;                   /* every fiber has a = 1: tables apply */
+    marschner_plan_t *plan;         /* a scene's workload: its plan; else NULL */
+    marschner_plan_info_t plan_info;
+    double plan_floor;              /* the scene's floor */
 } workload;
 
 static void *xmalloc(size_t n)
@@ -178,6 +184,68 @@ static void make_stiff(workload *w)
     }
 }
 
+/* A scene of examples/scenes (docs/plan.md) and its plan: fibers drawn uniformly in
+ * the scene's ranges (sigma_a up to 4 times its least where it reaches inf), the
+ * directions uniform on the sphere within its theta ranges and |phi| range. */
+#define SCENE_FIBERS 3
+#define SCENE_PER_FIBER 500
+static int make_scene(workload *w, const char *file, unsigned long long seed)
+{
+    marschner_scene_t sc;
+    char name[128], error[512];
+    if (scene_file_read(file, &sc, name, sizeof name, error, sizeof error) != 0) {
+        fprintf(stderr, "marschner-bench: %s\n", error);
+        return 0;
+    }
+    marschner_result_t rc = marschner_plan_create(&sc, &w->plan);
+    if (rc != MARSCHNER_SUCCESS) {
+        fprintf(stderr, "marschner-bench: plan of %s: %s\n", file, marschner_result_message(rc));
+        return 0;
+    }
+    w->plan_info.size = sizeof w->plan_info;
+    marschner_plan_get_info(w->plan, &w->plan_info);
+    w->plan_floor = sc.floor;
+    static char labels[8][32];
+    static int n_labels;
+    char *label = labels[n_labels++ % 8];
+    const char *slash = strrchr(file, '/');
+    snprintf(label, sizeof labels[0], "%s", slash ? slash + 1 : file);
+    char *dot = strstr(label, ".scene");
+    if (dot) *dot = 0;
+    w->name = label;
+    w->circular = 0;
+    w->fibers = SCENE_FIBERS;
+    bench_seed(seed);
+#define DRAW(r) bench_uniform((r).min, (r).max)
+    for (int f = 0; f < SCENE_FIBERS; ++f) {
+        marschner_params_t *p = &w->params[f];
+        MARSCHNER_PARAMS_INIT(p);
+        p->azimuthal = sc.azimuthal;
+        p->eta = DRAW(sc.eta);
+        for (int c = 0; c < 3; ++c)
+            p->sigma_a[c] = isinf(sc.sigma_a[c].max) ? bench_uniform(sc.sigma_a[c].min, 4 * sc.sigma_a[c].min)
+                                                      : DRAW(sc.sigma_a[c]);
+        p->eccentricity = DRAW(sc.eccentricity);
+        p->alpha[0] = DRAW(sc.alpha_r);
+        p->beta[0] = DRAW(sc.beta_r);
+        marschner_params_tie_lobes(p);
+        p->glint_scale = DRAW(sc.glint_scale);
+        p->glint_width = DRAW(sc.glint_width);
+        p->glint_fade = DRAW(sc.glint_fade);
+        p->glint_limit = DRAW(sc.glint_limit);
+        alloc_fiber(w, f, SCENE_PER_FIBER);
+        for (int k = 0; k < SCENE_PER_FIBER; ++k) {
+            w->ti[f][k] = asin(bench_uniform(sin(sc.theta_i.min), sin(sc.theta_i.max)));
+            w->tr[f][k] = asin(bench_uniform(sin(sc.theta_r.min), sin(sc.theta_r.max)));
+            w->pi_[f][k] = bench_uniform(-PI, PI);
+            double phi = DRAW(sc.phi) * (bench_uniform(0, 1) < 0.5 ? -1 : 1), pr = w->pi_[f][k] + phi;
+            w->pr[f][k] = pr > PI ? pr - 2 * PI : pr <= -PI ? pr + 2 * PI : pr;
+        }
+    }
+#undef DRAW
+    return 1;
+}
+
 static void compute_references(workload *w)
 {
     double sum = 0;
@@ -203,7 +271,7 @@ static const char *mode_names[MODES] = {"kajiya-kay", "cubic", "exact"};
 /* How a path evaluates: the angle batch, its single call, the direction batch,
  * the angle batch with the SIMD path capped to scalar (MARSCHNER_ISA, read at model
  * creation), or a table of N_p (of the exact model) at a tolerance. */
-enum { CALL_BATCH, CALL_SINGLE, CALL_DIRS, CALL_SCALAR, CALL_TABLE };
+enum { CALL_BATCH, CALL_SINGLE, CALL_DIRS, CALL_SCALAR, CALL_TABLE, CALL_PLAN, CALL_SAMPLE };
 
 typedef struct path {
     int mode, call;
@@ -219,8 +287,11 @@ static const path paths[] = {
     {MODE_EXACT, CALL_SINGLE, 0, "single"}, {MODE_EXACT, CALL_DIRS, 0, "dirs"},
     {MODE_EXACT, CALL_SCALAR, 0, "scalar"}, {MODE_EXACT, CALL_TABLE, 1e-1, "table 1e-1"},
     {MODE_EXACT, CALL_TABLE, 1e-2, "table 1e-2"}, {MODE_EXACT, CALL_TABLE, 1e-3, "table 1e-3"},
-    /* Sampling (marschner_sample_angles_batch) and the scene plans of examples/
-     * (marschner_plan_create) get their rows here once measured. */
+    /* A scene's plan (marschner_plan_model_create), on the scene's own workload. */
+    {MODE_CUBIC, CALL_PLAN, 0, "plan"},
+    /* marschner_sample_angles_batch: ns per sample; errors of the estimate of the
+     * directional albedo (measure_sampling). */
+    {MODE_CUBIC, CALL_SAMPLE, 0, "sample"},  {MODE_EXACT, CALL_SAMPLE, 0, "sample"},
 };
 #define PATHS ((int)(sizeof paths / sizeof paths[0]))
 
@@ -230,7 +301,7 @@ typedef struct row {
     double total_max, total_rms;    /* against the quad exact model */
     double total_l1;                /* energy-weighted: sum |S - S_exact| / sum S_exact */
     double impl_max, impl_rms;      /* against the quad model of the same mode */
-    double phys_l1;                 /* against the traced fiber; NaN if not measured */
+    double phys_l1[TRACES];         /* against each traced fiber; NaN if not measured */
     int worst_fiber, worst_point;   /* where impl_max was seen */
 } row;
 
@@ -252,26 +323,29 @@ static void fit_kajiya_kay(const workload *w, int f, marschner_params_t *p)
     double best = HUGE_VAL;
     marschner_params_t trial = *p;
     trial.kind = MARSCHNER_KIND_KAJIYA_KAY;
+    int n = w->n[f];
+    /* sin^2(T, H) per point once; sin^p = (sin^2)^(p/2) per exponent. */
+    double *base = xmalloc(n * sizeof(double)), *sp = xmalloc(n * sizeof(double));
+    for (int k = 0; k < n; ++k) base[k] = kk_specular(w->ti[f][k], w->pi_[f][k], w->tr[f][k], w->pr[f][k], 2.0);
     for (int g = 0; g <= 48; ++g) {
         double e = pow(10.0, 3.0 * g / 48.0); /* 1 .. 1000 */
         double cost = 0, kd[3], ks[3];
+        for (int k = 0; k < n; ++k) sp[k] = (double)powl(base[k], 0.5L * e);
         for (int c = 0; c < 3; ++c) {
             /* minimise sum wt (kd + ks s - S)^2, wt = 1/max(S, floor)^2 */
             double a11 = 0, a12 = 0, a22 = 0, b1 = 0, b2 = 0;
-            for (int k = 0; k < w->n[f]; ++k) {
-                double sp = kk_specular(w->ti[f][k], w->pi_[f][k], w->tr[f][k], w->pr[f][k], e);
+            for (int k = 0; k < n; ++k) {
                 double S = w->ref_exact[f][3 * k + c], wt = 1 / pow(fmax(S, w->floor_scale), 2);
-                a11 += wt, a12 += wt * sp, a22 += wt * sp * sp, b1 += wt * S, b2 += wt * sp * S;
+                a11 += wt, a12 += wt * sp[k], a22 += wt * sp[k] * sp[k], b1 += wt * S, b2 += wt * sp[k] * S;
             }
             double det = a11 * a22 - a12 * a12;
             kd[c] = det > 0 ? (b1 * a22 - b2 * a12) / det : b1 / a11;
             ks[c] = det > 0 ? (a11 * b2 - a12 * b1) / det : 0;
             if (kd[c] < 0) kd[c] = 0, ks[c] = a22 > 0 ? b2 / a22 : 0;
             if (ks[c] < 0) ks[c] = 0, kd[c] = b1 / a11;
-            for (int k = 0; k < w->n[f]; ++k) {
-                double sp = kk_specular(w->ti[f][k], w->pi_[f][k], w->tr[f][k], w->pr[f][k], e);
+            for (int k = 0; k < n; ++k) {
                 double S = w->ref_exact[f][3 * k + c];
-                double r = (kd[c] + ks[c] * sp - S) / fmax(S, w->floor_scale);
+                double r = (kd[c] + ks[c] * sp[k] - S) / fmax(S, w->floor_scale);
                 cost += r * r;
             }
         }
@@ -281,6 +355,7 @@ static void fit_kajiya_kay(const workload *w, int f, marschner_params_t *p)
             for (int c = 0; c < 3; ++c) trial.kk_diffuse[c] = kd[c], trial.kk_specular[c] = ks[c];
         }
     }
+    free(base), free(sp);
     *p = trial;
 }
 
@@ -317,13 +392,14 @@ static void fail(marschner_result_t rc, const char *what)
 }
 
 /* params as the path needs them; Kajiya-Kay is fitted beforehand by the caller. */
-static evaluator evaluator_make(const path *pa, const marschner_params_t *params)
+static evaluator evaluator_make(const path *pa, const marschner_params_t *params, const marschner_plan_t *plan)
 {
     evaluator e = {NULL, NULL};
     marschner_params_t p = *params;
     p.azimuthal = pa->mode == MODE_EXACT ? MARSCHNER_AZIMUTHAL_EXACT : MARSCHNER_AZIMUTHAL_CUBIC;
     if (pa->call == CALL_SCALAR) setenv("MARSCHNER_ISA", "scalar", 1);
-    marschner_result_t rc = marschner_model_create(&p, &e.model);
+    marschner_result_t rc =
+        pa->call == CALL_PLAN ? marschner_plan_model_create(plan, &p, &e.model) : marschner_model_create(&p, &e.model);
     if (pa->call == CALL_SCALAR) unsetenv("MARSCHNER_ISA");
     if (rc != MARSCHNER_SUCCESS) fail(rc, "model");
     if (pa->call == CALL_TABLE) {
@@ -363,10 +439,17 @@ static void evaluate(const path *pa, const evaluator *e, int n, const double *ti
     if (rc != MARSCHNER_SUCCESS) fail(rc, "evaluation");
 }
 
-/* The traced fiber: a table of S from marschner-trace (data/README.md), its
- * fiber's model parameters, and the points its bins are averaged over. */
-#define TRACE_SUB 3 /* points per bin and axis */
+/* A traced fiber: a table of S (or, of a smooth fiber, N on the specular cone)
+ * from marschner-trace (data/README.md), its fiber's model parameters, and the
+ * points its bins are averaged over. */
+#define TRACE_SUB 3   /* points per S bin and axis */
+#define TRACE_SUB_N 9 /* points per N bin, in phi */
 typedef struct trace_data {
+    const char *label;           /* the file's name without folder and .csv */
+    int quantity_n;              /* a table of N(phi) on the cone, not of S */
+    int sub;                     /* points per bin */
+    int kk_fitted;
+    marschner_params_t kk;       /* Kajiya-Kay fitted to the exact model at the points */
     int bins;                    /* rows of the table */
     double *ti, *pi_, *tr, *pr;  /* bin centres, radians */
     double *s, *sigma;           /* 3 per bin: traced S and its standard error */
@@ -397,6 +480,15 @@ static int trace_load(const char *file, trace_data *t)
     }
     char line[512];
     double eta = NAN, sigma[3] = {NAN, NAN, NAN}, ratio = NAN, tilt = NAN, rough = NAN, tb = NAN, pb = NAN;
+    const char *slash = strrchr(file, '/');
+    static char labels[TRACES][64];
+    static int n_labels;
+    char *label = labels[n_labels++ % TRACES];
+    snprintf(label, sizeof labels[0], "%s", slash ? slash + 1 : file);
+    char *dot = strstr(label, ".csv");
+    if (dot) *dot = 0;
+    t->label = label;
+    t->quantity_n = 0;
     int cap = 8192;
     t->bins = 0;
     t->ti = xmalloc(cap * sizeof(double)), t->pi_ = xmalloc(cap * sizeof(double));
@@ -410,6 +502,7 @@ static int trace_load(const char *file, trace_data *t)
             if (!isnan(header_value(h, "sigma_a", sigma))) {}
             if (!isnan(x = header_value(h, "axis_ratio", NULL))) ratio = x;
             if (!isnan(x = header_value(h, "tilt_deg", NULL))) tilt = x;
+            if (!strncmp(h, "quantity = N", 12)) t->quantity_n = 1;
             if (!isnan(x = header_value(h, "roughness_deg", NULL))) rough = x;
             if (!isnan(x = header_value(h, "theta_bins", NULL))) tb = x;
             if (!isnan(x = header_value(h, "phi_bins", NULL))) pb = x;
@@ -427,10 +520,14 @@ static int trace_load(const char *file, trace_data *t)
     fclose(f);
     if (t->bins == 0 || isnan(eta) || isnan(sigma[2]) || isnan(ratio) || isnan(tilt) || isnan(rough) ||
         isnan(tb) || isnan(pb)) {
-        fprintf(stderr, "marschner-bench: %s is not a marschner-trace table of S\n", file);
+        fprintf(stderr, "marschner-bench: %s is not a marschner-trace table of S or N\n", file);
         return 0;
     }
     t->d_theta = PI / tb, t->d_phi = 2 * PI / pb;
+    if (t->quantity_n && (tilt != 0 || rough != 0)) {
+        fprintf(stderr, "marschner-bench: %s: N on the cone needs a smooth untilted fiber\n", file);
+        return 0;
+    }
     /* The fiber as the model sees it: the tilt is alpha_R, the roughness beta_R
      * (docs/fit.md: fits recover them within 3 and 2 deg), the lobes tied. */
     marschner_params_t *p = &t->params;
@@ -439,17 +536,23 @@ static int trace_load(const char *file, trace_data *t)
     for (int c = 0; c < 3; ++c) p->sigma_a[c] = sigma[c];
     p->alpha[0] = tilt * DEG, p->beta[0] = rough * DEG;
     marschner_params_tie_lobes(p);
-    /* The sub-points: TRACE_SUB^2 per bin, at the centres of equal parts. */
+    if (t->quantity_n) { /* on the cone every lobe's M_p is g(beta; 0): N = S cos^2 theta_d / g(beta; 0) */
+        for (int l = 0; l < 3; ++l) p->alpha[l] = 0.0, p->beta[l] = 5 * DEG;
+    }
+    /* The sub-points: TRACE_SUB^2 per S bin, at the centres of equal parts; TRACE_SUB_N
+     * per N bin, in phi on the cone. */
+    t->sub = t->quantity_n ? TRACE_SUB_N : TRACE_SUB * TRACE_SUB;
     workload *w = &t->points;
     memset(w, 0, sizeof *w);
     w->name = "traced";
     w->fibers = 1;
     w->params[0] = *p;
-    alloc_fiber(w, 0, t->bins * TRACE_SUB * TRACE_SUB);
+    alloc_fiber(w, 0, t->bins * t->sub);
     for (int b = 0; b < t->bins; ++b)
-        for (int j = 0; j < TRACE_SUB * TRACE_SUB; ++j) {
-            int k = b * TRACE_SUB * TRACE_SUB + j;
+        for (int j = 0; j < t->sub; ++j) {
+            int k = b * t->sub + j;
             double dt = ((j / TRACE_SUB) + 0.5) / TRACE_SUB - 0.5, dp = ((j % TRACE_SUB) + 0.5) / TRACE_SUB - 0.5;
+            if (t->quantity_n) dt = 0, dp = (j + 0.5) / TRACE_SUB_N - 0.5;
             w->ti[0][k] = t->ti[b], w->pi_[0][k] = t->pi_[b];
             w->tr[0][k] = t->tr[b] + dt * t->d_theta, w->pr[0][k] = t->pr[b] + dp * t->d_phi;
         }
@@ -458,7 +561,7 @@ static int trace_load(const char *file, trace_data *t)
 }
 
 /* The relative L1 of the path's bin-averaged S against the traced S, each bin
- * weighted by its solid angle (cos theta_r). */
+ * weighted by its solid angle (cos theta_r); of N, bins of equal width in phi. */
 static double trace_error(const trace_data *t, const path *pa, const evaluator *e, double *noise)
 {
     const workload *w = &t->points;
@@ -468,13 +571,19 @@ static double trace_error(const trace_data *t, const path *pa, const evaluator *
     double diff = 0, total = 0, sig = 0;
     for (int b = 0; b < t->bins; ++b) {
         double mean[3] = {0, 0, 0}, wsum = 0;
-        for (int j = 0; j < TRACE_SUB * TRACE_SUB; ++j) {
-            int k = b * TRACE_SUB * TRACE_SUB + j;
-            double cw = cos(w->tr[0][k]);
+        for (int j = 0; j < t->sub; ++j) {
+            int k = b * t->sub + j;
+            double cw = t->quantity_n ? 1.0 : cos(w->tr[0][k]);
             wsum += cw;
             for (int c = 0; c < 3; ++c) mean[c] += cw * out[3 * k + c];
         }
         double solid = cos(t->tr[b]);
+        if (t->quantity_n) {
+            double cd = cos((t->tr[b] - t->ti[b]) / 2), beta = t->params.beta[0];
+            double g0 = 1 / (beta * sqrt(2 * PI));
+            for (int c = 0; c < 3; ++c) mean[c] *= cd * cd / g0;
+            solid = 1.0;
+        }
         for (int c = 0; c < 3; ++c) {
             diff += solid * fabs(mean[c] / wsum - t->s[3 * b + c]);
             total += solid * t->s[3 * b + c];
@@ -488,7 +597,7 @@ static double trace_error(const trace_data *t, const path *pa, const evaluator *
 
 static row measure(const workload *w, const path *pa, int repeats)
 {
-    row r = {w->name, mode_names[pa->mode], pa->name, 0, 0, 0, 0, 0, 0, 0, 0, NAN, 0, 0};
+    row r = {w->name, mode_names[pa->mode], pa->name, 0, 0, 0, 0, 0, 0, 0, 0, {NAN, NAN, NAN, NAN}, 0, 0};
     evaluator ev[FIBERS];
     double *out[FIBERS];
     marschner_params_t used[FIBERS];
@@ -496,7 +605,7 @@ static row measure(const workload *w, const path *pa, int repeats)
     for (int f = 0; f < w->fibers; ++f) {
         used[f] = w->params[f];
         if (pa->mode == MODE_KK) fit_kajiya_kay(w, f, &used[f]);
-        ev[f] = evaluator_make(pa, &used[f]);
+        ev[f] = evaluator_make(pa, &used[f], w->plan);
         out[f] = xmalloc(3 * w->n[f] * sizeof(double));
         total += w->n[f];
     }
@@ -542,6 +651,146 @@ static row measure(const workload *w, const path *pa, int repeats)
     return r;
 }
 
+/* The sampling rows: the estimate of the directional albedo
+ * E_c(omega_r) = int S'_c cos theta_i d omega_i (S' = S / 2, sample.h) as the mean
+ * weight of SAMPLE_COUNT draws of marschner_sample_angles_batch, at SAMPLE_DIRS
+ * outgoing directions per fiber (the workload's first), against E by quadrature
+ * of the library's model (Gauss-Legendre in theta_i, QUAD_THETA nodes; QUAD_PHI
+ * uniform in phi_i, periodic): impl against the same mode's E, appr against the
+ * exact mode's. Timing: ns per sample of the batch call. */
+#define SAMPLE_DIRS 8
+#define SAMPLE_COUNT 1024
+#define QUAD_THETA 256
+#define QUAD_PHI 512
+
+/* Gauss-Legendre nodes and weights on [-1, 1] (Newton on P_n from Chebyshev guesses). */
+static void gauss_legendre(int n, double *x, double *wt)
+{
+    for (int i = 0; i < n; ++i) {
+        double z = cos(PI * (i + 0.75) / (n + 0.5)), dp = 1;
+        for (int it = 0; it < 100; ++it) {
+            double p0 = 1, p1 = z;
+            for (int k = 2; k <= n; ++k) {
+                double p2 = ((2 * k - 1) * z * p1 - (k - 1) * p0) / k;
+                p0 = p1, p1 = p2;
+            }
+            dp = n * (z * p1 - p0) / (z * z - 1);
+            double dz = p1 / dp;
+            z -= dz;
+            if (fabs(dz) < 1e-16) break;
+        }
+        x[i] = z, wt[i] = 2 / ((1 - z * z) * dp * dp);
+    }
+}
+
+/* E_c at (theta_r, phi_r) by quadrature of model m. */
+static void albedo_quadrature(const marschner_model_t *m, double theta_r, double phi_r, double out[3])
+{
+    static double x[QUAD_THETA], wt[QUAD_THETA];
+    static int ready;
+    if (!ready) gauss_legendre(QUAD_THETA, x, wt), ready = 1;
+    int n = QUAD_THETA * QUAD_PHI;
+    double *ti = xmalloc(n * sizeof(double)), *pi_ = xmalloc(n * sizeof(double));
+    double *tr = xmalloc(n * sizeof(double)), *pr = xmalloc(n * sizeof(double)), *s = xmalloc(3 * n * sizeof(double));
+    for (int a = 0; a < QUAD_THETA; ++a)
+        for (int b = 0; b < QUAD_PHI; ++b) {
+            int k = a * QUAD_PHI + b;
+            ti[k] = x[a] * PI / 2, pi_[k] = -PI + 2 * PI * (b + 0.5) / QUAD_PHI, tr[k] = theta_r, pr[k] = phi_r;
+        }
+    marschner_result_t rc = marschner_eval_angles_batch(m, n, ti, pi_, tr, pr, s, NULL);
+    if (rc != MARSCHNER_SUCCESS) fail(rc, "albedo quadrature");
+    out[0] = out[1] = out[2] = 0;
+    for (int a = 0; a < QUAD_THETA; ++a) {
+        double c = cos(x[a] * PI / 2), wa = wt[a] * PI / 2 * (2 * PI / QUAD_PHI) * c * c / 2; /* S' cos^2 */
+        for (int b = 0; b < QUAD_PHI; ++b)
+            for (int ch = 0; ch < 3; ++ch) out[ch] += wa * s[3 * (a * QUAD_PHI + b) + ch];
+    }
+    free(ti), free(pi_), free(tr), free(pr), free(s);
+}
+
+static row measure_sampling(const workload *w, const path *pa, int repeats)
+{
+    row r = {w->name, mode_names[pa->mode], pa->name, 0, 0, 0, 0, 0, 0, 0, 0, {NAN, NAN, NAN, NAN}, 0, 0};
+    int n = SAMPLE_DIRS * SAMPLE_COUNT;
+    double *tr = xmalloc(n * sizeof(double)), *pr = xmalloc(n * sizeof(double)), *u = xmalloc(4 * n * sizeof(double));
+    double *ti = xmalloc(n * sizeof(double)), *pi_ = xmalloc(n * sizeof(double)), *pdf = xmalloc(n * sizeof(double));
+    double *weight = xmalloc(3 * n * sizeof(double));
+    double times[64];
+    for (int rep = 0; rep < repeats; ++rep) times[rep] = 0;
+    double sum_i = 0, sum_t = 0, l1 = 0, l1_ref = 0;
+    int count = 0;
+    bench_seed(31337);
+    for (int f = 0; f < w->fibers; ++f) {
+        marschner_params_t p = w->params[f];
+        marschner_model_t *m, *ex;
+        p.azimuthal = pa->mode == MODE_EXACT ? MARSCHNER_AZIMUTHAL_EXACT : MARSCHNER_AZIMUTHAL_CUBIC;
+        marschner_result_t rc = marschner_model_create(&p, &m);
+        if (rc != MARSCHNER_SUCCESS) fail(rc, "sampling model");
+        p.azimuthal = MARSCHNER_AZIMUTHAL_EXACT;
+        if ((rc = marschner_model_create(&p, &ex)) != MARSCHNER_SUCCESS) fail(rc, "sampling model");
+        for (int k = 0; k < n; ++k) tr[k] = w->tr[f][k / SAMPLE_COUNT], pr[k] = w->pr[f][k / SAMPLE_COUNT];
+        for (int k = 0; k < 4 * n; ++k) u[k] = bench_uniform(0, 1);
+        for (int rep = 0; rep < repeats; ++rep) {
+            double t0 = timing_now_ns();
+            rc = marschner_sample_angles_batch(m, n, tr, pr, u, ti, pi_, pdf, weight);
+            times[rep] += (timing_now_ns() - t0) / (n * w->fibers);
+            if (rc != MARSCHNER_SUCCESS) fail(rc, "sampling");
+        }
+        for (int d = 0; d < SAMPLE_DIRS; ++d) {
+            double est[3] = {0, 0, 0}, own[3], exact[3];
+            for (int k = d * SAMPLE_COUNT; k < (d + 1) * SAMPLE_COUNT; ++k)
+                for (int c = 0; c < 3; ++c) est[c] += weight[3 * k + c] / SAMPLE_COUNT;
+            albedo_quadrature(ex, w->tr[f][d], w->pr[f][d], exact);
+            if (pa->mode == MODE_EXACT) own[0] = exact[0], own[1] = exact[1], own[2] = exact[2];
+            else albedo_quadrature(m, w->tr[f][d], w->pr[f][d], own);
+            for (int c = 0; c < 3; ++c) {
+                double ei = fabs(est[c] - own[c]) / own[c], et = fabs(est[c] - exact[c]) / exact[c];
+                if (ei > r.impl_max) r.impl_max = ei, r.worst_fiber = f, r.worst_point = d;
+                r.total_max = fmax(r.total_max, et);
+                sum_i += ei * ei, sum_t += et * et, l1 += fabs(est[c] - exact[c]), l1_ref += exact[c];
+                ++count;
+            }
+        }
+        marschner_model_destroy(m);
+        marschner_model_destroy(ex);
+    }
+    qsort(times, repeats, sizeof times[0], timing_cmp_double);
+    r.median = times[repeats / 2], r.min = times[0], r.max = times[repeats - 1];
+    r.impl_rms = sqrt(sum_i / count), r.total_rms = sqrt(sum_t / count), r.total_l1 = l1 / l1_ref;
+    free(tr), free(pr), free(u), free(ti), free(pi_), free(pdf), free(weight);
+    return r;
+}
+
+/* A plan's own measure on its scene's workload: max over items and channels of
+ * |S_plan - S_full| / max(S_full, floor), the library's full model of the same
+ * params as S_full (plan.h), beside the plan's bound and the scene's tolerance. */
+static double plan_error(const workload *w)
+{
+    double worst = 0;
+    path full = {MODE_CUBIC, CALL_BATCH, 0, "batch"}, planned = {MODE_CUBIC, CALL_PLAN, 0, "plan"};
+    for (int f = 0; f < w->fibers; ++f) {
+        evaluator a = evaluator_make(&full, &w->params[f], NULL), b = evaluator_make(&planned, &w->params[f], w->plan);
+        int n = w->n[f];
+        double *sa = xmalloc(3 * n * sizeof(double)), *sb = xmalloc(3 * n * sizeof(double));
+        evaluate(&full, &a, n, w->ti[f], w->pi_[f], w->tr[f], w->pr[f], NULL, NULL, NULL, NULL, sa);
+        evaluate(&planned, &b, n, w->ti[f], w->pi_[f], w->tr[f], w->pr[f], NULL, NULL, NULL, NULL, sb);
+        for (int k = 0; k < 3 * n; ++k) worst = fmax(worst, fabs(sb[k] - sa[k]) / fmax(sa[k], w->plan_floor));
+        free(sa), free(sb);
+        evaluator_destroy(&a), evaluator_destroy(&b);
+    }
+    return worst;
+}
+
+/* Whether a path has a row on a workload: tables on circular fibers, plans on
+ * their scenes (beside the full cubic batch), sampling on the circular fibers. */
+static int path_applies(const path *pa, const workload *w)
+{
+    if (w->plan) return pa->call == CALL_PLAN || (pa->mode == MODE_CUBIC && pa->call == CALL_BATCH);
+    if (pa->call == CALL_PLAN) return 0;
+    if (pa->call == CALL_TABLE || pa->call == CALL_SAMPLE) return w->circular;
+    return 1;
+}
+
 /* The traced fiber's exact model (double: its 1e-10 does not matter here) at the
  * sub-points, which Kajiya-Kay is fitted to. */
 static void trace_references(trace_data *t)
@@ -564,9 +813,28 @@ static void trace_references(trace_data *t)
 static double physics(trace_data *t, const path *pa)
 {
     marschner_params_t p = t->params;
-    if (pa->mode == MODE_KK) fit_kajiya_kay(&t->points, 0, &p);
-    if (pa->call == CALL_TABLE) p.eccentricity = 1.0;
-    evaluator e = evaluator_make(pa, &p);
+    if (pa->mode == MODE_KK) {
+        if (!t->kk_fitted) t->kk = p, fit_kajiya_kay(&t->points, 0, &t->kk), t->kk_fitted = 1;
+        p = t->kk;
+    }
+    if (pa->call == CALL_TABLE) {
+        /* Two traces made circular can be one fiber: its tables are built once. */
+        enum { CACHED = 3 * TRACES };
+        static marschner_params_t cached_params[CACHED];
+        static double cached_tolerance[CACHED];
+        static evaluator cached[CACHED];
+        static int n_cached;
+        p.eccentricity = 1.0;
+        for (int k = 0; k < n_cached; ++k)
+            if (cached_tolerance[k] == pa->tolerance && !memcmp(&cached_params[k], &p, sizeof p))
+                return trace_error(t, pa, &cached[k], NULL);
+        if (n_cached < CACHED) {
+            cached_params[n_cached] = p, cached_tolerance[n_cached] = pa->tolerance;
+            cached[n_cached] = evaluator_make(pa, &p, NULL);
+            return trace_error(t, pa, &cached[n_cached++], NULL);
+        }
+    }
+    evaluator e = evaluator_make(pa, &p, NULL);
     double err = trace_error(t, pa, &e, NULL);
     evaluator_destroy(&e);
     return err;
@@ -574,11 +842,24 @@ static double physics(trace_data *t, const path *pa)
 
 int main(int argc, char **argv)
 {
-    const char *out_dir = NULL, *trace_file = NULL;
+    const char *out_dir = NULL, *trace_files[TRACES], *scene_files[SCENES];
+    int n_traces = 0, n_scenes = 0;
     int repeats = 11, worst = 0, features = 0, dirs = 0, sampling = 0;
     for (int k = 1; k < argc; ++k) {
         if (!strcmp(argv[k], "--out") && k + 1 < argc) out_dir = argv[++k];
-        else if (!strcmp(argv[k], "--trace") && k + 1 < argc) trace_file = argv[++k];
+        else if (!strcmp(argv[k], "--trace") && k + 1 < argc) {
+            if (n_traces == TRACES) {
+                fprintf(stderr, "marschner-bench: at most %d --trace tables\n", TRACES);
+                return 2;
+            }
+            trace_files[n_traces++] = argv[++k];
+        } else if (!strcmp(argv[k], "--scene") && k + 1 < argc) {
+            if (n_scenes == SCENES) {
+                fprintf(stderr, "marschner-bench: at most %d --scene files\n", SCENES);
+                return 2;
+            }
+            scene_files[n_scenes++] = argv[++k];
+        }
         else if (!strcmp(argv[k], "--worst")) worst = 1;
         else if (!strcmp(argv[k], "--features")) features = 1;
         else if (!strcmp(argv[k], "--dirs")) dirs = 1;
@@ -590,9 +871,13 @@ int main(int argc, char **argv)
                 return 2;
             }
         } else {
-            fprintf(stderr, "usage: marschner-bench [--out DIR] [--trace TABLE.csv] [--repeats N (1-64, default 11)]\n"
+            fprintf(stderr, "usage: marschner-bench [--out DIR] [--trace TABLE.csv]... [--scene FILE.scene]...\n"
+                            "                       [--repeats N (1-64, default 11)]\n"
                             "                       [--worst] [--features] [--dirs] [--sampling]\n"
-                            "  --trace     a marschner-trace table of S: every path's error against it\n"
+                            "  --trace     a marschner-trace table of S (or N on the cone): every path's error\n"
+                            "              against it (up to 4)\n"
+                            "  --scene     a scene file (docs/plan.md): its plan's rows on a workload in its ranges\n"
+                            "              (up to 4)\n"
                             "  --worst     also print where each row's largest implementation error was seen\n"
                             "  --features  only ns per evaluation for every combination of params.features\n"
                             "  --dirs      only ns per evaluation of eval_dirs_batch against eval_angles_batch\n"
@@ -603,53 +888,75 @@ int main(int argc, char **argv)
     if (features) return bench_features(repeats);
     if (dirs) return bench_dirs(repeats);
     if (sampling) return bench_sampling(repeats);
-    static trace_data trace;
-    double phys[PATHS], noise = NAN;
-    for (int k = 0; k < PATHS; ++k) phys[k] = NAN;
-    if (trace_file) {
-        if (!trace_load(trace_file, &trace)) return 1;
-        trace_references(&trace);
+    static trace_data traces[TRACES];
+    static double phys[TRACES][PATHS];
+    double noise[TRACES];
+    for (int t = 0; t < n_traces; ++t) {
+        trace_data *trace = &traces[t];
+        if (!trace_load(trace_files[t], trace)) return 1;
+        trace_references(trace);
         path exact = {MODE_EXACT, CALL_BATCH, 0, "batch"};
-        evaluator e = evaluator_make(&exact, &trace.params);
-        trace_error(&trace, &exact, &e, &noise);
+        evaluator e = evaluator_make(&exact, &trace->params, NULL);
+        trace_error(trace, &exact, &e, &noise[t]);
         evaluator_destroy(&e);
-        for (int k = 0; k < PATHS; ++k) phys[k] = physics(&trace, &paths[k]);
+        for (int k = 0; k < PATHS; ++k) phys[t][k] = paths[k].call > CALL_TABLE ? NAN : physics(trace, &paths[k]);
     }
-    enum { LOADS = 3 };
-    static workload loads[LOADS];
+    enum { MAX_LOADS = 3 + SCENES };
+    static workload loads[MAX_LOADS];
+    int LOADS = 3;
     make_typical(&loads[0], 0);
     make_typical(&loads[1], 1);
     make_stiff(&loads[2]);
-    static row rows[LOADS * PATHS];
+    for (int s = 0; s < n_scenes; ++s)
+        if (!make_scene(&loads[LOADS++], scene_files[s], 5000 + s)) return 1;
+    static row rows[MAX_LOADS * PATHS];
+    static double plan_errors[MAX_LOADS];
     int n_rows = 0;
     for (int l = 0; l < LOADS; ++l) {
         make_vectors(&loads[l]);
         compute_references(&loads[l]);
+        if (loads[l].plan) plan_errors[l] = plan_error(&loads[l]);
         for (int k = 0; k < PATHS; ++k) {
-            if (paths[k].call == CALL_TABLE && !loads[l].circular) continue; /* tables: circular only */
-            rows[n_rows] = measure(&loads[l], &paths[k], repeats);
-            rows[n_rows].phys_l1 = phys[k];
+            if (!path_applies(&paths[k], &loads[l])) continue;
+            rows[n_rows] = paths[k].call == CALL_SAMPLE ? measure_sampling(&loads[l], &paths[k], repeats)
+                                                        : measure(&loads[l], &paths[k], repeats);
+            for (int t = 0; t < n_traces; ++t) rows[n_rows].phys_l1[t] = phys[t][k];
             ++n_rows;
         }
     }
     printf("libmarschner %s, %d repeats, one thread; ns per evaluation (median [min, max]).\n"
-           "impl: against the mode's own quad-precision evaluation (a table: the exact model);\n"
+           "impl: against the mode's own quad-precision evaluation (a table: the exact model; exact on an\n"
+           "elliptical fiber: the quad trace of the ellipse);\n"
            "approx: against the quad-precision exact model; max and rms relative, S below 1e-3 of the\n"
            "workload's geometric mean compared at that scale; L1: sum |S - S_exact| / sum S_exact;\n"
-           "physics: relative L1 of the bin-averaged S against the traced fiber %s%s\n\n",
-           marschner_version_string(), repeats, trace_file ? trace_file : "(not given)",
-           trace_file ? "" : "");
-    if (trace_file)
-        printf("traced fiber: %d bins; its own noise (sum sigma / sum S, solid-angle weighted) %.3g\n\n", trace.bins,
-               noise);
-    printf("%-8s %-10s %-10s %9s %19s %9s %9s %9s %9s %9s %9s\n", "workload", "mode", "call", "ns/eval",
-           "[min, max]", "impl max", "impl rms", "appr max", "appr rms", "appr L1", "phys L1");
+           "phys k: relative L1 of the bin-averaged S (or N on the cone) against traced fiber k\n\n",
+           marschner_version_string(), repeats);
+    for (int t = 0; t < n_traces; ++t)
+        printf("phys %d: %s, %s of a fiber eta %.3g, a %.3g, tilt %.3g deg, roughness %.3g deg: %d bins; the trace's own "
+               "noise (sum sigma / sum value) %.3g\n",
+               t + 1, trace_files[t], traces[t].quantity_n ? "N on the cone" : "S", traces[t].params.eta,
+               traces[t].params.eccentricity, traces[t].quantity_n ? 0.0 : traces[t].params.alpha[0] / DEG,
+               traces[t].quantity_n ? 0.0 : traces[t].params.beta[0] / DEG, traces[t].bins, noise[t]);
+    printf("\n%-13s %-10s %-10s %9s %19s %9s %9s %9s %9s %9s", "workload", "mode", "call", "ns/eval", "[min, max]",
+           "impl max", "impl rms", "appr max", "appr rms", "appr L1");
+    for (int t = 0; t < n_traces; ++t) printf("    phys %d", t + 1);
+    printf("\n");
     for (int k = 0; k < n_rows; ++k) {
         const row *r = &rows[k];
         char range[64];
         snprintf(range, sizeof range, "[%.1f, %.1f]", r->min, r->max);
-        printf("%-8s %-10s %-10s %9.1f %19s %9.2e %9.2e %9.2e %9.2e %9.2e %9.2e\n", r->workload, r->mode, r->call,
-               r->median, range, r->impl_max, r->impl_rms, r->total_max, r->total_rms, r->total_l1, r->phys_l1);
+        printf("%-13s %-10s %-10s %9.1f %19s %9.2e %9.2e %9.2e %9.2e %9.2e", r->workload, r->mode, r->call, r->median,
+               range, r->impl_max, r->impl_rms, r->total_max, r->total_rms, r->total_l1);
+        for (int t = 0; t < n_traces; ++t) printf(" %9.2e", r->phys_l1[t]);
+        printf("\n");
+    }
+    for (int l = 0; l < LOADS; ++l) {
+        const workload *w = &loads[l];
+        if (!w->plan) continue;
+        printf("%s plan: keeps features 0x%x; bound %.3g; measured max |S_plan - S_full| / max(S_full, floor %.3g) "
+               "%.3g on its %d items\n",
+               w->name, (unsigned)w->plan_info.features, w->plan_info.error_bound, w->plan_floor, plan_errors[l],
+               w->n[0] * w->fibers);
     }
     if (worst)
         for (int k = 0; k < n_rows; ++k) {
@@ -680,26 +987,35 @@ int main(int argc, char **argv)
         FILE *f = open_out(out_dir, "bench.csv", tmp, final, sizeof tmp);
         if (!f) return 1;
         fprintf(f, "workload,mode,call,ns_median,ns_min,ns_max,impl_err_max,impl_err_rms,total_err_max,total_err_rms,"
-                   "total_err_l1,phys_err_l1\n");
+                   "total_err_l1");
+        for (int t = 0; t < n_traces; ++t) fprintf(f, ",phys_err_l1_%s", traces[t].label);
+        fprintf(f, "\n");
         for (int k = 0; k < n_rows; ++k) {
             const row *r = &rows[k];
-            fprintf(f, "%s,%s,%s,%.3f,%.3f,%.3f,%.6e,%.6e,%.6e,%.6e,%.6e,%.6e\n", r->workload, r->mode, r->call,
-                    r->median, r->min, r->max, r->impl_max, r->impl_rms, r->total_max, r->total_rms, r->total_l1,
-                    r->phys_l1);
+            fprintf(f, "%s,%s,%s,%.3f,%.3f,%.3f,%.6e,%.6e,%.6e,%.6e,%.6e", r->workload, r->mode, r->call, r->median,
+                    r->min, r->max, r->impl_max, r->impl_rms, r->total_max, r->total_rms, r->total_l1);
+            for (int t = 0; t < n_traces; ++t) fprintf(f, ",%.6e", r->phys_l1[t]);
+            fprintf(f, "\n");
         }
         if (!close_out(f, tmp, final)) return 1;
         f = open_out(out_dir, "bench.json", tmp, final, sizeof tmp);
         if (!f) return 1;
-        fprintf(f, "{\n  \"library\": \"%s\",\n  \"repeats\": %d,\n  \"trace\": \"%s\",\n  \"trace_noise_l1\": %.6e,\n  \"rows\": [\n",
-                marschner_version_string(), repeats, trace_file ? trace_file : "", isnan(noise) ? -1.0 : noise);
+        fprintf(f, "{\n  \"library\": \"%s\",\n  \"repeats\": %d,\n  \"traces\": [", marschner_version_string(), repeats);
+        for (int t = 0; t < n_traces; ++t)
+            fprintf(f, "%s\n    {\"file\": \"%s\", \"label\": \"%s\", \"quantity\": \"%s\", \"noise_l1\": %.6e}",
+                    t ? "," : "", trace_files[t], traces[t].label, traces[t].quantity_n ? "N" : "S", noise[t]);
+        fprintf(f, "\n  ],\n  \"rows\": [\n");
         for (int k = 0; k < n_rows; ++k) {
             const row *r = &rows[k];
             fprintf(f, "    {\"workload\": \"%s\", \"mode\": \"%s\", \"call\": \"%s\", \"ns_median\": %.3f, "
                        "\"ns_min\": %.3f, \"ns_max\": %.3f, \"impl_err_max\": %.6e, \"impl_err_rms\": %.6e, "
                        "\"total_err_max\": %.6e, \"total_err_rms\": %.6e, \"total_err_l1\": %.6e, "
-                       "\"phys_err_l1\": %.6e}%s\n",
+                       "\"phys_err_l1\": [",
                     r->workload, r->mode, r->call, r->median, r->min, r->max, r->impl_max, r->impl_rms, r->total_max,
-                    r->total_rms, r->total_l1, isnan(r->phys_l1) ? -1.0 : r->phys_l1, k + 1 < n_rows ? "," : "");
+                    r->total_rms, r->total_l1);
+            for (int t = 0; t < n_traces; ++t)
+                fprintf(f, "%s%.6e", t ? ", " : "", isnan(r->phys_l1[t]) ? -1.0 : r->phys_l1[t]);
+            fprintf(f, "]}%s\n", k + 1 < n_rows ? "," : "");
         }
         fprintf(f, "  ]\n}\n");
         if (!close_out(f, tmp, final)) return 1;
