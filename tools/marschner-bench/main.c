@@ -2,17 +2,21 @@
  *
  * Three fixed, seeded workloads: typical hair (fibers drawn in the typical ranges,
  * directions uniform on the sphere), the same fibers made circular (which tables
- * need), and the stiff set (the model's stiff places). Every path is a row: each
+ * need), and the stiff set (the model's stiff places); and one per scene file
+ * (--scene, docs/plan.md), drawn in the scene's ranges. Every path is a row: each
  * mode (Kajiya-Kay fitted to the exact model, the paper's cubic, exact Snell)
  * through the angle batch, single, direction batch and scalar-ISA batch calls,
- * and tables of the exact model at three tolerances. Per row: median, min and max
- * ns per evaluation over repeats on one thread; the implementation error against
- * the quad-precision evaluation of the same mode; the approximation error against
- * the quad-precision exact model, as max and rms relative error and as an
+ * tables of the exact model at three tolerances, each scene's plan beside its
+ * full cubic model, and the sampler (ns per sample; the error of its estimate of
+ * the directional albedo, measure_sampling). Per row: median, min and max ns per
+ * evaluation over repeats on one thread; the implementation error against the
+ * quad-precision evaluation of the same mode (on elliptical fibers in exact mode,
+ * the quad trace of the ellipse); the approximation error against the
+ * quad-precision exact model, as max and rms relative error and as an
  * energy-weighted relative L1 (sum |S - S_exact| / sum S_exact over the
- * workload); and the error against physics, the relative L1 against a traced
- * table of one fiber (--trace FILE, bin-averaged). Prints a table; --out DIR also
- * writes bench.csv and bench.json. */
+ * workload); and the error against physics, the relative L1 against each traced
+ * table (--trace FILE, repeated: S bin-averaged, or N on the specular cone of a
+ * smooth fiber). Prints a table; --out DIR also writes bench.csv and bench.json. */
 #define _POSIX_C_SOURCE 200112L /* clock_gettime, setenv */
 #include <errno.h>
 #include <float.h>
