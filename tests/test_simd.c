@@ -11,6 +11,7 @@
 
 #include <marschner/marschner.h>
 
+#include "angles.h"
 #include "check.h"
 #include "eval_internal.h"
 #include "exit_angle.h"
@@ -51,7 +52,7 @@ static void make_inputs(rng *r)
 /* Items 8 and 9 of every ten moved to within 1e-16..1e-1 of the TRT caustic's
  * azimuth phi_c of this eta at their theta_d (exit_cubic.c's map), where roots merge
  * and the glint peaks. */
-static void aim_at_caustics(rng *r, double eta)
+static void aim_at_caustics(rng *r, double eta, int exact)
 {
     for (int k = 8; k < N; k += 10) {
         for (int j = k; j < k + 2 && j < N; ++j) {
@@ -59,10 +60,29 @@ static void aim_at_caustics(rng *r, double eta)
             refraction rf;
             refraction_init(&rf, eta, eta - 1.0, fabs(sin(td)), cos(td));
             exit_map em;
-            exit_map_init(&em, &rf, 2, 0);
+            exit_map_init(&em, &rf, 2, exact);
             if (!em.caustic) continue;
             double e = pow(10.0, -rng_range(r, 1, 16)) * (rng_uniform(r) < 0.5 ? -1 : 1);
             pr[j] = pi_[j] + (j == k ? em.phi_c : -em.phi_c) + e;
+        }
+    }
+}
+
+/* For the exact map: items 4 and 5 of every ten moved to within 1e-16..1e-1 of the
+ * azimuth where TT's (4) or TRT's (5) path grazes the fiber (gamma = pi/2, |h| -> 1:
+ * O = O(pi/2), exit_exact.c), from either side, where a root leaves its range. */
+static void aim_at_edges(rng *r, double eta)
+{
+    for (int k = 4; k < N; k += 10) {
+        for (int j = k; j < k + 2 && j < N; ++j) {
+            double td = 0.5 * (tr[j] - ti[j]);
+            refraction rf;
+            refraction_init(&rf, eta, eta - 1.0, fabs(sin(td)), cos(td));
+            exit_map em;
+            int p = j == k ? 1 : 2;
+            exit_map_init(&em, &rf, p, 1);
+            double e = pow(10.0, -rng_range(r, 1, 16)) * (rng_uniform(r) < 0.5 ? -1 : 1);
+            pr[j] = pi_[j] + p * PI + (rng_uniform(r) < 0.5 ? em.o_end : -em.o_end) + e;
         }
     }
 }
@@ -86,6 +106,34 @@ static double condition(const marschner_model_t *m, size_t k, int c, double s)
     return s > 0.0 && s < 1.0 ? 1.0 - log(s) : 1.0;
 }
 
+/* The exact map's roots are resolved to the rounding of O, a few ulp of pi, in
+ * either path, so u = pi/2 - |gamma| to dO / |dphi/dgamma|: N_p's relative
+ * difference from that is dO (1 / (|slope| cos gamma) + 1 / slope^2), from
+ * cos gamma = sin u and from the slope (|d slope/du| <= 4) — large only where a path
+ * grazes (cos gamma -> 0) or at a caustic (slope -> 0). The largest over lobe p's
+ * roots (eval_item's own map, exit_map_roots); 0 for the cubic. */
+static double root_allowance(const marschner_model_t *m, size_t k, int p)
+{
+    if (!m->exact || p == MARSCHNER_LOBE_R) return 0.0;
+    double sin_n, cos_n;
+    refraction_angle(0, ti[k], tr[k], &sin_n, &cos_n);
+    refraction rf;
+    refraction_init(&rf, m->params.eta, m->params.eta - 1.0, sin_n, cos_n);
+    azimuth az = relative_azimuth(reduce_angle(pi_[k]), reduce_angle(pr[k]));
+    exit_map em;
+    exit_map_init(&em, &rf, p, 1);
+    double roots[EXIT_MAX_ROOTS], cos_roots[EXIT_MAX_ROOTS], worst = 0.0;
+    int n = exit_map_roots(&em, az.phi, roots, cos_roots);
+    /* Each path's O within 8 ulp of pi (two asin of an argument an ulp apart, times
+     * 2p, less pi), so the two differ by up to 16. */
+    const double d_o = 16.0 * 4.440892098500626e-16;
+    for (int j = 0; j < n; ++j) {
+        double slope = fabs(exit_map_slope(&em, roots[j], cos_roots[j]));
+        worst = fmax(worst, d_o * (1.0 / (slope * cos_roots[j]) + 4.0 / (slope * slope)));
+    }
+    return worst;
+}
+
 /* Max over items of |kernel - scalar| / max(|scalar|, floor), rgb and lobes, each
  * divided by its condition (kk_condition). */
 static double compare(const marschner_model_t *m, size_t n, double floor, double *worst_caustic)
@@ -99,17 +147,24 @@ static double compare(const marschner_model_t *m, size_t n, double floor, double
     for (size_t k = 0; k < n; ++k) {
         /* The bare TRT lobe at the caustic apart (worst_caustic not NULL): run_config. */
         double *w = worst_caustic && k % 10 >= 8 ? worst_caustic : &worst;
+        double allow[MARSCHNER_LOBE_COUNT], allow_s = 0.0;
+        for (int p = 0; p < MARSCHNER_LOBE_COUNT; ++p) {
+            allow[p] = root_allowance(m, k, p);
+            allow_s = fmax(allow_s, allow[p]); /* S's relative difference is at most its lobes' */
+        }
         for (int c = 0; c < 3; ++c) {
             /* The same kernel with lobes NULL writes the same S. */
             CHECK(rgb[3 * k + c] == rgb_nolobes[3 * k + c], "item %zu: lobes NULL changes S", k);
             double s = ref[3 * k + c], v = rgb[3 * k + c];
             CHECK(isfinite(v) && v >= 0.0, "item %zu: S = %g", k, v);
-            double e = fabs(v - s) / fmax(fabs(s), floor) / condition(m, k, c, s);
+            double e = fabs(v - s) / fmax(fabs(s), floor);
+            e = fmax(e - allow_s, 0.0) / condition(m, k, c, s);
             if (!(e <= *w)) *w = e, at = k;
         }
         for (int j = 0; j < 9; ++j) {
             double s = ref_lob[9 * k + j], v = lob[9 * k + j];
-            double e = fabs(v - s) / fmax(fabs(s), floor) / condition(m, k, j % 3, s);
+            double e = fabs(v - s) / fmax(fabs(s), floor);
+            e = fmax(e - allow[j / 3], 0.0) / condition(m, k, j % 3, s);
             if (!(e <= *w)) *w = e, at = k;
         }
     }
@@ -142,6 +197,7 @@ typedef struct config {
     double bound; /* relative, docs/simd.md */
     double caustic_bound; /* > 0: the bound for the items aimed at the caustic */
     double floor; /* S below it is compared at this scale */
+    int exact;    /* the exact map: its caustics and grazing edges aimed at */
 } config;
 
 static int isas_run = 0;
@@ -150,7 +206,8 @@ static void run_config(const config *cfg)
 {
     rng r = {20261218};
     make_inputs(&r);
-    if (cfg->params.kind == MARSCHNER_KIND_MARSCHNER) aim_at_caustics(&r, cfg->params.eta);
+    if (cfg->params.kind == MARSCHNER_KIND_MARSCHNER) aim_at_caustics(&r, cfg->params.eta, cfg->exact);
+    if (cfg->exact) aim_at_edges(&r, cfg->params.eta);
     /* The scalar cap gives the scalar loop itself. */
     marschner_model_t *scalar = model_on(&cfg->params, "scalar", 0);
     if (scalar) {
@@ -244,17 +301,54 @@ int main(void)
         }
         run_config(c);
     }
+    /* The exact map on the circular fiber: the same configurations, and the places
+     * where its roots are stiff (the caustic, the grazing edges: aim_at_edges). */
+    static config exact[11];
+    for (int k = 0; k < 11; ++k) {
+        config *c = &exact[k];
+        marschner_params_t *p = &c->params;
+        MARSCHNER_PARAMS_INIT(p);
+        p->azimuthal = MARSCHNER_AZIMUTHAL_EXACT;
+        p->eccentricity = 1.0;
+        c->exact = 1;
+        /* Measured up to 2e-14 (docs/simd.md): the roots converge to rounding in both
+         * paths, whose O differ by an ulp or so. */
+        c->bound = 2e-13;
+        c->caustic_bound = 0.0;
+        c->floor = 1e-300;
+        switch (k) {
+        case 0: c->name = "exact default"; break;
+        case 1:
+            /* The bare lobe at the caustic, as "cubic glints off". */
+            c->name = "exact glints off";
+            p->features &= ~(uint32_t)MARSCHNER_FEATURE_GLINTS;
+            c->caustic_bound = 1e-2;
+            break;
+        case 2: c->name = "exact R only"; p->features = MARSCHNER_FEATURE_R; break;
+        case 3: c->name = "exact TT+TRT"; p->features &= ~(uint32_t)MARSCHNER_FEATURE_R; break;
+        case 4: c->name = "exact eta 1.16"; p->eta = 1.16; break;
+        case 5: c->name = "exact eta 3"; p->eta = 3.0; break;
+        case 6: c->name = "exact eta 1e3"; p->eta = 1e3; break;
+        case 7: c->name = "exact sigma_a 0"; p->sigma_a[0] = p->sigma_a[1] = p->sigma_a[2] = 0.0; break;
+        case 8: c->name = "exact sigma_a 1e6, inf"; p->sigma_a[0] = 1e6; p->sigma_a[1] = INFINITY; break;
+        case 9: c->name = "exact beta 1e-3, k_G 5"; p->beta[0] = 1e-3; marschner_params_tie_lobes(p); p->glint_scale = 5; break;
+        case 10: c->name = "exact residual"; p->features |= MARSCHNER_FEATURE_RESIDUAL; break;
+        }
+        run_config(c);
+    }
     /* What the kernels do not cover stays on the scalar loop, whatever the ISA. */
-    for (int k = 0; k < 3; ++k) {
+    for (int k = 0; k < 4; ++k) {
         marschner_params_t p;
         MARSCHNER_PARAMS_INIT(&p);
-        if (k == 0) p.azimuthal = MARSCHNER_AZIMUTHAL_EXACT;
+        if (k == 0) p.azimuthal = MARSCHNER_AZIMUTHAL_EXACT, p.eccentricity = 0.8; /* traced */
         if (k == 1) p.longitudinal = MARSCHNER_LONGITUDINAL_DEON;
         if (k == 2) p.glint_mode = MARSCHNER_GLINT_CONSERVE;
+        if (k == 3) p.azimuthal = MARSCHNER_AZIMUTHAL_EXACT, p.eccentricity = 1.0,
+                    p.longitudinal = MARSCHNER_LONGITUDINAL_DEON;
         marschner_model_t *m = NULL;
         marschner_model_create(&p, &m);
         CHECK(m && m->block_kernel == NULL && !strcmp(m->isa, "scalar"),
-              "configuration %d (exact, d'Eon, CONSERVE) has no kernel", k);
+              "configuration %d (exact elliptical, d'Eon, CONSERVE, exact d'Eon) has no kernel", k);
         marschner_model_destroy(m);
     }
     /* Without the variable the widest path: the same as the widest that ran above. */

@@ -41,6 +41,15 @@ static int cubic_kernel_fits(const marschner_model_t *m)
            m->params.longitudinal == MARSCHNER_LONGITUDINAL_GAUSSIAN &&
            !(m->glint.conserve && m->glint.on);
 }
+
+/* The exact kernel's: the same with the exact Snell map on a circular fiber (an
+ * elliptical one in exact mode is traced, eval_ellipse). */
+static int exact_kernel_fits(const marschner_model_t *m)
+{
+    return !m->kajiya_kay && m->exact && !m->elliptical &&
+           m->params.longitudinal == MARSCHNER_LONGITUDINAL_GAUSSIAN &&
+           !(m->glint.conserve && m->glint.on);
+}
 #endif
 
 eval_block_fn simd_select(const marschner_model_t *m, const char **isa)
@@ -60,6 +69,7 @@ eval_block_fn simd_select(const marschner_model_t *m, const char **isa)
      * 460 (docs/simd.md), so the cubic stays scalar there. */
     eval_block_fn cubic = level == ISA_SSE2 ? NULL : k->cubic;
     eval_block_fn fn = m->kajiya_kay ? k->kajiya_kay : cubic_kernel_fits(m) ? cubic : NULL;
+    if (exact_kernel_fits(m)) fn = k->exact;
     if (fn) *isa = k->isa;
     return fn;
 #else

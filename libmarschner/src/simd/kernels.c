@@ -17,86 +17,7 @@
 #include "numeric.h"
 #include "vmath.h"
 
-#define CAT2(a, b) a##_##b
-#define CAT(a, b) CAT2(a, b)
-#define ISA_NAME(x) CAT(x, SIMD_ISA)
-#define STR2(x) #x
-#define STR(x) STR2(x)
-
-#define BLOCK 32
-/* The lanes of a block that carry items: a batch of one pays for one lane. The
- * loop's vector body and its scalar remainder do the same IEEE operations (no
- * contraction, no fast math), so a lane's S does not depend on where it falls. */
-#define LANES_OF(nb) ((int)(nb))
-#define LANES _Pragma("omp simd") for (int l = 0; l < lanes; ++l)
-/* Inner loops of a lane (channels, roots, lobes) unrolled completely, so that the
- * lane loop has no loop inside it left to stop its vectorisation. */
-#define UNROLL _Pragma("GCC unroll 8")
-
-/* One block's inputs, the tail padded with a harmless direction. */
-typedef struct block_in {
-    double ti[BLOCK], pi[BLOCK], tr[BLOCK], pr[BLOCK];
-    double scalar[BLOCK]; /* 1: evaluate this lane with eval_item afterwards */
-} block_in;
-
-static void load_block(block_in *b, size_t nb, const double *ti, const double *pi,
-                       const double *tr, const double *pr)
-{
-    for (size_t l = 0; l < BLOCK; ++l) {
-        int in = l < nb;
-        b->ti[l] = in ? ti[l] : 0.0;
-        b->pi[l] = in ? pi[l] : 0.0;
-        b->tr[l] = in ? tr[l] : 0.0;
-        b->pr[l] = in ? pr[l] : 1.0;
-    }
-}
-
-/* relative_azimuth (angles.h) for |phi_i|, |phi_r| <= 2 pi, where its loops run at
- * most twice each: unrolled into selects. Lanes beyond a turn are marked scalar. */
-VM_INLINE void lane_azimuth(double phi_i, double phi_r, double *phi, double *gap,
-                            double *scalar)
-{
-    const double pi_hi = 3.141592653589793, pi_lo = 1.2246467991473532e-16;
-    *scalar = (fabs(phi_i) > MARSCHNER_TWO_PI) | (fabs(phi_r) > MARSCHNER_TWO_PI) ? 1.0 : 0.0;
-    double hi = phi_r - phi_i;
-    double bv = hi - phi_r, lo = (phi_r - (hi - bv)) + (-phi_i - bv);
-    /* Twice each way, unrolled: |hi| <= 4 pi. */
-#define WRAP_DOWN                                                    \
-    do {                                                             \
-        int up = (hi > pi_hi) | ((hi == pi_hi) & (lo > pi_lo));      \
-        hi = up ? hi - 2.0 * pi_hi : hi;                             \
-        lo = up ? lo - 2.0 * pi_lo : lo;                             \
-    } while (0)
-#define WRAP_UP                                                      \
-    do {                                                             \
-        int down = (hi < -pi_hi) | ((hi == -pi_hi) & (lo <= -pi_lo)); \
-        hi = down ? hi + 2.0 * pi_hi : hi;                           \
-        lo = down ? lo + 2.0 * pi_lo : lo;                           \
-    } while (0)
-    WRAP_DOWN;
-    WRAP_DOWN;
-    WRAP_UP;
-    WRAP_UP;
-#undef WRAP_DOWN
-#undef WRAP_UP
-    double p = hi + lo;
-    double g = hi >= 0.0 ? (pi_hi - hi) + (pi_lo - lo) : (pi_hi + hi) + (pi_lo + lo);
-    p = g < 0.0 ? pi_hi : p;
-    g = g < 0.0 ? 0.0 : g;
-    p = p <= -pi_hi ? pi_hi : p;
-    *phi = p;
-    *gap = g;
-}
-
-/* The lanes marked scalar, again through eval_item. */
-static void fix_scalar_lanes(const marschner_model_t *m, const block_in *b, size_t nb,
-                             size_t first, double *rgb, double *lobes)
-{
-    for (size_t l = 0; l < nb; ++l)
-        if (b->scalar[l] != 0.0)
-            eval_item(m, b->ti[l], b->pi[l], b->tr[l], b->pr[l], rgb + 3 * (first + l),
-                      lobes ? lobes + 9 * (first + l) : NULL, NULL);
-}
+#include "lanes.h"
 
 /* ---- Kajiya-Kay ---------------------------------------------------------- */
 
@@ -151,14 +72,6 @@ static void kajiya_kay_block(const marschner_model_t *m, size_t n, const double 
 /* ---- The cubic circular fiber ------------------------------------------- */
 
 #define TWO_THIRDS_PI (MARSCHNER_TWO_PI / 3.0)
-
-/* wrap_angle (numeric.h) for |x| <= 3 pi: its loops run at most once each, here
- * as selects, the same subtractions in the same order. */
-VM_INLINE double wrap_once(double x)
-{
-    x = x > MARSCHNER_PI ? x - MARSCHNER_TWO_PI : x;
-    return x <= -MARSCHNER_PI ? x + MARSCHNER_TWO_PI : x;
-}
 
 /* The same for |x| <= 11 pi: five times each way. */
 VM_INLINE double wrap_five(double x)
@@ -238,27 +151,6 @@ VM_INLINE void lane_cubic(double a3, double a1, double a0, int one_form, double 
     *x1 = lane_polish(a3, a1, a0, m * c1);
     *x2 = lane_polish(a3, a1, a0, m * c2);
     *three = is_three;
-}
-
-/* refraction_cos_gamma_t (attenuation.h). */
-VM_INLINE double lane_cos_gamma_t(double x, double one_minus_x2, double cos_gi)
-{
-    return sqrt(one_minus_x2 + x * x * cos_gi * cos_gi);
-}
-
-/* add_path's A(p, h) per channel at cos gamma_i (azimuthal.c, attenuation.c). */
-VM_INLINE void lane_attenuation(double x, double eta_pp, double one_minus_x2,
-                                double eta2_minus_1, double cos_theta_t, int p, double cos_gi,
-                                const double sigma_a[3], double *a0, double *a1, double *a2)
-{
-    double f, tf, cos_gt = lane_cos_gamma_t(x, one_minus_x2, cos_gi);
-    fresnel_terms(x, eta_pp, one_minus_x2, eta2_minus_1, cos_gi, cos_gt, &f, &tf);
-    double surface = tf * tf;
-    if (p == 2) surface *= f;
-    double path = (double)p * 2.0 * cos_gt / cos_theta_t;
-    *a0 = surface * vm_exp(-sigma_a[0] * path);
-    *a1 = surface * vm_exp(-sigma_a[1] * path);
-    *a2 = surface * vm_exp(-sigma_a[2] * path);
 }
 
 /* suppressed_over_distance (azimuthal.c), both of its forms from one expm1. */
@@ -524,4 +416,5 @@ static void cubic_block_eval(const marschner_model_t *m, size_t n, const double 
     }
 }
 
-const simd_kernels ISA_NAME(simd_kernels) = {STR(SIMD_ISA), kajiya_kay_block, cubic_block_eval};
+const simd_kernels ISA_NAME(simd_kernels) = {STR(SIMD_ISA), kajiya_kay_block, cubic_block_eval,
+                                             ISA_NAME(exact_block_eval)};

@@ -17,8 +17,20 @@ typedef struct simd_kernels {
     const char *isa;          /* "sse2", "avx2", "avx512": MARSCHNER_ISA's names */
     eval_block_fn kajiya_kay; /* the Kajiya-Kay kind */
     eval_block_fn cubic;      /* the cubic circular fiber, Gaussian M_p, SCALE glints */
+    eval_block_fn exact;      /* the same with the exact Snell map (exact_kernel.c) */
 } simd_kernels;
 
+/* exact_kernel.c's kernel, one per ISA, for the tables in kernels.c
+ * (declared for every build: the kernel files are compiled without MARSCHNER_SIMD). */
+void exact_block_eval_sse2(const marschner_model_t *m, size_t n, const double *theta_i,
+                           const double *phi_i, const double *theta_r, const double *phi_r,
+                           double *rgb, double *lobes);
+void exact_block_eval_avx2(const marschner_model_t *m, size_t n, const double *theta_i,
+                           const double *phi_i, const double *theta_r, const double *phi_r,
+                           double *rgb, double *lobes);
+void exact_block_eval_avx512(const marschner_model_t *m, size_t n, const double *theta_i,
+                             const double *phi_i, const double *theta_r, const double *phi_r,
+                             double *rgb, double *lobes);
 #if defined(MARSCHNER_SIMD)
 extern const simd_kernels simd_kernels_sse2;
 extern const simd_kernels simd_kernels_avx2;

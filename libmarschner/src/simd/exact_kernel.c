@@ -1,0 +1,312 @@
+/* The vector kernel of the exact Snell map (exit_exact.c) on a circular fiber with
+ * the paper's Gaussian M_p, glints scaled by k_G or off: eval_item's formulas over
+ * blocks of items, as kernels.c's cubic kernel, with the roots of O(gamma) found by
+ * the scalar path's safeguarded Newton iteration in u = pi/2 - gamma, run a fixed
+ * number of times in every lane. Each root has a fixed slot with its bracket (TT:
+ * one; TRT: the two sides of the caustic for |target|, the piece before it for
+ * -|target|); a slot in use whose iteration has not met the scalar path's own stop
+ * criterion within the fixed count marks its lane for eval_item after the block. */
+#include <float.h>
+#include <math.h>
+#include <stddef.h>
+
+#include "azimuthal.h"
+#include "kernels.h"
+#include "lanes.h"
+
+/* A condition as 0 or 1 in a double: gcc 12 does not vectorise selects whose
+ * condition combines comparisons with && or & (mask conversions), nor fmax, but
+ * does products and sums of these. */
+#define FLAG(c) ((c) ? 1.0 : 0.0)
+
+/* Safeguarded Newton steps per root. The scalar iteration from the chord's crossing
+ * stops within this many on all but the roots next to a caustic (docs/simd.md). */
+#define EXACT_ITERS 8
+
+/* asin(t) near 1 from pi/2 - asin(ct), ct = sqrt(1 - t^2) given accurately: the
+ * scalar path's atan2(t, ct) where asin(t) would amplify t's rounding. */
+VM_INLINE double lane_half_pi_minus(double a)
+{
+    return (VM_PIO2_HI - a) + VM_PIO2_LO;
+}
+
+/* odd_from_edge_slope (exit_exact.c): O(pi/2 - u) and, in *slope, dO/dgamma there,
+ * with one sincos, one sqrt and one asin: the argument of the asin is selected
+ * (2 asin(d) for TT where |d| <= 1/2; else gamma_t = asin(x sin gamma) or, above
+ * 0.75, acos(cos gamma_t) = pi/2 - asin(cos gamma_t)). */
+VM_INLINE double lane_odd(int p, double x, double omx2, double u, double *slope)
+{
+    double cg, s;
+    vm_sincos(u, &cg, &s); /* cos gamma = sin u, sin gamma = cos u */
+    double ct = sqrt(omx2 + x * x * cg * cg);
+    double xs = s * x;
+    double den = x * cg + ct;
+    double d = -s * omx2 / den;
+    double use_d = FLAG(p == 1) * FLAG(fabs(d) <= 0.5);
+    *slope = p == 1 ? -2.0 * omx2 / (ct * den) : 4.0 * x * cg / ct - 2.0;
+    double low = xs <= 0.75 ? 1.0 : 0.0;
+    double a = vm_asin(use_d != 0.0 ? d : (low != 0.0 ? xs : ct));
+    double gt = low != 0.0 ? a : lane_half_pi_minus(a);
+    double o = 2.0 * p * gt - MARSCHNER_PI + 2.0 * u;
+    return use_d != 0.0 ? 2.0 * a : o;
+}
+
+/* solve_piece (exit_exact.c): the root u in [ulo, uhi] of O(pi/2 - u) = target,
+ * olo and ohi the end values, EXACT_ITERS steps of its iteration; a lane stops
+ * where the scalar loop would (*done 1) and keeps its u from there. */
+VM_INLINE double lane_solve(int p, double x, double omx2, double ulo, double uhi, double olo,
+                            double ohi, double target, double *done_out)
+{
+    double flat = olo == ohi ? 1.0 : 0.0;
+    double a = ulo, b = uhi, fa = olo - target;
+    double chord = ulo + (uhi - ulo) * (target - olo) / (ohi - olo);
+    double u = flat != 0.0 ? 0.5 * (ulo + uhi) : chord;
+    double done = flat;
+    _Pragma("GCC unroll 16") for (int it = 0; it < EXACT_ITERS; ++it)
+    {
+        double slope;
+        double f = lane_odd(p, x, omx2, u, &slope) - target;
+        double zero = f == 0.0 ? 1.0 : 0.0;
+        double same = FLAG(FLAG(f < 0.0) == FLAG(fa < 0.0));
+        double a2 = same != 0.0 ? u : a, fa2 = same != 0.0 ? f : fa;
+        double b2 = same != 0.0 ? b : u;
+        double next = u + f / slope; /* dO/du = -dO/dgamma */
+        double newton = FLAG(next > a2) * FLAG(next < b2);
+        next = newton != 0.0 ? next : 0.5 * (a2 + b2);
+        double step = fabs(next - u);
+        double stop = FLAG(newton * FLAG(step <= 1e-9 * next) +
+                                FLAG(b2 - a2 <= 2.0 * DBL_EPSILON * a2) != 0.0);
+        double live = (1.0 - done) * (1.0 - zero);
+        a = live != 0.0 ? a2 : a;
+        b = live != 0.0 ? b2 : b;
+        fa = live != 0.0 ? fa2 : fa;
+        u = live != 0.0 ? next : u;
+        done = FLAG(done + zero + stop != 0.0);
+    }
+    *done_out = done;
+    return u;
+}
+
+/* One block's intermediates, structure of arrays. */
+typedef struct exact_block {
+    double phi[BLOCK], gap[BLOCK], mp[MARSCHNER_LOBE_COUNT][BLOCK];
+    double n[MARSCHNER_LOBE_COUNT][3][BLOCK];
+    double x[BLOCK], eta_pp[BLOCK], cos_theta_t[BLOCK], one_minus_x2[BLOCK];
+} exact_block;
+
+/* One TRT root's share cos gamma / (2 |dphi/dgamma|) times its suppression
+ * (trt_weight, azimuthal.c, exact map), times A(2, h), added where use. */
+VM_INLINE void lane_trt_root(const glint_params *g, double u, double use, double caustic,
+                             double s_past, double sp, double sm, double x, double eta_pp, double omx2,
+                             double eta2_minus_1, double cos_tt, const double sigma_a[3],
+                             double *acc0, double *acc1, double *acc2)
+{
+    double cg = vm_sin(u);
+    double ct = sqrt(omx2 + x * x * cg * cg);
+    double slope = fabs(4.0 * x * cg / ct - 2.0); /* exit_map_slope, p = 2 */
+    double bare = cg / (2.0 * (slope > BARE_SLOPE_FLOOR ? slope : BARE_SLOPE_FLOOR));
+    double floor_past = 2.0 - 4.0 * x;
+    double past = cg * s_past * s_past / (2.0 * (slope > floor_past ? slope : floor_past));
+    double at_any = cg * sp * sm / (2.0 * slope);
+    double at = slope <= 64.0 * DBL_EPSILON ? 0.0 : at_any;
+    double w_on = caustic != 0.0 ? at : past;
+    double w = g->on ? w_on : bare;
+    double a0, a1, a2;
+    lane_attenuation(x, eta_pp, omx2, eta2_minus_1, cos_tt, 2, cg, sigma_a, &a0, &a1, &a2);
+    *acc0 = use != 0.0 ? *acc0 + w * a0 : *acc0;
+    *acc1 = use != 0.0 ? *acc1 + w * a1 : *acc1;
+    *acc2 = use != 0.0 ? *acc2 + w * a2 : *acc2;
+}
+
+/* eval_item (eval.c) for the configurations simd_select gives this kernel. */
+void ISA_NAME(exact_block_eval)(const marschner_model_t *m, size_t n, const double *theta_i,
+                                const double *phi_i, const double *theta_r,
+                                const double *phi_r, double *rgb, double *lobes)
+{
+    const double eta = m->params.eta, eta_minus_1 = m->params.eta - 1.0;
+    const double eta2_minus_1 = eta_minus_1 * (eta + 1.0);
+    const glint_params *g = &m->glint;
+    const int glints_on = g->on != 0;
+    const double *sigma_a = m->sigma_a;
+    const int on_r = m->lobe_on[MARSCHNER_LOBE_R], on_tt = m->lobe_on[MARSCHNER_LOBE_TT],
+              on_trt = m->lobe_on[MARSCHNER_LOBE_TRT];
+    double alpha[MARSCHNER_LOBE_COUNT], norm[MARSCHNER_LOBE_COUNT],
+        neg_half_inv_var[MARSCHNER_LOBE_COUNT];
+    for (int p = 0; p < MARSCHNER_LOBE_COUNT; ++p) {
+        alpha[p] = m->lobe[p].alpha;
+        norm[p] = m->lobe[p].norm;
+        neg_half_inv_var[p] = m->lobe[p].neg_half_inv_var;
+    }
+    block_in b;
+    exact_block eb;
+    for (size_t first = 0; first < n; first += BLOCK) {
+        size_t nb = n - first < BLOCK ? n - first : BLOCK;
+        const int lanes = LANES_OF(nb);
+        load_block(&b, nb, theta_i + first, phi_i + first, theta_r + first, phi_r + first);
+        /* Geometry: azimuth, M_p / cos^2 theta_d, the refraction at theta_d
+         * (cubic_block_eval's, without the cubic's c). */
+        LANES {
+            lane_azimuth(b.pi[l], b.pr[l], &eb.phi[l], &eb.gap[l], &b.scalar[l]);
+            double ti = b.ti[l], tr = b.tr[l];
+            const double half_pi_hi = 1.5707963267948966, half_pi_lo = 6.123233995736766e-17;
+            double hi = ti > tr ? ti : tr, lo = ti > tr ? tr : ti;
+            double q = 0.5 * (((half_pi_hi - hi) + half_pi_lo) + ((half_pi_hi + lo) + half_pi_lo));
+            double cos_td = vm_sin(q);
+            double inv_cos2 = 1.0 / (cos_td * cos_td);
+            double theta_h = 0.5 * (ti + tr);
+            UNROLL for (int p = 0; p < MARSCHNER_LOBE_COUNT; ++p) {
+                double xh = theta_h - alpha[p];
+                eb.mp[p][l] = norm[p] * vm_exp(neg_half_inv_var[p] * xh * xh) * inv_cos2;
+            }
+            double sin_td = fabs(vm_sin(0.5 * (tr - ti)));
+            /* refraction_init (attenuation.c) */
+            double eta_minus_s = eta_minus_1 + cos_td * cos_td / (1.0 + sin_td);
+            double root = sqrt(eta_minus_s * (eta + sin_td));
+            double x = cos_td / root;
+            eb.x[l] = x;
+            eb.eta_pp[l] = eta * eta * x;
+            eb.cos_theta_t[l] = root / eta;
+            eb.one_minus_x2[l] = eta2_minus_1 / (root * root);
+        }
+        if (on_r) LANES {
+            /* azimuthal_r: F cos(phi/2) / 4, cos(phi/2) = sin(gap/2). */
+            double x = eb.x[l], eta_pp = eb.eta_pp[l], omx2 = eb.one_minus_x2[l];
+            double cos_gi = vm_sin(0.5 * eb.gap[l]);
+            double f, tf;
+            fresnel_terms(x, eta_pp, omx2, eta2_minus_1, cos_gi, lane_cos_gamma_t(x, omx2, cos_gi),
+                          &f, &tf);
+            double nr = 0.25 * f * cos_gi;
+            UNROLL for (int c = 0; c < 3; ++c) eb.n[MARSCHNER_LOBE_R][c][l] = nr;
+        }
+        if (on_tt) LANES {
+            /* azimuthal_tt on the exact map p = 1: O runs monotonically from O(pi/2)
+             * < 0 to O(0) = 0 on gamma >= 0, so the one root is that of -|phi - pi|
+             * (the side of gamma does not enter N). */
+            double x = eb.x[l], eta_pp = eb.eta_pp[l], omx2 = eb.one_minus_x2[l],
+                   cos_tt = eb.cos_theta_t[l];
+            double slope0;
+            double o_end = lane_odd(1, x, omx2, 0.0, &slope0);
+            double target = -fabs(wrap_once(eb.phi[l] - MARSCHNER_PI));
+            double use = target >= (o_end < 0.0 ? o_end : 0.0) ? 1.0 : 0.0;
+            double done;
+            double u = lane_solve(1, x, omx2, 0.0, MARSCHNER_HALF_PI, o_end, 0.0, target, &done);
+            b.scalar[l] = use * (1.0 - done) != 0.0 ? 1.0 : b.scalar[l];
+            double cg = vm_sin(u);
+            double ct = sqrt(omx2 + x * x * cg * cg);
+            double slope = -2.0 * omx2 / (ct * (x * cg + ct)); /* exit_map_slope, p = 1 */
+            double w = cg / (2.0 * fabs(slope));
+            double t0, t1, t2;
+            lane_attenuation(x, eta_pp, omx2, eta2_minus_1, cos_tt, 1, cg, sigma_a, &t0, &t1, &t2);
+            eb.n[MARSCHNER_LOBE_TT][0][l] = use != 0.0 ? 0.0 + w * t0 : 0.0;
+            eb.n[MARSCHNER_LOBE_TT][1][l] = use != 0.0 ? 0.0 + w * t1 : 0.0;
+            eb.n[MARSCHNER_LOBE_TT][2][l] = use != 0.0 ? 0.0 + w * t2 : 0.0;
+        }
+        if (on_trt) LANES {
+            /* azimuthal_trt on the exact map p = 2 (exit_exact_init, exit_exact_roots),
+             * glints scaled by k_G or off. */
+            double x = eb.x[l], eta_pp = eb.eta_pp[l], omx2 = eb.one_minus_x2[l],
+                   cos_tt = eb.cos_theta_t[l];
+            double slope0;
+            double o_end = lane_odd(2, x, omx2, 0.0, &slope0);
+            double caustic = x >= 0.5 ? 1.0 : 0.0;
+            /* h_c, cos gamma_c as exit_exact_init; u_c = atan2(cos gamma_c, h_c) from
+             * the smaller of the two through one asin. */
+            double hc = sqrt((2.0 * x - 1.0) * (2.0 * x + 1.0) / 3.0) / x;
+            double cgc = sqrt(omx2 / 3.0) / x;
+            double small_c = cgc <= hc ? 1.0 : 0.0;
+            double ac = vm_asin(small_c != 0.0 ? cgc : hc);
+            double uc_any = small_c != 0.0 ? ac : lane_half_pi_minus(ac);
+            double u_c = caustic != 0.0 ? uc_any : MARSCHNER_HALF_PI;
+            double slope_c;
+            double o_turn_any = lane_odd(2, x, omx2, u_c, &slope_c);
+            double o_turn = caustic != 0.0 ? o_turn_any : 0.0;
+            double phi_c = wrap_once(o_turn);
+            double curv_any = 1.5 * 5.19615242270663188058 * x * x * x * hc /
+                              (omx2 * sqrt(omx2));
+            double curvature = caustic != 0.0 ? curv_any : 0.0;
+            double cos_gc = caustic != 0.0 ? cgc : 1.0;
+            double phi = eb.phi[l];
+            double base = wrap_once(phi - 2.0 * MARSCHNER_PI);
+            double abase = fabs(base);
+            /* The targets base -+ 2 pi (O beyond a half turn, eta' near 1) are left
+             * to the scalar path. */
+            double o_max = fabs(o_end) > o_turn ? fabs(o_end) : o_turn;
+            b.scalar[l] = o_max >= MARSCHNER_TWO_PI - abase ? 1.0 : b.scalar[l];
+            /* Slot A: past the caustic, u in [u_c, pi/2], O from o_turn to 0, target
+             * |base|. Slot B: before it, u in [0, u_c], O from o_end to o_turn, the
+             * same target. Slot C: -|base| on [0, u_c], or without a caustic on the
+             * one piece [0, pi/2] from o_end to 0. */
+            double lo_b = o_end < o_turn ? o_end : o_turn, hi_b = o_end < o_turn ? o_turn : o_end;
+            double use_a = caustic * FLAG(u_c < MARSCHNER_HALF_PI) * FLAG(abase <= o_turn);
+            double use_b =
+                caustic * FLAG(u_c > 0.0) * FLAG(abase >= lo_b) * FLAG(abase <= hi_b);
+            double uhi_c = u_c, ohi_c = o_turn;
+            double lo_c = caustic != 0.0 ? lo_b : (o_end < 0.0 ? o_end : 0.0);
+            double hi_c = caustic != 0.0 ? hi_b : (o_end < 0.0 ? 0.0 : o_end);
+            /* gamma = 0 counts once: with the piece ending at pi/2 (eta' = 2, gamma_c
+             * = 0) slot B holds it. */
+            double twice = caustic * FLAG(abase == 0.0) * FLAG(uhi_c == MARSCHNER_HALF_PI);
+            double use_c =
+                FLAG(uhi_c > 0.0) * FLAG(-abase >= lo_c) * FLAG(-abase <= hi_c) * (1.0 - twice);
+            double done_a, done_b, done_c;
+            double ua = lane_solve(2, x, omx2, u_c, MARSCHNER_HALF_PI, o_turn, 0.0, abase, &done_a);
+            double ub = lane_solve(2, x, omx2, 0.0, u_c, o_end, o_turn, abase, &done_b);
+            double uc = lane_solve(2, x, omx2, 0.0, uhi_c, o_end, ohi_c, -abase, &done_c);
+            double unconverged =
+                use_a * (1.0 - done_a) + use_b * (1.0 - done_b) + use_c * (1.0 - done_c);
+            b.scalar[l] = unconverged != 0.0 ? 1.0 : b.scalar[l];
+            /* glint_strength: t and 1 - t */
+            double t = glints_on ? 1.0 : 0.0, one_minus_t = glints_on ? 0.0 : 1.0;
+            double s = (1.0 / x - 2.0) / g->fade;
+            s = s < 0.0 ? 0.0 : (s > 1.0 ? 1.0 : s);
+            double fade = s * s * (3.0 - 2.0 * s);
+            double fading = (glints_on ? 1.0 : 0.0) * (1.0 - caustic);
+            one_minus_t = fading != 0.0 ? fade : one_minus_t;
+            t = fading != 0.0 ? 1.0 - fade : t;
+            /* trt_weight's suppressions: past eta' = 2 (1 - t) + t (1 - g/g0); with
+             * a caustic (1 - g(phi - phi_c)/g0)(1 - g(phi + phi_c)/g0). */
+            double s_past = one_minus_t + t * -vm_expm1(-phi * phi * g->inv_two_var);
+            double dp = wrap_once(phi - phi_c), dm = wrap_once(phi + phi_c);
+            double sp = -vm_expm1(-dp * dp * g->inv_two_var), sm = -vm_expm1(-dm * dm * g->inv_two_var);
+            double acc0 = 0.0, acc1 = 0.0, acc2 = 0.0;
+            lane_trt_root(g, ub, use_b, caustic, s_past, sp, sm, x, eta_pp, omx2, eta2_minus_1,
+                          cos_tt, sigma_a, &acc0, &acc1, &acc2);
+            lane_trt_root(g, ua, use_a, caustic, s_past, sp, sm, x, eta_pp, omx2, eta2_minus_1,
+                          cos_tt, sigma_a, &acc0, &acc1, &acc2);
+            lane_trt_root(g, uc, use_c, caustic, s_past, sp, sm, x, eta_pp, omx2, eta2_minus_1,
+                          cos_tt, sigma_a, &acc0, &acc1, &acc2);
+            /* The glint: t k_G A(2, h_c) dh (g(phi - phi_c) + g(phi + phi_c)). */
+            double dh_curved = 2.0 * sqrt(2.0 * g->width / curvature);
+            double dh = curvature * g->limit * g->limit > 8.0 * g->width ? dh_curved : g->limit;
+            double lobe = g->norm * (vm_exp(-dp * dp * g->inv_two_var) + vm_exp(-dm * dm * g->inv_two_var));
+            double g0, g1, g2;
+            lane_attenuation(x, eta_pp, omx2, eta2_minus_1, cos_tt, 2, cos_gc, sigma_a, &g0, &g1, &g2);
+            double weight = t * g->scale * dh * lobe;
+            eb.n[MARSCHNER_LOBE_TRT][0][l] = acc0 + weight * g0;
+            eb.n[MARSCHNER_LOBE_TRT][1][l] = acc1 + weight * g1;
+            eb.n[MARSCHNER_LOBE_TRT][2][l] = acc2 + weight * g2;
+        }
+        /* S = sum_p M_p N_p over the lobes on, in eval_item's order. */
+        for (size_t l = 0; l < nb; ++l) {
+            double *out = rgb + 3 * (first + l);
+            double *lo = lobes ? lobes + 9 * (first + l) : NULL;
+            for (int c = 0; c < 3; ++c) {
+                double sum = 0.0;
+                for (int p = 0; p < MARSCHNER_LOBE_COUNT; ++p) {
+                    double v = 0.0;
+                    if (m->lobe_on[p]) {
+                        v = eb.mp[p][l] * eb.n[p][c][l];
+                        sum += v;
+                    }
+                    if (lo) lo[3 * p + c] = v;
+                }
+                out[c] = sum;
+            }
+        }
+        if (m->residual)
+            for (size_t l = 0; l < nb; ++l)
+                eval_add_residual(m, b.ti[l], b.tr[l], rgb + 3 * (first + l),
+                                  lobes ? lobes + 9 * (first + l) : NULL);
+        fix_scalar_lanes(m, &b, nb, first, rgb, lobes);
+    }
+}
