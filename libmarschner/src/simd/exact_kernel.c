@@ -19,9 +19,11 @@
  * does products and sums of these. */
 #define FLAG(c) ((c) ? 1.0 : 0.0)
 
-/* Safeguarded Newton steps per root. The scalar iteration from the chord's crossing
- * stops within this many on all but the roots next to a caustic (docs/simd.md). */
-#define EXACT_ITERS 8
+/* The most safeguarded Newton steps a root takes here. The iteration runs over a
+ * block until every slot in use has met the scalar path's stop criterion, which the
+ * chord's crossing on a monotone piece reaches within this many steps for all but
+ * roots next to a caustic (docs/simd.md); those lanes go to eval_item. */
+#define EXACT_MAX_ITERS 12
 
 /* asin(t) near 1 from pi/2 - asin(ct), ct = sqrt(1 - t^2) given accurately: the
  * scalar path's atan2(t, ct) where asin(t) would amplify t's rounding. */
@@ -31,60 +33,113 @@ VM_INLINE double lane_half_pi_minus(double a)
 }
 
 /* odd_from_edge_slope (exit_exact.c): O(pi/2 - u) and, in *slope, dO/dgamma there,
- * with one sincos, one sqrt and one asin: the argument of the asin is selected
- * (2 asin(d) for TT where |d| <= 1/2; else gamma_t = asin(x sin gamma) or, above
- * 0.75, acos(cos gamma_t) = pi/2 - asin(cos gamma_t)). */
+ * with one sincos, one sqrt, one asin and one quotient besides: the argument of the
+ * asin is selected (2 asin(d) for TT where |d| <= 1/2; else gamma_t = asin(x sin
+ * gamma) or, above 0.75, acos(cos gamma_t) = pi/2 - asin(cos gamma_t)), and TT's
+ * two quotients share one reciprocal. p is a constant where this is inlined. */
 VM_INLINE double lane_odd(int p, double x, double omx2, double u, double *slope)
 {
     double cg, s;
     vm_sincos(u, &cg, &s); /* cos gamma = sin u, sin gamma = cos u */
     double ct = sqrt(omx2 + x * x * cg * cg);
     double xs = s * x;
-    double den = x * cg + ct;
-    double d = -s * omx2 / den;
-    double use_d = FLAG(p == 1) * FLAG(fabs(d) <= 0.5);
-    *slope = p == 1 ? -2.0 * omx2 / (ct * den) : 4.0 * x * cg / ct - 2.0;
     double low = xs <= 0.75 ? 1.0 : 0.0;
-    double a = vm_asin(use_d != 0.0 ? d : (low != 0.0 ? xs : ct));
+    double arg = low != 0.0 ? xs : ct;
+    double use_d = 0.0;
+    if (p == 1) {
+        double den = x * cg + ct;
+        double r = 1.0 / (ct * den);
+        double d = -s * omx2 * ct * r;
+        *slope = -2.0 * omx2 * r;
+        use_d = FLAG(fabs(d) <= 0.5);
+        arg = use_d != 0.0 ? d : arg;
+    } else {
+        *slope = 4.0 * x * cg / ct - 2.0;
+    }
+    double a = vm_asin(arg);
     double gt = low != 0.0 ? a : lane_half_pi_minus(a);
     double o = 2.0 * p * gt - MARSCHNER_PI + 2.0 * u;
     return use_d != 0.0 ? 2.0 * a : o;
 }
 
-/* solve_piece (exit_exact.c): the root u in [ulo, uhi] of O(pi/2 - u) = target,
- * olo and ohi the end values, EXACT_ITERS steps of its iteration; a lane stops
- * where the scalar loop would (*done 1) and keeps its u from there. */
-VM_INLINE double lane_solve(int p, double x, double omx2, double ulo, double uhi, double olo,
-                            double ohi, double target, double *done_out)
+/* One root's iteration state per lane: solve_piece's (exit_exact.c) u, bracket
+ * [a, b], the residual fa at a, the target, done (1 where the lane has stopped or
+ * the slot is not in use) and use (1: the lane has this root). */
+typedef struct root_slot {
+    double u[BLOCK], a[BLOCK], b[BLOCK], fa[BLOCK], target[BLOCK], done[BLOCK], use[BLOCK];
+} root_slot;
+
+/* solve_piece's start on [ulo, uhi] with end values olo, ohi: the chord's crossing,
+ * or the midpoint where O is flat. */
+VM_INLINE void lane_root_start(root_slot *r, int l, double ulo, double uhi, double olo,
+                               double ohi, double target, double use)
 {
     double flat = olo == ohi ? 1.0 : 0.0;
-    double a = ulo, b = uhi, fa = olo - target;
     double chord = ulo + (uhi - ulo) * (target - olo) / (ohi - olo);
-    double u = flat != 0.0 ? 0.5 * (ulo + uhi) : chord;
-    double done = flat;
-    _Pragma("GCC unroll 16") for (int it = 0; it < EXACT_ITERS; ++it)
-    {
-        double slope;
-        double f = lane_odd(p, x, omx2, u, &slope) - target;
-        double zero = f == 0.0 ? 1.0 : 0.0;
-        double same = FLAG(FLAG(f < 0.0) == FLAG(fa < 0.0));
-        double a2 = same != 0.0 ? u : a, fa2 = same != 0.0 ? f : fa;
-        double b2 = same != 0.0 ? b : u;
-        double next = u + f / slope; /* dO/du = -dO/dgamma */
-        double newton = FLAG(next > a2) * FLAG(next < b2);
-        next = newton != 0.0 ? next : 0.5 * (a2 + b2);
-        double step = fabs(next - u);
-        double stop = FLAG(newton * FLAG(step <= 1e-9 * next) +
-                                FLAG(b2 - a2 <= 2.0 * DBL_EPSILON * a2) != 0.0);
-        double live = (1.0 - done) * (1.0 - zero);
-        a = live != 0.0 ? a2 : a;
-        b = live != 0.0 ? b2 : b;
-        fa = live != 0.0 ? fa2 : fa;
-        u = live != 0.0 ? next : u;
-        done = FLAG(done + zero + stop != 0.0);
+    r->u[l] = flat != 0.0 ? 0.5 * (ulo + uhi) : chord;
+    r->a[l] = ulo;
+    r->b[l] = uhi;
+    r->fa[l] = olo - target;
+    r->target[l] = target;
+    r->done[l] = FLAG(flat + (1.0 - use) != 0.0);
+    r->use[l] = use;
+}
+
+/* One step of solve_piece's loop; a lane that has stopped keeps its u. */
+VM_INLINE void lane_root_step(int p, double x, double omx2, root_slot *r, int l)
+{
+    double u = r->u[l], a = r->a[l], b = r->b[l], fa = r->fa[l], done = r->done[l];
+    double slope;
+    double f = lane_odd(p, x, omx2, u, &slope) - r->target[l];
+    double zero = f == 0.0 ? 1.0 : 0.0;
+    double same = FLAG(FLAG(f < 0.0) == FLAG(fa < 0.0));
+    double a2 = same != 0.0 ? u : a, fa2 = same != 0.0 ? f : fa;
+    double b2 = same != 0.0 ? b : u;
+    double q = f / slope;
+    double next = u + q; /* dO/du = -dO/dgamma */
+    double newton = FLAG(next > a2) * FLAG(next < b2);
+    /* A residual bound besides the scalar loop's criterion: a Newton correction
+     * within 4 ulp of u is u's rounding. The scalar loop, whose step can round to
+     * nothing there (next = u, not inside the bracket), bisects on until the bracket
+     * is 2 ulp wide, about the same u: here the lane stops at once. */
+    double converged = FLAG(fabs(q) <= 4.0 * DBL_EPSILON * u);
+    next = newton != 0.0 ? next : (converged != 0.0 ? u : 0.5 * (a2 + b2));
+    double step = fabs(next - u);
+    double stop = FLAG(newton * FLAG(step <= 1e-9 * next) + converged +
+                       FLAG(b2 - a2 <= 2.0 * DBL_EPSILON * a2) != 0.0);
+    double live = (1.0 - done) * (1.0 - zero);
+    r->a[l] = live != 0.0 ? a2 : a;
+    r->b[l] = live != 0.0 ? b2 : b;
+    r->fa[l] = live != 0.0 ? fa2 : fa;
+    r->u[l] = live != 0.0 ? next : u;
+    r->done[l] = FLAG(done + zero + stop != 0.0);
+}
+
+/* Steps every lane of slot r until all have stopped or EXACT_MAX_ITERS: a lane's u
+ * depends on its own steps alone, never on the block's. */
+static void solve_slot(int p, const double *x, const double *omx2, root_slot *r, int lanes)
+{
+    for (int it = 0; it < EXACT_MAX_ITERS; ++it) {
+        double left = 0.0;
+        if (it == 0) { /* a slot no lane uses takes no step */
+            _Pragma("omp simd reduction(+ : left)") for (int l = 0; l < lanes; ++l) left +=
+                1.0 - r->done[l];
+            if (left == 0.0) break;
+            left = 0.0;
+        }
+        if (p == 1) {
+            _Pragma("omp simd reduction(+ : left)") for (int l = 0; l < lanes; ++l) {
+                lane_root_step(1, x[l], omx2[l], r, l);
+                left += 1.0 - r->done[l];
+            }
+        } else {
+            _Pragma("omp simd reduction(+ : left)") for (int l = 0; l < lanes; ++l) {
+                lane_root_step(2, x[l], omx2[l], r, l);
+                left += 1.0 - r->done[l];
+            }
+        }
+        if (left == 0.0) break;
     }
-    *done_out = done;
-    return u;
 }
 
 /* One block's intermediates, structure of arrays. */
@@ -92,6 +147,9 @@ typedef struct exact_block {
     double phi[BLOCK], gap[BLOCK], mp[MARSCHNER_LOBE_COUNT][BLOCK];
     double n[MARSCHNER_LOBE_COUNT][3][BLOCK];
     double x[BLOCK], eta_pp[BLOCK], cos_theta_t[BLOCK], one_minus_x2[BLOCK];
+    /* TRT's map per lane, between its stages */
+    double caustic[BLOCK], phi_c[BLOCK], curvature[BLOCK], cos_gc[BLOCK];
+    root_slot tt, trt[3];
 } exact_block;
 
 /* One TRT root's share cos gamma / (2 |dphi/dgamma|) times its suppression
@@ -178,34 +236,39 @@ void ISA_NAME(exact_block_eval)(const marschner_model_t *m, size_t n, const doub
             double nr = 0.25 * f * cos_gi;
             UNROLL for (int c = 0; c < 3; ++c) eb.n[MARSCHNER_LOBE_R][c][l] = nr;
         }
-        if (on_tt) LANES {
+        if (on_tt) {
             /* azimuthal_tt on the exact map p = 1: O runs monotonically from O(pi/2)
              * < 0 to O(0) = 0 on gamma >= 0, so the one root is that of -|phi - pi|
              * (the side of gamma does not enter N). */
-            double x = eb.x[l], eta_pp = eb.eta_pp[l], omx2 = eb.one_minus_x2[l],
-                   cos_tt = eb.cos_theta_t[l];
-            double slope0;
-            double o_end = lane_odd(1, x, omx2, 0.0, &slope0);
-            double target = -fabs(wrap_once(eb.phi[l] - MARSCHNER_PI));
-            double use = target >= (o_end < 0.0 ? o_end : 0.0) ? 1.0 : 0.0;
-            double done;
-            double u = lane_solve(1, x, omx2, 0.0, MARSCHNER_HALF_PI, o_end, 0.0, target, &done);
-            b.scalar[l] = use * (1.0 - done) != 0.0 ? 1.0 : b.scalar[l];
-            double cg = vm_sin(u);
-            double ct = sqrt(omx2 + x * x * cg * cg);
-            double slope = -2.0 * omx2 / (ct * (x * cg + ct)); /* exit_map_slope, p = 1 */
-            double w = cg / (2.0 * fabs(slope));
-            double t0, t1, t2;
-            lane_attenuation(x, eta_pp, omx2, eta2_minus_1, cos_tt, 1, cg, sigma_a, &t0, &t1, &t2);
-            eb.n[MARSCHNER_LOBE_TT][0][l] = use != 0.0 ? 0.0 + w * t0 : 0.0;
-            eb.n[MARSCHNER_LOBE_TT][1][l] = use != 0.0 ? 0.0 + w * t1 : 0.0;
-            eb.n[MARSCHNER_LOBE_TT][2][l] = use != 0.0 ? 0.0 + w * t2 : 0.0;
+            LANES {
+                double slope0;
+                double o_end = lane_odd(1, eb.x[l], eb.one_minus_x2[l], 0.0, &slope0);
+                double target = -fabs(wrap_once(eb.phi[l] - MARSCHNER_PI));
+                double use = target >= (o_end < 0.0 ? o_end : 0.0) ? 1.0 : 0.0;
+                lane_root_start(&eb.tt, l, 0.0, MARSCHNER_HALF_PI, o_end, 0.0, target, use);
+            }
+            solve_slot(1, eb.x, eb.one_minus_x2, &eb.tt, lanes);
+            LANES {
+                double x = eb.x[l], eta_pp = eb.eta_pp[l], omx2 = eb.one_minus_x2[l],
+                       cos_tt = eb.cos_theta_t[l];
+                double use = eb.tt.use[l], u = eb.tt.u[l];
+                b.scalar[l] = use * (1.0 - eb.tt.done[l]) != 0.0 ? 1.0 : b.scalar[l];
+                double cg = vm_sin(u);
+                double ct = sqrt(omx2 + x * x * cg * cg);
+                double slope = -2.0 * omx2 / (ct * (x * cg + ct)); /* exit_map_slope, p = 1 */
+                double w = cg / (2.0 * fabs(slope));
+                double t0, t1, t2;
+                lane_attenuation(x, eta_pp, omx2, eta2_minus_1, cos_tt, 1, cg, sigma_a, &t0, &t1,
+                                 &t2);
+                eb.n[MARSCHNER_LOBE_TT][0][l] = use != 0.0 ? 0.0 + w * t0 : 0.0;
+                eb.n[MARSCHNER_LOBE_TT][1][l] = use != 0.0 ? 0.0 + w * t1 : 0.0;
+                eb.n[MARSCHNER_LOBE_TT][2][l] = use != 0.0 ? 0.0 + w * t2 : 0.0;
+            }
         }
         if (on_trt) LANES {
             /* azimuthal_trt on the exact map p = 2 (exit_exact_init, exit_exact_roots),
              * glints scaled by k_G or off. */
-            double x = eb.x[l], eta_pp = eb.eta_pp[l], omx2 = eb.one_minus_x2[l],
-                   cos_tt = eb.cos_theta_t[l];
+            double x = eb.x[l], omx2 = eb.one_minus_x2[l];
             double slope0;
             double o_end = lane_odd(2, x, omx2, 0.0, &slope0);
             double caustic = x >= 0.5 ? 1.0 : 0.0;
@@ -248,12 +311,26 @@ void ISA_NAME(exact_block_eval)(const marschner_model_t *m, size_t n, const doub
             double twice = caustic * FLAG(abase == 0.0) * FLAG(uhi_c == MARSCHNER_HALF_PI);
             double use_c =
                 FLAG(uhi_c > 0.0) * FLAG(-abase >= lo_c) * FLAG(-abase <= hi_c) * (1.0 - twice);
-            double done_a, done_b, done_c;
-            double ua = lane_solve(2, x, omx2, u_c, MARSCHNER_HALF_PI, o_turn, 0.0, abase, &done_a);
-            double ub = lane_solve(2, x, omx2, 0.0, u_c, o_end, o_turn, abase, &done_b);
-            double uc = lane_solve(2, x, omx2, 0.0, uhi_c, o_end, ohi_c, -abase, &done_c);
-            double unconverged =
-                use_a * (1.0 - done_a) + use_b * (1.0 - done_b) + use_c * (1.0 - done_c);
+            lane_root_start(&eb.trt[0], l, u_c, MARSCHNER_HALF_PI, o_turn, 0.0, abase, use_a);
+            lane_root_start(&eb.trt[1], l, 0.0, u_c, o_end, o_turn, abase, use_b);
+            lane_root_start(&eb.trt[2], l, 0.0, uhi_c, o_end, ohi_c, -abase, use_c);
+            eb.caustic[l] = caustic;
+            eb.phi_c[l] = phi_c;
+            eb.curvature[l] = curvature;
+            eb.cos_gc[l] = cos_gc;
+        }
+        if (on_trt)
+            for (int k = 0; k < 3; ++k) solve_slot(2, eb.x, eb.one_minus_x2, &eb.trt[k], lanes);
+        if (on_trt) LANES {
+            double x = eb.x[l], eta_pp = eb.eta_pp[l], omx2 = eb.one_minus_x2[l],
+                   cos_tt = eb.cos_theta_t[l];
+            double caustic = eb.caustic[l], phi_c = eb.phi_c[l], curvature = eb.curvature[l],
+                   cos_gc = eb.cos_gc[l], phi = eb.phi[l];
+            double use_a = eb.trt[0].use[l], use_b = eb.trt[1].use[l], use_c = eb.trt[2].use[l];
+            double ua = eb.trt[0].u[l], ub = eb.trt[1].u[l], uc = eb.trt[2].u[l];
+            double unconverged = use_a * (1.0 - eb.trt[0].done[l]) +
+                                 use_b * (1.0 - eb.trt[1].done[l]) +
+                                 use_c * (1.0 - eb.trt[2].done[l]);
             b.scalar[l] = unconverged != 0.0 ? 1.0 : b.scalar[l];
             /* glint_strength: t and 1 - t */
             double t = glints_on ? 1.0 : 0.0, one_minus_t = glints_on ? 0.0 : 1.0;
