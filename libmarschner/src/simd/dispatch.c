@@ -69,7 +69,9 @@ eval_block_fn simd_select(const marschner_model_t *m, const char **isa)
      * 460 (docs/simd.md), so the cubic stays scalar there. */
     eval_block_fn cubic = level == ISA_SSE2 ? NULL : k->cubic;
     eval_block_fn fn = m->kajiya_kay ? k->kajiya_kay : cubic_kernel_fits(m) ? cubic : NULL;
-    if (exact_kernel_fits(m)) fn = k->exact;
+    /* The exact kernel on SSE2 likewise: 8 800 instructions an item against the
+     * scalar path's 5 100 (docs/simd.md). */
+    if (exact_kernel_fits(m)) fn = level == ISA_SSE2 ? NULL : k->exact;
     if (fn) *isa = k->isa;
     return fn;
 #else

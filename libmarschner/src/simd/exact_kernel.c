@@ -69,13 +69,36 @@ typedef struct root_slot {
     double u[BLOCK], a[BLOCK], b[BLOCK], fa[BLOCK], target[BLOCK], done[BLOCK], use[BLOCK];
 } root_slot;
 
-/* solve_piece's start on [ulo, uhi] with end values olo, ohi: the chord's crossing,
- * or the midpoint where O is flat. */
+/* A start inside the bracket for a monotone piece with nonzero end slopes: the cubic
+ * Hermite interpolant of the inverse map u(O) on [olo, ohi], given dO/du at both
+ * ends (k0 at ulo, k1 at uhi). */
+VM_INLINE double lane_inverse_hermite(double ulo, double uhi, double olo, double ohi, double k0,
+                                      double k1, double target)
+{
+    double span = ohi - olo, t = (target - olo) / span;
+    double t2 = t * t, t3 = t2 * t;
+    return ulo + (t3 - 2.0 * t2 + t) * span / k0 + (3.0 * t2 - 2.0 * t3) * (uhi - ulo) +
+           (t3 - t2) * span / k1;
+}
+
+/* A start for a piece ending at the caustic u_c, where O is quadratic in u - u_c:
+ * the chord in sqrt(o_turn - O) from u_c to the far end u_far (O there o_far). */
+VM_INLINE double lane_caustic_start(double u_c, double u_far, double o_turn, double o_far,
+                                    double target)
+{
+    double q = (o_turn - target) / (o_turn - o_far);
+    return u_c + (u_far - u_c) * sqrt(q > 0.0 ? q : 0.0);
+}
+
+/* solve_piece's start on [ulo, uhi] with end values olo, ohi: the scalar path's is
+ * the chord's crossing, the midpoint where O is flat; here guess where it lies
+ * inside the bracket (fewer steps: the iteration converges to the same root). */
 VM_INLINE void lane_root_start(root_slot *r, int l, double ulo, double uhi, double olo,
-                               double ohi, double target, double use)
+                               double ohi, double target, double use, double guess)
 {
     double flat = olo == ohi ? 1.0 : 0.0;
     double chord = ulo + (uhi - ulo) * (target - olo) / (ohi - olo);
+    chord = FLAG(guess > ulo) * FLAG(guess < uhi) != 0.0 ? guess : chord;
     r->u[l] = flat != 0.0 ? 0.5 * (ulo + uhi) : chord;
     r->a[l] = ulo;
     r->b[l] = uhi;
@@ -245,7 +268,11 @@ void ISA_NAME(exact_block_eval)(const marschner_model_t *m, size_t n, const doub
                 double o_end = lane_odd(1, eb.x[l], eb.one_minus_x2[l], 0.0, &slope0);
                 double target = -fabs(wrap_once(eb.phi[l] - MARSCHNER_PI));
                 double use = target >= (o_end < 0.0 ? o_end : 0.0) ? 1.0 : 0.0;
-                lane_root_start(&eb.tt, l, 0.0, MARSCHNER_HALF_PI, o_end, 0.0, target, use);
+                /* dO/du = 2 at the edge and 2 (1 - x) = 2 (1 - x^2) / (1 + x) at gamma = 0 */
+                double guess = lane_inverse_hermite(0.0, MARSCHNER_HALF_PI, o_end, 0.0, -slope0,
+                                                    2.0 * eb.one_minus_x2[l] / (1.0 + eb.x[l]),
+                                                    target);
+                lane_root_start(&eb.tt, l, 0.0, MARSCHNER_HALF_PI, o_end, 0.0, target, use, guess);
             }
             solve_slot(1, eb.x, eb.one_minus_x2, &eb.tt, lanes);
             LANES {
@@ -311,9 +338,17 @@ void ISA_NAME(exact_block_eval)(const marschner_model_t *m, size_t n, const doub
             double twice = caustic * FLAG(abase == 0.0) * FLAG(uhi_c == MARSCHNER_HALF_PI);
             double use_c =
                 FLAG(uhi_c > 0.0) * FLAG(-abase >= lo_c) * FLAG(-abase <= hi_c) * (1.0 - twice);
-            lane_root_start(&eb.trt[0], l, u_c, MARSCHNER_HALF_PI, o_turn, 0.0, abase, use_a);
-            lane_root_start(&eb.trt[1], l, 0.0, u_c, o_end, o_turn, abase, use_b);
-            lane_root_start(&eb.trt[2], l, 0.0, uhi_c, o_end, ohi_c, -abase, use_c);
+            double guess_a = lane_caustic_start(u_c, MARSCHNER_HALF_PI, o_turn, 0.0, abase);
+            double guess_b = lane_caustic_start(u_c, 0.0, o_turn, o_end, abase);
+            /* dO/du = 2 at the edge and 2 - 4x at gamma = 0 without a caustic */
+            double guess_c = caustic != 0.0
+                                 ? lane_caustic_start(u_c, 0.0, o_turn, o_end, -abase)
+                                 : lane_inverse_hermite(0.0, MARSCHNER_HALF_PI, o_end, 0.0,
+                                                        -slope0, 2.0 - 4.0 * x, -abase);
+            lane_root_start(&eb.trt[0], l, u_c, MARSCHNER_HALF_PI, o_turn, 0.0, abase, use_a,
+                            guess_a);
+            lane_root_start(&eb.trt[1], l, 0.0, u_c, o_end, o_turn, abase, use_b, guess_b);
+            lane_root_start(&eb.trt[2], l, 0.0, uhi_c, o_end, ohi_c, -abase, use_c, guess_c);
             eb.caustic[l] = caustic;
             eb.phi_c[l] = phi_c;
             eb.curvature[l] = curvature;
