@@ -1,11 +1,11 @@
 /* The vector kernel of the exact Snell map (exit_exact.c) on a circular fiber with
  * the paper's Gaussian M_p, glints scaled by k_G or off: eval_item's formulas over
  * blocks of items, as kernels.c's cubic kernel, with the roots of O(gamma) found by
- * the scalar path's safeguarded Newton iteration in u = pi/2 - gamma, run a fixed
- * number of times in every lane. Each root has a fixed slot with its bracket (TT:
- * one; TRT: the two sides of the caustic for |target|, the piece before it for
- * -|target|); a slot in use whose iteration has not met the scalar path's own stop
- * criterion within the fixed count marks its lane for eval_item after the block. */
+ * the scalar path's safeguarded Newton iteration in u = pi/2 - gamma, stepped in
+ * every lane of a block until each has stopped, at most EXACT_MAX_ITERS times. Each
+ * root has a fixed slot with its bracket (TT: one; TRT: the two sides of the caustic
+ * for |target|, the piece before it for -|target|); a slot in use whose iteration
+ * has not stopped by then marks its lane for eval_item after the block. */
 #include <float.h>
 #include <math.h>
 #include <stddef.h>
@@ -19,10 +19,9 @@
  * does products and sums of these. */
 #define FLAG(c) ((c) ? 1.0 : 0.0)
 
-/* The most safeguarded Newton steps a root takes here. The iteration runs over a
- * block until every slot in use has met the scalar path's stop criterion, which the
- * chord's crossing on a monotone piece reaches within this many steps for all but
- * roots next to a caustic (docs/simd.md); those lanes go to eval_item. */
+/* The most safeguarded Newton steps a root takes here. From the starts below a block
+ * of uniform directions stops within 4 to 7 (docs/simd.md); lanes beyond go to
+ * eval_item. */
 #define EXACT_MAX_ITERS 12
 
 /* asin(t) near 1 from pi/2 - asin(ct), ct = sqrt(1 - t^2) given accurately: the
