@@ -24,7 +24,30 @@ marschner_result_t dirs_item_scaled(const double *wi, const double *wr, const do
     return MARSCHNER_SUCCESS;
 }
 
-/* The arguments as a whole; then the first bad item's code and index (n if none). */
+marschner_result_t dirs_angles_scalar(size_t n, const double *wi, const double *wr,
+                                      const double *tangent, const double *v, int absolute,
+                                      double *theta_i, double *phi_i, double *theta_r,
+                                      double *phi_r, size_t *bad_index)
+{
+    for (size_t i = 0; i < n; ++i) {
+        double a[3], b[3], t[3], vs[3];
+        marschner_result_t rc = dirs_item_scaled(wi + 3 * i, wr + 3 * i, tangent + 3 * i,
+                                                 v ? v + 3 * i : NULL, a, b, t, vs);
+        if (rc != MARSCHNER_SUCCESS) {
+            *bad_index = i;
+            return rc;
+        }
+        if (!theta_i) continue;
+        frame f;
+        frame_make(t, v ? vs : NULL, &f);
+        frame_angles(&f, a, b, absolute, theta_i + i, phi_i + i, theta_r + i, phi_r + i);
+    }
+    *bad_index = n;
+    return MARSCHNER_SUCCESS;
+}
+
+/* The arguments as a whole; then the first bad item's code and index (n if none),
+ * by the model's conversion without its angles. */
 static marschner_result_t dirs_check(const marschner_model_t *model, size_t n, const double *wi,
                                      const double *wr, const double *tangent, const double *v,
                                      size_t *bad_index)
@@ -34,16 +57,7 @@ static marschner_result_t dirs_check(const marschner_model_t *model, size_t n, c
     if (n == 0) return MARSCHNER_SUCCESS;
     if (!wi || !wr || !tangent) return MARSCHNER_ERROR_NULL_ARGUMENT;
     if (!v && model->elliptical) return MARSCHNER_ERROR_INVALID_FRAME;
-    for (size_t i = 0; i < n; ++i) {
-        double a[3], b[3], t[3], vs[3];
-        marschner_result_t rc = dirs_item_scaled(wi + 3 * i, wr + 3 * i, tangent + 3 * i,
-                                                 v ? v + 3 * i : NULL, a, b, t, vs);
-        if (rc != MARSCHNER_SUCCESS) {
-            *bad_index = i;
-            return rc;
-        }
-    }
-    return MARSCHNER_SUCCESS;
+    return model->dirs_angles(n, wi, wr, tangent, v, 0, NULL, NULL, NULL, NULL, bad_index);
 }
 
 marschner_result_t marschner_check_dirs_batch(const marschner_model_t *model, size_t n,
@@ -66,7 +80,9 @@ marschner_result_t marschner_eval_dirs_batch(const marschner_model_t *model, siz
     if (!v && model->elliptical) return MARSCHNER_ERROR_INVALID_FRAME;
     /* Nothing may be written before every item is checked: one block is checked
      * while it is converted, more than one are checked first by the conversion's
-     * own tests, without its roots, divisions and inverse trigonometry. */
+     * own tests, without its roots, divisions and inverse trigonometry. Every call
+     * of a model converts with the model's conversion (sample.c too), so that
+     * sample, pdf and eval agree on a direction to the last bit. */
     if (n > DIRS_BLOCK) {
         size_t bad;
         marschner_result_t rc = dirs_check(model, n, wi, wr, tangent, v, &bad);
@@ -74,17 +90,11 @@ marschner_result_t marschner_eval_dirs_batch(const marschner_model_t *model, siz
     }
     double ti[DIRS_BLOCK], pi_[DIRS_BLOCK], tr[DIRS_BLOCK], pr[DIRS_BLOCK];
     for (size_t start = 0; start < n; start += DIRS_BLOCK) {
-        size_t count = n - start < DIRS_BLOCK ? n - start : DIRS_BLOCK;
-        for (size_t k = 0; k < count; ++k) {
-            size_t i = start + k;
-            double a[3], b[3], t[3], vs[3];
-            marschner_result_t rc = dirs_item_scaled(wi + 3 * i, wr + 3 * i, tangent + 3 * i,
-                                                     v ? v + 3 * i : NULL, a, b, t, vs);
-            if (rc != MARSCHNER_SUCCESS) return rc; /* only in a first and only block */
-            frame f;
-            frame_make(t, v ? vs : NULL, &f);
-            frame_angles(&f, a, b, model->elliptical, &ti[k], &pi_[k], &tr[k], &pr[k]);
-        }
+        size_t count = n - start < DIRS_BLOCK ? n - start : DIRS_BLOCK, bad;
+        marschner_result_t rc =
+            model->dirs_angles(count, wi + 3 * start, wr + 3 * start, tangent + 3 * start,
+                               v ? v + 3 * start : NULL, model->elliptical, ti, pi_, tr, pr, &bad);
+        if (rc != MARSCHNER_SUCCESS) return rc; /* only in a first and only block */
         eval_block(model, count, ti, pi_, tr, pr, rgb + 3 * start, lobes ? lobes + 9 * start : NULL);
     }
     return MARSCHNER_SUCCESS;

@@ -39,6 +39,13 @@ marschner_result_t dirs_item_scaled(const double *wi, const double *wr, const do
                                     const double *v, double a[3], double b[3], double t[3],
                                     double vs[3]);
 
+/* frame.c's conversion as a dirs_angles_fn (simd/kernels.h): dirs_item_scaled,
+ * frame_make and frame_angles an item. */
+marschner_result_t dirs_angles_scalar(size_t n, const double *wi, const double *wr,
+                                      const double *tangent, const double *v, int absolute,
+                                      double *theta_i, double *phi_i, double *theta_r,
+                                      double *phi_r, size_t *bad_index);
+
 /* Whether eval_block runs the model's vector kernel for a batch of n (else the loop
  * over eval_item). */
 int eval_block_vectorised(const marschner_model_t *m, size_t n);

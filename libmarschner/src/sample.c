@@ -161,13 +161,19 @@ marschner_result_t marschner_sample_dirs_batch(const marschner_model_t *model, s
             size_t i = start + k;
             frame f;
             double b[3], t_r, p_r, t_i, p_i, unused_t, unused_p;
-            dirs_frame(wr + 3 * i, tangent + 3 * i, v ? v + 3 * i : NULL, &f, b);
-            frame_angles(&f, b, b, 1, &t_r, &p_r, &unused_t, &unused_p);
+            size_t bad;
+            const double *vi = v ? v + 3 * i : NULL;
+            dirs_frame(wr + 3 * i, tangent + 3 * i, vi, &f, b);
+            /* wr's own angles by the model's conversion (an item's angles do not
+             * depend on its batch, so one at a time is the batch's) */
+            model->dirs_angles(1, wr + 3 * i, wr + 3 * i, tangent + 3 * i, vi, 1, &t_r, &p_r,
+                               &unused_t, &unused_p, &bad);
             proposal pr_draw;
             proposal_init(&pr_draw, model, t_r);
             proposal_draw(&pr_draw, model, p_r, u + 4 * i, &t_i, &p_i);
             frame_from_angles(&f, t_i, p_i, wi + 3 * i);
-            frame_angles(&f, wi + 3 * i, b, model->elliptical, &ti[k], &pi_[k], &tr[k], &pr[k]);
+            model->dirs_angles(1, wi + 3 * i, wr + 3 * i, tangent + 3 * i, vi, model->elliptical,
+                               &ti[k], &pi_[k], &tr[k], &pr[k], &bad);
             /* theta_r comes from wr alone: the same bits, and the same proposal. */
             if (tr[k] != t_r) proposal_init(&pr_draw, model, tr[k]);
             pdf[start + k] = proposal_pdf(&pr_draw, model, ti[k], pi_[k], pr[k]);
@@ -192,14 +198,15 @@ marschner_result_t marschner_pdf_dirs_batch(const marschner_model_t *model, size
     if (!wi || !wr || !tangent || !pdf) return MARSCHNER_ERROR_NULL_ARGUMENT;
     marschner_result_t rc = dirs_all_ok(model, n, wi, wr, tangent, v, NULL);
     if (rc != MARSCHNER_SUCCESS) return rc;
-    for (size_t i = 0; i < n; ++i) {
-        double a[3], b[3], t[3], vs[3], ti, pi_, tr, pr;
-        dirs_item_scaled(wi + 3 * i, wr + 3 * i, tangent + 3 * i, v ? v + 3 * i : NULL, a, b,
-                         t, vs);
-        frame f;
-        frame_make(t, v ? vs : NULL, &f);
-        frame_angles(&f, a, b, model->elliptical, &ti, &pi_, &tr, &pr);
-        pdf[i] = pdf_item(model, ti, pi_, tr, pr);
+    /* The angles by the model's conversion, as the eval and sample calls take them. */
+    double ti[SAMPLE_DIRS_BLOCK], pi_[SAMPLE_DIRS_BLOCK], tr[SAMPLE_DIRS_BLOCK],
+        pr[SAMPLE_DIRS_BLOCK];
+    for (size_t start = 0; start < n; start += SAMPLE_DIRS_BLOCK) {
+        size_t count = n - start < SAMPLE_DIRS_BLOCK ? n - start : SAMPLE_DIRS_BLOCK, bad;
+        model->dirs_angles(count, wi + 3 * start, wr + 3 * start, tangent + 3 * start,
+                           v ? v + 3 * start : NULL, model->elliptical, ti, pi_, tr, pr, &bad);
+        for (size_t k = 0; k < count; ++k)
+            pdf[start + k] = pdf_item(model, ti[k], pi_[k], tr[k], pr[k]);
     }
     return MARSCHNER_SUCCESS;
 }

@@ -4,6 +4,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "eval_internal.h"
 #include "kernels.h"
 #include "model_internal.h"
 
@@ -67,4 +68,20 @@ eval_block_fn simd_select(const marschner_model_t *m, const char **isa)
     (void)cap;
     return NULL;
 #endif
+}
+
+dirs_angles_fn simd_select_dirs(void)
+{
+    int cap = isa_cap();
+#if defined(MARSCHNER_SIMD)
+    int level = isa_supported();
+    if (cap < level) level = cap;
+    const simd_kernels *k = level == ISA_AVX512 ? &simd_kernels_avx512
+                            : level == ISA_AVX2 ? &simd_kernels_avx2
+                            : level == ISA_SSE2 ? &simd_kernels_sse2
+                                                : NULL;
+    if (k) return k->dirs_angles;
+#endif
+    (void)cap;
+    return dirs_angles_scalar;
 }

@@ -524,4 +524,5 @@ static void cubic_block_eval(const marschner_model_t *m, size_t n, const double 
     }
 }
 
-const simd_kernels ISA_NAME(simd_kernels) = {STR(SIMD_ISA), kajiya_kay_block, cubic_block_eval};
+const simd_kernels ISA_NAME(simd_kernels) = {STR(SIMD_ISA), kajiya_kay_block, cubic_block_eval,
+                                             ISA_NAME(dirs_angles)};

@@ -7,16 +7,31 @@
 #include <stddef.h>
 
 #include "marschner/model.h"
+#include "marschner/result.h"
 
 /* eval_block's contract: n items whose angles eval_angles_ok accepts. */
 typedef void (*eval_block_fn)(const marschner_model_t *m, size_t n, const double *theta_i,
                               const double *phi_i, const double *theta_r, const double *phi_r,
                               double *rgb, double *lobes);
 
+/* The direction calls' conversion: n items of eval.h's arrays (wi, wr, tangent and
+ * v or NULL, 3 doubles an item) each checked as dirs_item_scaled checks it, the
+ * first bad one's code returned with its index in *bad_index (n if none), and with
+ * theta_i not NULL the angles frame_angles takes (absolute as there) into the four
+ * arrays, which may be written in part before an error. An item's angles do not
+ * depend on the others. The scalar one is frame.c's (eval_dirs.c). */
+typedef marschner_result_t dirs_angles_fn_type(size_t n, const double *wi, const double *wr,
+                                               const double *tangent, const double *v,
+                                               int absolute, double *theta_i, double *phi_i,
+                                               double *theta_r, double *phi_r,
+                                               size_t *bad_index);
+typedef dirs_angles_fn_type *dirs_angles_fn;
+
 typedef struct simd_kernels {
     const char *isa;          /* "sse2", "avx2", "avx512": MARSCHNER_ISA's names */
     eval_block_fn kajiya_kay; /* the Kajiya-Kay kind */
     eval_block_fn cubic;      /* the cubic circular fiber, Gaussian M_p, SCALE glints */
+    dirs_angles_fn dirs_angles; /* every configuration (frame_kernels.c) */
 } simd_kernels;
 
 #if defined(MARSCHNER_SIMD)
@@ -24,6 +39,12 @@ extern const simd_kernels simd_kernels_sse2;
 extern const simd_kernels simd_kernels_avx2;
 extern const simd_kernels simd_kernels_avx512;
 #endif
+/* frame_kernels.c, one per ISA (declared unconditionally: kernels.c names its own) */
+dirs_angles_fn_type dirs_angles_sse2, dirs_angles_avx2, dirs_angles_avx512;
+
+/* The direction calls' conversion on the widest ISA this CPU runs, capped by
+ * MARSCHNER_ISA as simd_select is; dirs_angles_scalar on the scalar path. */
+dirs_angles_fn simd_select_dirs(void);
 
 /* The kernel for m's configuration on the widest ISA this CPU runs, capped by the
  * environment variable MARSCHNER_ISA (scalar, sse2, avx2, avx512; read here, at

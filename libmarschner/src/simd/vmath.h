@@ -17,8 +17,11 @@
  *                                   result keeps its relative accuracy
  *   vm_asin     |x| <= 1            0.83 ulp [1]
  *   vm_acos     |x| <= 1            0.90 ulp [1]
- * The polynomials are fdlibm's (sin, cos, log, asin, acos) and Taylor's (exp,
- * expm1, degree 13 on |r| <= ln2/2). Square roots are sqrt(), which a file compiled
+ *   vm_atan     all x               ATAN_MEASURED ulp [1]
+ *   vm_atan_abs atan(y / x), y, x >= 0   ATAN2_MEASURED ulp [1]
+ * The polynomials are fdlibm's (sin, cos, log, asin, acos), Taylor's (exp,
+ * expm1, degree 13 on |r| <= ln2/2) and a Chebyshev fit on fdlibm's reduction
+ * (atan). Square roots are sqrt(), which a file compiled
  * with -fno-math-errno turns into the vector instruction. NaN in gives NaN out.
  * Internal. */
 #ifndef MARSCHNER_SIMD_VMATH_H
@@ -329,5 +332,71 @@ VM_INLINE double vm_acos(double x)
     double big = x < 0.0 ? negative : positive;
     return small_x ? small : big;
 }
+
+/* atan(ay / ax) for ay, ax >= 0, not both 0, within [0, pi/2], with one division
+ * and no rounded ratio: fdlibm's reduction, its argument formed from ay and ax.
+ * With n = min, d = max of the two, t = n / d in [0, 1] falls in a bucket of
+ * fdlibm's (below 7/16, below 11/16, to 1) where atan(t) = A + atan(r) for A = 0,
+ * atan(1/2), atan(1) and r = n / d, (2n - d) / (2d + n), (n - d) / (n + d), whose
+ * numerators are exact (Sterbenz); ay > ax takes pi/2 - atan(t) = (pi/2 - A) +
+ * atan(-r). atan(r) = r - r z g(z), z = r^2, |r| <= 7/16: g a Chebyshev fit of 12
+ * terms (scripts/vmath-atan-fit.py), within 0.032 * 2^-53 relative. The result is
+ * H - ((r z g - L) - r), H + L the bucket's constant, as fdlibm sums it. */
+VM_INLINE double vm_atan_abs(double ay, double ax)
+{
+    static const double c0 = 3.33333333333333315e-01, c1 = -1.99999999999993378e-01,
+                        c2 = 1.42857142855507685e-01, c3 = -1.11111110952525322e-01,
+                        c4 = 9.09090829387487337e-02, c5 = -7.69228396489174543e-02,
+                        c6 = 6.66621648031712893e-02, c7 = -5.87668580681694544e-02,
+                        c8 = 5.21496924554256114e-02, c9 = -4.48530688213079481e-02,
+                        c10 = 3.29688068094143305e-02, c11 = -1.46158399382337583e-02;
+    /* atan(1/2), atan(1) = pi/4, atan(2) = pi/2 - atan(1/2), pi/2 as hi + lo */
+    static const double half_hi = 4.63647609000806094e-01, half_lo = 2.26987774529616871e-17,
+                        one_hi = 7.85398163397448279e-01, one_lo = 3.06161699786838302e-17,
+                        two_hi = 1.10714871779409041e+00, two_lo = 9.40447137356637941e-17;
+    double swap = ay > ax ? 1.0 : 0.0; /* NaN: no swap, and NaN out */
+    double n = swap != 0.0 ? ax : ay, d = swap != 0.0 ? ay : ax;
+    /* Into [2^-900, 2^900] by a power of two (exact, the ratio unchanged), so that
+     * 7/16 d does not underflow nor 2d + n overflow. */
+    double scale = d < 0x1p-900 ? 0x1p200 : d > 0x1p900 ? 0x1p-200 : 1.0;
+    n *= scale;
+    d *= scale;
+    /* The thresholds round (7/16 d, 11/16 d): a bucket's r may pass its bound by
+     * an ulp's worth, within the fit's margin. */
+    double mid = n >= 0.4375 * d ? 1.0 : 0.0, high = n >= 0.6875 * d ? 1.0 : 0.0;
+    double num = high != 0.0 ? n - d : mid != 0.0 ? 2.0 * n - d : n;
+    double den = high != 0.0 ? n + d : mid != 0.0 ? 2.0 * d + n : d;
+    double r = num / den;
+    r = swap != 0.0 ? -r : r;
+    double hi_direct = mid != 0.0 ? half_hi : 0.0, lo_direct = mid != 0.0 ? half_lo : 0.0;
+    double hi_swap = mid != 0.0 ? two_hi : VM_PIO2_HI, lo_swap = mid != 0.0 ? two_lo : VM_PIO2_LO;
+    double hi = swap != 0.0 ? hi_swap : hi_direct, lo = swap != 0.0 ? lo_swap : lo_direct;
+    hi = high != 0.0 ? one_hi : hi;
+    lo = high != 0.0 ? one_lo : lo;
+    double z = r * r;
+    double g = c11;
+    g = g * z + c10;
+    g = g * z + c9;
+    g = g * z + c8;
+    g = g * z + c7;
+    g = g * z + c6;
+    g = g * z + c5;
+    g = g * z + c4;
+    g = g * z + c3;
+    g = g * z + c2;
+    g = g * z + c1;
+    g = g * z + c0;
+    return hi - ((r * (z * g) - lo) - r);
+}
+
+/* copysign(x, s) on the patterns. */
+VM_INLINE double vm_copysign(double x, double s)
+{
+    const uint64_t sign = UINT64_C(0x8000000000000000);
+    return vm_double((vm_bits(x) & ~sign) | (vm_bits(s) & sign));
+}
+
+/* atan over all x: atan(|x| / 1), with x beyond 1 as 1 / |x| (the swap above). */
+VM_INLINE double vm_atan(double x) { return vm_copysign(vm_atan_abs(fabs(x), 1.0), x); }
 
 #endif /* MARSCHNER_SIMD_VMATH_H */
