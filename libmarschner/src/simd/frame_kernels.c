@@ -87,6 +87,16 @@ static void load_lanes(dirs_lanes *d, int lanes, size_t first, const double *wi,
     }
 }
 
+/* Whether any of the flags is set: a vector reduction, so that the loops over the
+ * rare lanes (which gcc would vectorise with every lane's work) run only when
+ * there are some. */
+static __attribute__((noinline)) int any_lane(const double *flag, int lanes)
+{
+    double any = 0.0;
+    for (int l = 0; l < lanes; ++l) any = flag[l] != 0.0 ? 1.0 : any;
+    return any != 0.0;
+}
+
 /* The lanes the widened test did not pass, through dirs_item_scaled: the first bad
  * item's code (with *bad set), or their scaled vectors into d. */
 static marschner_result_t check_slow_lanes(dirs_lanes *d, int lanes, size_t first,
@@ -94,6 +104,7 @@ static marschner_result_t check_slow_lanes(dirs_lanes *d, int lanes, size_t firs
                                            const double *tangent, const double *v,
                                            size_t *bad)
 {
+    if (!any_lane(d->slow, lanes)) return MARSCHNER_SUCCESS;
     for (int l = 0; l < lanes; ++l) {
         if (d->slow[l] == 0.0) continue;
         size_t i = first + (size_t)l;
@@ -157,7 +168,7 @@ VM_INLINE void lanes_angles(dirs_lanes *d, int lanes, int has_v, int absolute, d
             d->vi[l] = vi, d->wi[l] = wi_, d->both_zero[l] = zero;
         }
     }
-    if (absolute) return;
+    if (absolute || !any_lane(d->both_zero, lanes)) return;
     for (int l = 0; l < lanes; ++l)
         if (d->both_zero[l] != 0.0) phi_i[l] = lane_angle(d->wi[l], d->vi[l]);
 }
