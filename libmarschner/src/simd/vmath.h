@@ -17,8 +17,12 @@
  *                                   result keeps its relative accuracy
  *   vm_asin     |x| <= 1            0.83 ulp [1]
  *   vm_acos     |x| <= 1            0.90 ulp [1]
- *   vm_atan     all x               ATAN_MEASURED ulp [1]
- *   vm_atan_abs atan(y / x), y, x >= 0   ATAN2_MEASURED ulp [1]
+ *   vm_atan     all x               0.88 ulp [1]
+ *   vm_atan_abs atan(y / x) for y, x >= 0: 1.41 ulp [1.6] of the exact
+ *                                   atan2(y, x): y / x rounds (half an ulp,
+ *                                   one ulp of the result where atan drops a
+ *                                   binade below the ratio's), as in libm's atan
+ *                                   of a rounded y / x
  * The polynomials are fdlibm's (sin, cos, log, asin, acos), Taylor's (exp,
  * expm1, degree 13 on |r| <= ln2/2) and a Chebyshev fit on fdlibm's reduction
  * (atan). Square roots are sqrt(), which a file compiled
