@@ -130,12 +130,12 @@ static marschner_result_t dirs_all_ok(const marschner_model_t *m, size_t n, cons
     return MARSCHNER_SUCCESS;
 }
 
-/* An item's frame and its vectors scaled as the eval call scales them (the
- * arguments checked). */
-static void dirs_frame(const double *wr, const double *tangent, const double *v, frame *f,
-                       double b[3])
+/* An item's frame from its vectors scaled as the eval call scales them (the
+ * arguments checked), to build the drawn wi in; its angles are then taken back by
+ * the model's conversion, as pdf_dirs and eval_dirs take them. */
+static void dirs_frame(const double *wr, const double *tangent, const double *v, frame *f)
 {
-    double t[3], vs[3];
+    double b[3], t[3], vs[3];
     dirs_item_scaled(NULL, wr, tangent, v, NULL, b, t, vs);
     frame_make(t, v ? vs : NULL, f);
 }
@@ -160,10 +160,10 @@ marschner_result_t marschner_sample_dirs_batch(const marschner_model_t *model, s
         for (size_t k = 0; k < count; ++k) {
             size_t i = start + k;
             frame f;
-            double b[3], t_r, p_r, t_i, p_i, unused_t, unused_p;
+            double t_r, p_r, t_i, p_i, unused_t, unused_p;
             size_t bad;
             const double *vi = v ? v + 3 * i : NULL;
-            dirs_frame(wr + 3 * i, tangent + 3 * i, vi, &f, b);
+            dirs_frame(wr + 3 * i, tangent + 3 * i, vi, &f);
             /* wr's own angles by the model's conversion (an item's angles do not
              * depend on its batch, so one at a time is the batch's) */
             model->dirs_angles(1, wr + 3 * i, wr + 3 * i, tangent + 3 * i, vi, 1, &t_r, &p_r,
