@@ -417,4 +417,4 @@ static void cubic_block_eval(const marschner_model_t *m, size_t n, const double 
 }
 
 const simd_kernels ISA_NAME(simd_kernels) = {STR(SIMD_ISA), kajiya_kay_block, cubic_block_eval,
-                                             ISA_NAME(exact_block_eval)};
+                                             ISA_NAME(exact_block_eval), ISA_NAME(dirs_angles)};
