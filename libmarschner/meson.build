@@ -52,7 +52,8 @@ simd_common = ['-fopenmp-simd', '-fno-math-errno', '-fno-trapping-math', '-ffp-c
 if get_option('simd') == 'auto' and host_machine.cpu_family() == 'x86_64' and \
    cc.get_argument_syntax() == 'gcc' and cc.has_multi_arguments(simd_common + simd_isas[2][1])
   foreach isa : simd_isas
-    kernel_lib = static_library('marschner_simd_' + isa[0], 'src/simd/kernels.c',
+    kernel_lib = static_library('marschner_simd_' + isa[0],
+      'src/simd/kernels.c', 'src/simd/table_kernel.c',
       include_directories : [core_inc, include_directories('src')],
       dependencies : m_dep,
       gnu_symbol_visibility : 'hidden',

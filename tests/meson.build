@@ -31,6 +31,7 @@ endforeach
 
 internal_tests = [
   'test_simd',
+  'test_table_simd',
   'test_vmath',
   'test_exit_roots',
   'test_frame',

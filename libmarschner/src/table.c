@@ -13,6 +13,8 @@
 #include "eval_internal.h"
 #include "model_internal.h"
 #include "numeric.h"
+#include "simd/kernels.h"
+#include "simd/table_kernel.h"
 
 /* Sanity limits of a grid: per axis, and nodes in all (7 floats each at most). */
 #define TABLE_AXIS_LIMIT 65537u
@@ -32,6 +34,9 @@ struct marschner_table {
     double phi_scale[MARSCHNER_LOBE_COUNT];   /* (phi_count - 1) / pi */
     int tabulated[MARSCHNER_LOBE_COUNT];
     float *plane[MARSCHNER_LOBE_COUNT]; /* [(i * phi_count + j) * channels + c] */
+    const table_kernel *kernel; /* the vector path, NULL: table_item's loop */
+    const char *isa;
+    table_layout layout;        /* what the kernel reads */
 };
 
 marschner_result_t marschner_table_desc_init(marschner_table_desc_t *desc, size_t size)
@@ -131,8 +136,11 @@ static int build_plane(marschner_table_t *t, int p)
     uint32_t nt = in->theta_d_count[p], np = in->phi_count[p];
     int channels = lobe_channels[p];
     free(t->plane[p]);
-    t->plane[p] = malloc((size_t)nt * np * (size_t)channels * sizeof(float));
+    /* Padded by a float, zero: the vector path reads a node's channels 4 at a time. */
+    size_t values = (size_t)nt * np * (size_t)channels;
+    t->plane[p] = malloc((values + 1) * sizeof(float));
     if (!t->plane[p]) return 0;
+    t->plane[p][values] = 0.0f;
     for (uint32_t i = 0; i < nt; ++i) {
         refraction r;
         refraction_at(&t->model, axis_point(in->theta_d_min, in->theta_d_max, i, nt), &r);
@@ -222,6 +230,41 @@ static marschner_result_t build_lobe(marschner_table_t *t, int p, const marschne
     }
 }
 
+/* The vector path when every lobe the model computes is tabulated and M_p is the
+ * Gaussian (table_kernel.h), on the ISA simd_kernels_for_cpu allows. */
+static void choose_kernel(marschner_table_t *t)
+{
+    const marschner_model_t *m = &t->model;
+    t->kernel = NULL;
+    t->isa = "scalar";
+    int fits = m->params.longitudinal == MARSCHNER_LONGITUDINAL_GAUSSIAN;
+    for (int p = 0; p < MARSCHNER_LOBE_COUNT; ++p) fits &= !m->lobe_on[p] || t->tabulated[p];
+    const simd_kernels *k = simd_kernels_for_cpu();
+    if (!fits || !k) return;
+    table_layout *ly = &t->layout;
+    ly->theta_d_min = t->info.theta_d_min;
+    ly->theta_d_max = t->info.theta_d_max;
+    for (int p = 0; p < MARSCHNER_LOBE_COUNT; ++p) {
+        table_lobe_layout *lo = &ly->lobe[p];
+        int on = m->lobe_on[p];
+        uint32_t nt = on ? t->info.theta_d_count[p] : 2, np = on ? t->info.phi_count[p] : 2;
+        lo->plane = on ? t->plane[p] : NULL;
+        lo->channels = lobe_channels[p];
+        lo->theta_last_cell = (int32_t)nt - 2;
+        lo->phi_last_cell = (int32_t)np - 2;
+        lo->row = (int32_t)np * lobe_channels[p];
+        lo->theta_scale = on ? t->theta_scale[p] : 0.0;
+        lo->phi_scale = on ? t->phi_scale[p] : 0.0;
+        lo->alpha = m->lobe[p].alpha;
+        lo->norm = m->lobe[p].norm;
+        lo->neg_half_inv_var = m->lobe[p].neg_half_inv_var;
+    }
+    t->kernel = k->table;
+    t->isa = k->isa;
+}
+
+const char *table_isa(const marschner_table_t *table) { return table->isa; }
+
 marschner_result_t marschner_table_create(const marschner_model_t *model,
                                           const marschner_table_desc_t *desc,
                                           marschner_table_t **table)
@@ -255,6 +298,7 @@ marschner_result_t marschner_table_create(const marschner_model_t *model,
         in->memory += (size_t)in->theta_d_count[p] * in->phi_count[p] *
                       (size_t)lobe_channels[p] * sizeof(float);
     }
+    choose_kernel(t);
     *table = t;
     return MARSCHNER_SUCCESS;
 }
@@ -364,7 +408,10 @@ marschner_result_t marschner_table_check_angles_batch(const marschner_table_t *t
     if (!table) return MARSCHNER_ERROR_NULL_ARGUMENT;
     if (n == 0) return MARSCHNER_SUCCESS;
     if (!theta_i || !phi_i || !theta_r || !phi_r) return MARSCHNER_ERROR_NULL_ARGUMENT;
-    for (size_t i = 0; i < n; ++i) {
+    size_t from = table->kernel ? table->kernel->check_from(&table->layout, n, theta_i, phi_i,
+                                                            theta_r, phi_r)
+                                : 0;
+    for (size_t i = from; i < n; ++i) {
         marschner_result_t rc = table_item_check(table, theta_i[i], phi_i[i], theta_r[i], phi_r[i]);
         if (rc != MARSCHNER_SUCCESS) {
             *bad_index = i;
@@ -382,11 +429,19 @@ marschner_result_t marschner_table_eval_angles_batch(const marschner_table_t *ta
     if (!table) return MARSCHNER_ERROR_NULL_ARGUMENT;
     if (n == 0) return MARSCHNER_SUCCESS;
     if (!theta_i || !phi_i || !theta_r || !phi_r || !rgb) return MARSCHNER_ERROR_NULL_ARGUMENT;
-    /* One checking pass over the inputs (both tests an item), then one evaluating
-     * pass: nothing is written before every item is checked. */
-    for (size_t i = 0; i < n; ++i) {
+    /* One checking pass over the inputs (both tests an item; the kernel's, in lanes,
+     * says from which block the scalar one must look), then one evaluating pass:
+     * nothing is written before every item is checked. */
+    size_t from = table->kernel ? table->kernel->check_from(&table->layout, n, theta_i, phi_i,
+                                                            theta_r, phi_r)
+                                : 0;
+    for (size_t i = from; i < n; ++i) {
         marschner_result_t rc = table_item_check(table, theta_i[i], phi_i[i], theta_r[i], phi_r[i]);
         if (rc != MARSCHNER_SUCCESS) return rc;
+    }
+    if (table->kernel) {
+        table->kernel->eval(&table->layout, n, theta_i, phi_i, theta_r, phi_r, rgb, lobes);
+        return MARSCHNER_SUCCESS;
     }
     for (size_t i = 0; i < n; ++i)
         table_item(table, theta_i[i], phi_i[i], theta_r[i], phi_r[i], rgb + 3 * i,

@@ -68,3 +68,19 @@ eval_block_fn simd_select(const marschner_model_t *m, const char **isa)
     return NULL;
 #endif
 }
+
+const simd_kernels *simd_kernels_for_cpu(void)
+{
+    int cap = isa_cap();
+#if defined(MARSCHNER_SIMD)
+    int level = isa_supported();
+    if (cap < level) level = cap;
+    return level == ISA_AVX512 ? &simd_kernels_avx512
+           : level == ISA_AVX2 ? &simd_kernels_avx2
+           : level == ISA_SSE2 ? &simd_kernels_sse2
+                               : NULL;
+#else
+    (void)cap;
+    return NULL;
+#endif
+}

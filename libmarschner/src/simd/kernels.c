@@ -15,6 +15,7 @@
 #include "kernels.h"
 #include "model_internal.h"
 #include "numeric.h"
+#include "table_kernel.h"
 #include "vmath.h"
 
 #define CAT2(a, b) a##_##b
@@ -524,4 +525,5 @@ static void cubic_block_eval(const marschner_model_t *m, size_t n, const double 
     }
 }
 
-const simd_kernels ISA_NAME(simd_kernels) = {STR(SIMD_ISA), kajiya_kay_block, cubic_block_eval};
+const simd_kernels ISA_NAME(simd_kernels) = {STR(SIMD_ISA), kajiya_kay_block, cubic_block_eval,
+                                             &ISA_NAME(table_kernel)};

@@ -13,10 +13,13 @@ typedef void (*eval_block_fn)(const marschner_model_t *m, size_t n, const double
                               const double *phi_i, const double *theta_r, const double *phi_r,
                               double *rgb, double *lobes);
 
+struct table_kernel; /* table_kernel.h */
+
 typedef struct simd_kernels {
     const char *isa;          /* "sse2", "avx2", "avx512": MARSCHNER_ISA's names */
     eval_block_fn kajiya_kay; /* the Kajiya-Kay kind */
     eval_block_fn cubic;      /* the cubic circular fiber, Gaussian M_p, SCALE glints */
+    const struct table_kernel *table; /* a table's evaluation (table_kernel.c) */
 } simd_kernels;
 
 #if defined(MARSCHNER_SIMD)
@@ -30,5 +33,9 @@ extern const simd_kernels simd_kernels_avx512;
  * model creation); NULL where the scalar loop over eval_item is to be used, with
  * *isa set to the path's name either way. */
 eval_block_fn simd_select(const marschner_model_t *m, const char **isa);
+
+/* The kernels of the widest ISA this CPU runs, capped by MARSCHNER_ISA (read here);
+ * NULL for the scalar path. */
+const simd_kernels *simd_kernels_for_cpu(void);
 
 #endif /* MARSCHNER_SIMD_KERNELS_H */

@@ -1,0 +1,207 @@
+/* table_item (table.c) over blocks of items: the geometry (the relative azimuth,
+ * |theta_d|, cos theta_d, each lobe's Gaussian M_p / cos^2 theta_d) and each lobe's
+ * cell and weights in lane loops, then the bilinear interpolation of the float
+ * planes. Compiled once per instruction set with SIMD_ISA set to its name
+ * (libmarschner/meson.build), like kernels.c, with its flags (-fno-trapping-math,
+ * -ffp-contract=off, never -ffast-math). The formulas and their order of IEEE
+ * operations are table_item's; only sin and exp are vmath.h's, within an ulp of
+ * libm's. */
+#include <float.h>
+#include <math.h>
+#include <stddef.h>
+#include <stdint.h>
+
+#include "angles.h"
+#include "numeric.h"
+#include "table_kernel.h"
+#include "vmath.h"
+
+#if defined(__AVX2__)
+#include <immintrin.h>
+#endif
+
+#define CAT2(a, b) a##_##b
+#define CAT(a, b) CAT2(a, b)
+#define ISA_NAME(x) CAT(x, SIMD_ISA)
+
+#define BLOCK 32
+/* A block runs only the lanes that carry items; the loops' vector body and scalar
+ * remainder do the same IEEE operations, so an item's value does not depend on its
+ * batch (kernels.c's LANES_OF). */
+#define LANES _Pragma("omp simd") for (int l = 0; l < lanes; ++l)
+#define UNROLL _Pragma("GCC unroll 3")
+
+/* relative_azimuth (angles.h) for |phi_i|, |phi_r| <= 2 pi, where its loops run at
+ * most twice each, as selects: |phi| in [0, pi]. */
+VM_INLINE double lane_abs_azimuth(double phi_i, double phi_r)
+{
+    const double pi_hi = 3.141592653589793, pi_lo = 1.2246467991473532e-16;
+    double hi = phi_r - phi_i;
+    double bv = hi - phi_r, lo = (phi_r - (hi - bv)) + (-phi_i - bv);
+    for (int k = 0; k < 2; ++k) {
+        int up = (hi > pi_hi) | ((hi == pi_hi) & (lo > pi_lo));
+        hi = up ? hi - 2.0 * pi_hi : hi;
+        lo = up ? lo - 2.0 * pi_lo : lo;
+    }
+    for (int k = 0; k < 2; ++k) {
+        int down = (hi < -pi_hi) | ((hi == -pi_hi) & (lo <= -pi_lo));
+        hi = down ? hi + 2.0 * pi_hi : hi;
+        lo = down ? lo + 2.0 * pi_lo : lo;
+    }
+    double p = hi + lo;
+    double g = hi >= 0.0 ? (pi_hi - hi) + (pi_lo - lo) : (pi_hi + hi) + (pi_lo + lo);
+    p = g < 0.0 ? pi_hi : p;
+    p = p <= -pi_hi ? pi_hi : p;
+    return fabs(p);
+}
+
+/* One block's intermediates, structure of arrays. */
+typedef struct table_block {
+    double ti[BLOCK], pi[BLOCK], tr[BLOCK], pr[BLOCK];
+    double mp[3][BLOCK];     /* M_p / cos^2 theta_d */
+    double fu[3][BLOCK], fv[3][BLOCK];
+    int32_t cell[3][BLOCK];  /* the cell's first value in the plane */
+} table_block;
+
+/* Lobe p's N_p at one item's cell, per channel: table.c's interpolate. */
+VM_INLINE double lane_interpolate(const float *a, int32_t ch, int32_t row, double fu, double fv)
+{
+    const float *d = a + row;
+    double top = (double)a[0] + fv * ((double)a[ch] - (double)a[0]);
+    double bottom = (double)d[0] + fv * ((double)d[ch] - (double)d[0]);
+    return top + fu * (bottom - top);
+}
+
+/* Item l's S = 0 + s_R + s_TT + s_TRT (table_item's order), s_p = M_p N_p per
+ * channel, and the shares when lobes is not NULL. */
+static void item_values(const table_layout *t, const table_block *b, int l, double *rgb,
+                        double *lobes)
+{
+#if defined(__AVX2__) && !defined(TABLE_GATHER)
+    /* The three channels of a node are adjacent: one 4-float load a node (the fourth
+     * float is the next node's, or the plane's padding), the channels in lanes. */
+    __m256d sum = _mm256_setzero_pd(), share[3];
+    for (int p = 0; p < 3; ++p) {
+        const table_lobe_layout *lo = &t->lobe[p];
+        share[p] = _mm256_setzero_pd();
+        if (!lo->plane) continue;
+        const float *a = lo->plane + b->cell[p][l];
+        if (lo->channels == 1) {
+            share[p] = _mm256_set1_pd(b->mp[p][l] * lane_interpolate(a, 1, lo->row, b->fu[p][l],
+                                                                     b->fv[p][l]));
+        } else {
+            const float *d = a + lo->row;
+            __m256d fu = _mm256_set1_pd(b->fu[p][l]), fv = _mm256_set1_pd(b->fv[p][l]);
+            __m256d a0 = _mm256_cvtps_pd(_mm_loadu_ps(a)), a1 = _mm256_cvtps_pd(_mm_loadu_ps(a + 3));
+            __m256d d0 = _mm256_cvtps_pd(_mm_loadu_ps(d)), d1 = _mm256_cvtps_pd(_mm_loadu_ps(d + 3));
+            __m256d top = _mm256_add_pd(a0, _mm256_mul_pd(fv, _mm256_sub_pd(a1, a0)));
+            __m256d bottom = _mm256_add_pd(d0, _mm256_mul_pd(fv, _mm256_sub_pd(d1, d0)));
+            __m256d n = _mm256_add_pd(top, _mm256_mul_pd(fu, _mm256_sub_pd(bottom, top)));
+            share[p] = _mm256_mul_pd(_mm256_set1_pd(b->mp[p][l]), n);
+        }
+        sum = _mm256_add_pd(sum, share[p]);
+    }
+    _mm_storeu_pd(rgb, _mm256_castpd256_pd128(sum));
+    _mm_store_sd(rgb + 2, _mm256_extractf128_pd(sum, 1));
+    if (lobes)
+        for (int p = 0; p < 3; ++p) {
+            _mm_storeu_pd(lobes + 3 * p, _mm256_castpd256_pd128(share[p]));
+            _mm_store_sd(lobes + 3 * p + 2, _mm256_extractf128_pd(share[p], 1));
+        }
+#else
+    double sum[3] = {0.0, 0.0, 0.0};
+    for (int p = 0; p < 3; ++p) {
+        const table_lobe_layout *lo = &t->lobe[p];
+        double s[3] = {0.0, 0.0, 0.0};
+        if (lo->plane) {
+            const float *a = lo->plane + b->cell[p][l];
+            for (int c = 0; c < lo->channels; ++c)
+                s[c] = b->mp[p][l] * lane_interpolate(a + c, lo->channels, lo->row, b->fu[p][l],
+                                                       b->fv[p][l]);
+            if (lo->channels == 1) s[1] = s[2] = s[0];
+            for (int c = 0; c < 3; ++c) sum[c] += s[c];
+        }
+        if (lobes)
+            for (int c = 0; c < 3; ++c) lobes[3 * p + c] = s[c];
+    }
+    for (int c = 0; c < 3; ++c) rgb[c] = sum[c];
+#endif
+}
+
+static void table_eval(const table_layout *t, size_t n, const double *theta_i,
+                       const double *phi_i, const double *theta_r, const double *phi_r,
+                       double *rgb, double *lobes)
+{
+    const double td_min = t->theta_d_min;
+    double alpha[3], norm[3], nhiv[3], ts[3], ps[3];
+    int32_t ch[3], tl[3], pl[3];
+    for (int p = 0; p < 3; ++p) {
+        const table_lobe_layout *lo = &t->lobe[p];
+        alpha[p] = lo->alpha, norm[p] = lo->norm, nhiv[p] = lo->neg_half_inv_var;
+        ts[p] = lo->theta_scale, ps[p] = lo->phi_scale;
+        ch[p] = lo->channels, tl[p] = lo->theta_last_cell, pl[p] = lo->phi_last_cell;
+    }
+    table_block b;
+    for (size_t first = 0; first < n; first += BLOCK) {
+        const int lanes = (int)(n - first < BLOCK ? n - first : BLOCK);
+        /* Beyond a turn reduce_angle reduces through libm, as table_item does. */
+        for (int l = 0; l < lanes; ++l) {
+            b.ti[l] = theta_i[first + l];
+            b.tr[l] = theta_r[first + l];
+            b.pi[l] = reduce_angle(phi_i[first + l]);
+            b.pr[l] = reduce_angle(phi_r[first + l]);
+        }
+        LANES {
+            double ti = b.ti[l], tr = b.tr[l];
+            double abs_phi = lane_abs_azimuth(b.pi[l], b.pr[l]);
+            /* cos_theta_d (angles.h) */
+            const double half_pi_hi = 1.5707963267948966, half_pi_lo = 6.123233995736766e-17;
+            double hi = ti > tr ? ti : tr, lo = ti > tr ? tr : ti;
+            double q = 0.5 * (((half_pi_hi - hi) + half_pi_lo) + ((half_pi_hi + lo) + half_pi_lo));
+            double cos_td = vm_sin(q);
+            double inv_cos2 = 1.0 / (cos_td * cos_td);
+            double theta_h = 0.5 * (ti + tr);
+            double dt = fabs(0.5 * (tr - ti)) - td_min;
+            dt = dt < 0.0 ? 0.0 : dt; /* rounding at the range's ends */
+            UNROLL for (int p = 0; p < 3; ++p) {
+                double x = theta_h - alpha[p];
+                b.mp[p][l] = norm[p] * vm_exp(nhiv[p] * x * x) * inv_cos2;
+                /* table.c's interpolate: the cell, clamped to the last, and the
+                 * fractions, clamped to [0, 1]. */
+                double u = dt * ts[p], v = abs_phi * ps[p];
+                int32_t i = (int32_t)u, j = (int32_t)v;
+                i = i > tl[p] ? tl[p] : i;
+                j = j > pl[p] ? pl[p] : j;
+                b.fu[p][l] = clamp01(u - (double)i);
+                b.fv[p][l] = clamp01(v - (double)j);
+                b.cell[p][l] = (i * (pl[p] + 2) + j) * ch[p];
+            }
+        }
+        for (int l = 0; l < lanes; ++l)
+            item_values(t, &b, l, rgb + 3 * (first + l), lobes ? lobes + 9 * (first + l) : NULL);
+    }
+}
+
+/* table_item_check's comparisons (eval_angles_ok, then the range of |theta_d|),
+ * any failure in a block of lanes as one flag. */
+static size_t table_check_from(const table_layout *t, size_t n, const double *theta_i,
+                               const double *phi_i, const double *theta_r, const double *phi_r)
+{
+    const double lo = t->theta_d_min, hi = t->theta_d_max;
+    for (size_t first = 0; first < n; first += BLOCK) {
+        const int lanes = (int)(n - first < BLOCK ? n - first : BLOCK);
+        const double *ti = theta_i + first, *pi = phi_i + first, *tr = theta_r + first,
+                     *pr = phi_r + first;
+        int bad = 0;
+        _Pragma("omp simd reduction(|:bad)") for (int l = 0; l < lanes; ++l) {
+            double td = fabs(0.5 * (tr[l] - ti[l]));
+            int ok = (fabs(ti[l]) <= MARSCHNER_HALF_PI) & (fabs(tr[l]) <= MARSCHNER_HALF_PI) &
+                     (fabs(pi[l]) <= DBL_MAX) & (fabs(pr[l]) <= DBL_MAX) & (td >= lo) & (td <= hi);
+            bad |= !ok;
+        }
+        if (bad) return first;
+    }
+    return n;
+}
+
+const table_kernel ISA_NAME(table_kernel) = {table_check_from, table_eval};
