@@ -24,7 +24,7 @@
 #define CAT(a, b) CAT2(a, b)
 #define ISA_NAME(x) CAT(x, SIMD_ISA)
 
-#define BLOCK 32
+#define BLOCK 64
 /* A block runs only the lanes that carry items; the loops' vector body and scalar
  * remainder do the same IEEE operations, so an item's value does not depend on its
  * batch (kernels.c's LANES_OF). */
@@ -72,60 +72,82 @@ VM_INLINE double lane_interpolate(const float *a, int32_t ch, int32_t row, doubl
     return top + fu * (bottom - top);
 }
 
-/* Item l's S = 0 + s_R + s_TT + s_TRT (table_item's order), s_p = M_p N_p per
- * channel, and the shares when lobes is not NULL. */
-static void item_values(const table_layout *t, const table_block *b, int l, double *rgb,
-                        double *lobes)
+#if defined(__AVX2__)
+/* A three-channel lobe's s = M_p N_p at one item, the channels in lanes 0-2: a node's
+ * channels are adjacent, one 4-float load each (the fourth float is the next node's,
+ * or the plane's padding, and is not used). */
+VM_INLINE __m256d lobe3(const float *a, int32_t row, double fu, double fv, double mp)
 {
-#if defined(__AVX2__) && !defined(TABLE_GATHER)
-    /* The three channels of a node are adjacent: one 4-float load a node (the fourth
-     * float is the next node's, or the plane's padding), the channels in lanes. */
-    __m256d sum = _mm256_setzero_pd(), share[3];
-    for (int p = 0; p < 3; ++p) {
-        const table_lobe_layout *lo = &t->lobe[p];
-        share[p] = _mm256_setzero_pd();
-        if (!lo->plane) continue;
-        const float *a = lo->plane + b->cell[p][l];
-        if (lo->channels == 1) {
-            share[p] = _mm256_set1_pd(b->mp[p][l] * lane_interpolate(a, 1, lo->row, b->fu[p][l],
-                                                                     b->fv[p][l]));
-        } else {
-            const float *d = a + lo->row;
-            __m256d fu = _mm256_set1_pd(b->fu[p][l]), fv = _mm256_set1_pd(b->fv[p][l]);
-            __m256d a0 = _mm256_cvtps_pd(_mm_loadu_ps(a)), a1 = _mm256_cvtps_pd(_mm_loadu_ps(a + 3));
-            __m256d d0 = _mm256_cvtps_pd(_mm_loadu_ps(d)), d1 = _mm256_cvtps_pd(_mm_loadu_ps(d + 3));
-            __m256d top = _mm256_add_pd(a0, _mm256_mul_pd(fv, _mm256_sub_pd(a1, a0)));
-            __m256d bottom = _mm256_add_pd(d0, _mm256_mul_pd(fv, _mm256_sub_pd(d1, d0)));
-            __m256d n = _mm256_add_pd(top, _mm256_mul_pd(fu, _mm256_sub_pd(bottom, top)));
-            share[p] = _mm256_mul_pd(_mm256_set1_pd(b->mp[p][l]), n);
+    const float *d = a + row;
+    __m256d vu = _mm256_set1_pd(fu), vv = _mm256_set1_pd(fv);
+    __m256d a0 = _mm256_cvtps_pd(_mm_loadu_ps(a)), a1 = _mm256_cvtps_pd(_mm_loadu_ps(a + 3));
+    __m256d d0 = _mm256_cvtps_pd(_mm_loadu_ps(d)), d1 = _mm256_cvtps_pd(_mm_loadu_ps(d + 3));
+    __m256d top = _mm256_add_pd(a0, _mm256_mul_pd(vv, _mm256_sub_pd(a1, a0)));
+    __m256d bottom = _mm256_add_pd(d0, _mm256_mul_pd(vv, _mm256_sub_pd(d1, d0)));
+    __m256d n = _mm256_add_pd(top, _mm256_mul_pd(vu, _mm256_sub_pd(bottom, top)));
+    return _mm256_mul_pd(_mm256_set1_pd(mp), n);
+}
+
+VM_INLINE void store3(double *out, __m256d v)
+{
+    _mm_storeu_pd(out, _mm256_castpd256_pd128(v));
+    _mm_store_sd(out + 2, _mm256_extractf128_pd(v, 1));
+}
+#endif
+
+/* The block's S = 0 + s_R + s_TT + s_TRT per channel (table_item's order),
+ * s_p = M_p N_p, and the shares when lobes is not NULL. */
+static void block_values(const table_layout *t, const table_block *b, int lanes, double *rgb,
+                         double *lobes)
+{
+    const float *const pr = t->lobe[0].plane, *const ptt = t->lobe[1].plane,
+                       *const ptrt = t->lobe[2].plane;
+    const int32_t row_r = t->lobe[0].row, row_tt = t->lobe[1].row, row_trt = t->lobe[2].row;
+    for (int l = 0; l < lanes; ++l) {
+        double *out = rgb + 3 * l, *share = lobes ? lobes + 9 * l : NULL;
+        /* N_R is colourless: one channel. */
+        double s_r = pr ? b->mp[0][l] * lane_interpolate(pr + b->cell[0][l], 1, row_r,
+                                                         b->fu[0][l], b->fv[0][l])
+                        : 0.0;
+#if defined(__AVX2__)
+        __m256d zero = _mm256_setzero_pd(), sum = zero;
+        __m256d s0 = pr ? _mm256_set1_pd(s_r) : zero, s1 = zero, s2 = zero;
+        if (pr) sum = _mm256_add_pd(sum, s0);
+        if (ptt) {
+            s1 = lobe3(ptt + b->cell[1][l], row_tt, b->fu[1][l], b->fv[1][l], b->mp[1][l]);
+            sum = _mm256_add_pd(sum, s1);
         }
-        sum = _mm256_add_pd(sum, share[p]);
-    }
-    _mm_storeu_pd(rgb, _mm256_castpd256_pd128(sum));
-    _mm_store_sd(rgb + 2, _mm256_extractf128_pd(sum, 1));
-    if (lobes)
-        for (int p = 0; p < 3; ++p) {
-            _mm_storeu_pd(lobes + 3 * p, _mm256_castpd256_pd128(share[p]));
-            _mm_store_sd(lobes + 3 * p + 2, _mm256_extractf128_pd(share[p], 1));
+        if (ptrt) {
+            s2 = lobe3(ptrt + b->cell[2][l], row_trt, b->fu[2][l], b->fv[2][l], b->mp[2][l]);
+            sum = _mm256_add_pd(sum, s2);
+        }
+        store3(out, sum);
+        if (share) {
+            store3(share, s0);
+            store3(share + 3, s1);
+            store3(share + 6, s2);
         }
 #else
-    double sum[3] = {0.0, 0.0, 0.0};
-    for (int p = 0; p < 3; ++p) {
-        const table_lobe_layout *lo = &t->lobe[p];
-        double s[3] = {0.0, 0.0, 0.0};
-        if (lo->plane) {
-            const float *a = lo->plane + b->cell[p][l];
-            for (int c = 0; c < lo->channels; ++c)
-                s[c] = b->mp[p][l] * lane_interpolate(a + c, lo->channels, lo->row, b->fu[p][l],
-                                                       b->fv[p][l]);
-            if (lo->channels == 1) s[1] = s[2] = s[0];
-            for (int c = 0; c < 3; ++c) sum[c] += s[c];
+        double s[3][3] = {{s_r, s_r, s_r}, {0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}};
+        const float *plane[3] = {pr, ptt, ptrt};
+        const int32_t row[3] = {row_r, row_tt, row_trt};
+        double sum[3] = {0.0, 0.0, 0.0};
+        if (pr)
+            for (int c = 0; c < 3; ++c) sum[c] += s[0][c];
+        for (int p = 1; p < 3; ++p) {
+            if (!plane[p]) continue;
+            const float *a = plane[p] + b->cell[p][l];
+            for (int c = 0; c < 3; ++c) {
+                s[p][c] = b->mp[p][l] * lane_interpolate(a + c, 3, row[p], b->fu[p][l], b->fv[p][l]);
+                sum[c] += s[p][c];
+            }
         }
-        if (lobes)
-            for (int c = 0; c < 3; ++c) lobes[3 * p + c] = s[c];
-    }
-    for (int c = 0; c < 3; ++c) rgb[c] = sum[c];
+        for (int c = 0; c < 3; ++c) out[c] = sum[c];
+        if (share)
+            for (int p = 0; p < 3; ++p)
+                for (int c = 0; c < 3; ++c) share[3 * p + c] = s[p][c];
 #endif
+    }
 }
 
 static void table_eval(const table_layout *t, size_t n, const double *theta_i,
@@ -144,13 +166,22 @@ static void table_eval(const table_layout *t, size_t n, const double *theta_i,
     table_block b;
     for (size_t first = 0; first < n; first += BLOCK) {
         const int lanes = (int)(n - first < BLOCK ? n - first : BLOCK);
-        /* Beyond a turn reduce_angle reduces through libm, as table_item does. */
-        for (int l = 0; l < lanes; ++l) {
-            b.ti[l] = theta_i[first + l];
-            b.tr[l] = theta_r[first + l];
-            b.pi[l] = reduce_angle(phi_i[first + l]);
-            b.pr[l] = reduce_angle(phi_r[first + l]);
+        const double *bti = theta_i + first, *bpi = phi_i + first, *btr = theta_r + first,
+                     *bpr = phi_r + first;
+        int beyond = 0;
+        _Pragma("omp simd reduction(|:beyond)") for (int l = 0; l < lanes; ++l) {
+            b.ti[l] = bti[l];
+            b.tr[l] = btr[l];
+            b.pi[l] = bpi[l];
+            b.pr[l] = bpr[l];
+            beyond |= (fabs(bpi[l]) > MARSCHNER_TWO_PI) | (fabs(bpr[l]) > MARSCHNER_TWO_PI);
         }
+        /* Beyond a turn reduce_angle reduces through libm, as table_item does. */
+        if (beyond)
+            for (int l = 0; l < lanes; ++l) {
+                b.pi[l] = reduce_angle(b.pi[l]);
+                b.pr[l] = reduce_angle(b.pr[l]);
+            }
         LANES {
             double ti = b.ti[l], tr = b.tr[l];
             double abs_phi = lane_abs_azimuth(b.pi[l], b.pr[l]);
@@ -172,13 +203,14 @@ static void table_eval(const table_layout *t, size_t n, const double *theta_i,
                 int32_t i = (int32_t)u, j = (int32_t)v;
                 i = i > tl[p] ? tl[p] : i;
                 j = j > pl[p] ? pl[p] : j;
-                b.fu[p][l] = clamp01(u - (double)i);
-                b.fv[p][l] = clamp01(v - (double)j);
+                /* clamp01 whose lower end never acts: i <= u, j <= v */
+                double fu = u - (double)i, fv = v - (double)j;
+                b.fu[p][l] = fu > 1.0 ? 1.0 : fu;
+                b.fv[p][l] = fv > 1.0 ? 1.0 : fv;
                 b.cell[p][l] = (i * (pl[p] + 2) + j) * ch[p];
             }
         }
-        for (int l = 0; l < lanes; ++l)
-            item_values(t, &b, l, rgb + 3 * (first + l), lobes ? lobes + 9 * (first + l) : NULL);
+        block_values(t, &b, lanes, rgb + 3 * first, lobes ? lobes + 9 * first : NULL);
     }
 }
 
