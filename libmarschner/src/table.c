@@ -1,6 +1,7 @@
 /* Tables of N_p over (|theta_d|, |phi|) for a circular fiber, their resolution
  * chosen from a tolerance, and S with N_p interpolated from them (table.h,
- * docs/tables-baked.md). */
+ * docs/tables-baked.md); table_item is the reference of the eval call's vector
+ * path (simd/table_kernel.c). */
 #include <float.h>
 #include <math.h>
 #include <stddef.h>
