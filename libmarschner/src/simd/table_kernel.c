@@ -1,7 +1,8 @@
 /* table_item (table.c) over blocks of items: the geometry (the relative azimuth,
  * |theta_d|, cos theta_d, each lobe's Gaussian M_p / cos^2 theta_d) and each lobe's
  * cell and weights in lane loops, then the bilinear interpolation of the float
- * planes. Compiled once per instruction set with SIMD_ISA set to its name
+ * planes item by item, a node's three channels in one vector on AVX2 (AVX2 gathers
+ * measured slower here: docs/tables-baked.md). Compiled once per instruction set with SIMD_ISA set to its name
  * (libmarschner/meson.build), like kernels.c, with its flags (-fno-trapping-math,
  * -ffp-contract=off, never -ffast-math). The formulas and their order of IEEE
  * operations are table_item's; only sin and exp are vmath.h's, within an ulp of
