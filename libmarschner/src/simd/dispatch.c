@@ -53,47 +53,48 @@ static int exact_kernel_fits(const marschner_model_t *m)
 }
 #endif
 
-eval_block_fn simd_select(const marschner_model_t *m, const char **isa)
+const simd_kernels *simd_kernels_for_cpu(void)
 {
-    *isa = "scalar";
     int cap = isa_cap();
 #if defined(MARSCHNER_SIMD)
     int level = isa_supported();
     if (cap < level) level = cap;
-    const simd_kernels *k = level == ISA_AVX512 ? &simd_kernels_avx512
-                            : level == ISA_AVX2 ? &simd_kernels_avx2
-                            : level == ISA_SSE2 ? &simd_kernels_sse2
-                                                : NULL;
+    return level == ISA_AVX512 ? &simd_kernels_avx512
+           : level == ISA_AVX2 ? &simd_kernels_avx2
+           : level == ISA_SSE2 ? &simd_kernels_sse2
+                               : NULL;
+#else
+    (void)cap;
+    return NULL;
+#endif
+}
+
+eval_block_fn simd_select(const marschner_model_t *m, const char **isa)
+{
+    *isa = "scalar";
+#if defined(MARSCHNER_SIMD)
+    const simd_kernels *k = simd_kernels_for_cpu();
     if (!k) return NULL;
     /* SSE2's two lanes do not pay for the cubic kernel's every-branch work: it measured
      * 4300 instructions and 840 ns per evaluation against the scalar loop's 2650 and
-     * 460 (docs/simd.md), so the cubic stays scalar there. */
-    eval_block_fn cubic = level == ISA_SSE2 ? NULL : k->cubic;
-    eval_block_fn fn = m->kajiya_kay ? k->kajiya_kay : cubic_kernel_fits(m) ? cubic : NULL;
-    /* The exact kernel on SSE2 likewise: 8 800 instructions an item against the
-     * scalar path's 5 100 (docs/simd.md). */
-    if (exact_kernel_fits(m)) fn = level == ISA_SSE2 ? NULL : k->exact;
+     * 460 (docs/simd.md), so the cubic stays scalar there; the exact kernel likewise
+     * (8 800 instructions an item against the scalar path's 5 100). */
+    int two_lanes = k == &simd_kernels_sse2;
+    eval_block_fn fn = m->kajiya_kay           ? k->kajiya_kay
+                       : two_lanes             ? NULL
+                       : cubic_kernel_fits(m)  ? k->cubic
+                       : exact_kernel_fits(m)  ? k->exact
+                                               : NULL;
     if (fn) *isa = k->isa;
     return fn;
 #else
     (void)m;
-    (void)cap;
     return NULL;
 #endif
 }
 
 dirs_angles_fn simd_select_dirs(void)
 {
-    int cap = isa_cap();
-#if defined(MARSCHNER_SIMD)
-    int level = isa_supported();
-    if (cap < level) level = cap;
-    const simd_kernels *k = level == ISA_AVX512 ? &simd_kernels_avx512
-                            : level == ISA_AVX2 ? &simd_kernels_avx2
-                            : level == ISA_SSE2 ? &simd_kernels_sse2
-                                                : NULL;
-    if (k) return k->dirs_angles;
-#endif
-    (void)cap;
-    return dirs_angles_scalar;
+    const simd_kernels *k = simd_kernels_for_cpu();
+    return k ? k->dirs_angles : dirs_angles_scalar;
 }

@@ -26,6 +26,7 @@ typedef marschner_result_t dirs_angles_fn_type(size_t n, const double *wi, const
                                                double *theta_r, double *phi_r,
                                                size_t *bad_index);
 typedef dirs_angles_fn_type *dirs_angles_fn;
+struct table_kernel; /* table_kernel.h */
 
 typedef struct simd_kernels {
     const char *isa;          /* "sse2", "avx2", "avx512": MARSCHNER_ISA's names */
@@ -33,6 +34,7 @@ typedef struct simd_kernels {
     eval_block_fn cubic;      /* the cubic circular fiber, Gaussian M_p, SCALE glints */
     eval_block_fn exact;      /* the same with the exact Snell map (exact_kernel.c) */
     dirs_angles_fn dirs_angles; /* every configuration (frame_kernels.c) */
+    const struct table_kernel *table; /* a table's evaluation (table_kernel.c) */
 } simd_kernels;
 
 /* exact_kernel.c's kernel, one per ISA, for the tables in kernels.c
@@ -63,5 +65,9 @@ dirs_angles_fn simd_select_dirs(void);
  * model creation); NULL where the scalar loop over eval_item is to be used, with
  * *isa set to the path's name either way. */
 eval_block_fn simd_select(const marschner_model_t *m, const char **isa);
+
+/* The kernels of the widest ISA this CPU runs, capped by MARSCHNER_ISA (read here);
+ * NULL for the scalar path. */
+const simd_kernels *simd_kernels_for_cpu(void);
 
 #endif /* MARSCHNER_SIMD_KERNELS_H */
