@@ -14,6 +14,7 @@
 
 #include "angles.h"
 #include "numeric.h"
+#include "lane_azimuth.h"
 #include "table_kernel.h"
 #include "vmath.h"
 
@@ -31,30 +32,6 @@
  * batch (kernels.c's LANES_OF). */
 #define LANES _Pragma("omp simd") for (int l = 0; l < lanes; ++l)
 #define UNROLL _Pragma("GCC unroll 3")
-
-/* relative_azimuth (angles.h) for |phi_i|, |phi_r| <= 2 pi, where its loops run at
- * most twice each, as selects: |phi| in [0, pi]. */
-VM_INLINE double lane_abs_azimuth(double phi_i, double phi_r)
-{
-    const double pi_hi = 3.141592653589793, pi_lo = 1.2246467991473532e-16;
-    double hi = phi_r - phi_i;
-    double bv = hi - phi_r, lo = (phi_r - (hi - bv)) + (-phi_i - bv);
-    for (int k = 0; k < 2; ++k) {
-        int up = (hi > pi_hi) | ((hi == pi_hi) & (lo > pi_lo));
-        hi = up ? hi - 2.0 * pi_hi : hi;
-        lo = up ? lo - 2.0 * pi_lo : lo;
-    }
-    for (int k = 0; k < 2; ++k) {
-        int down = (hi < -pi_hi) | ((hi == -pi_hi) & (lo <= -pi_lo));
-        hi = down ? hi + 2.0 * pi_hi : hi;
-        lo = down ? lo + 2.0 * pi_lo : lo;
-    }
-    double p = hi + lo;
-    double g = hi >= 0.0 ? (pi_hi - hi) + (pi_lo - lo) : (pi_hi + hi) + (pi_lo + lo);
-    p = g < 0.0 ? pi_hi : p;
-    p = p <= -pi_hi ? pi_hi : p;
-    return fabs(p);
-}
 
 /* One block's intermediates, structure of arrays. */
 typedef struct table_block {
@@ -185,7 +162,10 @@ static void table_eval(const table_layout *t, size_t n, const double *theta_i,
             }
         LANES {
             double ti = b.ti[l], tr = b.tr[l];
-            double abs_phi = lane_abs_azimuth(b.pi[l], b.pr[l]);
+            /* The azimuths were reduced to within a turn above: the flag stays 0. */
+            double phi, gap, beyond_turn;
+            lane_azimuth(b.pi[l], b.pr[l], &phi, &gap, &beyond_turn);
+            double abs_phi = fabs(phi);
             /* cos_theta_d (angles.h) */
             const double half_pi_hi = 1.5707963267948966, half_pi_lo = 6.123233995736766e-17;
             double hi = ti > tr ? ti : tr, lo = ti > tr ? tr : ti;
