@@ -212,11 +212,7 @@ void ISA_NAME(exact_block_eval)(const marschner_model_t *m, size_t n, const doub
               on_trt = m->lobe_on[MARSCHNER_LOBE_TRT];
     double alpha[MARSCHNER_LOBE_COUNT], norm[MARSCHNER_LOBE_COUNT],
         neg_half_inv_var[MARSCHNER_LOBE_COUNT];
-    for (int p = 0; p < MARSCHNER_LOBE_COUNT; ++p) {
-        alpha[p] = m->lobe[p].alpha;
-        norm[p] = m->lobe[p].norm;
-        neg_half_inv_var[p] = m->lobe[p].neg_half_inv_var;
-    }
+    load_gaussian_lobes(m, alpha, norm, neg_half_inv_var);
     block_in b;
     exact_block eb;
     for (size_t first = 0; first < n; first += BLOCK) {
@@ -228,10 +224,7 @@ void ISA_NAME(exact_block_eval)(const marschner_model_t *m, size_t n, const doub
         LANES {
             lane_azimuth(b.pi[l], b.pr[l], &eb.phi[l], &eb.gap[l], &b.scalar[l]);
             double ti = b.ti[l], tr = b.tr[l];
-            const double half_pi_hi = 1.5707963267948966, half_pi_lo = 6.123233995736766e-17;
-            double hi = ti > tr ? ti : tr, lo = ti > tr ? tr : ti;
-            double q = 0.5 * (((half_pi_hi - hi) + half_pi_lo) + ((half_pi_hi + lo) + half_pi_lo));
-            double cos_td = vm_sin(q);
+            double cos_td = lane_cos_theta_d(ti, tr);
             double inv_cos2 = 1.0 / (cos_td * cos_td);
             double theta_h = 0.5 * (ti + tr);
             UNROLL for (int p = 0; p < MARSCHNER_LOBE_COUNT; ++p) {

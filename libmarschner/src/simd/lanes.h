@@ -10,7 +10,7 @@
 
 #include "attenuation.h"
 #include "eval_internal.h"
-#include "lane_azimuth.h"
+#include "lane_geometry.h"
 #include "model_internal.h"
 #include "numeric.h"
 #include "vmath.h"
@@ -46,6 +46,18 @@ static void load_block(block_in *b, size_t nb, const double *ti, const double *p
         b->pi[l] = in ? pi[l] : 0.0;
         b->tr[l] = in ? tr[l] : 0.0;
         b->pr[l] = in ? pr[l] : 1.0;
+    }
+}
+
+/* The Gaussian M_p's constants per lobe, as arrays the lane loops index. */
+static inline void load_gaussian_lobes(const marschner_model_t *m, double alpha[MARSCHNER_LOBE_COUNT],
+                                       double norm[MARSCHNER_LOBE_COUNT],
+                                       double neg_half_inv_var[MARSCHNER_LOBE_COUNT])
+{
+    for (int p = 0; p < MARSCHNER_LOBE_COUNT; ++p) {
+        alpha[p] = m->lobe[p].alpha;
+        norm[p] = m->lobe[p].norm;
+        neg_half_inv_var[p] = m->lobe[p].neg_half_inv_var;
     }
 }
 

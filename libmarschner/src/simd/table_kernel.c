@@ -14,7 +14,7 @@
 
 #include "angles.h"
 #include "numeric.h"
-#include "lane_azimuth.h"
+#include "lane_geometry.h"
 #include "table_kernel.h"
 #include "vmath.h"
 
@@ -166,11 +166,7 @@ static void table_eval(const table_layout *t, size_t n, const double *theta_i,
             double phi, gap, beyond_turn;
             lane_azimuth(b.pi[l], b.pr[l], &phi, &gap, &beyond_turn);
             double abs_phi = fabs(phi);
-            /* cos_theta_d (angles.h) */
-            const double half_pi_hi = 1.5707963267948966, half_pi_lo = 6.123233995736766e-17;
-            double hi = ti > tr ? ti : tr, lo = ti > tr ? tr : ti;
-            double q = 0.5 * (((half_pi_hi - hi) + half_pi_lo) + ((half_pi_hi + lo) + half_pi_lo));
-            double cos_td = vm_sin(q);
+            double cos_td = lane_cos_theta_d(ti, tr);
             double inv_cos2 = 1.0 / (cos_td * cos_td);
             double theta_h = 0.5 * (ti + tr);
             double dt = fabs(0.5 * (tr - ti)) - td_min;

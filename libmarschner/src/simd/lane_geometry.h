@@ -1,7 +1,7 @@
-/* The relative azimuth of a lane, shared by the vector kernels (lanes.h) and the
- * table kernel (table_kernel.c). Internal. */
-#ifndef MARSCHNER_SIMD_LANE_AZIMUTH_H
-#define MARSCHNER_SIMD_LANE_AZIMUTH_H
+/* A lane's geometry, shared by the eval kernels (lanes.h) and the table kernel
+ * (table_kernel.c): the relative azimuth, cos theta_d. Internal. */
+#ifndef MARSCHNER_SIMD_LANE_GEOMETRY_H
+#define MARSCHNER_SIMD_LANE_GEOMETRY_H
 
 #include <math.h>
 
@@ -45,4 +45,14 @@ VM_INLINE void lane_azimuth(double phi_i, double phi_r, double *phi, double *gap
     *gap = g;
 }
 
-#endif /* MARSCHNER_SIMD_LANE_AZIMUTH_H */
+/* cos_theta_d (angles.h): sin of (pi/2 - max) + (pi/2 + min) halved, pi/2 as
+ * hi + lo, so that theta_d near +-pi/2 keeps its relative accuracy. */
+VM_INLINE double lane_cos_theta_d(double ti, double tr)
+{
+    const double half_pi_hi = 1.5707963267948966, half_pi_lo = 6.123233995736766e-17;
+    double hi = ti > tr ? ti : tr, lo = ti > tr ? tr : ti;
+    double q = 0.5 * (((half_pi_hi - hi) + half_pi_lo) + ((half_pi_hi + lo) + half_pi_lo));
+    return vm_sin(q);
+}
+
+#endif /* MARSCHNER_SIMD_LANE_GEOMETRY_H */
