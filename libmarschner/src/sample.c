@@ -154,29 +154,30 @@ marschner_result_t marschner_sample_dirs_batch(const marschner_model_t *model, s
      * and S and the pdf are taken there: sample, pdf_dirs and eval_dirs then agree
      * on the drawn wi to the last bit. */
     double ti[SAMPLE_DIRS_BLOCK], pi_[SAMPLE_DIRS_BLOCK], tr[SAMPLE_DIRS_BLOCK],
-        pr[SAMPLE_DIRS_BLOCK];
+        pr[SAMPLE_DIRS_BLOCK], t_r[SAMPLE_DIRS_BLOCK], p_r[SAMPLE_DIRS_BLOCK];
+    proposal draw[SAMPLE_DIRS_BLOCK];
     for (size_t start = 0; start < n; start += SAMPLE_DIRS_BLOCK) {
-        size_t count = n - start < SAMPLE_DIRS_BLOCK ? n - start : SAMPLE_DIRS_BLOCK;
+        size_t count = n - start < SAMPLE_DIRS_BLOCK ? n - start : SAMPLE_DIRS_BLOCK, bad;
+        const double *vb = v ? v + 3 * start : NULL;
+        /* wr's own angles by the model's conversion, the block at once (an item's
+         * angles do not depend on its batch); ti and pi_ take wr's unused copy. */
+        model->dirs_angles(count, wr + 3 * start, wr + 3 * start, tangent + 3 * start, vb, 1,
+                           t_r, p_r, ti, pi_, &bad);
         for (size_t k = 0; k < count; ++k) {
             size_t i = start + k;
             frame f;
-            double t_r, p_r, t_i, p_i, unused_t, unused_p;
-            size_t bad;
-            const double *vi = v ? v + 3 * i : NULL;
-            dirs_frame(wr + 3 * i, tangent + 3 * i, vi, &f);
-            /* wr's own angles by the model's conversion (an item's angles do not
-             * depend on its batch, so one at a time is the batch's) */
-            model->dirs_angles(1, wr + 3 * i, wr + 3 * i, tangent + 3 * i, vi, 1, &t_r, &p_r,
-                               &unused_t, &unused_p, &bad);
-            proposal pr_draw;
-            proposal_init(&pr_draw, model, t_r);
-            proposal_draw(&pr_draw, model, p_r, u + 4 * i, &t_i, &p_i);
+            double t_i, p_i;
+            dirs_frame(wr + 3 * i, tangent + 3 * i, v ? v + 3 * i : NULL, &f);
+            proposal_init(&draw[k], model, t_r[k]);
+            proposal_draw(&draw[k], model, p_r[k], u + 4 * i, &t_i, &p_i);
             frame_from_angles(&f, t_i, p_i, wi + 3 * i);
-            model->dirs_angles(1, wi + 3 * i, wr + 3 * i, tangent + 3 * i, vi, model->elliptical,
-                               &ti[k], &pi_[k], &tr[k], &pr[k], &bad);
+        }
+        model->dirs_angles(count, wi + 3 * start, wr + 3 * start, tangent + 3 * start, vb,
+                           model->elliptical, ti, pi_, tr, pr, &bad);
+        for (size_t k = 0; k < count; ++k) {
             /* theta_r comes from wr alone: the same bits, and the same proposal. */
-            if (tr[k] != t_r) proposal_init(&pr_draw, model, tr[k]);
-            pdf[start + k] = proposal_pdf(&pr_draw, model, ti[k], pi_[k], pr[k]);
+            if (tr[k] != t_r[k]) proposal_init(&draw[k], model, tr[k]);
+            pdf[start + k] = proposal_pdf(&draw[k], model, ti[k], pi_[k], pr[k]);
         }
         double *w = weight + 3 * start;
         eval_block(model, count, ti, pi_, tr, pr, w, NULL);

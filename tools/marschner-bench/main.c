@@ -951,7 +951,9 @@ int main(int argc, char **argv)
         snprintf(range, sizeof range, "[%.1f, %.1f]", r->min, r->max);
         printf("%-13s %-10s %-10s %9.1f %19s %9.2e %9.2e %9.2e %9.2e %9.2e", r->workload, r->mode, r->call, r->median,
                range, r->impl_max, r->impl_rms, r->total_max, r->total_rms, r->total_l1);
-        for (int t = 0; t < n_traces; ++t) printf(" %9.2e", r->phys_l1[t]);
+        for (int t = 0; t < n_traces; ++t) /* "-": no physics measure for this path */
+            if (isnan(r->phys_l1[t])) printf(" %9s", "-");
+            else printf(" %9.2e", r->phys_l1[t]);
         printf("\n");
     }
     for (int l = 0; l < LOADS; ++l) {
@@ -998,7 +1000,9 @@ int main(int argc, char **argv)
             const row *r = &rows[k];
             fprintf(f, "%s,%s,%s,%.3f,%.3f,%.3f,%.6e,%.6e,%.6e,%.6e,%.6e", r->workload, r->mode, r->call, r->median,
                     r->min, r->max, r->impl_max, r->impl_rms, r->total_max, r->total_rms, r->total_l1);
-            for (int t = 0; t < n_traces; ++t) fprintf(f, ",%.6e", r->phys_l1[t]);
+            for (int t = 0; t < n_traces; ++t) /* an empty field where not measured */
+                if (isnan(r->phys_l1[t])) fputc(',', f);
+                else fprintf(f, ",%.6e", r->phys_l1[t]);
             fprintf(f, "\n");
         }
         if (!close_out(f, tmp, final)) return 1;
@@ -1018,7 +1022,8 @@ int main(int argc, char **argv)
                     r->workload, r->mode, r->call, r->median, r->min, r->max, r->impl_max, r->impl_rms, r->total_max,
                     r->total_rms, r->total_l1);
             for (int t = 0; t < n_traces; ++t)
-                fprintf(f, "%s%.6e", t ? ", " : "", isnan(r->phys_l1[t]) ? -1.0 : r->phys_l1[t]);
+                if (isnan(r->phys_l1[t])) fprintf(f, "%snull", t ? ", " : ""); /* not measured */
+                else fprintf(f, "%s%.6e", t ? ", " : "", r->phys_l1[t]);
             fprintf(f, "]}%s\n", k + 1 < n_rows ? "," : "");
         }
         fprintf(f, "  ]\n}\n");

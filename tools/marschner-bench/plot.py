@@ -53,7 +53,7 @@ def panel(ax, rows, value, title, noise=None):
     points = []
     for r in rows:
         err = value(r)
-        if err is None or err < 0:  # not measured
+        if err is None:  # not measured (null in bench.json)
             continue
         err = max(err, FLOOR)
         points.append((r["ns_median"], err))
