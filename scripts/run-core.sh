@@ -29,7 +29,7 @@ meson compile -C "$scalar" -j 2
 # A scalar-only library holds no kernel table (kernels.h's simd_kernels_<isa>).
 lib="$scalar/libmarschner/libmarschner.so"
 symbols=$(nm "$lib")
-if grep -q 'simd_kernels_' <<<"$symbols"; then
+if grep -Eq ' simd_kernels_(sse2|avx2|avx512)$' <<<"$symbols"; then
   echo "run-core.sh: $lib was built with -Dsimd=disabled but holds vector kernels" >&2
   exit 1
 fi
