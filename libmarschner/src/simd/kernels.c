@@ -385,28 +385,7 @@ static void cubic_block_eval(const marschner_model_t *m, size_t n, const double 
             cb.n[MARSCHNER_LOBE_TRT][1][l] = acc1 + weight * g1;
             cb.n[MARSCHNER_LOBE_TRT][2][l] = acc2 + weight * g2;
         }
-        /* S = sum_p M_p N_p over the lobes on, in eval_item's order. */
-        for (size_t l = 0; l < nb; ++l) {
-            double *out = rgb + 3 * (first + l);
-            double *lo = lobes ? lobes + 9 * (first + l) : NULL;
-            for (int c = 0; c < 3; ++c) {
-                double sum = 0.0;
-                for (int p = 0; p < MARSCHNER_LOBE_COUNT; ++p) {
-                    double v = 0.0;
-                    if (m->lobe_on[p]) {
-                        v = cb.mp[p][l] * cb.n[p][c][l];
-                        sum += v;
-                    }
-                    if (lo) lo[3 * p + c] = v;
-                }
-                out[c] = sum;
-            }
-        }
-        if (m->residual)
-            for (size_t l = 0; l < nb; ++l)
-                eval_add_residual(m, b.ti[l], b.tr[l], rgb + 3 * (first + l),
-                                  lobes ? lobes + 9 * (first + l) : NULL);
-        fix_scalar_lanes(m, &b, nb, first, rgb, lobes);
+        write_block(m, &b, nb, first, cb.mp, cb.n, rgb, lobes);
     }
 }
 

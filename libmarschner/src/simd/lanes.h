@@ -71,6 +71,37 @@ static void fix_scalar_lanes(const marschner_model_t *m, const block_in *b, size
                       lobes ? lobes + 9 * (first + l) : NULL, NULL);
 }
 
+/* A Marschner kernel's block written out: S = sum_p M_p N_p over the lobes on, in
+ * eval_item's order, the residual lobe added by the scalar code, then the lanes
+ * marked scalar evaluated again. */
+static void write_block(const marschner_model_t *m, const block_in *b, size_t nb, size_t first,
+                        double mp[MARSCHNER_LOBE_COUNT][BLOCK],
+                        double n[MARSCHNER_LOBE_COUNT][3][BLOCK], double *rgb,
+                        double *lobes)
+{
+    for (size_t l = 0; l < nb; ++l) {
+        double *out = rgb + 3 * (first + l);
+        double *lo = lobes ? lobes + 9 * (first + l) : NULL;
+        for (int c = 0; c < 3; ++c) {
+            double sum = 0.0;
+            for (int p = 0; p < MARSCHNER_LOBE_COUNT; ++p) {
+                double v = 0.0;
+                if (m->lobe_on[p]) {
+                    v = mp[p][l] * n[p][c][l];
+                    sum += v;
+                }
+                if (lo) lo[3 * p + c] = v;
+            }
+            out[c] = sum;
+        }
+    }
+    if (m->residual)
+        for (size_t l = 0; l < nb; ++l)
+            eval_add_residual(m, b->ti[l], b->tr[l], rgb + 3 * (first + l),
+                              lobes ? lobes + 9 * (first + l) : NULL);
+    fix_scalar_lanes(m, b, nb, first, rgb, lobes);
+}
+
 /* wrap_angle (numeric.h) for |x| <= 3 pi: its loops run at most once each, here
  * as selects, the same subtractions in the same order. */
 VM_INLINE double wrap_once(double x)
