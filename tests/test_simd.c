@@ -243,7 +243,7 @@ static void run_config(const config *cfg)
 
 int main(void)
 {
-    config kk[3];
+    static config kk[3]; /* zeroed: every field a config does not set is 0 */
     double exponents[3] = {1.0, 40.0, 1e4};
     for (int k = 0; k < 3; ++k) {
         config *c = &kk[k];
