@@ -10,6 +10,10 @@ params_json_lib = static_library('marschner_params_json', 'common/params_json.c'
 params_json_dep = declare_dependency(link_with : params_json_lib,
   include_directories : include_directories('common'), dependencies : marschner_dep)
 
+# The command-line conventions and the option parser every tool uses (C).
+cli_lib = static_library('marschner_cli', 'common/cli.c', dependencies : m_dep, install : false)
+cli_dep = declare_dependency(link_with : cli_lib, include_directories : include_directories('common'))
+
 # The scene file of docs/plan.md (C).
 scene_file_lib = static_library('marschner_scene_file', 'common/scene_file.c',
   dependencies : [marschner_dep, m_dep], install : false)
@@ -17,9 +21,6 @@ scene_file_dep = declare_dependency(link_with : scene_file_lib,
   include_directories : include_directories('common'), dependencies : marschner_dep)
 
 subdir('marschner-eval')
-if have_model_quad
-  subdir('marschner-bench')
-endif
 subdir('marschner-plan')
 
 # The ray tracer, the report and the table module they share are C++17.
@@ -34,6 +35,11 @@ if add_languages('cpp', required : get_option('tools'), native : false)
       dependencies : output_files_dep, override_options : ['cpp_std=c++17']), suite : 'tables')
   endif
   subdir('tables')
+  # marschner-bench is C; it reads traced tables through tools/tables and writes
+  # through output_files.
+  if have_model_quad
+    subdir('marschner-bench')
+  endif
   subdir('marschner-trace')
   subdir('marschner-compare')
   subdir('marschner-fit')

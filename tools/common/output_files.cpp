@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <memory>
 #include <vector>
 
 #include <sys/stat.h>
@@ -173,3 +174,54 @@ void OutputFiles::commit()
 }
 
 } // namespace marschner_tools
+
+// The C interface (output_files_c.h).
+#include "output_files_c.h"
+
+struct output_files {
+    std::vector<std::string> outputs;
+    std::unique_ptr<marschner_tools::OutputFiles> files;
+};
+
+namespace {
+
+void copy_message(const char *message, char *error, size_t error_size)
+{
+    if (error && error_size) std::snprintf(error, error_size, "%s", message);
+}
+
+} // namespace
+
+extern "C" output_files *output_files_open(const char *const *inputs, size_t input_count,
+                                           const char *const *outputs, size_t output_count,
+                                           char *error, size_t error_size)
+{
+    try {
+        auto handle = std::make_unique<output_files>();
+        std::vector<std::string> in(inputs, inputs + input_count);
+        handle->outputs.assign(outputs, outputs + output_count);
+        handle->files = std::make_unique<marschner_tools::OutputFiles>(in, handle->outputs);
+        return handle.release();
+    } catch (const std::exception &e) {
+        copy_message(e.what(), error, error_size);
+        return nullptr;
+    }
+}
+
+extern "C" const char *output_files_temporary(const output_files *files, size_t k)
+{
+    return files->files->temporary(files->outputs.at(k)).c_str();
+}
+
+extern "C" int output_files_commit(output_files *files, char *error, size_t error_size)
+{
+    try {
+        files->files->commit();
+        return 1;
+    } catch (const std::exception &e) {
+        copy_message(e.what(), error, error_size);
+        return 0;
+    }
+}
+
+extern "C" void output_files_close(output_files *files) { delete files; }

@@ -16,6 +16,8 @@
 #include <ImfStringAttribute.h>
 #include <ImathBox.h>
 
+#include "exr_stream.h"
+
 namespace marschner_bake {
 
 namespace {
@@ -159,9 +161,13 @@ static void write_texture(const std::string &path, const Texture &t)
             fb.insert(t.channels[c],
                       Imf::Slice(Imf::FLOAT, const_cast<char *>(reinterpret_cast<const char *>(t.texels.data() + c)),
                                  sizeof(float) * nc, sizeof(float) * nc * t.width));
-        Imf::OutputFile out(path.c_str(), header);
-        out.setFrameBuffer(fb);
-        out.writePixels(t.height);
+        marschner_tools::CheckedExrStream stream(path);
+        {
+            Imf::OutputFile out(stream, header);
+            out.setFrameBuffer(fb);
+            out.writePixels(t.height);
+        } // the offset table is written here
+        stream.finish();
     } catch (const std::exception &e) {
         throw BakeError(path + ": cannot write the EXR file: " + e.what());
     }

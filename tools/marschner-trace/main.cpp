@@ -1,5 +1,6 @@
 // marschner-trace: the virtual gonio-photometer. Traces one fiber for a set of
 // incident directions and writes the measured table (docs/tracer.md).
+#include "cli.h"
 #include "output_files.h"
 #include "table.h"
 #include "tracer.h"
@@ -48,39 +49,13 @@ const char *const usage =
     "  --digits N          significant digits of CSV values (9)\n"
     "  --quiet             no energy summary on stdout\n";
 
-[[noreturn]] void fail(const std::string &msg)
-{
-    std::fprintf(stderr, "marschner-trace: %s\n", msg.c_str());
-    std::exit(2);
-}
+using marschner_tools::UsageError;
 
-double parse_number(const std::string &option, const std::string &text)
-{
-    char *end = nullptr;
-    errno = 0;
-    double v = std::strtod(text.c_str(), &end);
-    if (text.empty() || *end != '\0' || errno == ERANGE || std::isnan(v))
-        fail(option + ": '" + text + "' is not a number");
-    return v;
-}
-
-double parse_finite(const std::string &option, const std::string &text)
-{
-    double v = parse_number(option, text);
-    if (!std::isfinite(v)) fail(option + ": '" + text + "' is not finite");
-    return v;
-}
-
-uint64_t parse_count(const std::string &option, const std::string &text, uint64_t lo, uint64_t hi)
-{
-    char *end = nullptr;
-    errno = 0;
-    unsigned long long v = std::strtoull(text.c_str(), &end, 10);
-    if (text.empty() || text[0] == '-' || *end != '\0' || errno == ERANGE || v < lo || v > hi)
-        fail(option + ": '" + text + "' is not a whole number in [" + std::to_string(lo) + ", " +
-             std::to_string(hi) + "]");
-    return v;
-}
+// What went wrong in a run whose command line was right: exit 1.
+class RunError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
 
 std::vector<std::string> split(const std::string &s, char sep)
 {
@@ -92,19 +67,23 @@ std::vector<std::string> split(const std::string &s, char sep)
     return out;
 }
 
-// "a,b,c" or "start:stop:count" (count values evenly spaced, both ends kept).
-std::vector<double> parse_angle_list(const std::string &option, const std::string &text)
+// "a,b,c" or "start:stop:count" (count values evenly spaced, both ends kept),
+// every value inside the range lo..hi degrees.
+std::vector<double> parse_angle_list(const std::string &option, const std::string &text,
+                                     double lo, double hi, cli_ends ends)
 {
     std::vector<double> out;
     if (text.find(':') != std::string::npos) {
         auto p = split(text, ':');
-        if (p.size() != 3) fail(option + ": a range is start:stop:count");
-        double a = parse_finite(option, p[0]), b = parse_finite(option, p[1]);
-        int n = static_cast<int>(parse_count(option, p[2], 1, 10000));
-        if (n == 1 && a != b) fail(option + ": a range of one value needs start = stop");
+        if (p.size() != 3) throw UsageError(option + ": a range is start:stop:count, got '" + text + "'");
+        double a = marschner_tools::number_in(option, p[0], lo, hi, ends, "degrees");
+        double b = marschner_tools::number_in(option, p[1], lo, hi, ends, "degrees");
+        int n = static_cast<int>(marschner_tools::count(option, p[2], 1, 10000));
+        if (n == 1 && a != b) throw UsageError(option + ": a range of one value needs start = stop");
         for (int k = 0; k < n; ++k) out.push_back(n == 1 ? a : a + (b - a) * k / (n - 1));
     } else {
-        for (const auto &p : split(text, ',')) out.push_back(parse_finite(option, p));
+        for (const auto &p : split(text, ','))
+            out.push_back(marschner_tools::number_in(option, p, lo, hi, ends, "degrees"));
     }
     return out;
 }
@@ -133,9 +112,7 @@ std::string with_suffix(const std::string &path, const std::string &suffix)
     return path.substr(0, dot) + "-" + suffix + path.substr(dot);
 }
 
-} // namespace
-
-int main(int argc, char **argv)
+int run(int argc, char **argv)
 {
     Fiber fiber;
     TraceSettings settings;
@@ -144,89 +121,96 @@ int main(int argc, char **argv)
     bool lobes = false, quiet = false;
     int digits = 9;
     std::string output;
+    namespace cli = marschner_tools;
 
+    // Every option and its value is checked here, in the unit the flag takes,
+    // before any file is made.
     for (int k = 1; k < argc; ++k) {
         std::string a = argv[k];
         auto value = [&]() -> std::string {
-            if (k + 1 >= argc) fail(a + " needs a value");
+            if (k + 1 >= argc) cli::missing_value(a);
             return argv[++k];
         };
         if (a == "-h" || a == "--help") {
             std::fputs(usage, stdout);
-            return 0;
+            return CLI_EXIT_SUCCESS;
         } else if (a == "--eta") {
-            fiber.eta = parse_finite(a, value());
+            fiber.eta = cli::number_in(a, value(), 1.0, 1000.0, CLI_OPEN_LOW, "");
         } else if (a == "--sigma-a") {
-            auto p = split(value(), ',');
-            if (p.size() != 3) fail(a + " needs three values R,G,B");
-            for (int c = 0; c < 3; ++c) fiber.sigma_a[c] = parse_number(a, p[c]);
+            std::vector<double> v = cli::numbers(a, value(), 3, true);
+            for (int c = 0; c < 3; ++c) {
+                if (!(v[c] >= 0.0)) throw UsageError(a + ": every channel must be >= 0 (inf is opaque)");
+                fiber.sigma_a[c] = v[c];
+            }
         } else if (a == "--axis-ratio") {
-            fiber.axis_ratio = parse_finite(a, value());
+            fiber.axis_ratio = cli::number_in(a, value(), 0.1, 1.0, CLI_CLOSED, "");
         } else if (a == "--rotation") {
-            fiber.rotation = parse_finite(a, value()) * deg;
+            fiber.rotation = cli::number(a, value()) * deg;
         } else if (a == "--tilt") {
-            fiber.tilt = parse_finite(a, value()) * deg;
+            fiber.tilt = cli::number_in(a, value(), -30.0, 30.0, CLI_CLOSED, "degrees") * deg;
         } else if (a == "--roughness") {
-            fiber.roughness = parse_finite(a, value()) * deg;
+            // The tracer's limit is 0.5 rad.
+            fiber.roughness = std::min(0.5, cli::number_in(a, value(), 0.0, 0.5 / deg, CLI_CLOSED,
+                                                           "degrees") * deg);
         } else if (a == "--theta-i") {
-            theta_i_deg = parse_angle_list(a, value());
+            theta_i_deg = parse_angle_list(a, value(), -90.0, 90.0, CLI_OPEN);
         } else if (a == "--phi-i") {
-            phi_i_deg = parse_angle_list(a, value());
+            phi_i_deg = parse_angle_list(a, value(), -180.0, 180.0, CLI_CLOSED);
         } else if (a == "--quantity") {
-            std::string q = value();
-            if (q == "S") binning.kind = Binning::sphere;
-            else if (q == "N") binning.kind = Binning::cone;
-            else fail(a + ": '" + q + "' is neither S nor N");
+            binning.kind = cli::word(a, value(), {"S", "N"}) == 0 ? Binning::sphere : Binning::cone;
         } else if (a == "--theta-bins") {
-            binning.theta_bins = static_cast<int>(parse_count(a, value(), 1, 100000));
+            binning.theta_bins = static_cast<int>(cli::count(a, value(), 1, 100000));
         } else if (a == "--phi-bins") {
-            binning.phi_bins = static_cast<int>(parse_count(a, value(), 1, 100000));
+            binning.phi_bins = static_cast<int>(cli::count(a, value(), 1, 100000));
         } else if (a == "--rays") {
-            settings.rays = parse_count(a, value(), 1, 1ULL << 40);
+            settings.rays = static_cast<uint64_t>(cli::count(a, value(), 1, 1LL << 40));
         } else if (a == "--seed") {
-            settings.seed = parse_count(a, value(), 0, UINT64_MAX);
+            settings.seed = static_cast<uint64_t>(cli::count(a, value(), 0, INT64_MAX));
         } else if (a == "--max-paths") {
-            settings.max_paths = static_cast<int>(parse_count(a, value(), 2, 100000));
+            settings.max_paths = static_cast<int>(cli::count(a, value(), 2, 100000));
         } else if (a == "--batches") {
-            settings.batches = static_cast<int>(parse_count(a, value(), 2, 1024));
+            settings.batches = static_cast<int>(cli::count(a, value(), 2, 1024));
         } else if (a == "--threads") {
-            settings.threads = static_cast<int>(parse_count(a, value(), 0, 256));
+            settings.threads = static_cast<int>(cli::count(a, value(), 0, 256));
         } else if (a == "--lobes") {
             lobes = true;
         } else if (a == "--digits") {
-            digits = static_cast<int>(parse_count(a, value(), 1, 17));
+            digits = static_cast<int>(cli::count(a, value(), 1, 17));
         } else if (a == "--quiet") {
             quiet = true;
         } else if (!a.empty() && a[0] == '-') {
-            fail("unknown option " + a + "\n" + usage);
+            cli::unknown_option(a);
         } else if (output.empty()) {
             output = a;
         } else {
-            fail("more than one output file given");
+            throw UsageError("more than one output file given ('" + output + "' and '" + a + "')");
         }
     }
-    if (output.empty()) fail(std::string("no output file given\n") + usage);
+    if (output.empty()) throw UsageError("no output file given (--help lists the options)");
     try {
         tables::format_of(output);
     } catch (const tables::TableError &e) {
-        fail(e.what());
+        throw UsageError(e.what());
     }
+    if (settings.rays < static_cast<uint64_t>(settings.batches))
+        throw UsageError("contradictory flags: --rays " + std::to_string(settings.rays) +
+                         " is fewer than --batches " + std::to_string(settings.batches));
     std::string why = check_fiber(fiber);
     if (why.empty()) why = check_settings(settings);
-    if (!why.empty()) fail(why);
-    for (double t : theta_i_deg)
-        if (!(std::fabs(t) < 90.0)) fail("--theta-i: every value must be inside (-90, 90)");
-    for (double p : phi_i_deg)
-        if (!(std::fabs(p) <= 180.0)) fail("--phi-i: every value must be in [-180, 180]");
+    if (!why.empty()) throw UsageError(why);
+    why = check_binning(fiber, binning);
+    if (!why.empty()) {
+        if (binning.kind == Binning::cone && (fiber.tilt != 0.0 || fiber.roughness > 0.0))
+            throw UsageError("contradictory flags: --quantity N (N on the specular cone) needs a "
+                             "smooth, untilted fiber; drop --tilt and --roughness");
+        throw UsageError(why);
+    }
     // Sizes and their products, before anything is allocated: a trace keeps each
     // batch's tally (4 classes x 3 channels), the tables keep every sample of
     // every incident direction in 5 tables.
     uint64_t cells = binning.kind == Binning::cone ? static_cast<uint64_t>(binning.phi_bins)
                                                    : static_cast<uint64_t>(binning.theta_bins) *
                                                          static_cast<uint64_t>(binning.phi_bins);
-    if (cells > kMaxBins)
-        fail("--theta-bins x --phi-bins is " + std::to_string(cells) + " bins; at most " +
-             std::to_string(kMaxBins));
     double incident = static_cast<double>(theta_i_deg.size()) * static_cast<double>(phi_i_deg.size());
     double bytes = static_cast<double>(cells) *
                    (96.0 * settings.batches + 240.0 + 5.0 * sizeof(tables::Sample) * incident);
@@ -234,19 +218,15 @@ int main(int argc, char **argv)
         char need[64];
         std::snprintf(need, sizeof need, "%.3g GiB; at most %.3g GiB", bytes / 1073741824.0,
                       kMaxBytes / 1073741824.0);
-        fail(std::string("these bins, batches and incident directions need about ") + need +
-             " (fewer bins or directions)");
+        throw UsageError(std::string("these bins, batches and incident directions need about ") +
+                         need + " (fewer bins or directions)");
     }
     std::vector<std::string> outputs{output};
     if (lobes)
         for (int cls = 0; cls < path_class_count; ++cls)
             outputs.push_back(with_suffix(output, path_class_name(cls)));
-    std::unique_ptr<marschner_tools::OutputFiles> files;
-    try {
-        files = std::make_unique<marschner_tools::OutputFiles>(std::vector<std::string>{}, outputs);
-    } catch (const marschner_tools::OutputError &e) {
-        fail(e.what());
-    }
+    // The temporary files are removed by the destructor on every way out.
+    marschner_tools::OutputFiles files(std::vector<std::string>{}, outputs);
 
     // One table per class and the total; rows ordered theta_i, phi_i, theta_r, phi_r.
     std::vector<tables::Table> out(class_all + 1);
@@ -257,15 +237,10 @@ int main(int argc, char **argv)
                     "per channel R G B\n");
     for (double ti : theta_i_deg)
         for (double pi_ : phi_i_deg) {
-            TraceResult r;
-            try {
-                r = trace(fiber, ti * deg, pi_ * deg, settings, binning);
-            } catch (const std::invalid_argument &e) {
-                fail(e.what());
-            }
+            TraceResult r = trace(fiber, ti * deg, pi_ * deg, settings, binning);
             if (binning.kind == Binning::cone && r.off_cone_max > 1e-9)
-                fail("internal error: a smooth fiber's exit left the specular cone by " +
-                     format_number(r.off_cone_max) + " rad");
+                throw RunError("internal error: a smooth fiber's exit left the specular cone by " +
+                               format_number(r.off_cone_max) + " rad");
             const EnergyBudget &b = r.budget;
             for (int c = 0; c < 3; ++c) residual_max = std::max(residual_max, b.residual[c]);
             fallbacks += b.normal_fallbacks;
@@ -319,15 +294,28 @@ int main(int argc, char **argv)
     tables::WriteOptions wo;
     wo.significant_digits = digits;
     try {
-        tables::write_table(files->temporary(output), out[class_all], wo);
+        tables::write_table(files.temporary(output), out[class_all], wo);
         if (lobes)
             for (int cls = 0; cls < path_class_count; ++cls)
-                tables::write_table(files->temporary(outputs[1 + cls]), out[cls], wo);
-        files->commit();
+                tables::write_table(files.temporary(outputs[1 + cls]), out[cls], wo);
+        files.commit();
     } catch (const std::exception &e) {
-        std::string message = files->user_message(e.what());
-        files.reset(); // removes the temporaries before exit()
-        fail(message);
+        throw RunError(files.user_message(e.what()));
     }
-    return 0;
+    return CLI_EXIT_SUCCESS;
+}
+
+} // namespace
+
+int main(int argc, char **argv)
+{
+    try {
+        return run(argc, argv);
+    } catch (const UsageError &e) {
+        std::fprintf(stderr, "marschner-trace: %s\n", e.what());
+        return CLI_EXIT_USAGE;
+    } catch (const std::exception &e) {
+        std::fprintf(stderr, "marschner-trace: %s\n", e.what());
+        return CLI_EXIT_FAILURE;
+    }
 }

@@ -284,6 +284,20 @@ std::string check_settings(const TraceSettings &s)
     return "";
 }
 
+std::string check_binning(const Fiber &fiber, const Binning &binning)
+{
+    if (binning.phi_bins < 1 || binning.phi_bins > 100000 || binning.theta_bins < 1 ||
+        binning.theta_bins > 100000)
+        return "bin counts must be in [1, 100000]";
+    // Their product sizes every tally (and must stay far from int's range).
+    if (binning.kind == Binning::sphere &&
+        static_cast<uint64_t>(binning.theta_bins) * static_cast<uint64_t>(binning.phi_bins) > kMaxBins)
+        return "theta bins x phi bins must be at most " + std::to_string(kMaxBins);
+    if (binning.kind == Binning::cone && (fiber.tilt != 0.0 || fiber.roughness > 0.0))
+        return "N(phi) on the specular cone needs a smooth, untilted fiber (tilt 0, roughness 0)";
+    return "";
+}
+
 double TraceResult::phi_center(int k) const
 {
     return -pi + (k + 0.5) * 2.0 * pi / binning.phi_bins;
@@ -310,15 +324,7 @@ static TraceResult run(const Fiber &fiber, double theta_i, double phi_i,
         why = "the source patch must have lo <= hi, theta inside (-90, 90) degrees";
     if (why.empty() && spread && binning.kind == Binning::cone)
         why = "an extended source needs the sphere binning";
-    if (why.empty() && (binning.phi_bins < 1 || binning.phi_bins > 100000 || binning.theta_bins < 1 ||
-                        binning.theta_bins > 100000))
-        why = "bin counts must be in [1, 100000]";
-    // Their product sizes every tally (and must stay far from int's range).
-    if (why.empty() && binning.kind == Binning::sphere &&
-        static_cast<uint64_t>(binning.theta_bins) * static_cast<uint64_t>(binning.phi_bins) > kMaxBins)
-        why = "theta bins x phi bins must be at most " + std::to_string(kMaxBins);
-    if (why.empty() && binning.kind == Binning::cone && (fiber.tilt != 0.0 || fiber.roughness > 0.0))
-        why = "N(phi) on the specular cone needs a smooth, untilted fiber (tilt 0, roughness 0)";
+    if (why.empty()) why = check_binning(fiber, binning);
     if (!why.empty()) throw std::invalid_argument(why);
 
     Binning b = binning;

@@ -50,6 +50,10 @@ struct Binning {
     int phi_bins = 180;
 };
 
+// An empty string if the fiber can be tallied so (bin counts, their product,
+// the cone's smooth untilted fiber), else what is wrong.
+std::string check_binning(const Fiber &fiber, const Binning &binning);
+
 // Energy bookkeeping of one incident direction, as fractions of the power
 // intercepted by the fiber's projected width.
 struct EnergyBudget {

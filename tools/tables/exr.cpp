@@ -14,6 +14,8 @@
 #include <ImfOutputFile.h>
 #include <ImfStringAttribute.h>
 
+#include "exr_stream.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -135,9 +137,13 @@ void write_exr_file(const std::string &path, const Table &table)
             fb.insert(c < 3 ? value_channels[c] : sigma_channels[c - 3],
                       Imf::Slice(Imf::FLOAT, reinterpret_cast<char *>(planes[c].data()),
                                  sizeof(float), sizeof(float) * width));
-        Imf::OutputFile out(path.c_str(), header);
-        out.setFrameBuffer(fb);
-        out.writePixels(static_cast<int>(height));
+        marschner_tools::CheckedExrStream stream(path);
+        {
+            Imf::OutputFile out(stream, header);
+            out.setFrameBuffer(fb);
+            out.writePixels(static_cast<int>(height));
+        } // the offset table is written here
+        stream.finish();
     } catch (const std::exception &e) {
         throw TableError(path + ": cannot write the EXR file: " + e.what());
     }

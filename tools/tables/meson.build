@@ -9,6 +9,7 @@ endif
 
 tables_lib = static_library('marschner_tables', tables_sources,
   cpp_args : tables_args,
+  include_directories : include_directories('../common'),
   dependencies : openexr_dep,
   override_options : ['cpp_std=c++17'],
   install : false)
