@@ -157,10 +157,13 @@ Header read_header(Reader &r)
     if (version & 0x1000) r.fail("a multi-part file; a table is one part");
     Header h;
     // Every attribute takes at least 7 bytes, so the loop ends within the file.
-    for (;;) {
+    for (uint64_t count = 0;; ++count) {
         uint64_t before = r.at();
         read_attribute(r, (version & 0x400) != 0, h);
         if (r.at() == before + 1) break; // the empty name that ends the header
+        if (count == kExrMaxAttributes)
+            r.fail("the header has more than " + std::to_string(kExrMaxAttributes) +
+                   " attributes (a table has 19 and one per metadata key)");
     }
     if (!h.have_window || !h.have_compression || !h.have_channels)
         r.fail("the header lacks dataWindow, compression or channels");

@@ -28,9 +28,15 @@ constexpr uint64_t kExrPixelFloor = uint64_t(1) << 19;
 // own limit is 1032:1; PIZ's Huffman run codes and RLE stay below it.
 constexpr uint64_t kExrChunkRatio = 2048;
 
+// Most attributes a header may have: a table writes 19 of its own plus one per
+// metadata key. OpenEXR keeps each in a map node of about 850 bytes whatever its
+// size in the file (as few as 12 bytes), so their count, not the file's size,
+// bounds that memory: 4096 take about 3.5 MB.
+constexpr uint64_t kExrMaxAttributes = 4096;
+
 // Throws TableError naming path and what is wrong when the file is not a
-// single-part scanline EXR whose attributes, offset table and chunks fit inside
-// the file and whose data window these limits allow.
+// single-part scanline EXR whose attributes (at most kExrMaxAttributes), offset
+// table and chunks fit inside the file and whose data window these limits allow.
 ExrLayout scan_exr(const std::string &path);
 
 } // namespace marschner_tables

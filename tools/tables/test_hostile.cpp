@@ -202,6 +202,40 @@ void hostile_exr()
     }
     check(refused == total, "every truncation of honest.exr (" + std::to_string(total) +
                                 " lengths) refused naming the file: " + std::to_string(refused));
+    // 100000 string attributes of one byte (2.5 MB): OpenEXR keeps each in a map
+    // node of about 850 bytes, 85 MiB in 1.3. Refused by their count, with the
+    // reader's peak within a few times the file's size of an honest read's.
+    {
+        std::string many = table_header(4, 3, 0);
+        many.pop_back(); // the header's terminating empty name
+        char key[32];
+        for (int k = 0; k < 100000; ++k) {
+            std::snprintf(key, sizeof key, "meta:k%06d", k);
+            many += attribute(key, "string", "v");
+        }
+        many += '\0';
+        many += offsets(many.size(), 3, 4 * 12);
+        for (int y = 0; y < 3; ++y) many += le(static_cast<uint64_t>(y), 4) + le(48, 4) + std::string(48, '\0');
+        write_bytes("hostile-attributes.exr", many);
+        std::string m;
+        long peak = read_in_child("hostile-attributes.exr", m);
+        long allowed = kib + 4 * static_cast<long>(many.size() / 1024) + 1024;
+        check(peak > 0 && peak < allowed && m.find("hostile-attributes.exr") != std::string::npos &&
+                  m.find("more than " + std::to_string(kExrMaxAttributes) + " attributes") !=
+                      std::string::npos,
+              "hostile-attributes.exr (100000 attributes, " + std::to_string(many.size() / 1024) +
+                  " KiB): peak " + std::to_string(peak / 1024) + " MiB, at most " +
+                  std::to_string(allowed / 1024) + " (an honest read's " + std::to_string(kib / 1024) +
+                  " MiB plus 4 times the file), '" + m.substr(0, 160) + "'");
+        // A table with as many metadata keys as the limit allows still reads.
+        Table wide = t;
+        for (uint64_t k = 0; k + 40 < kExrMaxAttributes; ++k) wide.set("k" + std::to_string(k), "v");
+        write_table("wide-metadata.exr", wide);
+        peak = read_in_child("wide-metadata.exr", m);
+        check(peak > 0 && m.empty(), "a table of " + std::to_string(wide.metadata.size()) +
+                                         " metadata keys reads: peak " + std::to_string(peak / 1024) +
+                                         " MiB, '" + m + "'");
+    }
     // A header of one attribute and its name cut: the scan's own message.
     write_bytes("hostile-cut.exr", table_header(4, 3, 0).substr(0, 30));
     expect_refused("hostile-cut.exr", "not a readable EXR file");
