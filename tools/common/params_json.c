@@ -91,6 +91,40 @@ static int read_triple(reader *r, const char *key, double out[3])
     return 1;
 }
 
+/* A value of the fit's record: a number, a string, null (a sigma the data do
+ * not determine, docs/fit.md), or an array of those (the undetermined names). */
+static int skip_record_value(reader *r, const char *key)
+{
+    char text[64];
+    double x;
+    skip_space(r);
+    if (*r->p == '[') {
+        ++r->p;
+        skip_space(r);
+        if (*r->p == ']') {
+            ++r->p;
+            return 1;
+        }
+        for (;;) {
+            skip_space(r);
+            if (*r->p == '[') return fail(r, "%s: nested arrays are not allowed", key);
+            if (!skip_record_value(r, key)) return 0;
+            skip_space(r);
+            if (*r->p == ',') {
+                ++r->p;
+                continue;
+            }
+            return expect(r, ']');
+        }
+    }
+    if (*r->p == '"') return read_string(r, text, sizeof text);
+    if (!strncmp(r->p, "null", 4)) {
+        r->p += 4;
+        return 1;
+    }
+    return read_number(r, key, &x);
+}
+
 static int read_value(reader *r, const char *key, marschner_params_t *p, int *seen_format,
                       int *seen_sigma_a)
 {
@@ -104,7 +138,8 @@ static int read_value(reader *r, const char *key, marschner_params_t *p, int *se
     }
     if (!strcmp(key, "format_version")) {
         if (!read_number(r, key, &x)) return 0;
-        if (x != 1) return fail(r, "format_version %g; this reader knows 1", x);
+        /* 2 (1.4) differs only in the fit's record: null and strings in it. */
+        if (x != 1 && x != 2) return fail(r, "format_version %g; this reader knows 1 and 2", x);
         return 1;
     }
     if (!strcmp(key, "azimuthal")) {
@@ -166,8 +201,8 @@ static int read_value(reader *r, const char *key, marschner_params_t *p, int *se
     for (size_t k = 0; k < sizeof scalars / sizeof scalars[0]; ++k)
         if (!strcmp(key, scalars[k].name))
             return read_number(r, key, (double *)((char *)p + scalars[k].offset));
-    /* The fit's record of itself: numbers, read and left aside. */
-    if (!strncmp(key, "stddev_", 7) || !strncmp(key, "fit_", 4)) return read_number(r, key, &x);
+    /* The fit's record of itself, read and left aside. */
+    if (!strncmp(key, "stddev_", 7) || !strncmp(key, "fit_", 4)) return skip_record_value(r, key);
     return fail(r, "unknown key '%s'", key);
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -10,6 +11,7 @@
 #include <thread>
 
 #include <ceres/ceres.h>
+#include <Eigen/Dense>
 
 #include "table.h"
 
@@ -18,6 +20,11 @@ namespace marschner_fit {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
+
+// The largest |S / sigma| a sample may have: the cost sums 3 N squares of
+// residuals, which must stay finite (1e150^2 = 1e300, far below DBL_MAX / 3N).
+// 1.3 took S = 1.797e308 and failed with a NaN cost.
+constexpr double kLargestScaledValue = 1e150;
 
 std::string sample_place(const std::string &path, size_t k, const marschner_tables::Sample &s)
 {
@@ -43,7 +50,7 @@ Data load_tables(const std::vector<std::string> &paths, Weights weights, double 
         tables.push_back(marschner_tables::read_table(path));
         const std::string *quantity = tables.back().find("quantity");
         if (quantity && *quantity != "S")
-            throw UsageError(path + ": quantity is '" + *quantity +
+            throw FitError(path + ": quantity is '" + *quantity +
                              "'; the fit needs S (1/sr) over all four angles");
     }
     bool use_sigma = false;
@@ -55,11 +62,11 @@ Data load_tables(const std::vector<std::string> &paths, Weights weights, double 
         if (weights == Weights::sigma && with < tables.size())
             for (size_t j = 0; j < tables.size(); ++j)
                 if (!tables[j].has_sigma)
-                    throw UsageError(paths[j] + ": --weights sigma, but the table has no sigma columns");
+                    throw FitError(paths[j] + ": --weights sigma, but the table has no sigma columns");
         if (with > 0 && with < tables.size())
             for (size_t j = 0; j < tables.size(); ++j)
                 if (!tables[j].has_sigma)
-                    throw UsageError(paths[j] + ": has no sigma columns while " + paths[0] +
+                    throw FitError(paths[j] + ": has no sigma columns while " + paths[0] +
                                      " and others do; weights must be all or none (--weights none)");
         use_sigma = with == tables.size();
     }
@@ -76,15 +83,28 @@ Data load_tables(const std::vector<std::string> &paths, Weights weights, double 
             floor[c] = positive.empty() ? std::numeric_limits<double>::infinity()
                                         : sigma_floor * positive[positive.size() / 2];
             if (use_sigma && !std::isfinite(floor[c]))
-                throw UsageError(paths[j] + ": every sigma of channel " + "RGB"[c] +
+                throw FitError(paths[j] + ": every sigma of channel " + "RGB"[c] +
                                  " is 0; nothing to weigh by (--weights none)");
         }
         for (size_t k = 0; k < t.samples.size(); ++k) {
             const auto &s = t.samples[k];
             for (int c = 0; c < 3; ++c)
                 if (!(s.value[c] >= 0.0))
-                    throw UsageError(sample_place(paths[j], k, s) + ": negative " + "RGB"[c] +
+                    throw FitError(sample_place(paths[j], k, s) + ": negative " + "RGB"[c] +
                                      " value " + std::to_string(s.value[c]) + "; S is >= 0");
+            for (int c = 0; c < 3; ++c) {
+                double scale = use_sigma ? std::max(s.sigma[c], floor[c]) : 1.0;
+                if (!(std::fabs(s.value[c]) / scale <= kLargestScaledValue)) {
+                    char what[200];
+                    std::snprintf(what, sizeof what,
+                                  ": %c value %.6g%s is too large to fit: S / sigma must stay below "
+                                  "%g, so that the squares of the residuals are finite",
+                                  "RGB"[c], s.value[c],
+                                  use_sigma ? (" over sigma " + std::to_string(scale)).c_str() : "",
+                                  kLargestScaledValue);
+                    throw FitError(sample_place(paths[j], k, s) + what);
+                }
+            }
             d.theta_i.push_back(radians(s.theta_i));
             d.phi_i.push_back(s.phi_i * (kPi / 180.0));
             d.theta_r.push_back(radians(s.theta_r));
@@ -228,6 +248,74 @@ private:
     bool ok_ = false, have_jacobian_ = false;
     std::vector<double> residual_, grad_;
 };
+
+// The one sigma beyond which parameter k's value is undetermined (fit.h).
+double undetermined_limit(const ParameterSet &s, int k, int32_t azimuthal)
+{
+    double width = param_info(k).upper - lower_bound(k, azimuthal);
+    return std::max(std::fabs(s.value[k]), kUndeterminedRange * width);
+}
+
+// Which free parameters the data determine, from the Gauss-Newton normal matrix
+// A = J^T J of the weighted residuals at the fit (the robust loss left out; it
+// only reweighs samples): a zero column (S does not depend on the parameter,
+// e.g. a sigma_a so large that TT and TRT are gone) or a null direction of A
+// scaled to a unit diagonal (eigenvalue below 1e-12 of the largest, the rounding
+// of the sums) through the parameter makes its one sigma infinite; otherwise it
+// is sqrt(residual variance * (A^-1)_kk). Sets jacobian_stddev and the
+// undetermined flags this sigma implies (kUndeterminedRange).
+void determination(const Data &data, const FitOptions &o, FitResult &result)
+{
+    result.jacobian_stddev.fill(std::numeric_limits<double>::quiet_NaN());
+    const std::vector<int> &fr = result.free;
+    size_t n = fr.size();
+    double x[kParamCount];
+    for (int k = 0; k < kParamCount; ++k) x[k] = result.params.value[k];
+    BatchEvaluation batch(data, result.params, o.azimuthal, x, o.threads);
+    batch.PrepareForEvaluation(true, true);
+    if (!batch.ok()) return;
+    Eigen::MatrixXd a = Eigen::MatrixXd::Zero(static_cast<long>(n), static_cast<long>(n));
+    for (size_t i = 0; i < data.size(); ++i)
+        for (int c = 0; c < 3; ++c) {
+            const double *g = batch.jacobian(i) + c * kParamCount;
+            for (size_t p = 0; p < n; ++p)
+                for (size_t q = 0; q <= p; ++q) a(static_cast<long>(p), static_cast<long>(q)) += g[fr[p]] * g[fr[q]];
+        }
+    a = a.selfadjointView<Eigen::Lower>();
+    const double inf = std::numeric_limits<double>::infinity();
+    std::vector<long> kept;
+    for (size_t p = 0; p < n; ++p) {
+        double d = a(static_cast<long>(p), static_cast<long>(p));
+        if (d > 0 && std::isfinite(d)) kept.push_back(static_cast<long>(p));
+        else result.jacobian_stddev[fr[p]] = inf;
+    }
+    long m = static_cast<long>(kept.size());
+    if (m > 0) {
+        Eigen::VectorXd scale(m);
+        for (long p = 0; p < m; ++p) scale(p) = std::sqrt(a(kept[p], kept[p]));
+        Eigen::MatrixXd s(m, m);
+        for (long p = 0; p < m; ++p)
+            for (long q = 0; q < m; ++q) s(p, q) = a(kept[p], kept[q]) / (scale(p) * scale(q));
+        Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(s);
+        const Eigen::VectorXd &lambda = eig.eigenvalues();
+        const Eigen::MatrixXd &v = eig.eigenvectors();
+        double largest = lambda.maxCoeff();
+        for (long p = 0; p < m; ++p) {
+            double var = 0;
+            for (long e = 0; e < m; ++e) {
+                double weight = v(p, e) * v(p, e);
+                // An eigenvector's entries carry rounding of about 1e-8 (eps over the gap).
+                if (lambda(e) <= 1e-12 * largest) var += weight > 1e-6 ? inf : 0.0;
+                else var += weight / lambda(e);
+            }
+            result.jacobian_stddev[fr[kept[p]]] =
+                std::isinf(var) ? inf : std::sqrt(result.residual_variance * var) / scale(p);
+        }
+    }
+    for (int k : fr)
+        if (!(result.jacobian_stddev[k] <= undetermined_limit(result.params, k, o.azimuthal)))
+            result.undetermined[k] = true;
+}
 
 // One sample's three channel residuals, read from the batch evaluation; a
 // block per sample so that the robust loss weighs each sample on its own.
@@ -403,7 +491,7 @@ FitResult fit(const Data &data, const std::vector<ParameterSet> &starts, const F
     if (result.free.empty()) throw UsageError("no parameter is free: nothing to fit");
     result.residuals = 3 * data.size();
     if (result.residuals <= result.free.size())
-        throw UsageError("the tables have " + std::to_string(result.residuals) +
+        throw FitError("the tables have " + std::to_string(result.residuals) +
                          " residuals for " + std::to_string(result.free.size()) +
                          " free parameters: too few to fit");
 
@@ -417,22 +505,34 @@ FitResult fit(const Data &data, const std::vector<ParameterSet> &starts, const F
         result.starts.push_back(sr);
     }
     if (!std::isfinite(best_cost))
-        throw UsageError("no start gave a usable fit (first: " + result.starts[0].termination +
+        throw FitError("no start gave a usable fit (first: " + result.starts[0].termination +
                          "); check the start values and the data");
     result.params = result.starts[result.best].end;
     size_t dof = result.residuals - result.free.size();
     result.residual_variance = 2.0 * best_cost / static_cast<double>(dof);
 
-    result.stddev.fill(std::numeric_limits<double>::quiet_NaN());
-    if (o.covariance) {
+    determination(data, o, result);
+    // Ceres' covariance over the determined parameters, the others held: with
+    // them free the Jacobian is rank deficient and Ceres gives no sigma at all.
+    result.covariance_stddev.fill(std::numeric_limits<double>::quiet_NaN());
+    ParameterSet held = result.params;
+    for (int k : result.free)
+        if (result.undetermined[k]) held.state[k] = State::fixed;
+    result.covariance_free = held.free_indices();
+    if (!o.covariance) {
+        result.covariance_note = "not computed (--no-covariance)";
+    } else if (result.covariance_free.empty()) {
+        result.covariance_note = "not computed: no free parameter is determined by these data";
+    } else {
         double x[kParamCount];
-        Built b = build(data, result.params, o, x);
+        Built b = build(data, held, o, x);
         ceres::Covariance::Options co;
         co.algorithm_type = ceres::DENSE_SVD;
         co.num_threads = o.threads;
         ceres::Covariance covariance(co);
         std::vector<std::pair<const double *, const double *>> blocks{{x, x}};
-        size_t n = result.free.size();
+        const std::vector<int> &cf = result.covariance_free;
+        size_t n = cf.size();
         std::vector<double> c(n * n);
         if (covariance.Compute(blocks, b.problem.get()) &&
             covariance.GetCovarianceBlockInTangentSpace(x, x, c.data())) {
@@ -440,17 +540,17 @@ FitResult fit(const Data &data, const std::vector<ParameterSet> &starts, const F
             result.covariance_ok = true;
             result.correlation.assign(n, std::vector<double>(n));
             for (size_t a = 0; a < n; ++a) {
-                result.stddev[result.free[a]] = std::sqrt(c[a * n + a] * result.residual_variance);
+                result.covariance_stddev[cf[a]] = std::sqrt(c[a * n + a] * result.residual_variance);
                 for (size_t q = 0; q < n; ++q)
                     result.correlation[a][q] =
                         c[a * n + q] / std::sqrt(c[a * n + a] * c[q * n + q]);
             }
+            if (n < result.free.size())
+                result.covariance_note = "over the determined parameters only (the others held)";
         } else {
             result.covariance_note = "the Jacobian is rank deficient at the fit: some free "
                                      "parameters are not determined by these data";
         }
-    } else {
-        result.covariance_note = "not computed (--no-covariance)";
     }
     if (o.jackknife) {
         jackknife(data, o, result);
@@ -458,6 +558,12 @@ FitResult fit(const Data &data, const std::vector<ParameterSet> &starts, const F
         result.jackknife_stddev.fill(std::numeric_limits<double>::quiet_NaN());
         result.jackknife_note = "not computed (--no-jackknife)";
     }
+    // A sigma from the covariance or the jackknife beyond the limit also leaves
+    // the value undetermined.
+    for (int k : result.free)
+        for (double sigma : {result.covariance_stddev[k], result.jackknife_stddev[k]})
+            if (std::isfinite(sigma) && sigma > undetermined_limit(result.params, k, o.azimuthal))
+                result.undetermined[k] = true;
     result.reduced_chi_square = reduced_chi_square(data, result, o.azimuthal);
     result.seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

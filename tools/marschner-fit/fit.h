@@ -30,8 +30,10 @@ enum class Weights { automatic, sigma, none };
 // non-negative values, sigma in all or none. A sample's sigma is raised to at
 // least sigma_floor times the median positive sigma of its table and channel: the
 // standard error of a bin that few rays reached is itself unknown (0 where none
-// did), and 1/sigma would weigh it without limit. Throws TableError or UsageError
-// naming the file and the sample.
+// did), and 1/sigma would weigh it without limit. Throws TableError (a table the
+// reader refuses), UsageError (no table) or FitError (data the fit cannot use: a
+// negative value, a value whose residual's square would overflow, mixed sigma,
+// quantity not S), naming the file and the sample.
 Data load_tables(const std::vector<std::string> &paths, Weights weights, double sigma_floor);
 // The default: unweighted. Weighting a traced table by its Monte Carlo sigma
 // makes the fit chase the faintest bins, where the model's own error is
@@ -67,9 +69,21 @@ struct FitResult {
     double residual_variance = 0; // 2 cost / (residuals - free parameters)
     bool covariance_ok = false;
     std::string covariance_note;
-    std::array<double, kParamCount> stddev{}; // one sigma, scaled; NaN if not free
-    std::vector<int> free;                     // indices of the free parameters
-    std::vector<std::vector<double>> correlation; // over `free`
+    // Ceres' one sigma, scaled by the residual variance, over the determined free
+    // parameters; NaN for the others.
+    std::array<double, kParamCount> covariance_stddev{};
+    std::vector<int> free;                        // indices of the free parameters
+    std::vector<int> covariance_free;             // those the covariance is over
+    std::vector<std::vector<double>> correlation; // over `covariance_free`
+    // The Gauss-Newton one sigma from the Jacobian at the fit (without the
+    // robust loss), infinite along a direction the cost is flat in; NaN if not free.
+    std::array<double, kParamCount> jacobian_stddev{};
+    // The free parameters these data do not determine (docs/fit.md,
+    // "Undetermined parameters"): the cost is flat along them (a zero Jacobian
+    // column or a null direction through them), or a one sigma (the Jacobian's,
+    // Ceres' or the jackknife's) exceeds kUndeterminedRatio of their magnitude.
+    // Their values are arbitrary; no sigma is given for them.
+    std::array<bool, kParamCount> undetermined{};
     // Delete-one jackknife over groups of samples (incident directions, or
     // (theta_i, phi_i, theta_r) rows when there are fewer than kMinGroups
     // directions): one sigma per parameter, NaN if not free or not computed.
@@ -81,6 +95,11 @@ struct FitResult {
     double reduced_chi_square = 0;
 };
 
+// A parameter's one sigma beyond max(|value|, kUndeterminedRange * its bounds'
+// width) leaves the value undetermined: more than 100 % uncertain, or, near 0, by
+// more than 1 % of everything it may be.
+constexpr double kUndeterminedRange = 0.01;
+
 // The fewest groups a jackknife is computed over, and the most (more directions
 // are merged into this many blocks, each a fit).
 constexpr size_t kMinGroups = 5;
@@ -90,8 +109,8 @@ constexpr size_t kMaxGroups = 20;
 std::vector<size_t> jackknife_groups(const Data &data, size_t &count, std::string &how);
 
 // Fits from each start (all with the same free, fixed and tied states) and keeps
-// the lowest final cost. Throws UsageError if no parameter is free or no start
-// gives a valid model.
+// the lowest final cost. Throws UsageError if no parameter is free, FitError if
+// the data are too few or no start gives a valid model.
 FitResult fit(const Data &data, const std::vector<ParameterSet> &starts, const FitOptions &options);
 
 } // namespace marschner_fit

@@ -65,23 +65,12 @@ std::vector<std::string> split(const std::string &text, char sep)
 
 double parse_double(const std::string &flag, const std::string &text)
 {
-    char *end = nullptr;
-    errno = 0;
-    double x = std::strtod(text.c_str(), &end);
-    if (text.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(x))
-        throw UsageError(flag + " needs a finite number, got '" + text + "'");
-    return x;
+    return marschner_tools::number(flag, text);
 }
 
 long parse_count(const std::string &flag, const std::string &text, long lo, long hi)
 {
-    char *end = nullptr;
-    errno = 0;
-    long x = std::strtol(text.c_str(), &end, 10);
-    if (text.empty() || *end != '\0' || errno == ERANGE || x < lo || x > hi)
-        throw UsageError(flag + " needs an integer in [" + std::to_string(lo) + ", " +
-                         std::to_string(hi) + "], got '" + text + "'");
-    return x;
+    return static_cast<long>(marschner_tools::count(flag, text, lo, hi));
 }
 
 // The indices a name stands for ("sigma_a" is all three channels).
@@ -114,7 +103,7 @@ Options parse(int argc, char **argv)
     for (int a = 1; a < argc; ++a) {
         std::string flag = argv[a];
         auto value = [&]() -> std::string {
-            if (a + 1 >= argc) throw UsageError(flag + " needs a value");
+            if (a + 1 >= argc) marschner_tools::missing_value(flag);
             return argv[++a];
         };
         if (flag == "--help" || flag == "-h") {
@@ -125,32 +114,25 @@ Options parse(int argc, char **argv)
         } else if (flag == "--start") {
             start_flags.emplace_back(flag, value());
         } else if (flag == "--azimuthal") {
-            std::string v = value();
-            if (v == "cubic") o.fit.azimuthal = MARSCHNER_AZIMUTHAL_CUBIC;
-            else if (v == "exact") o.fit.azimuthal = MARSCHNER_AZIMUTHAL_EXACT;
-            else throw UsageError("--azimuthal is cubic or exact, got '" + v + "'");
+            o.fit.azimuthal = marschner_tools::word(flag, value(), {"cubic", "exact"}) == 0
+                                  ? MARSCHNER_AZIMUTHAL_CUBIC
+                                  : MARSCHNER_AZIMUTHAL_EXACT;
         } else if (flag == "--loss") {
-            o.fit.loss = value();
-            if (o.fit.loss != "huber" && o.fit.loss != "cauchy" && o.fit.loss != "none")
-                throw UsageError("--loss is huber, cauchy or none, got '" + o.fit.loss + "'");
+            static const std::vector<const char *> losses{"huber", "cauchy", "none"};
+            o.fit.loss = losses[static_cast<size_t>(marschner_tools::word(flag, value(), losses))];
         } else if (flag == "--loss-scale") {
             o.fit.loss_scale = parse_double(flag, value());
-            if (!(o.fit.loss_scale > 0)) throw UsageError("--loss-scale must be > 0");
+            if (!(o.fit.loss_scale > 0)) throw UsageError("--loss-scale: must be > 0, got " + std::string(argv[a]));
         } else if (flag == "--no-jackknife") {
             o.fit.jackknife = false;
         } else if (flag == "--weights") {
-            std::string v = value();
-            if (v == "auto") o.weights = Weights::automatic;
-            else if (v == "sigma") o.weights = Weights::sigma;
-            else if (v == "none") o.weights = Weights::none;
-            else throw UsageError("--weights is auto, sigma or none, got '" + v + "'");
+            static const Weights kinds[3] = {Weights::none, Weights::automatic, Weights::sigma};
+            o.weights = kinds[marschner_tools::word(flag, value(), {"none", "auto", "sigma"})];
         } else if (flag == "--sigma-floor") {
             o.sigma_floor = parse_double(flag, value());
-            if (!(o.sigma_floor > 0)) throw UsageError("--sigma-floor must be > 0");
+            if (!(o.sigma_floor > 0)) throw UsageError("--sigma-floor: must be > 0, got " + std::string(argv[a]));
         } else if (flag == "--glint-starts") {
-            std::string v = value();
-            if (v != "on" && v != "off") throw UsageError("--glint-starts is on or off, got '" + v + "'");
-            o.glint_starts = v == "on";
+            o.glint_starts = marschner_tools::word(flag, value(), {"on", "off"}) == 0;
         } else if (flag == "--max-iterations") {
             o.fit.max_iterations = static_cast<int>(parse_count(flag, value(), 1, 100000));
         } else if (flag == "--threads") {
@@ -169,7 +151,7 @@ Options parse(int argc, char **argv)
         } else if (flag == "--repeats") {
             o.repeats = static_cast<int>(parse_count(flag, value(), 1, 1000));
         } else if (!flag.empty() && flag[0] == '-') {
-            throw UsageError("unknown option '" + flag + "' (--help lists them)");
+            marschner_tools::unknown_option(flag);
         } else {
             o.tables.push_back(flag);
         }
@@ -322,10 +304,14 @@ int main(int argc, char **argv)
         if (!o.curves.empty()) std::cout << "  curves: " << o.curves << "\n";
         if (png) std::cout << "  plot: " << o.plot << "\n";
         else if (!plot_file.empty())
-            std::cout << "  plot: no matplotlib for /usr/bin/python3; curves in " << plot_file << "\n";
+            std::cout << "  plot: no matplotlib for /usr/bin/python3 (Debian's python3-matplotlib "
+                         "draws it); curves in " << plot_file << "\n";
         return 0;
+    } catch (const UsageError &e) {
+        std::cerr << "marschner-fit: " << e.what() << "\n";
+        return CLI_EXIT_USAGE;
     } catch (const std::exception &e) {
         std::cerr << "marschner-fit: " << e.what() << "\n";
-        return 1;
+        return CLI_EXIT_FAILURE;
     }
 }

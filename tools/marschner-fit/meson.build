@@ -9,7 +9,7 @@ glog_dep = dependency('libglog', required : get_option('fit'))
 eigen_dep = dependency('eigen3', required : get_option('fit'))
 
 if ceres_lib.found() and glog_dep.found() and eigen_dep.found()
-  fit_deps = [marschner_dep, tables_dep, output_files_dep, ceres_lib, glog_dep, eigen_dep]
+  fit_deps = [marschner_dep, tables_dep, output_files_dep, cli_dep, ceres_lib, glog_dep, eigen_dep]
   fit_lib = static_library('marschner_fit', 'fit.cpp', 'parameters.cpp', 'report.cpp',
     'synthetic.cpp',
     dependencies : fit_deps,

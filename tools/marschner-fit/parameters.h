@@ -10,6 +10,8 @@
 
 #include <marschner/marschner.h>
 
+#include "cli.h"
+
 namespace marschner_fit {
 
 constexpr int kParamCount = MARSCHNER_PARAM_COUNT;
@@ -31,10 +33,14 @@ const ParamInfo &param_info(int k);
 // The index of a name or alias (case-sensitive), or -1.
 int param_index(const std::string &name);
 
-// A bad flag or parameter name: the message says which and why.
-class UsageError : public std::runtime_error {
+// A bad flag or parameter name: the message says which and why (exit 2).
+using UsageError = marschner_tools::UsageError;
+
+// A run that cannot go on with these data: a table the fit cannot use, a fit
+// that fails (exit 1).
+class FitError : public std::runtime_error {
 public:
-    explicit UsageError(const std::string &m) : std::runtime_error(m) {}
+    using std::runtime_error::runtime_error;
 };
 
 struct ParameterSet {

@@ -30,7 +30,7 @@ Evaluation evaluate(const Data &data, const FitResult &fit, int32_t azimuthal)
     marschner_params_t p = fit.params.to_params(azimuthal);
     marschner_model_t *model = nullptr;
     if (marschner_model_create(&p, &model) != MARSCHNER_SUCCESS)
-        throw UsageError("the fitted parameters do not make a model");
+        throw FitError("the fitted parameters do not make a model");
     Evaluation e;
     e.rgb.resize(3 * data.size());
     e.lobes.resize(9 * data.size());
@@ -38,7 +38,7 @@ Evaluation evaluate(const Data &data, const FitResult &fit, int32_t azimuthal)
         model, data.size(), data.theta_i.data(), data.phi_i.data(), data.theta_r.data(),
         data.phi_r.data(), e.rgb.data(), e.lobes.data());
     marschner_model_destroy(model);
-    if (rc != MARSCHNER_SUCCESS) throw UsageError(marschner_result_message(rc));
+    if (rc != MARSCHNER_SUCCESS) throw FitError(marschner_result_message(rc));
     return e;
 }
 
@@ -113,7 +113,23 @@ std::vector<std::string> fit_warnings(const Data &data, const FitResult &fit, in
             w.push_back(std::string(info.name) + " ended at its bound " +
                         fmt(to_display(k, value(k) <= lo + near ? lo : hi)) + display_unit(k) +
                         ": the data push it out of the physical range");
-        double jk = fit.jackknife_stddev[k], cs = fit.stddev[k];
+        if (fit.undetermined[k]) {
+            // The largest of its sigmas, which made it undetermined.
+            double largest = 0;
+            for (double x : {fit.jacobian_stddev[k], fit.covariance_stddev[k], fit.jackknife_stddev[k]})
+                if (std::isfinite(x)) largest = std::max(largest, x);
+            w.push_back(std::string(info.name) + " is not determined by these data: " +
+                        (std::isinf(fit.jacobian_stddev[k])
+                             ? std::string("the cost is flat along it")
+                             : "its one sigma " + fmt(to_display(k, largest)) + display_unit(k) +
+                                   " exceeds its size") +
+                        ", so its value " + fmt(to_display(k, value(k))) + display_unit(k) +
+                        " is arbitrary and no sigma is given (null in the JSON); fix it (--fix " +
+                        info.name + " --start " + info.name + "=V) or add data that constrain it "
+                        "(more incident angles, or a table where it matters)");
+            continue;
+        }
+        double jk = fit.jackknife_stddev[k], cs = fit.covariance_stddev[k];
         if (std::isfinite(jk) && std::isfinite(cs) && jk > 3.0 * cs)
             w.push_back(std::string(info.name) + ": the jackknife sigma is " + fmt(jk / cs) +
                         " times Ceres' (the misfit, not the noise, limits it)");
@@ -169,8 +185,8 @@ void print_report(std::ostream &out, const RunInfo &run, const Data &data, const
                            ? (std::ostringstream() << std::setprecision(3) << to_display(k, x)).str()
                            : std::string("-");
             };
-            std::string sd = shown(fit.jackknife_stddev[k]);
-            std::string cs = "(" + shown(fit.stddev[k]) + ")";
+            std::string sd = fit.undetermined[k] ? "undetermined" : shown(fit.jackknife_stddev[k]);
+            std::string cs = fit.undetermined[k] ? "" : "(" + shown(fit.covariance_stddev[k]) + ")";
             std::snprintf(line, sizeof line, "  %-14s %12.6g%-4s %-14s %-14s %12.6g   %s\n", info.name,
                           v, display_unit(k), sd.c_str(), cs.c_str(), s0, state.c_str());
         } else {
@@ -184,7 +200,7 @@ void print_report(std::ostream &out, const RunInfo &run, const Data &data, const
             << fit.jackknife_note << ", which includes the model's misfit)\n";
     else
         out << "  jackknife: " << fit.jackknife_note << "\n";
-    if (!fit.covariance_ok) out << "  Ceres' uncertainties: " << fit.covariance_note << "\n";
+    if (!fit.covariance_note.empty()) out << "  Ceres' uncertainties: " << fit.covariance_note << "\n";
     out << "  (Ceres: its covariance times the residual variance " << std::setprecision(4)
         << fit.residual_variance << ", the cost per degree of freedom; it takes the residuals "
         << "as independent noise)\n";
@@ -197,7 +213,8 @@ void print_report(std::ostream &out, const RunInfo &run, const Data &data, const
             if (std::fabs(fit.correlation[a][b]) >= 0.5) {
                 if (!any) out << "  strongly correlated pairs (|r| >= 0.5):";
                 any = true;
-                out << " " << param_info(fit.free[a]).name << "/" << param_info(fit.free[b]).name
+                out << " " << param_info(fit.covariance_free[a]).name << "/"
+                    << param_info(fit.covariance_free[b]).name
                     << " " << std::setprecision(3) << fit.correlation[a][b] << ";";
             }
     out << (any ? "\n" : "  no pair correlated beyond |r| = 0.5\n");
@@ -234,7 +251,7 @@ void write_params_json(const std::string &path, const RunInfo &run, const FitRes
     auto triple = [](const double *v) {
         return "[" + number(v[0]) + ", " + number(v[1]) + ", " + number(v[2]) + "]";
     };
-    o << "{\n  \"format\": \"marschner-params\",\n  \"format_version\": 1,\n"
+    o << "{\n  \"format\": \"marschner-params\",\n  \"format_version\": 2,\n"
       << "  \"azimuthal\": \"" << (run.azimuthal == MARSCHNER_AZIMUTHAL_EXACT ? "exact" : "cubic")
       << "\",\n  \"eta\": " << number(p.eta) << ",\n  \"sigma_a\": " << triple(p.sigma_a)
       << ",\n  \"eccentricity\": " << number(p.eccentricity) << ",\n  \"alpha\": " << triple(p.alpha)
@@ -246,10 +263,29 @@ void write_params_json(const std::string &path, const RunInfo &run, const FitRes
       << "\",\n  \"glint_mode\": \""
       << (p.glint_mode == MARSCHNER_GLINT_CONSERVE ? "conserve" : "scale")
       << "\",\n  \"features\": " << p.features;
+    // The sigma to quote (docs/fit.md, "The parameter file"): the jackknife's when
+    // it was computed, else Ceres'; null for a parameter the data do not determine.
+    bool jackknife = fit.jackknife_groups > 0;
+    const char *method = jackknife ? "jackknife" : fit.covariance_ok ? "covariance" : "none";
+    auto sigma_or_null = [&](int k, double sigma) {
+        return fit.undetermined[k] || !std::isfinite(sigma) ? std::string("null") : number(sigma);
+    };
     for (int k : fit.free)
-        if (std::isfinite(fit.stddev[k]))
-            o << ",\n  \"stddev_" << param_info(k).name << "\": " << number(fit.stddev[k]);
-    o << ",\n  \"fit_final_cost\": " << number(fit.starts[fit.best].final_cost)
+        o << ",\n  \"stddev_" << param_info(k).name << "\": "
+          << sigma_or_null(k, jackknife ? fit.jackknife_stddev[k] : fit.covariance_stddev[k]);
+    o << ",\n  \"fit_stddev_method\": \"" << method << "\",\n  \"fit_undetermined\": [";
+    bool first = true;
+    for (int k : fit.free)
+        if (fit.undetermined[k]) {
+            o << (first ? "" : ", ") << "\"" << param_info(k).name << "\"";
+            first = false;
+        }
+    o << "]";
+    for (int k : fit.free)
+        o << ",\n  \"fit_covariance_stddev_" << param_info(k).name
+          << "\": " << sigma_or_null(k, fit.covariance_stddev[k]);
+    o << ",\n  \"fit_jackknife_groups\": " << fit.jackknife_groups
+      << ",\n  \"fit_final_cost\": " << number(fit.starts[fit.best].final_cost)
       << ",\n  \"fit_residual_variance\": " << number(fit.residual_variance)
       << ",\n  \"fit_residuals\": " << fit.residuals << "\n}\n";
     write_text_file(path, o.str());

@@ -21,7 +21,7 @@ Data synthesize(const marschner_params_t &truth, size_t n, double relative, doub
     }
     marschner_model_t *model = nullptr;
     if (marschner_model_create(&truth, &model) != MARSCHNER_SUCCESS)
-        throw UsageError("synthesize: the true parameters do not make a model");
+        throw FitError("synthesize: the true parameters do not make a model");
     std::vector<double> s(3 * n);
     marschner_eval_angles_batch(model, n, d.theta_i.data(), d.phi_i.data(), d.theta_r.data(),
                                 d.phi_r.data(), s.data(), nullptr);

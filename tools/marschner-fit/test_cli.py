@@ -5,6 +5,7 @@ run: the JSON it writes loads into marschner-eval with the fitted values.
 usage: test_cli.py MARSCHNER_FIT MARSCHNER_EVAL MARSCHNER_TRACE DATA_CSV WORKDIR
 """
 import json
+import math
 import os
 import shutil
 import subprocess
@@ -66,6 +67,12 @@ refuses("start out of bounds", [good, "--start", "eccentricity=1.2"], "eccentric
 refuses("bench with tables", [good, "--bench", "1000"], "contradictory")
 refuses("output over input", [good, "--plot", good], "overwrite")
 refuses("nothing free", [good, "--fix", "sigma_a,alpha_R,beta_R"], "no parameter is free")
+# A value whose square overflows: refused naming the sample and the value, never
+# a NaN cost (1.3: "no start gave a usable fit (...nan)").
+huge = write("huge.csv", HEADER + ROWS + "0,0,5,5,1.797e308,0.1,0.1\n")
+r = subprocess.run([fit, huge], capture_output=True, text=True)
+check(r.returncode == 1 and "huge.csv: sample 10" in r.stderr and "R value 1.797e+308" in r.stderr
+      and "nan" not in r.stderr.lower(), f"R = 1.797e308: exit {r.returncode}, '{r.stderr.strip()}'")
 
 # EXR: a small traced table, then truncated and corrupted copies.
 exr = path("small.exr")
@@ -96,10 +103,36 @@ out = path("fit.json")
 r = subprocess.run([fit, data, "--weights", "none", "--output", out, "--curves",
                     path("curves.csv")], capture_output=True, text=True)
 check(r.returncode == 0 and os.path.exists(out), f"bundled fit: exit {r.returncode} {r.stderr.strip()}")
+
+def report_sigmas(stdout, name):
+    """The report's '+- 1 sigma' (jackknife) and '(Ceres)' columns of a parameter."""
+    for line in stdout.splitlines():
+        words = line.split()
+        if words and words[0] == name:
+            rest = words[2:] if words[2] != "deg" else words[3:]
+            return float(rest[0]), float(rest[1].strip("()"))
+    return None, None
+
+
 if r.returncode == 0:
     params = json.load(open(out))
-    check(params["format"] == "marschner-params" and "stddev_alpha_R" in params,
-          "the JSON names its format and the sigma of each free parameter")
+    check(params["format"] == "marschner-params" and params["format_version"] == 2,
+          f"the JSON names its format, version 2: {params['format_version']}")
+    # The sigma the report tells users to quote is the JSON's: stddev_ is the
+    # jackknife's (0.38 deg for alpha_R; 1.3 wrote Ceres' 0.015 there), Ceres'
+    # beside it as fit_covariance_stddev_.
+    for name in ("sigma_a_R", "sigma_a_G", "sigma_a_B", "alpha_R", "beta_R"):
+        jk, ceres = report_sigmas(r.stdout, name)
+        unit = 180 / math.pi if name[0] in "ab" else 1.0
+        sd, cov = params.get("stddev_" + name), params.get("fit_covariance_stddev_" + name)
+        ok = (jk is not None and sd is not None and cov is not None
+              and math.isclose(sd * unit, jk, rel_tol=5e-3) and math.isclose(cov * unit, ceres, rel_tol=5e-3)
+              and sd > 3 * cov)
+        check(ok, f"{name}: stddev_ {sd} is the report's jackknife sigma {jk}, Ceres' {cov} "
+                  f"is its ({ceres}) under fit_covariance_stddev_")
+    check(params.get("fit_stddev_method") == "jackknife" and params.get("fit_undetermined") == [],
+          f"the method is named and nothing is undetermined: {params.get('fit_stddev_method')}, "
+          f"{params.get('fit_undetermined')}")
     e = subprocess.run([evaluate, "--params", out, "--sweep", "0"], capture_output=True, text=True)
     first = e.stdout.splitlines()[0] if e.stdout else ""
     want = "sigma_a (%.6g, %.6g, %.6g)" % tuple(params["sigma_a"])
@@ -107,6 +140,36 @@ if r.returncode == 0:
     lines = open(path("curves.csv")).read().splitlines()
     check(lines[0].startswith("incident,panel,x_deg,data_R") and len(lines) > 100,
           f"curves CSV: {len(lines)} lines")
+
+# A dark fiber (sigma_a 2.5, 3.6, 5.2: TT absorbed, TRT faint) traced at four
+# incident angles: the data do not determine sigma_a. Each such parameter is
+# flagged, warned about and given no sigma (1.3: sigma_a 16.6 / 214 / 509 with
+# sigma 10.4 / 3.7e-13 / 5.0e-13, and the JSON without them); no free parameter
+# carries a sigma below 1e-6 of its value.
+dark, dark_json = path("dark.csv"), path("dark.json")
+r = subprocess.run([trace, "--sigma-a", "2.5,3.6,5.2", "--tilt", "-6", "--roughness", "4",
+                    "--theta-i", "-40,-15,10,35", "--rays", "40000", "--theta-bins", "36",
+                    "--phi-bins", "36", "--quiet", "--threads", "1", dark], capture_output=True, text=True)
+check(r.returncode == 0, f"the dark fiber traces: {r.stderr.strip()}")
+r = subprocess.run([fit, dark, "--output", dark_json], capture_output=True, text=True)
+check(r.returncode == 0, f"the dark fiber fits: exit {r.returncode} {r.stderr.strip()}")
+if r.returncode == 0:
+    params = json.load(open(dark_json))
+    undetermined = params.get("fit_undetermined", [])
+    warned = [w for w in r.stdout.splitlines() if "not determined by these data" in w]
+    for name in ("sigma_a_G", "sigma_a_B"):
+        check(name in undetermined and params.get("stddev_" + name, 0) is None
+              and "stddev_" + name in params and any(name in w for w in warned),
+              f"dark fiber: {name} is undetermined, null in the JSON and warned about "
+              f"(undetermined {undetermined}, stddev {params.get('stddev_' + name, 'absent')})")
+    values = dict(zip(("sigma_a_R", "sigma_a_G", "sigma_a_B"), params["sigma_a"]))
+    values.update(alpha_R=params["alpha"][0], beta_R=params["beta"][0])
+    tiny = [n for n, v in values.items() if params.get("stddev_" + n) is not None
+            and params["stddev_" + n] < 1e-6 * abs(v)]
+    check(not tiny and all(("stddev_" + n) in params for n in values),
+          f"dark fiber: every free parameter has a sigma or null, none below 1e-6 of its value: {tiny}")
+    e = subprocess.run([evaluate, "--params", dark_json, "--sweep", "0"], capture_output=True, text=True)
+    check(e.returncode == 0, f"marschner-eval reads a file with null sigmas: {e.stderr.strip()}")
 
 # Outputs are compared with the inputs and each other as files, not strings, and a
 # failed run writes none of them (all outputs or none).

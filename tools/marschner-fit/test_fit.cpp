@@ -66,10 +66,10 @@ void recovery()
         FitResult f = fit(d, {six_free()}, o);
         check(f.covariance_ok, "large table: covariance computed");
         for (int k : f.free) {
-            double z = (f.params.value[k] - truth_of(truth, k)) / f.stddev[k];
+            double z = (f.params.value[k] - truth_of(truth, k)) / f.covariance_stddev[k];
             char line[160];
             std::snprintf(line, sizeof line, "large table: %s = %.6g, truth %.6g, sigma %.3g, z = %.2f",
-                          param_info(k).name, f.params.value[k], truth_of(truth, k), f.stddev[k], z);
+                          param_info(k).name, f.params.value[k], truth_of(truth, k), f.covariance_stddev[k], z);
             check(std::fabs(z) < 3.0, line);
         }
         check(std::fabs(f.residual_variance - 1.0) < 0.05,
@@ -87,7 +87,7 @@ void recovery()
             continue;
         }
         for (int k : f.free) {
-            double z = std::fabs(f.params.value[k] - truth_of(truth, k)) / f.stddev[k];
+            double z = std::fabs(f.params.value[k] - truth_of(truth, k)) / f.covariance_stddev[k];
             within1 += z < 1.0;
             beyond3 += z >= 3.0;
             ++total;
@@ -130,8 +130,8 @@ void bundled(const std::string &path)
         char line[200];
         std::snprintf(line, sizeof line,
                       "bundled table: %s = %.6g from three starts, spread %.2g = %.3f sigma (< 0.01)",
-                      param_info(k).name, fa.params.value[k], worst, worst / fa.stddev[k]);
-        check(fa.covariance_ok && worst < 0.01 * fa.stddev[k], line);
+                      param_info(k).name, fa.params.value[k], worst, worst / fa.covariance_stddev[k]);
+        check(fa.covariance_ok && worst < 0.01 * fa.covariance_stddev[k], line);
     }
 }
 

@@ -3,8 +3,9 @@
 // fitted with the defaults (sigma_a, alpha_R, beta_R free; eta and a fixed at
 // the fiber's). Every sigma_a channel must lie within 3 reported sigma (the
 // jackknife's) of the traced truth; the fractions within 1 and 3 sigma are
-// printed for both the jackknife and Ceres' covariance. The truth is the
-// tracer's input, independent of the model.
+// printed for both the jackknife and Ceres' covariance, and no parameter of
+// them may be flagged undetermined. The truth is the tracer's input,
+// independent of the model.
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -84,7 +85,7 @@ int main(int argc, char **argv)
         for (int c = 0; c < 3; ++c) {
             int k = MARSCHNER_PARAM_SIGMA_A_R + c;
             double err = r.params.value[k] - f.sigma_a[c];
-            double zj = err / r.jackknife_stddev[k], zc = err / r.stddev[k];
+            double zj = err / r.jackknife_stddev[k], zc = err / r.covariance_stddev[k];
             if (counted) {
                 within1[0] += std::fabs(zj) < 1, within3[0] += std::fabs(zj) < 3;
                 within1[1] += std::fabs(zc) < 1, within3[1] += std::fabs(zc) < 3;
@@ -95,7 +96,7 @@ int main(int argc, char **argv)
                           "%s: %s = %.4f, truth %.3f, jackknife sigma %.4f (z %.2f), Ceres "
                           "sigma %.4f (z %.1f)",
                           f.name, param_info(k).name, r.params.value[k], f.sigma_a[c],
-                          r.jackknife_stddev[k], zj, r.stddev[k], zc);
+                          r.jackknife_stddev[k], zj, r.covariance_stddev[k], zc);
             if (counted) check(std::fabs(zj) < 3.0, line);
             else std::printf("  (not required) %s\n", line);
         }
@@ -104,6 +105,18 @@ int main(int argc, char **argv)
                     f.name, r.params.value[MARSCHNER_PARAM_ALPHA_R] * 180 / M_PI, f.tilt,
                     r.params.value[MARSCHNER_PARAM_BETA_R] * 180 / M_PI, f.roughness,
                     r.reduced_chi_square);
+        // Every parameter of these fibers is determined: the check of undetermined
+        // parameters (fit.h) flags none of them.
+        std::string flagged;
+        for (int k : r.free)
+            if (r.undetermined[k]) flagged += std::string(" ") + param_info(k).name;
+        char sig[160];
+        std::snprintf(sig, sizeof sig, " (Jacobian sigma of sigma_a: %.3g, %.3g, %.3g)",
+                      r.jacobian_stddev[MARSCHNER_PARAM_SIGMA_A_R],
+                      r.jacobian_stddev[MARSCHNER_PARAM_SIGMA_A_G],
+                      r.jacobian_stddev[MARSCHNER_PARAM_SIGMA_A_B]);
+        check(flagged.empty(), std::string(f.name) + ": no parameter flagged undetermined" +
+                                   (flagged.empty() ? "" : ":" + flagged) + sig);
         // The tracer's table has sigma columns and the model misses it far beyond them.
         std::vector<std::string> w = fit_warnings(d, r, MARSCHNER_AZIMUTHAL_CUBIC);
         bool warned = false, misfit = false;

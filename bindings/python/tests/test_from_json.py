@@ -38,7 +38,7 @@ def test_exact_mode(tmp_path):
 
 @pytest.mark.parametrize("change, needle", [
     ({"format": "other"}, "marschner-params"),
-    ({"format_version": 2}, "format_version"),
+    ({"format_version": 3}, "format_version"),
     ({"bogus": 1}, "bogus"),
     ({"eta": 0.5}, "fit.json"),
     ({"sigma_a": [1, 2]}, "sigma_a"),
@@ -46,6 +46,18 @@ def test_exact_mode(tmp_path):
 def test_refuses(tmp_path, change, needle):
     with pytest.raises(ValueError, match=needle):
         marschner.Params.from_json(write(tmp_path, dict(FILE, **change)))
+
+
+def test_format_2_record(tmp_path):
+    """Version 2 (1.4): the fit's record holds the jackknife sigma, null for a
+    parameter the data do not determine, Ceres' sigma under its own name and the
+    undetermined names; the model's fields read as in version 1."""
+    entries = dict(FILE, format_version=2, stddev_sigma_a_R=0.0064, stddev_sigma_a_G=None,
+                   fit_stddev_method="jackknife", fit_undetermined=["sigma_a_G"],
+                   fit_covariance_stddev_sigma_a_R=0.0013, fit_covariance_stddev_sigma_a_G=None,
+                   fit_jackknife_groups=20)
+    p = marschner.Params.from_json(write(tmp_path, entries))
+    assert p.sigma_a == tuple(FILE["sigma_a"]) and p.alpha == tuple(FILE["alpha"])
 
 
 def test_not_json(tmp_path):

@@ -133,7 +133,9 @@ class Params:
         """The parameters in a file written by marschner-fit (docs/fit.md): the
         model's fields in library units (or "melanin": [eumelanin, pheomelanin] in
         place of sigma_a); its stddev_* and fit_* entries, the fit's record, are
-        left aside. ValueError names the file and the problem."""
+        left aside. Format versions 1 and 2 (2: the record's sigma may be null, for
+        a parameter the data do not determine). ValueError names the file and the
+        problem."""
         import json
 
         def no_duplicates(pairs):
@@ -153,9 +155,10 @@ class Params:
         if not isinstance(entries, dict) or entries.get("format") != "marschner-params":
             raise ValueError(f"{path}: not a marschner-params file (no \"format\": "
                              f"\"marschner-params\")")
-        if entries.get("format_version") != 1:
+        # 2 (1.4) differs from 1 only in the fit's record (null sigmas, strings).
+        if entries.get("format_version") not in (1, 2):
             raise ValueError(f"{path}: format_version {entries.get('format_version')!r}; "
-                             f"this reader knows 1")
+                             f"this reader knows 1 and 2")
         fields = {k: v for k, v in entries.items()
                   if k not in ("format", "format_version")
                   and not k.startswith(("stddev_", "fit_"))}
