@@ -1,5 +1,6 @@
 // marschner-bake: tables of N_p (and the M_p lookup) of one circular fiber as
 // OpenEXR textures for real-time shaders (docs/tables-baked.md).
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -8,6 +9,7 @@
 #include <vector>
 
 #include "bake.h"
+#include "cli.h"
 #include "params_json.h"
 #include "scene_file.h"
 
@@ -17,7 +19,7 @@ const double deg = 3.14159265358979323846 / 180.0;
 
 void usage()
 {
-    std::fprintf(stderr,
+    std::fprintf(stdout,
         "usage: marschner-bake [options] -o PREFIX\n"
         "  writes PREFIX-M.exr and PREFIX-N_R.exr, PREFIX-N_TT.exr, PREFIX-N_TRT.exr\n"
         "  --eta X             index of refraction (1.55)\n"
@@ -39,45 +41,11 @@ void usage()
         "Every baked file records the fiber's whole parameter set in meta: attributes.\n");
 }
 
-bool parse_number(const char *text, double &out)
-{
-    char *end;
-    out = std::strtod(text, &end);
-    return *text && !*end && std::isfinite(out);
-}
-
-bool parse_list(const char *text, double out[3])
-{
-    std::string s(text);
-    size_t a = s.find(','), b = a == std::string::npos ? a : s.find(',', a + 1);
-    if (b == std::string::npos || s.find(',', b + 1) != std::string::npos) return false;
-    return parse_number(s.substr(0, a).c_str(), out[0]) &&
-           parse_number(s.substr(a + 1, b - a - 1).c_str(), out[1]) &&
-           parse_number(s.substr(b + 1).c_str(), out[2]);
-}
-
-bool parse_lobes(const char *text, uint32_t &bits)
-{
-    bits = 0;
-    std::string s(text);
-    size_t start = 0;
-    while (start <= s.size()) {
-        size_t end = s.find(',', start);
-        std::string name = s.substr(start, end == std::string::npos ? std::string::npos : end - start);
-        if (name == "R") bits |= MARSCHNER_FEATURE_R;
-        else if (name == "TT") bits |= MARSCHNER_FEATURE_TT;
-        else if (name == "TRT") bits |= MARSCHNER_FEATURE_TRT;
-        else return false;
-        if (end == std::string::npos) break;
-        start = end + 1;
-    }
-    return bits != 0;
-}
-
-int fail(const std::string &message)
+// A message and the exit status it goes with (cli.h).
+int fail(const std::string &message, int status)
 {
     std::fprintf(stderr, "marschner-bake: %s\n", message.c_str());
-    return 2;
+    return status;
 }
 
 } // namespace
@@ -91,70 +59,102 @@ int main(int argc, char **argv)
     std::string prefix;
     bool tie = true; // TT and TRT follow R unless a parameter file sets them
     std::vector<std::string> inputs; // the files read, which no output may replace
-    for (int k = 1; k < argc; ++k) {
-        std::string opt = argv[k];
-        if (opt == "--help" || opt == "-h") {
-            usage();
-            return 0;
+    namespace cli = marschner_tools;
+    try {
+        for (int k = 1; k < argc; ++k) {
+            std::string opt = argv[k];
+            if (opt == "--help" || opt == "-h") {
+                usage();
+                return CLI_EXIT_SUCCESS;
+            }
+            if (opt == "--exact") {
+                p.azimuthal = MARSCHNER_AZIMUTHAL_EXACT;
+                continue;
+            }
+            static const std::vector<std::string> with_value{
+                "-o", "--eta", "--sigma-a", "--alpha-r", "--beta-r", "--glint-scale", "--glint-width",
+                "--lobes", "--tolerance", "--floor", "--theta-d", "--params", "--scene"};
+            if (std::find(with_value.begin(), with_value.end(), opt) == with_value.end())
+                cli::unknown_option(opt);
+            if (k + 1 >= argc) cli::missing_value(opt);
+            const char *v = argv[++k];
+            if (opt == "-o") {
+                prefix = v;
+            } else if (opt == "--eta") {
+                p.eta = cli::number(opt, v);
+            } else if (opt == "--sigma-a") {
+                std::vector<double> rgb = cli::numbers(opt, v, 3, true);
+                for (int c = 0; c < 3; ++c) {
+                    if (!(rgb[c] >= 0.0)) throw cli::UsageError(opt + ": every channel must be >= 0, got '" + v + "'");
+                    p.sigma_a[c] = rgb[c];
+                }
+            } else if (opt == "--alpha-r") {
+                // TT and TRT tied: alpha_TRT = -3/2 alpha_R stays within +-90 deg.
+                p.alpha[0] = cli::number_in(opt, v, -60.0, 60.0, CLI_CLOSED, "degrees") * deg, tie = true;
+            } else if (opt == "--beta-r") {
+                // beta_TT = beta_R / 2 >= 1e-8 rad and beta_TRT = 2 beta_R <= 180 deg.
+                p.beta[0] = cli::number_in(opt, v, 2e-8 / deg, 90.0, CLI_CLOSED, "degrees") * deg, tie = true;
+            } else if (opt == "--glint-scale") {
+                p.glint_scale = cli::number_in(opt, v, 0.0, 1e6, CLI_CLOSED, "");
+            } else if (opt == "--glint-width") {
+                p.glint_width = cli::number_in(opt, v, 1e-8 / deg, 180.0, CLI_CLOSED, "degrees") * deg;
+            } else if (opt == "--lobes") {
+                static const uint32_t lobe_bits[3] = {MARSCHNER_FEATURE_R, MARSCHNER_FEATURE_TT,
+                                                      MARSCHNER_FEATURE_TRT};
+                unsigned named = cli::word_set(opt, v, {"R", "TT", "TRT"});
+                desc.lobes = 0;
+                for (int l = 0; l < 3; ++l)
+                    if (named & (1u << l)) desc.lobes |= lobe_bits[l];
+            } else if (opt == "--tolerance") {
+                desc.tolerance = cli::number_in(opt, v, 0.0, 1.0, CLI_OPEN_LOW, "");
+            } else if (opt == "--floor") {
+                desc.floor = cli::number_in(opt, v, 0.0, 1.0, CLI_OPEN_HIGH, "");
+            } else if (opt == "--theta-d") {
+                std::string s(v);
+                size_t dots = s.find("..");
+                if (dots == std::string::npos)
+                    throw cli::UsageError("--theta-d takes MIN..MAX in degrees, not '" + s + "'");
+                double lo = cli::number_in(opt, s.substr(0, dots), 0.0, 90.0, CLI_CLOSED, "degrees");
+                double hi = cli::number_in(opt, s.substr(dots + 2), 0.0, 90.0, CLI_CLOSED, "degrees");
+                if (!(lo <= hi)) throw cli::UsageError("--theta-d " + s + ": min must be <= max");
+                desc.theta_d_min = lo * deg;
+                desc.theta_d_max = hi == 90.0 ? 0.5 * 3.14159265358979323846 : hi * deg;
+            } else if (opt == "--params") {
+                char error[512];
+                if (!params_json_read(v, &p, error, sizeof error)) return fail(error, CLI_EXIT_FAILURE);
+                inputs.push_back(v);
+                tie = false; // the file's lobes as they are, unless --alpha-r or --beta-r follow
+            } else if (opt == "--scene") {
+                marschner_scene_t scene;
+                char name[256], error[512];
+                if (scene_file_read(v, &scene, name, sizeof name, error, sizeof error))
+                    return fail(error, CLI_EXIT_FAILURE);
+                inputs.push_back(v);
+                // |theta_d| = |theta_r - theta_i| / 2 over the scene's two ranges.
+                double lo = 0.5 * (scene.theta_r.min - scene.theta_i.max);
+                double hi = 0.5 * (scene.theta_r.max - scene.theta_i.min);
+                desc.theta_d_min = lo > 0.0 ? lo : (hi < 0.0 ? -hi : 0.0);
+                desc.theta_d_max = std::fmax(std::fabs(lo), std::fabs(hi));
+                desc.tolerance = scene.tolerance;
+                desc.floor = scene.floor;
+            }
         }
-        if (opt == "--exact") {
-            p.azimuthal = MARSCHNER_AZIMUTHAL_EXACT;
-            continue;
-        }
-        if (k + 1 >= argc) return fail(opt + " needs a value (--help lists the options)");
-        const char *v = argv[++k];
-        double x, rgb[3];
-        if (opt == "-o") prefix = v;
-        else if (opt == "--eta" && parse_number(v, x)) p.eta = x;
-        else if (opt == "--sigma-a" && parse_list(v, rgb)) for (int c = 0; c < 3; ++c) p.sigma_a[c] = rgb[c];
-        else if (opt == "--alpha-r" && parse_number(v, x)) p.alpha[0] = x * deg, tie = true;
-        else if (opt == "--beta-r" && parse_number(v, x)) p.beta[0] = x * deg, tie = true;
-        else if (opt == "--glint-scale" && parse_number(v, x)) p.glint_scale = x;
-        else if (opt == "--glint-width" && parse_number(v, x)) p.glint_width = x * deg;
-        else if (opt == "--lobes" && parse_lobes(v, desc.lobes)) {}
-        else if (opt == "--tolerance" && parse_number(v, x)) desc.tolerance = x;
-        else if (opt == "--floor" && parse_number(v, x)) desc.floor = x;
-        else if (opt == "--theta-d") {
-            std::string s(v);
-            size_t dots = s.find("..");
-            double lo, hi;
-            if (dots == std::string::npos || !parse_number(s.substr(0, dots).c_str(), lo) ||
-                !parse_number(s.substr(dots + 2).c_str(), hi))
-                return fail("--theta-d takes MIN..MAX in degrees, not `" + s + "`");
-            if (!(lo >= 0.0 && lo <= hi && hi <= 90.0))
-                return fail("--theta-d " + s + ": the range must lie within 0..90 degrees, min <= max");
-            desc.theta_d_min = lo * deg;
-            desc.theta_d_max = hi == 90.0 ? 0.5 * 3.14159265358979323846 : hi * deg;
-        } else if (opt == "--params") {
-            char error[512];
-            if (!params_json_read(v, &p, error, sizeof error)) return fail(error);
-            inputs.push_back(v);
-            tie = false; // the file's lobes as they are, unless --alpha-r or --beta-r follow
-        } else if (opt == "--scene") {
-            marschner_scene_t scene;
-            char name[256], error[512];
-            if (scene_file_read(v, &scene, name, sizeof name, error, sizeof error)) return fail(error);
-            inputs.push_back(v);
-            // |theta_d| = |theta_r - theta_i| / 2 over the scene's two ranges.
-            double lo = 0.5 * (scene.theta_r.min - scene.theta_i.max);
-            double hi = 0.5 * (scene.theta_r.max - scene.theta_i.min);
-            desc.theta_d_min = lo > 0.0 ? lo : (hi < 0.0 ? -hi : 0.0);
-            desc.theta_d_max = std::fmax(std::fabs(lo), std::fabs(hi));
-            desc.tolerance = scene.tolerance;
-            desc.floor = scene.floor;
-        } else
-            return fail(opt + ": unknown option or bad value `" + v + "` (--help lists the options)");
+        if (prefix.empty()) throw cli::UsageError("-o PREFIX is required (--help lists the options)");
+    } catch (const cli::UsageError &e) {
+        return fail(e.what(), CLI_EXIT_USAGE);
     }
-    if (prefix.empty()) return fail("-o PREFIX is required (--help lists the options)");
     if (tie) marschner_params_tie_lobes(&p);
+    // Values the library refuses: a usage error when all came from the command
+    // line, a failure when a file gave some.
+    int refused = inputs.empty() ? CLI_EXIT_USAGE : CLI_EXIT_FAILURE;
     marschner_model_t *model;
     marschner_result_t rc = marschner_model_create(&p, &model);
-    if (rc != MARSCHNER_SUCCESS) return fail(std::string("the fiber: ") + marschner_result_message(rc));
+    if (rc != MARSCHNER_SUCCESS) return fail(std::string("the fiber: ") + marschner_result_message(rc), refused);
     marschner_table_t *table;
     rc = marschner_table_create(model, &desc, &table);
     if (rc != MARSCHNER_SUCCESS) {
         marschner_model_destroy(model);
-        return fail(std::string("the table: ") + marschner_result_message(rc));
+        return fail(std::string("the table: ") + marschner_result_message(rc), refused);
     }
     int status = 0;
     try {
@@ -180,7 +180,7 @@ int main(int argc, char **argv)
                     baked.m.width);
     } catch (const std::exception &e) {
         std::fprintf(stderr, "marschner-bake: %s\n", e.what());
-        status = 1;
+        status = CLI_EXIT_FAILURE;
     }
     marschner_table_destroy(table);
     marschner_model_destroy(model);

@@ -79,7 +79,7 @@ check(r.returncode != 0 and "overwrite" in r.stderr and files("in") == ["in-M.ex
       f"an output over the parameter file refused: '{r.stderr.strip()}'")
 
 r = run("--theta-d", "0..100", "-o", os.path.join(work, "range"))
-check(r.returncode == 2 and "0..90" in r.stderr and not files("range"),
+check(r.returncode == 2 and "100 is outside [0, 90] degrees" in r.stderr and not files("range"),
       f"--theta-d 0..100 refused: {r.stderr.strip()}")
 os.mkdir(os.path.join(work, "blocked-N_TRT.exr"))
 r = run("--tolerance", "1e-2", "-o", os.path.join(work, "blocked"))

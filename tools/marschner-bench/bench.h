@@ -2,6 +2,33 @@
 #ifndef MARSCHNER_BENCH_H
 #define MARSCHNER_BENCH_H
 
+#include <stddef.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* A traced fiber's table (traced_table.cpp, through tools/tables): its samples
+ * in degrees, S (or N) and sigma, 3 per bin, and the fiber its metadata records. */
+typedef struct bench_traced_table {
+    size_t bins;
+    double *theta_i, *phi_i, *theta_r, *phi_r;
+    double *value, *sigma;
+    int quantity_n;            /* N on the specular cone, not S */
+    double eta, sigma_a[3], axis_ratio, tilt_deg, roughness_deg;
+    double theta_bins, phi_bins; /* the tracer's bin counts */
+} bench_traced_table;
+
+/* Reads path (CSV or EXR); 1, or 0 with a message naming the file in error.
+ * A table of more than max_bins samples is refused. */
+int bench_traced_table_read(const char *path, size_t max_bins, bench_traced_table *out,
+                            char *error, size_t error_size);
+void bench_traced_table_free(bench_traced_table *t);
+
+#ifdef __cplusplus
+}
+#endif
+
 /* A fixed-seed generator (LCG, top 53 bits) for the workloads. */
 static unsigned long long bench_state;
 static inline void bench_seed(unsigned long long seed) { bench_state = seed; }

@@ -31,14 +31,15 @@
 #include <marschner/marschner.h>
 
 #include "bench.h"
+#include "cli.h"
 #include "model_quad.h"
+#include "output_files_c.h"
 #include "scene_file.h"
 
 #define PI 3.14159265358979323846
 #define DEG (PI / 180.0)
 #define FIBERS 6
-#define PER_FIBER 1500
-#define N_MAX (FIBERS * PER_FIBER)
+static int per_fiber = 1500; /* points per fiber of the fixed workloads (--points) */
 #define TRACES 4 /* traced fibers at most (--trace, repeated) */
 #define SCENES 4 /* scene files at most (--scene, repeated) */
 
@@ -131,8 +132,8 @@ static void make_typical(workload *w, int circular)
         p->glint_width = bench_uniform(10, 25) * DEG;
         p->glint_fade = bench_uniform(0.2, 0.4);
         if (circular) p->eccentricity = 1.0;
-        alloc_fiber(w, f, PER_FIBER);
-        for (int k = 0; k < PER_FIBER; ++k) { /* uniform on the sphere */
+        alloc_fiber(w, f, per_fiber);
+        for (int k = 0; k < per_fiber; ++k) { /* uniform on the sphere */
             w->ti[f][k] = asin(bench_uniform(-1, 1));
             w->tr[f][k] = asin(bench_uniform(-1, 1));
             w->pi_[f][k] = bench_uniform(-PI, PI);
@@ -153,10 +154,10 @@ static void make_stiff(workload *w)
         MARSCHNER_PARAMS_INIT(p);
         if (f == 1) p->eccentricity = 0.75, p->sigma_a[0] = 0.0;
         if (f == 2) p->eta = 1.2, p->beta[0] = 1e-3, marschner_params_tie_lobes(p);
-        alloc_fiber(w, f, PER_FIBER);
+        alloc_fiber(w, f, per_fiber);
         int n = 0;
         double eta = p->eta;
-        while (n < PER_FIBER) {
+        while (n < per_fiber) {
             int kind = n % 6;
             double e = pow(10.0, -bench_uniform(1, 15)) * (bench_uniform(0, 1) < 0.5 ? -1 : 1);
             double ti, tr, pr;
@@ -363,24 +364,27 @@ static void fit_kajiya_kay(const workload *w, int f, marschner_params_t *p)
     *p = trial;
 }
 
-/* Writes path through a temporary file and a rename, so no half-written file. */
-static FILE *open_out(const char *dir, const char *name, char *tmp, char *final, size_t size)
+/* Closes f, written in place of the output `path`; 0 with a message naming path
+ * if any write or the close failed. */
+static int close_out(FILE *f, const char *path)
 {
-    snprintf(final, size, "%s/%s", dir, name);
-    snprintf(tmp, size, "%s/.%s.tmp", dir, name);
-    FILE *f = fopen(tmp, "w");
-    if (!f) fprintf(stderr, "marschner-bench: cannot write %s: %s\n", tmp, strerror(errno));
-    return f;
+    int failed = ferror(f);
+    int err = errno;
+    if (fclose(f) != 0 && !failed) failed = 1, err = errno;
+    if (failed) fprintf(stderr, "marschner-bench: %s: write error: %s\n", path, strerror(err ? err : EIO));
+    return !failed;
 }
 
-static int close_out(FILE *f, const char *tmp, const char *final)
+/* A string as a JSON string's contents: quotes, backslashes and control
+ * characters escaped. */
+static void json_string(FILE *f, const char *s)
 {
-    if (fclose(f) != 0 || rename(tmp, final) != 0) {
-        fprintf(stderr, "marschner-bench: cannot write %s: %s\n", final, strerror(errno));
-        remove(tmp);
-        return 0;
+    for (; *s; ++s) {
+        unsigned char c = (unsigned char)*s;
+        if (c == '"' || c == '\\') fprintf(f, "\\%c", c);
+        else if (c < 0x20) fprintf(f, "\\u%04x", c);
+        else fputc(c, f);
     }
-    return 1;
 }
 
 /* An evaluator for one path and fiber: its model (and table), made from params. */
@@ -462,71 +466,40 @@ typedef struct trace_data {
     workload points;             /* one fiber: TRACE_SUB^2 points per bin */
 } trace_data;
 
-static double header_value(const char *line, const char *key, double *out3)
-{
-    size_t k = strlen(key);
-    if (strncmp(line, key, k) || strncmp(line + k, " = ", 3)) return NAN;
-    const char *v = line + k + 3;
-    if (out3) {
-        if (sscanf(v, "%lf,%lf,%lf", &out3[0], &out3[1], &out3[2]) != 3) return NAN;
-        return out3[0];
-    }
-    return strtod(v, NULL);
-}
+/* The most bins a traced table may have here: each becomes 9 points of 22
+ * doubles and their errors, about 1.6 KB, so 200000 bins take some 320 MB. */
+#define TRACE_MAX_BINS 200000
 
-/* Reads the CSV; 0 if it cannot. */
+/* Reads a traced table (CSV or EXR, through tools/tables); 0 with a message if it cannot. */
 static int trace_load(const char *file, trace_data *t)
 {
-    FILE *f = fopen(file, "r");
-    if (!f) {
-        fprintf(stderr, "marschner-bench: cannot read %s: %s\n", file, strerror(errno));
+    bench_traced_table table;
+    char error[1024];
+    if (!bench_traced_table_read(file, TRACE_MAX_BINS, &table, error, sizeof error)) {
+        fprintf(stderr, "marschner-bench: %s\n", error);
         return 0;
     }
-    char line[512];
-    double eta = NAN, sigma[3] = {NAN, NAN, NAN}, ratio = NAN, tilt = NAN, rough = NAN, tb = NAN, pb = NAN;
     const char *slash = strrchr(file, '/');
     static char labels[TRACES][64];
     static int n_labels;
     char *label = labels[n_labels++ % TRACES];
     snprintf(label, sizeof labels[0], "%s", slash ? slash + 1 : file);
-    char *dot = strstr(label, ".csv");
-    if (dot) *dot = 0;
+    char *dot = strrchr(label, '.');
+    if (dot && (!strcmp(dot, ".csv") || !strcmp(dot, ".exr"))) *dot = 0;
     t->label = label;
-    t->quantity_n = 0;
-    int cap = 8192;
-    t->bins = 0;
-    t->ti = xmalloc(cap * sizeof(double)), t->pi_ = xmalloc(cap * sizeof(double));
-    t->tr = xmalloc(cap * sizeof(double)), t->pr = xmalloc(cap * sizeof(double));
-    t->s = xmalloc(3 * cap * sizeof(double)), t->sigma = xmalloc(3 * cap * sizeof(double));
-    while (fgets(line, sizeof line, f)) {
-        if (line[0] == '#') {
-            const char *h = line + 2;
-            double x;
-            if (!isnan(x = header_value(h, "eta", NULL))) eta = x;
-            if (!isnan(header_value(h, "sigma_a", sigma))) {}
-            if (!isnan(x = header_value(h, "axis_ratio", NULL))) ratio = x;
-            if (!isnan(x = header_value(h, "tilt_deg", NULL))) tilt = x;
-            if (!strncmp(h, "quantity = N", 12)) t->quantity_n = 1;
-            if (!isnan(x = header_value(h, "roughness_deg", NULL))) rough = x;
-            if (!isnan(x = header_value(h, "theta_bins", NULL))) tb = x;
-            if (!isnan(x = header_value(h, "phi_bins", NULL))) pb = x;
-            continue;
-        }
-        double v[10];
-        if (sscanf(line, "%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf", &v[0], &v[1], &v[2], &v[3], &v[4], &v[5],
-                   &v[6], &v[7], &v[8], &v[9]) != 10)
-            continue; /* the column names */
-        if (t->bins == cap) break;
-        int b = t->bins++;
-        t->ti[b] = v[0] * DEG, t->pi_[b] = v[1] * DEG, t->tr[b] = v[2] * DEG, t->pr[b] = v[3] * DEG;
-        for (int c = 0; c < 3; ++c) t->s[3 * b + c] = v[4 + c], t->sigma[3 * b + c] = v[7 + c];
+    t->quantity_n = table.quantity_n;
+    t->bins = (int)table.bins;
+    t->ti = xmalloc(table.bins * sizeof(double)), t->pi_ = xmalloc(table.bins * sizeof(double));
+    t->tr = xmalloc(table.bins * sizeof(double)), t->pr = xmalloc(table.bins * sizeof(double));
+    t->s = xmalloc(3 * table.bins * sizeof(double)), t->sigma = xmalloc(3 * table.bins * sizeof(double));
+    for (size_t b = 0; b < table.bins; ++b) {
+        t->ti[b] = table.theta_i[b] * DEG, t->pi_[b] = table.phi_i[b] * DEG;
+        t->tr[b] = table.theta_r[b] * DEG, t->pr[b] = table.phi_r[b] * DEG;
+        for (int c = 0; c < 3; ++c) t->s[3 * b + c] = table.value[3 * b + c], t->sigma[3 * b + c] = table.sigma[3 * b + c];
     }
-    fclose(f);
-    if (t->bins == 0 || isnan(eta) || isnan(sigma[2]) || isnan(ratio) || isnan(tilt) || isnan(rough) ||
-        isnan(tb) || isnan(pb)) {
-        fprintf(stderr, "marschner-bench: %s is not a marschner-trace table of S or N\n", file);
-        return 0;
-    }
+    double eta = table.eta, ratio = table.axis_ratio, tilt = table.tilt_deg, rough = table.roughness_deg;
+    double tb = table.theta_bins, pb = table.phi_bins, sigma[3] = {table.sigma_a[0], table.sigma_a[1], table.sigma_a[2]};
+    bench_traced_table_free(&table);
     t->d_theta = PI / tb, t->d_phi = 2 * PI / pb;
     if (t->quantity_n && (tilt != 0 || rough != 0)) {
         fprintf(stderr, "marschner-bench: %s: N on the cone needs a smooth untilted fiber\n", file);
@@ -844,60 +817,103 @@ static double physics(trace_data *t, const path *pa)
     return err;
 }
 
+static void usage(FILE *out)
+{
+    fprintf(out, "usage: marschner-bench [--out DIR] [--trace TABLE]... [--scene FILE.scene]...\n"
+                 "                       [--repeats N] [--points N] [--worst] [--features] [--dirs] [--sampling]\n"
+                 "  --out DIR   also write DIR/bench.csv and DIR/bench.json (both or neither)\n"
+                 "  --trace     a marschner-trace table (CSV or EXR) of S (or N on the cone): every path's\n"
+                 "              error against it (up to 4)\n"
+                 "  --scene     a scene file (docs/plan.md): its plan's rows on a workload in its ranges\n"
+                 "              (up to 4)\n"
+                 "  --repeats N timings per row, 1 to 64 (11)\n"
+                 "  --points N  points per fiber of the fixed workloads, 10 to 100000 (1500); fewer\n"
+                 "              for a quick, noisier run\n"
+                 "  --worst     also print where each row's largest implementation error was seen\n"
+                 "  --features  only ns per evaluation for every combination of params.features\n"
+                 "  --dirs      only ns per evaluation of eval_dirs_batch against eval_angles_batch\n"
+                 "  --sampling  only ns per sample and pdf beside ns per evaluation\n");
+}
+
+static int usage_error(const cli_error *e)
+{
+    fprintf(stderr, "marschner-bench: %s\n", e->text);
+    return CLI_EXIT_USAGE;
+}
+
 int main(int argc, char **argv)
 {
     const char *out_dir = NULL, *trace_files[TRACES], *scene_files[SCENES];
     int n_traces = 0, n_scenes = 0;
     int repeats = 11, worst = 0, features = 0, dirs = 0, sampling = 0;
+    cli_error e;
     for (int k = 1; k < argc; ++k) {
-        if (!strcmp(argv[k], "--out") && k + 1 < argc) out_dir = argv[++k];
-        else if (!strcmp(argv[k], "--trace") && k + 1 < argc) {
-            if (n_traces == TRACES) {
-                fprintf(stderr, "marschner-bench: at most %d --trace tables\n", TRACES);
-                return 2;
-            }
-            trace_files[n_traces++] = argv[++k];
-        } else if (!strcmp(argv[k], "--scene") && k + 1 < argc) {
-            if (n_scenes == SCENES) {
-                fprintf(stderr, "marschner-bench: at most %d --scene files\n", SCENES);
-                return 2;
-            }
-            scene_files[n_scenes++] = argv[++k];
+        const char *a = argv[k];
+        if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
+            usage(stdout);
+            return CLI_EXIT_SUCCESS;
         }
-        else if (!strcmp(argv[k], "--worst")) worst = 1;
-        else if (!strcmp(argv[k], "--features")) features = 1;
-        else if (!strcmp(argv[k], "--dirs")) dirs = 1;
-        else if (!strcmp(argv[k], "--sampling")) sampling = 1;
-        else if (!strcmp(argv[k], "--repeats") && k + 1 < argc) {
-            repeats = atoi(argv[++k]);
-            if (repeats < 1 || repeats > 64) {
-                fprintf(stderr, "marschner-bench: --repeats takes 1 to 64\n");
-                return 2;
+        if (!strcmp(a, "--worst")) worst = 1;
+        else if (!strcmp(a, "--features")) features = 1;
+        else if (!strcmp(a, "--dirs")) dirs = 1;
+        else if (!strcmp(a, "--sampling")) sampling = 1;
+        else if (!strcmp(a, "--out") || !strcmp(a, "--trace") || !strcmp(a, "--scene") ||
+                 !strcmp(a, "--repeats") || !strcmp(a, "--points")) {
+            if (k + 1 >= argc) return cli_missing_value(a, &e), usage_error(&e);
+            const char *v = argv[++k];
+            long long x;
+            if (!strcmp(a, "--out")) {
+                out_dir = v;
+            } else if (!strcmp(a, "--trace")) {
+                if (n_traces == TRACES) return cli_fail(&e, "--trace: at most %d tables", TRACES), usage_error(&e);
+                trace_files[n_traces++] = v;
+            } else if (!strcmp(a, "--scene")) {
+                if (n_scenes == SCENES) return cli_fail(&e, "--scene: at most %d files", SCENES), usage_error(&e);
+                scene_files[n_scenes++] = v;
+            } else if (!strcmp(a, "--repeats")) {
+                if (!cli_count(a, v, 1, 64, &x, &e)) return usage_error(&e);
+                repeats = (int)x;
+            } else {
+                if (!cli_count(a, v, 10, 100000, &x, &e)) return usage_error(&e);
+                per_fiber = (int)x;
             }
+        } else if (a[0] == '-') {
+            cli_unknown_option(a, &e);
+            return usage_error(&e);
         } else {
-            fprintf(stderr, "usage: marschner-bench [--out DIR] [--trace TABLE.csv]... [--scene FILE.scene]...\n"
-                            "                       [--repeats N (1-64, default 11)]\n"
-                            "                       [--worst] [--features] [--dirs] [--sampling]\n"
-                            "  --trace     a marschner-trace table of S (or N on the cone): every path's error\n"
-                            "              against it (up to 4)\n"
-                            "  --scene     a scene file (docs/plan.md): its plan's rows on a workload in its ranges\n"
-                            "              (up to 4)\n"
-                            "  --worst     also print where each row's largest implementation error was seen\n"
-                            "  --features  only ns per evaluation for every combination of params.features\n"
-                            "  --dirs      only ns per evaluation of eval_dirs_batch against eval_angles_batch\n"
-                            "  --sampling  only ns per sample and pdf beside ns per evaluation\n");
-            return 2;
+            cli_fail(&e, "unexpected argument '%s' (--help lists the options)", a);
+            return usage_error(&e);
         }
+    }
+    if ((features || dirs || sampling) && out_dir) {
+        cli_fail(&e, "contradictory flags: --out writes the full run's rows; --features, --dirs "
+                     "and --sampling only print");
+        return usage_error(&e);
     }
     if (features) return bench_features(repeats);
     if (dirs) return bench_dirs(repeats);
     if (sampling) return bench_sampling(repeats);
+    /* Both outputs or neither (output_files_c.h), checked before the work starts. */
+    char csv_path[4096], json_path[4096], error[1024];
+    output_files *outputs = NULL;
+    if (out_dir) {
+        snprintf(csv_path, sizeof csv_path, "%s/bench.csv", out_dir);
+        snprintf(json_path, sizeof json_path, "%s/bench.json", out_dir);
+        const char *inputs[TRACES + SCENES], *paths_out[2] = {csv_path, json_path};
+        for (int t = 0; t < n_traces; ++t) inputs[t] = trace_files[t];
+        for (int t = 0; t < n_scenes; ++t) inputs[n_traces + t] = scene_files[t];
+        outputs = output_files_open(inputs, (size_t)(n_traces + n_scenes), paths_out, 2, error, sizeof error);
+        if (!outputs) {
+            fprintf(stderr, "marschner-bench: %s\n", error);
+            return CLI_EXIT_FAILURE;
+        }
+    }
     static trace_data traces[TRACES];
     static double phys[TRACES][PATHS];
     double noise[TRACES];
     for (int t = 0; t < n_traces; ++t) {
         trace_data *trace = &traces[t];
-        if (!trace_load(trace_files[t], trace)) return 1;
+        if (!trace_load(trace_files[t], trace)) return output_files_close(outputs), CLI_EXIT_FAILURE;
         trace_references(trace);
         path exact = {MODE_EXACT, CALL_BATCH, 0, "batch"};
         evaluator e = evaluator_make(&exact, &trace->params, NULL);
@@ -912,7 +928,7 @@ int main(int argc, char **argv)
     make_typical(&loads[1], 1);
     make_stiff(&loads[2]);
     for (int s = 0; s < n_scenes; ++s)
-        if (!make_scene(&loads[LOADS++], scene_files[s], 5000 + s)) return 1;
+        if (!make_scene(&loads[LOADS++], scene_files[s], 5000 + s)) return output_files_close(outputs), CLI_EXIT_FAILURE;
     static row rows[MAX_LOADS * PATHS];
     static double plan_errors[MAX_LOADS];
     int n_rows = 0;
@@ -988,10 +1004,12 @@ int main(int argc, char **argv)
     if (kk && cu && ex && cud && exd)
         printf(" exact/cubic %.2f, cubic/kajiya-kay %.2f, dirs/angles cubic %.2f, exact %.2f\n",
                ex->median / cu->median, cu->median / kk->median, cud->median / cu->median, exd->median / ex->median);
-    if (out_dir) {
-        char tmp[4096], final[4096];
-        FILE *f = open_out(out_dir, "bench.csv", tmp, final, sizeof tmp);
-        if (!f) return 1;
+    if (outputs) {
+        FILE *f = fopen(output_files_temporary(outputs, 0), "w");
+        if (!f) {
+            fprintf(stderr, "marschner-bench: %s: cannot write: %s\n", csv_path, strerror(errno));
+            return output_files_close(outputs), CLI_EXIT_FAILURE;
+        }
         fprintf(f, "workload,mode,call,ns_median,ns_min,ns_max,impl_err_max,impl_err_rms,total_err_max,total_err_rms,"
                    "total_err_l1");
         for (int t = 0; t < n_traces; ++t) fprintf(f, ",phys_err_l1_%s", traces[t].label);
@@ -1005,13 +1023,21 @@ int main(int argc, char **argv)
                 else fprintf(f, ",%.6e", r->phys_l1[t]);
             fprintf(f, "\n");
         }
-        if (!close_out(f, tmp, final)) return 1;
-        f = open_out(out_dir, "bench.json", tmp, final, sizeof tmp);
-        if (!f) return 1;
+        if (!close_out(f, csv_path)) return output_files_close(outputs), CLI_EXIT_FAILURE;
+        f = fopen(output_files_temporary(outputs, 1), "w");
+        if (!f) {
+            fprintf(stderr, "marschner-bench: %s: cannot write: %s\n", json_path, strerror(errno));
+            return output_files_close(outputs), CLI_EXIT_FAILURE;
+        }
         fprintf(f, "{\n  \"library\": \"%s\",\n  \"repeats\": %d,\n  \"traces\": [", marschner_version_string(), repeats);
         for (int t = 0; t < n_traces; ++t)
-            fprintf(f, "%s\n    {\"file\": \"%s\", \"label\": \"%s\", \"quantity\": \"%s\", \"noise_l1\": %.6e}",
-                    t ? "," : "", trace_files[t], traces[t].label, traces[t].quantity_n ? "N" : "S", noise[t]);
+        {
+            fprintf(f, "%s\n    {\"file\": \"", t ? "," : "");
+            json_string(f, trace_files[t]);
+            fprintf(f, "\", \"label\": \"");
+            json_string(f, traces[t].label);
+            fprintf(f, "\", \"quantity\": \"%s\", \"noise_l1\": %.6e}", traces[t].quantity_n ? "N" : "S", noise[t]);
+        }
         fprintf(f, "\n  ],\n  \"rows\": [\n");
         for (int k = 0; k < n_rows; ++k) {
             const row *r = &rows[k];
@@ -1027,8 +1053,14 @@ int main(int argc, char **argv)
             fprintf(f, "]}%s\n", k + 1 < n_rows ? "," : "");
         }
         fprintf(f, "  ]\n}\n");
-        if (!close_out(f, tmp, final)) return 1;
-        printf("wrote %s/bench.csv and %s/bench.json\n", out_dir, out_dir);
+        if (!close_out(f, json_path)) return output_files_close(outputs), CLI_EXIT_FAILURE;
+        int committed = output_files_commit(outputs, error, sizeof error);
+        output_files_close(outputs);
+        if (!committed) {
+            fprintf(stderr, "marschner-bench: %s\n", error);
+            return CLI_EXIT_FAILURE;
+        }
+        printf("wrote %s and %s\n", csv_path, json_path);
     }
-    return 0;
+    return CLI_EXIT_SUCCESS;
 }

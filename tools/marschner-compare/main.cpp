@@ -2,6 +2,8 @@
 // a grid of theta_i, sigma_a and axis ratio a, compares the model's N_p(phi)
 // with the tracer's, lobe by lobe and in total, and quantifies MODEL.md's
 // corrections from their formulas against the trace (docs/tracer.md).
+#include "cli.h"
+#include "output_files.h"
 #include "table.h"
 #include "tracer.h"
 
@@ -13,6 +15,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <functional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -54,15 +57,11 @@ const std::vector<ModelMode> &model_modes()
     return modes;
 }
 
-[[noreturn]] void fail(const std::string &msg)
-{
-    std::fprintf(stderr, "marschner-compare: %s\n", msg.c_str());
-    std::exit(2);
-}
-
+// A library call that failed: the run fails (exit 1).
 void check(marschner_result_t r, const char *what)
 {
-    if (r != MARSCHNER_SUCCESS) fail(std::string(what) + ": " + marschner_result_message(r));
+    if (r != MARSCHNER_SUCCESS)
+        throw std::runtime_error(std::string(what) + ": " + marschner_result_message(r));
 }
 
 struct Case {
@@ -217,8 +216,20 @@ std::string case_label(const Case &c)
     return buf;
 }
 
-void write_curves(const std::string &dir, const Case &cs, const TraceResult &r,
-                  const std::vector<double> &model, const double sigma_a[3], int bins)
+// The curve files of one case, in the order write_curves writes them.
+std::vector<std::string> curve_names(const Case &cs)
+{
+    std::vector<std::string> names;
+    std::string base = case_label(cs);
+    for (int cls = 0; cls <= class_all; ++cls)
+        names.push_back(base + "-trace-" + path_class_name(cls) + ".csv");
+    for (int l = 0; l < lobe_count; ++l) names.push_back(base + "-model-" + lobe_names[l] + ".csv");
+    return names;
+}
+
+// Writes each curve to its temporary file (marschner_tools::OutputFiles).
+void write_curves(const marschner_tools::OutputFiles &files, const std::string &dir, const Case &cs,
+                  const TraceResult &r, const std::vector<double> &model, const double sigma_a[3], int bins)
 {
     auto write = [&](const std::string &name, const std::string &source, const std::string &lobe,
                      const std::function<double(int, int)> &value, const std::function<double(int, int)> &sigma) {
@@ -248,7 +259,7 @@ void write_curves(const std::string &dir, const Case &cs, const TraceResult &r,
         }
         tables::WriteOptions wo;
         wo.significant_digits = 9;
-        tables::write_table(dir + "/" + name, t, wo);
+        tables::write_table(files.temporary(dir + "/" + name), t, wo);
     };
     std::string base = case_label(cs);
     auto zero = [](int, int) { return 0.0; };
@@ -268,41 +279,33 @@ const char *const usage =
     "and what MODEL.md's corrections change. --curves writes N(phi) of trace\n"
     "and model as tables for plotting (scripts/plot-compare.py).\n";
 
-} // namespace
-
-int main(int argc, char **argv)
+int run(int argc, char **argv)
 {
+    namespace cli = marschner_tools;
     uint64_t rays = 200000, seed = 1;
     int bins = 180;
     std::string curves;
     for (int k = 1; k < argc; ++k) {
         std::string a = argv[k];
         auto value = [&]() -> std::string {
-            if (k + 1 >= argc) fail(a + " needs a value");
+            if (k + 1 >= argc) cli::missing_value(a);
             return argv[++k];
-        };
-        auto count = [&](long lo, long hi) {
-            std::string v = value();
-            char *end = nullptr;
-            long x = std::strtol(v.c_str(), &end, 10);
-            if (v.empty() || *end || x < lo || x > hi)
-                fail(a + ": '" + v + "' is not a whole number in [" + std::to_string(lo) + ", " +
-                     std::to_string(hi) + "]");
-            return x;
         };
         if (a == "-h" || a == "--help") {
             std::fputs(usage, stdout);
-            return 0;
+            return CLI_EXIT_SUCCESS;
         } else if (a == "--rays") {
-            rays = static_cast<uint64_t>(count(1000, 100000000));
+            rays = static_cast<uint64_t>(cli::count(a, value(), 1000, 100000000));
         } else if (a == "--bins") {
-            bins = static_cast<int>(count(8, 3600));
+            bins = static_cast<int>(cli::count(a, value(), 8, 3600));
         } else if (a == "--seed") {
-            seed = static_cast<uint64_t>(count(0, 1L << 62));
+            seed = static_cast<uint64_t>(cli::count(a, value(), 0, 1LL << 62));
         } else if (a == "--curves") {
             curves = value();
+        } else if (!a.empty() && a[0] == '-') {
+            cli::unknown_option(a);
         } else {
-            fail("unknown argument " + a + "\n" + usage);
+            throw cli::UsageError("unexpected argument '" + a + "' (--help lists the options)");
         }
     }
 
@@ -330,6 +333,14 @@ int main(int argc, char **argv)
     binning.kind = Binning::cone;
     binning.phi_bins = bins;
 
+    // Every curve file or none, checked before the traces start.
+    std::vector<std::string> curve_paths;
+    if (!curves.empty())
+        for (const Case &cs : cases)
+            if (cs.phi_i == 0.0)
+                for (const std::string &name : curve_names(cs)) curve_paths.push_back(curves + "/" + name);
+    marschner_tools::OutputFiles files({}, curve_paths);
+
     const auto &modes = model_modes();
     std::vector<std::vector<CaseErrors>> errors(modes.size());
     std::vector<TraceResult> traces;
@@ -353,7 +364,8 @@ int main(int argc, char **argv)
                             cs.theta_i / deg, cs.axis_ratio, cs.phi_i / deg, sigma_a[c], modes[m].name,
                             e.rel_l1[0][c], e.rel_l1[1][c], e.rel_l1[2][c], e.rel_l1[3][c],
                             e.p3_share[c]);
-            if (m == 0 && !curves.empty() && cs.phi_i == 0.0) write_curves(curves, cs, r, model, sigma_a, bins);
+            if (m == 0 && !curves.empty() && cs.phi_i == 0.0)
+                write_curves(files, curves, cs, r, model, sigma_a, bins);
         }
         traces.push_back(r);
     }
@@ -427,5 +439,21 @@ int main(int argc, char **argv)
                 [&] { double v = 0; for (auto &e : errors[0]) v = std::max(v, e.p3_share[0]); return 100 * v; }(),
                 [&] { double v = 1; for (auto &e : errors[0]) v = std::min(v, e.p3_share[1]); return 100 * v; }(),
                 [&] { double v = 0; for (auto &e : errors[0]) v = std::max(v, e.p3_share[1]); return 100 * v; }());
-    return 0;
+    files.commit();
+    return CLI_EXIT_SUCCESS;
+}
+
+} // namespace
+
+int main(int argc, char **argv)
+{
+    try {
+        return run(argc, argv);
+    } catch (const marschner_tools::UsageError &e) {
+        std::fprintf(stderr, "marschner-compare: %s\n", e.what());
+        return CLI_EXIT_USAGE;
+    } catch (const std::exception &e) {
+        std::fprintf(stderr, "marschner-compare: %s\n", e.what());
+        return CLI_EXIT_FAILURE;
+    }
 }

@@ -8,6 +8,7 @@
 
 #include <marschner/marschner.h>
 
+#include "cli.h"
 #include "params_json.h"
 
 #define DEG (3.14159265358979323846 / 180.0)
@@ -35,40 +36,10 @@ static void usage(FILE *out)
             "                               flags after it change them\n");
 }
 
-static int parse_number(const char *flag, const char *text, double *out)
+static int usage_error(const cli_error *e)
 {
-    char *end;
-    errno = 0;
-    double x = strtod(text, &end);
-    if (end == text || *end != '\0' || errno == ERANGE || !isfinite(x)) {
-        fprintf(stderr, "marschner-eval: %s needs a finite number, got '%s'\n", flag, text);
-        return 0;
-    }
-    *out = x;
-    return 1;
-}
-
-/* `count` comma-separated finite numbers. */
-static int parse_list(const char *flag, const char *text, double *out, int count)
-{
-    char buf[256];
-    if (strlen(text) >= sizeof buf) {
-        fprintf(stderr, "marschner-eval: %s value too long\n", flag);
-        return 0;
-    }
-    strcpy(buf, text);
-    char *parts[3];
-    int n = 0;
-    for (char *tok = strtok(buf, ","); tok && n <= count; tok = strtok(NULL, ","))
-        parts[n < count ? n : count - 1] = tok, ++n;
-    if (n != count) {
-        fprintf(stderr, "marschner-eval: %s needs %d comma-separated numbers, got '%s'\n", flag,
-                count, text);
-        return 0;
-    }
-    for (int c = 0; c < count; ++c)
-        if (!parse_number(flag, parts[c], &out[c])) return 0;
-    return 1;
+    fprintf(stderr, "marschner-eval: %s\n", e->text);
+    return CLI_EXIT_USAGE;
 }
 
 static void print_row(double phi_r_deg, const double rgb[3], const double lobes[9])
@@ -83,30 +54,17 @@ int main(int argc, char **argv)
 {
     marschner_params_t p;
     MARSCHNER_PARAMS_INIT(&p);
-    double theta_i = 20, phi_i = 0, theta_r = -10, phi_r = 30, sweep = 13;
+    double theta_i = 20, phi_i = 0, theta_r = -10, phi_r = 30;
+    int sweep = 13;
     int tie = 0;
 
+    cli_error e;
+    int from_file = 0; /* a --params file gave values the model may refuse */
     for (int k = 1; k < argc; ++k) {
         const char *flag = argv[k];
         if (!strcmp(flag, "--help") || !strcmp(flag, "-h")) {
             usage(stdout);
-            return 0;
-        }
-        if (k + 1 >= argc) {
-            fprintf(stderr, "marschner-eval: unknown option or missing value: %s\n", flag);
-            usage(stderr);
-            return 2;
-        }
-        const char *val = argv[++k];
-        double x = 0;
-        int ok = 1;
-        if (!strcmp(flag, "--params")) {
-            char error[512];
-            if (!params_json_read(val, &p, error, sizeof error)) {
-                fprintf(stderr, "marschner-eval: %s\n", error);
-                return 2;
-            }
-            continue;
+            return CLI_EXIT_SUCCESS;
         }
         /* The options that take one of two words: the first sets 0, the second 1. */
         static const struct { const char *flag, *words[2]; } choices[] = {
@@ -116,16 +74,52 @@ int main(int argc, char **argv)
             {"--glint-mode", {"scale", "conserve"}},
             {"--residual", {"off", "on"}},
         };
-        int choice = -1, second = 0;
+        /* The options that take a number: where it goes, its range in the flag's
+         * unit (lo > hi: any finite number), and the factor into library units. */
+        static const struct { const char *flag; double lo, hi; int ends; const char *unit; } numbers[] = {
+            {"--theta-i", -90, 90, CLI_CLOSED, "degrees"},
+            {"--phi-i", 1, 0, CLI_CLOSED, "degrees"},
+            {"--theta-r", -90, 90, CLI_CLOSED, "degrees"},
+            {"--phi-r", 1, 0, CLI_CLOSED, "degrees"},
+            {"--eta", 1, 0, CLI_CLOSED, ""},
+            {"--eccentricity", 1, 0, CLI_CLOSED, ""},
+            /* TT and TRT are tied to R: alpha_TRT = -3/2 alpha_R and beta_TRT = 2 beta_R
+             * stay within the library's +-90 deg and [1e-8 rad, 180 deg]. */
+            {"--alpha-r", -60, 60, CLI_CLOSED, "degrees"},
+            {"--beta-r", 2e-8 / DEG, 90, CLI_CLOSED, "degrees"},
+            {"--glint-scale", 0, 1e6, CLI_CLOSED, ""},
+            {"--glint-width", 1e-8 / DEG, 180, CLI_CLOSED, "degrees"},
+            {"--glint-fade", 1, 0, CLI_CLOSED, ""},
+            {"--glint-limit", 1e-6, 2, CLI_CLOSED, ""},
+        };
+        int choice = -1, number = -1;
         for (int c = 0; c < (int)(sizeof choices / sizeof choices[0]); ++c)
             if (!strcmp(flag, choices[c].flag)) choice = c;
-        if (choice >= 0) {
-            if (strcmp(val, choices[choice].words[0]) && strcmp(val, choices[choice].words[1])) {
-                fprintf(stderr, "marschner-eval: %s takes %s or %s, got '%s'\n", flag,
-                        choices[choice].words[0], choices[choice].words[1], val);
-                return 2;
+        for (int c = 0; c < (int)(sizeof numbers / sizeof numbers[0]); ++c)
+            if (!strcmp(flag, numbers[c].flag)) number = c;
+        int known = choice >= 0 || number >= 0 || !strcmp(flag, "--params") ||
+                    !strcmp(flag, "--melanin") || !strcmp(flag, "--sigma-a") || !strcmp(flag, "--sweep");
+        if (!known) {
+            cli_unknown_option(flag, &e);
+            return usage_error(&e);
+        }
+        if (k + 1 >= argc) {
+            cli_missing_value(flag, &e);
+            return usage_error(&e);
+        }
+        const char *val = argv[++k];
+        if (!strcmp(flag, "--params")) {
+            char error[512];
+            if (!params_json_read(val, &p, error, sizeof error)) {
+                fprintf(stderr, "marschner-eval: %s\n", error);
+                return CLI_EXIT_FAILURE;
             }
-            second = !strcmp(val, choices[choice].words[1]);
+            from_file = 1;
+            continue;
+        }
+        if (choice >= 0) {
+            int second;
+            if (!cli_word(flag, val, choices[choice].words, 2, &second, &e)) return usage_error(&e);
             if (choice == 0) p.azimuthal = second ? MARSCHNER_AZIMUTHAL_EXACT : MARSCHNER_AZIMUTHAL_CUBIC;
             if (choice == 1) p.kind = second ? MARSCHNER_KIND_KAJIYA_KAY : MARSCHNER_KIND_MARSCHNER;
             if (choice == 2) p.longitudinal = second ? MARSCHNER_LONGITUDINAL_DEON : MARSCHNER_LONGITUDINAL_GAUSSIAN;
@@ -138,21 +132,41 @@ int main(int argc, char **argv)
         }
         if (!strcmp(flag, "--melanin")) {
             double c[2];
-            if (!parse_list(flag, val, c, 2)) return 2;
+            if (!cli_numbers(flag, val, 2, 0, c, &e)) return usage_error(&e);
             if (marschner_sigma_a_from_melanin(c[0], c[1], p.sigma_a) != MARSCHNER_SUCCESS) {
-                fprintf(stderr, "marschner-eval: --melanin: %s\n",
-                        marschner_result_message(MARSCHNER_ERROR_INVALID_MELANIN));
-                return 2;
+                cli_fail(&e, "%s: %s", flag, marschner_result_message(MARSCHNER_ERROR_INVALID_MELANIN));
+                return usage_error(&e);
             }
             continue;
         }
-        if (!strcmp(flag, "--sigma-a")) ok = parse_list(flag, val, p.sigma_a, 3);
-        else if (!(ok = parse_number(flag, val, &x))) ok = 0;
-        else if (!strcmp(flag, "--theta-i")) theta_i = x;
+        if (!strcmp(flag, "--sigma-a")) {
+            double c[3];
+            if (!cli_numbers(flag, val, 3, 1, c, &e)) return usage_error(&e);
+            for (int q = 0; q < 3; ++q) {
+                if (!(c[q] >= 0)) {
+                    cli_fail(&e, "%s: every channel must be >= 0 (inf is opaque), got '%s'", flag, val);
+                    return usage_error(&e);
+                }
+                p.sigma_a[q] = c[q];
+            }
+            continue;
+        }
+        if (!strcmp(flag, "--sweep")) {
+            long long n;
+            if (!cli_count(flag, val, 0, 100000, &n, &e)) return usage_error(&e);
+            sweep = (int)n;
+            continue;
+        }
+        double x;
+        int ok = numbers[number].lo > numbers[number].hi
+                     ? cli_number(flag, val, 0, &x, &e)
+                     : cli_number_in(flag, val, numbers[number].lo, numbers[number].hi,
+                                     (enum cli_ends)numbers[number].ends, numbers[number].unit, &x, &e);
+        if (!ok) return usage_error(&e);
+        if (!strcmp(flag, "--theta-i")) theta_i = x;
         else if (!strcmp(flag, "--phi-i")) phi_i = x;
         else if (!strcmp(flag, "--theta-r")) theta_r = x;
         else if (!strcmp(flag, "--phi-r")) phi_r = x;
-        else if (!strcmp(flag, "--sweep")) sweep = x;
         else if (!strcmp(flag, "--eta")) p.eta = x;
         else if (!strcmp(flag, "--eccentricity")) p.eccentricity = x;
         else if (!strcmp(flag, "--alpha-r")) p.alpha[MARSCHNER_LOBE_R] = x * DEG, tie = 1;
@@ -161,25 +175,17 @@ int main(int argc, char **argv)
         else if (!strcmp(flag, "--glint-width")) p.glint_width = x * DEG;
         else if (!strcmp(flag, "--glint-fade")) p.glint_fade = x;
         else if (!strcmp(flag, "--glint-limit")) p.glint_limit = x;
-        else {
-            fprintf(stderr, "marschner-eval: unknown option: %s\n", flag);
-            usage(stderr);
-            return 2;
-        }
-        if (!ok) return 2;
-    }
-    if (sweep < 0 || sweep > 100000 || sweep != floor(sweep)) {
-        fprintf(stderr, "marschner-eval: --sweep needs a whole number from 0 to 100000\n");
-        return 2;
     }
     if (tie) marschner_params_tie_lobes(&p);
 
+    /* Values the library refuses: a usage error when every value came from the
+     * command line (eta against the mode, say), a failure when a file gave some. */
     marschner_model_t *model = NULL;
     marschner_result_t rc = marschner_model_create(&p, &model);
     if (rc != MARSCHNER_SUCCESS) {
         fprintf(stderr, "marschner-eval: %s: %s\n", marschner_result_name(rc),
                 marschner_result_message(rc));
-        return 2;
+        return from_file ? CLI_EXIT_FAILURE : CLI_EXIT_USAGE;
     }
 
     double rgb[3], lobes[9];
@@ -189,7 +195,7 @@ int main(int argc, char **argv)
         fprintf(stderr, "marschner-eval: %s: %s\n", marschner_result_name(rc),
                 marschner_result_message(rc));
         marschner_model_destroy(model);
-        return 2;
+        return CLI_EXIT_FAILURE;
     }
     printf("libmarschner %s, eta %g, sigma_a (%g, %g, %g), a %g\n", marschner_version_string(),
            p.eta, p.sigma_a[0], p.sigma_a[1], p.sigma_a[2], p.eccentricity);
@@ -201,7 +207,7 @@ int main(int argc, char **argv)
                lobes[3 * l + 2]);
     printf("S     = (%.9g, %.9g, %.9g) 1/sr\n", rgb[0], rgb[1], rgb[2]);
 
-    int n = (int)sweep;
+    int n = sweep;
     if (n > 0) {
         printf("\nphi_r sweep at theta_i %g, phi_i %g, theta_r %g:\n", theta_i, phi_i, theta_r);
         printf("   phi_r             S (R, G, B)              |    lobes\n");

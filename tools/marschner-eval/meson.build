@@ -1,5 +1,5 @@
 marschner_eval_exe = executable('marschner-eval', 'main.c',
-  dependencies : [params_json_dep, m_dep],
+  dependencies : [params_json_dep, cli_dep, m_dep],
   install_rpath : tools_rpath,
   install : true)
 

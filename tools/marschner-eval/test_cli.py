@@ -44,22 +44,23 @@ with tempfile.TemporaryDirectory() as work:
     check(by_file.returncode == 0 and s_line(by_file.stdout) == s_line(explicit.stdout),
           "a parameter file's melanin is sigma_a of the coefficients")
     both = run("--params", params_file(melanin=[eu, pheo], sigma_a=sigma))
-    check(both.returncode == 2 and "both given" in both.stderr, "melanin and sigma_a refused")
+    # A file's problem is a failure (exit 1), a flag's a usage error (2).
+    check(both.returncode == 1 and "both given" in both.stderr, "melanin and sigma_a refused")
     negative = run("--params", params_file(melanin=[-1, 0]))
-    check(negative.returncode == 2 and "melanin" in negative.stderr, "negative melanin refused")
+    check(negative.returncode == 1 and "melanin" in negative.stderr, "negative melanin refused")
     for key, good, bad in (("longitudinal", "deon", "bessel"), ("glint_mode", "conserve", "k"),
                            ("features", 63, 64)):
         ok = run("--params", params_file(**{key: good}))
         check(ok.returncode == 0, f"{key} {good!r} read")
         wrong = run("--params", params_file(**{key: bad}))
-        check(wrong.returncode == 2 and key in wrong.stderr, f"{key} {bad!r} refused: {wrong.stderr.strip()}")
+        check(wrong.returncode == 1 and key in wrong.stderr, f"{key} {bad!r} refused: {wrong.stderr.strip()}")
     dup = os.path.join(work, "dup.json")
     with open(dup, "w") as f:
         f.write('{"format": "marschner-params", "format_version": 1, "eta": 1.5, "eta": 1.6}')
     r = run("--params", dup)
-    check(r.returncode == 2 and "given twice" in r.stderr, f"a key given twice: {r.stderr.strip()}")
+    check(r.returncode == 1 and "given twice" in r.stderr, f"a key given twice: {r.stderr.strip()}")
     r = run("--params", work)
-    check(r.returncode == 2 and "directory" in r.stderr, f"a directory: {r.stderr.strip()}")
+    check(r.returncode == 1 and "directory" in r.stderr, f"a directory: {r.stderr.strip()}")
     # The flag and the file set the same bits.
     flag = run("--residual", "on")
     file_ = run("--params", params_file(features=63))

@@ -9,6 +9,7 @@
 
 #include <marschner/marschner.h>
 
+#include "cli.h"
 #include "params_json.h"
 #include "scene_file.h"
 #include "verify.h"
@@ -88,33 +89,52 @@ static void scene_from_params(marschner_scene_t *s, const marschner_params_t *p)
     s->glint_limit = point(p->glint_limit);
 }
 
+static void usage(FILE *out)
+{
+    fprintf(out, "usage: marschner-plan [--verify N] [--params FILE.json] SCENE...\n"
+                 "  prints each scene's plan (docs/plan.md describes the file format);\n"
+                 "  --verify N  also measures the plan's error and speed-up on N direction pairs per\n"
+                 "              material (1 to 10000000), and fails if an error exceeds the stated bound\n"
+                 "  --params F  the fiber of marschner-fit's parameter file (docs/fit.md) in place\n"
+                 "              of each scene's fiber ranges; the scene keeps its directions\n");
+}
+
+static int usage_error(const cli_error *e)
+{
+    fprintf(stderr, "marschner-plan: %s\n", e->text);
+    return CLI_EXIT_USAGE;
+}
+
 int main(int argc, char **argv)
 {
-    long verify = 0;
-    int first = 1;
+    long long verify = 0;
     const char *params_path = NULL;
-    while (first + 1 < argc && (!strcmp(argv[first], "--verify") || !strcmp(argv[first], "--params"))) {
-        if (!strcmp(argv[first], "--params")) {
-            params_path = argv[first + 1];
-        } else {
-            char *end;
-            verify = strtol(argv[first + 1], &end, 10);
-            if (*end || verify < 1 || verify > 10000000) {
-                fprintf(stderr, "marschner-plan: --verify takes a count from 1 to 1e7, not `%s`\n",
-                        argv[first + 1]);
-                return 2;
-            }
+    const char **scenes = malloc((size_t)argc * sizeof *scenes);
+    int n_scenes = 0;
+    cli_error e;
+    if (!scenes) return CLI_EXIT_FAILURE;
+    for (int k = 1; k < argc; ++k) {
+        const char *a = argv[k];
+        if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
+            usage(stdout);
+            free(scenes);
+            return CLI_EXIT_SUCCESS;
         }
-        first += 2;
+        if (!strcmp(a, "--verify") || !strcmp(a, "--params")) {
+            if (k + 1 >= argc) return free(scenes), cli_missing_value(a, &e), usage_error(&e);
+            const char *v = argv[++k];
+            if (!strcmp(a, "--params")) params_path = v;
+            else if (!cli_count(a, v, 1, 10000000, &verify, &e)) return free(scenes), usage_error(&e);
+        } else if (a[0] == '-' && a[1] != '\0') {
+            cli_unknown_option(a, &e);
+            return free(scenes), usage_error(&e);
+        } else {
+            scenes[n_scenes++] = a;
+        }
     }
-    if (first >= argc || !strcmp(argv[1], "--help")) {
-        fprintf(stderr, "usage: marschner-plan [--verify N] [--params FILE.json] SCENE...\n"
-                        "  prints each scene's plan (docs/plan.md describes the file format);\n"
-                        "  --verify N  also measures the plan's error and speed-up on N direction pairs per\n"
-                        "              material, and fails if an error exceeds the stated bound\n"
-                        "  --params F  the fiber of marschner-fit's parameter file (docs/fit.md) in place\n"
-                        "              of each scene's fiber ranges; the scene keeps its directions\n");
-        return 2;
+    if (n_scenes == 0) {
+        cli_fail(&e, "no scene file given (--help lists the options)");
+        return free(scenes), usage_error(&e);
     }
     marschner_params_t fitted;
     MARSCHNER_PARAMS_INIT(&fitted);
@@ -122,14 +142,15 @@ int main(int argc, char **argv)
         char error[512];
         if (!params_json_read(params_path, &fitted, error, sizeof error)) {
             fprintf(stderr, "marschner-plan: %s\n", error);
-            return 2;
+            free(scenes);
+            return CLI_EXIT_FAILURE;
         }
     }
     int failed = 0;
-    for (int k = first; k < argc; ++k) {
+    for (int k = 0; k < n_scenes; ++k) {
         marschner_scene_t scene;
         char name[256], error[512];
-        if (scene_file_read(argv[k], &scene, name, sizeof name, error, sizeof error)) {
+        if (scene_file_read(scenes[k], &scene, name, sizeof name, error, sizeof error)) {
             fprintf(stderr, "marschner-plan: %s\n", error);
             failed = 1;
             continue;
@@ -138,7 +159,7 @@ int main(int argc, char **argv)
         marschner_plan_t *plan;
         marschner_result_t rc = marschner_plan_create(&scene, &plan);
         if (rc != MARSCHNER_SUCCESS) {
-            fprintf(stderr, "marschner-plan: %s: %s\n", argv[k], marschner_result_message(rc));
+            fprintf(stderr, "marschner-plan: %s: %s\n", scenes[k], marschner_result_message(rc));
             failed = 1;
             continue;
         }
@@ -172,5 +193,6 @@ int main(int argc, char **argv)
         printf("\n");
         marschner_plan_destroy(plan);
     }
-    return failed;
+    free(scenes);
+    return failed ? CLI_EXIT_FAILURE : CLI_EXIT_SUCCESS;
 }

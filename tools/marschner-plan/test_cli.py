@@ -36,7 +36,7 @@ r = subprocess.run([plan, "--params", fit, scenes[0]], capture_output=True, text
 check(r.returncode == 0 and "1.61" in r.stdout, f"--params gives the scene its fiber: {r.stderr.strip()}")
 r = subprocess.run([plan, "--params", os.path.join(work, "missing.json"), scenes[0]],
                    capture_output=True, text=True)
-check(r.returncode == 2 and "missing.json" in r.stderr, f"--params missing: {r.stderr.strip()}")
+check(r.returncode == 1 and "missing.json" in r.stderr, f"--params missing (a failure, exit 1): {r.stderr.strip()}")
 
 GOOD = "eta = 1.55\nsigma_a = 0.5 0.8 1.4\ntheta_i = -30..30\ntolerance = 0.01\n"
 
