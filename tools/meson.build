@@ -35,13 +35,44 @@ if add_languages('cpp', required : get_option('tools'), native : false)
       dependencies : output_files_dep, override_options : ['cpp_std=c++17']), suite : 'tables')
   endif
   subdir('tables')
+  subdir('marschner-trace')
   # marschner-bench is C; it reads traced tables through tools/tables and writes
   # through output_files.
   if have_model_quad
     subdir('marschner-bench')
   endif
-  subdir('marschner-trace')
   subdir('marschner-compare')
   subdir('marschner-fit')
   subdir('marschner-bake')
+endif
+
+# One command-line convention for every tool this build has (tools/common/cli.h).
+if get_option('tests')
+  convention_args = [files('test_conventions.py')]
+  foreach name : ['marschner_eval_exe', 'marschner_plan_exe', 'marschner_bench_exe',
+                  'marschner_trace_exe', 'marschner_bake_exe', 'marschner_fit_exe',
+                  'marschner_compare_exe']
+    if is_variable(name)
+      exe = get_variable(name)
+      convention_args += [exe.name() + '=' + exe.full_path()]
+    endif
+  endforeach
+  test('tool-conventions', find_program('python3'), args : convention_args, suite : 'tools',
+    timeout : 120)
+endif
+
+# A full disk (RLIMIT_FSIZE) fails every tool that writes files, with its outputs
+# left as they were and no temporary file behind: a test per tool.
+if get_option('tests')
+  foreach name : ['marschner_trace_exe', 'marschner_fit_exe', 'marschner_bench_exe',
+                  'marschner_bake_exe', 'marschner_compare_exe']
+    if is_variable(name)
+      exe = get_variable(name)
+      test('full-disk-' + exe.name().substring(10), find_program('python3'),
+        args : [files('test_full_disk.py'), exe.name(), exe.full_path(),
+                meson.current_build_dir() / 'full-disk-' + exe.name(),
+                meson.project_source_root() / 'data/brown-fiber.csv'],
+        depends : exe, suite : 'tools', timeout : 300)
+    endif
+  endforeach
 endif

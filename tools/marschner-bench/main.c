@@ -505,6 +505,12 @@ static int trace_load(const char *file, trace_data *t)
         fprintf(stderr, "marschner-bench: %s: N on the cone needs a smooth untilted fiber\n", file);
         return 0;
     }
+    /* S of a smooth fiber is a delta on the cone, which no model of beta > 0 bins. */
+    if (!t->quantity_n && !(rough > 0)) {
+        fprintf(stderr, "marschner-bench: %s: a table of S needs a rough fiber (roughness_deg %g; "
+                        "trace a smooth one with --quantity N)\n", file, rough);
+        return 0;
+    }
     /* The fiber as the model sees it: the tilt is alpha_R, the roughness beta_R
      * (docs/fit.md: fits recover them within 3 and 2 deg), the lobes tied. */
     marschner_params_t *p = &t->params;

@@ -8,3 +8,10 @@ marschner_bench_exe = executable('marschner-bench', 'main.c', 'features.c', 'dir
   override_options : ['cpp_std=c++17'],
   install_rpath : tools_rpath,
   install : true)
+
+if get_option('tests')
+  test('bench-cli', find_program('python3'),
+    args : [files('test_cli.py'), marschner_bench_exe, marschner_trace_exe,
+            meson.current_build_dir() / 'test-cli-work'],
+    suite : 'tools', timeout : 600)
+endif

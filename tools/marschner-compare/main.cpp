@@ -364,8 +364,13 @@ int run(int argc, char **argv)
                             cs.theta_i / deg, cs.axis_ratio, cs.phi_i / deg, sigma_a[c], modes[m].name,
                             e.rel_l1[0][c], e.rel_l1[1][c], e.rel_l1[2][c], e.rel_l1[3][c],
                             e.p3_share[c]);
-            if (m == 0 && !curves.empty() && cs.phi_i == 0.0)
-                write_curves(files, curves, cs, r, model, sigma_a, bins);
+            if (m == 0 && !curves.empty() && cs.phi_i == 0.0) {
+                try {
+                    write_curves(files, curves, cs, r, model, sigma_a, bins);
+                } catch (const std::exception &e) {
+                    throw std::runtime_error(files.user_message(e.what()));
+                }
+            }
         }
         traces.push_back(r);
     }

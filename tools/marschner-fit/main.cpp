@@ -197,7 +197,7 @@ Options parse(int argc, char **argv)
             o.params.value[k] = param_info(k).tie_factor * o.params.value[param_info(k).tied_to];
     o.params.apply_ties();
     o.params.check_bounds(o.fit.azimuthal);
-    if (o.bench.empty() && o.tables.empty()) throw UsageError("no table given (--help)");
+    if (o.bench.empty() && o.tables.empty()) throw UsageError("no table given (--help lists the options)");
     if (!o.bench.empty() && !o.tables.empty())
         throw UsageError("contradictory flags: --bench makes its own samples; give no tables");
     return o;

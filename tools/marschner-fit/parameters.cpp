@@ -1,6 +1,7 @@
 #include "parameters.h"
 
 #include <cmath>
+#include <cstdio>
 
 namespace marschner_fit {
 
@@ -105,6 +106,14 @@ std::vector<int> ParameterSet::free_indices() const
     return out;
 }
 
+// A value as a message shows it: 6 significant digits.
+static std::string shown(double x)
+{
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.6g", x);
+    return buf;
+}
+
 void ParameterSet::check_bounds(int32_t azimuthal) const
 {
     ParameterSet s = *this;
@@ -113,10 +122,10 @@ void ParameterSet::check_bounds(int32_t azimuthal) const
         const ParamInfo &info = kInfo[k];
         double lower = lower_bound(k, azimuthal);
         if (!std::isfinite(s.value[k]) || s.value[k] < lower || s.value[k] > info.upper)
-            throw UsageError(std::string(info.name) + " = " + std::to_string(to_display(k, s.value[k])) +
+            throw UsageError(std::string(info.name) + " = " + shown(to_display(k, s.value[k])) +
                              display_unit(k) + " is outside its bounds [" +
-                             std::to_string(to_display(k, lower)) + ", " +
-                             std::to_string(to_display(k, info.upper)) + "]" +
+                             shown(to_display(k, lower)) + ", " +
+                             shown(to_display(k, info.upper)) + "]" + display_unit(k) +
                              (s.state[k] == State::tied ? " (tied to " +
                                   std::string(kInfo[info.tied_to].name) + ")" : std::string()));
     }

@@ -1,9 +1,11 @@
 #include "report.h"
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <iomanip>
 #include <map>
@@ -46,10 +48,12 @@ Evaluation evaluate(const Data &data, const FitResult &fit, int32_t azimuthal)
 // its outputs into place at once, tools/common/output_files.h).
 void write_text_file(const std::string &path, const std::string &text)
 {
-    std::ofstream f(path, std::ios::binary | std::ios::trunc);
-    f << text;
-    f.close();
-    if (!f) throw marschner_tables::TableError(path + ": cannot write");
+    FILE *f = std::fopen(path.c_str(), "wb");
+    if (!f) throw marschner_tables::TableError(path + ": cannot open for writing: " + std::strerror(errno));
+    bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
+    int err = errno;
+    if (std::fclose(f) != 0 && ok) ok = false, err = errno;
+    if (!ok) throw marschner_tables::TableError(path + ": write error: " + std::strerror(err));
 }
 
 std::string number(double x)
