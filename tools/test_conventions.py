@@ -78,7 +78,10 @@ CASES = {
 
 
 def run(exe, args):
-    return subprocess.run([exe, *args], capture_output=True, text=True, timeout=60)
+    try:
+        return subprocess.run([exe, *args], capture_output=True, text=True, timeout=60)
+    except subprocess.TimeoutExpired:  # it took the bad value and started working
+        return subprocess.CompletedProcess(args, None, "", "(still running after 60 s)")
 
 
 tools = dict(a.split("=", 1) for a in sys.argv[1:])

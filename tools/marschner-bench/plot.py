@@ -16,7 +16,11 @@ import json
 import os
 import sys
 
-import matplotlib
+try:
+    import matplotlib
+except ImportError:
+    sys.exit("plot.py: needs matplotlib: Debian's python3-matplotlib "
+             "(apt-get install python3-matplotlib), or matplotlib from PyPI")
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
