@@ -4,19 +4,19 @@
 # prefix is: bindir/../libdir.
 tools_rpath = '$ORIGIN/../' + get_option('libdir')
 
-# The parameter file of docs/fit.md (C).
-params_json_lib = static_library('marschner_params_json', 'common/params_json.c',
-  dependencies : [marschner_dep, m_dep], install : false)
-params_json_dep = declare_dependency(link_with : params_json_lib,
-  include_directories : include_directories('common'), dependencies : marschner_dep)
-
 # The command-line conventions and the option parser every tool uses (C).
 cli_lib = static_library('marschner_cli', 'common/cli.c', dependencies : m_dep, install : false)
 cli_dep = declare_dependency(link_with : cli_lib, include_directories : include_directories('common'))
 
+# The parameter file of docs/fit.md (C).
+params_json_lib = static_library('marschner_params_json', 'common/params_json.c',
+  link_with : cli_lib, dependencies : [marschner_dep, m_dep], install : false)
+params_json_dep = declare_dependency(link_with : params_json_lib,
+  include_directories : include_directories('common'), dependencies : marschner_dep)
+
 # The scene file of docs/plan.md (C).
 scene_file_lib = static_library('marschner_scene_file', 'common/scene_file.c',
-  dependencies : [marschner_dep, m_dep], install : false)
+  link_with : cli_lib, dependencies : [marschner_dep, m_dep], install : false)
 scene_file_dep = declare_dependency(link_with : scene_file_lib,
   include_directories : include_directories('common'), dependencies : marschner_dep)
 

@@ -3,6 +3,7 @@
 /* fileno and fstat are POSIX. */
 #define _POSIX_C_SOURCE 200809L
 #include "params_json.h"
+#include "cli.h"
 
 #include <ctype.h>
 #include <errno.h>
@@ -62,19 +63,20 @@ static int read_string(reader *r, char *out, size_t size)
     return 1;
 }
 
+/* A number: the token of JSON's number characters, by the tools' one number
+ * parser (cli.h: no inf, nan or hex, nothing beyond a double's range). */
 static int read_number(reader *r, const char *key, double *out)
 {
     skip_space(r);
-    char *end;
-    errno = 0;
-    double x = strtod(r->p, &end);
-    if (end == r->p || errno == ERANGE || !isfinite(x))
-        return fail(r, "%s: expected a finite number", key);
-    /* strtod also takes inf, nan and hex, which JSON has not */
-    for (const char *q = r->p; q < end; ++q)
-        if (!strchr("0123456789+-.eE", *q)) return fail(r, "%s: not a JSON number", key);
-    r->p = end;
-    *out = x;
+    size_t n = strspn(r->p, "0123456789+-.eE");
+    char token[64];
+    cli_error e;
+    if (n == 0) return fail(r, "%s: expected a finite number", key);
+    if (n >= sizeof token) return fail(r, "%s: a number of more than %d characters", key, (int)sizeof token - 1);
+    memcpy(token, r->p, n);
+    token[n] = '\0';
+    if (!cli_number(key, token, 0, out, &e)) return fail(r, "%s", e.text);
+    r->p += n;
     return 1;
 }
 

@@ -10,6 +10,7 @@
 #include <sys/stat.h>
 
 #include "scene_file.h"
+#include "cli.h"
 
 #define PI 3.14159265358979323846
 
@@ -45,19 +46,12 @@ static char *trim(char *s)
     return s;
 }
 
-/* A whole token as a decimal number ("inf" allowed); 0 if it is not one (strtod's
- * hex floats and nan are refused). */
+/* A whole token as a decimal number ("inf" allowed), by the tools' one number
+ * parser (cli.h); 0 if it is not one. */
 static int number(const char *text, double *out)
 {
-    if (!*text) return 0;
-    const char *digits = text + (*text == '+' || *text == '-');
-    if (strcmp(digits, "inf") && strspn(text, "+-.0123456789eE") != strlen(text)) return 0;
-    errno = 0;
-    char *end;
-    double x = strtod(text, &end);
-    if (*end || errno == ERANGE || isnan(x)) return 0;
-    *out = x;
-    return 1;
+    cli_error ignored;
+    return cli_number("", text, 1, out, &ignored);
 }
 
 static int parse_range(char *token, marschner_range_t *r)
