@@ -59,6 +59,15 @@ typedef struct workload {
     double plan_floor;              /* the scene's floor */
 } workload;
 
+/* The run's outputs while they are open: a failure that exits (xmalloc, fail)
+ * removes their temporary files on the way out. */
+static output_files *open_outputs;
+static void remove_temporaries(void)
+{
+    output_files_close(open_outputs);
+    open_outputs = NULL;
+}
+
 static void *xmalloc(size_t n)
 {
     void *p = malloc(n);
@@ -913,13 +922,15 @@ int main(int argc, char **argv)
             fprintf(stderr, "marschner-bench: %s\n", error);
             return CLI_EXIT_FAILURE;
         }
+        open_outputs = outputs;
+        atexit(remove_temporaries);
     }
     static trace_data traces[TRACES];
     static double phys[TRACES][PATHS];
     double noise[TRACES];
     for (int t = 0; t < n_traces; ++t) {
         trace_data *trace = &traces[t];
-        if (!trace_load(trace_files[t], trace)) return output_files_close(outputs), CLI_EXIT_FAILURE;
+        if (!trace_load(trace_files[t], trace)) return CLI_EXIT_FAILURE; /* remove_temporaries at exit */
         trace_references(trace);
         path exact = {MODE_EXACT, CALL_BATCH, 0, "batch"};
         evaluator e = evaluator_make(&exact, &trace->params, NULL);
@@ -934,7 +945,7 @@ int main(int argc, char **argv)
     make_typical(&loads[1], 1);
     make_stiff(&loads[2]);
     for (int s = 0; s < n_scenes; ++s)
-        if (!make_scene(&loads[LOADS++], scene_files[s], 5000 + s)) return output_files_close(outputs), CLI_EXIT_FAILURE;
+        if (!make_scene(&loads[LOADS++], scene_files[s], 5000 + s)) return CLI_EXIT_FAILURE; /* remove_temporaries at exit */
     static row rows[MAX_LOADS * PATHS];
     static double plan_errors[MAX_LOADS];
     int n_rows = 0;
@@ -1014,7 +1025,7 @@ int main(int argc, char **argv)
         FILE *f = fopen(output_files_temporary(outputs, 0), "w");
         if (!f) {
             fprintf(stderr, "marschner-bench: %s: cannot write: %s\n", csv_path, strerror(errno));
-            return output_files_close(outputs), CLI_EXIT_FAILURE;
+            return CLI_EXIT_FAILURE; /* remove_temporaries at exit */
         }
         fprintf(f, "workload,mode,call,ns_median,ns_min,ns_max,impl_err_max,impl_err_rms,total_err_max,total_err_rms,"
                    "total_err_l1");
@@ -1029,11 +1040,11 @@ int main(int argc, char **argv)
                 else fprintf(f, ",%.6e", r->phys_l1[t]);
             fprintf(f, "\n");
         }
-        if (!close_out(f, csv_path)) return output_files_close(outputs), CLI_EXIT_FAILURE;
+        if (!close_out(f, csv_path)) return CLI_EXIT_FAILURE; /* remove_temporaries at exit */
         f = fopen(output_files_temporary(outputs, 1), "w");
         if (!f) {
             fprintf(stderr, "marschner-bench: %s: cannot write: %s\n", json_path, strerror(errno));
-            return output_files_close(outputs), CLI_EXIT_FAILURE;
+            return CLI_EXIT_FAILURE; /* remove_temporaries at exit */
         }
         fprintf(f, "{\n  \"library\": \"%s\",\n  \"repeats\": %d,\n  \"traces\": [", marschner_version_string(), repeats);
         for (int t = 0; t < n_traces; ++t)
@@ -1059,9 +1070,9 @@ int main(int argc, char **argv)
             fprintf(f, "]}%s\n", k + 1 < n_rows ? "," : "");
         }
         fprintf(f, "  ]\n}\n");
-        if (!close_out(f, json_path)) return output_files_close(outputs), CLI_EXIT_FAILURE;
+        if (!close_out(f, json_path)) return CLI_EXIT_FAILURE; /* remove_temporaries at exit */
         int committed = output_files_commit(outputs, error, sizeof error);
-        output_files_close(outputs);
+        remove_temporaries();
         if (!committed) {
             fprintf(stderr, "marschner-bench: %s\n", error);
             return CLI_EXIT_FAILURE;
