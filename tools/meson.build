@@ -71,7 +71,8 @@ if get_option('tests')
       test('full-disk-' + exe.name().substring(10), find_program('python3'),
         args : [files('test_full_disk.py'), exe.name(), exe.full_path(),
                 meson.current_build_dir() / 'full-disk-' + exe.name(),
-                meson.project_source_root() / 'data/brown-fiber.csv'],
+                meson.project_source_root() / 'data/brown-fiber.csv',
+                openexr_dep.found() ? 'exr' : 'csv'],
         depends : exe, suite : 'tools', timeout : 300)
     endif
   endforeach

@@ -7,7 +7,8 @@ as it was (all outputs or none) and leave no temporary file behind. In 1.3
 marschner-trace exited 0 on EXR output and replaced t.exr by a truncated
 512-byte file.
 
-usage: test_full_disk.py TOOL EXECUTABLE WORKDIR [DATA_TABLE]
+usage: test_full_disk.py TOOL EXECUTABLE WORKDIR DATA_TABLE exr|csv
+(the last: whether this build writes OpenEXR tables)
 """
 import os
 import resource
@@ -17,7 +18,8 @@ import subprocess
 import sys
 
 tool, exe, work = sys.argv[1], os.path.abspath(sys.argv[2]), os.path.abspath(sys.argv[3])
-data = os.path.abspath(sys.argv[4]) if len(sys.argv) > 4 else None
+data = os.path.abspath(sys.argv[4])
+ext = sys.argv[5]
 failures = 0
 
 
@@ -43,11 +45,11 @@ def p(name):
 RUNS = {
     "marschner-trace": [
         (["--rays", "2000", "--theta-bins", "30", "--phi-bins", "30", "--quiet", "--threads", "1",
-          p("t.exr")], [p("t.exr")]),
+          p("t." + ext)], [p("t." + ext)]),
         (["--rays", "2000", "--theta-bins", "30", "--phi-bins", "30", "--quiet", "--threads", "1",
           p("t.csv")], [p("t.csv")]),
         (["--rays", "2000", "--theta-bins", "30", "--phi-bins", "30", "--quiet", "--threads", "1",
-          "--lobes", p("l.exr")], [p("l.exr"), p("l-TRT.exr")]),
+          "--lobes", p("l." + ext)], [p("l." + ext), p("l-TRT." + ext)]),
     ],
     "marschner-fit": [
         ([data, "--output", p("fit.json"), "--curves", p("curves.csv")], [p("fit.json"), p("curves.csv")]),

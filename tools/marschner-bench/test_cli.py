@@ -6,7 +6,8 @@ limited to 8192 bytes bench.csv fits and bench.json does not, and both earlier
 files must stay as they were (1.3 renamed bench.csv into place before it opened
 bench.json).
 
-usage: test_cli.py MARSCHNER_BENCH MARSCHNER_TRACE WORKDIR
+usage: test_cli.py MARSCHNER_BENCH MARSCHNER_TRACE WORKDIR exr|csv
+(the last: the table format, EXR where this build has OpenEXR)
 """
 import os
 import resource
@@ -16,6 +17,7 @@ import subprocess
 import sys
 
 bench, trace, work = (os.path.abspath(a) for a in sys.argv[1:4])
+ext = sys.argv[4]
 shutil.rmtree(work, ignore_errors=True)
 os.makedirs(work)
 failures = 0
@@ -27,8 +29,9 @@ def check(ok, what):
     failures += not ok
 
 
-# 60 x 72 bins at two incident directions: 8640 bins, in EXR.
-table = os.path.join(work, "wide.exr")
+# 60 x 72 bins at two incident directions: 8640 bins, in EXR (1.3's bench read
+# CSV only) where the build has OpenEXR.
+table = os.path.join(work, "wide." + ext)
 r = subprocess.run([trace, "--rays", "2000", "--theta-bins", "60", "--phi-bins", "72",
                     "--theta-i", "-30,30", "--tilt", "-3", "--roughness", "5", "--quiet",
                     "--threads", "1", table], capture_output=True, text=True)
@@ -50,7 +53,7 @@ def limit():
 r = subprocess.run([bench, "--repeats", "1", "--points", "20", "--trace", table, "--out", out],
                    preexec_fn=limit, capture_output=True, text=True, timeout=600)
 bins = [line for line in r.stdout.splitlines() if line.startswith("phys 1:")]
-check(bins and "8640 bins" in bins[0], f"every bin of the EXR table read: {bins}")
+check(bins and "8640 bins" in bins[0], f"every bin of the {ext} table read: {bins}")
 kept = all(open(os.path.join(out, n), "rb").read() == t for n, t in old.items())
 left = sorted(os.listdir(out))
 check(r.returncode == 1 and "bench.json" in r.stderr and "File too large" in r.stderr and kept
