@@ -16,6 +16,8 @@ public_tests = [
   'test_plan',
   'test_table',
   'test_params_1_3',
+  'test_struct_sizes',
+  'test_edges_1_4',
   'test_furnace',
   'test_power_energy',
 ]

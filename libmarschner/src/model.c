@@ -42,8 +42,9 @@ marschner_result_t marschner_model_create(const marschner_params_t *params,
      * so, eta* - 1 is a sum of non-negative terms that no rounding takes to 0 or
      * below, even for a a few ulp above 1/sqrt(2) or eta near 1. */
     double a = p->eccentricity;
-    /* Eccentricity off evaluates as a = 1. */
-    m->elliptical = a < 1.0 && (features & MARSCHNER_FEATURE_ECCENTRICITY);
+    /* Eccentricity off evaluates as a = 1; Kajiya-Kay has no cross section (it
+     * ignores the feature bits), so it never needs v. */
+    m->elliptical = !m->kajiya_kay && a < 1.0 && (features & MARSCHNER_FEATURE_ECCENTRICITY);
     m->eta_star_b_min = fma(2.0 * a, a, -1.0);
     m->eta_star_b_span = 1.0 / (a * a) - a * a;
     /* Exact mode traces the ellipse itself; the cubic keeps the paper's eta*. */

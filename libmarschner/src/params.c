@@ -7,6 +7,7 @@
 #include "marschner/params.h"
 #include "numeric.h"
 #include "params_internal.h"
+#include "struct_size.h"
 
 #define DEG (MARSCHNER_PI / 180.0)
 
@@ -35,19 +36,27 @@ typedef struct params_alignment {
 #define PARAMS_SIZE_1_2_PADDED \
     ((MARSCHNER_PARAMS_SIZE_1_2 + PARAMS_ALIGN - 1) / PARAMS_ALIGN * PARAMS_ALIGN)
 
-/* The sizes of the released structs only (as declared and as sizeof): any other
- * size would cut a field. */
-int params_size_ok(size_t size)
-{
-    return size == MARSCHNER_PARAMS_SIZE_1_0 || size == MARSCHNER_PARAMS_SIZE_1_1 ||
-           size == MARSCHNER_PARAMS_SIZE_1_2 || size == PARAMS_SIZE_1_2_PADDED ||
-           size == MARSCHNER_PARAMS_SIZE_1_3 || size == sizeof(marschner_params_t);
-}
+/* params.h's rule: sizeof is the documented size, padding included. */
+typedef char params_size_is_documented[sizeof(marschner_params_t) == MARSCHNER_PARAMS_SIZE_1_4 ? 1 : -1];
 
-size_t params_fields_size(size_t size)
-{
-    return size == PARAMS_SIZE_1_2_PADDED ? MARSCHNER_PARAMS_SIZE_1_2 : size;
-}
+#define PARAMS_END(field) FIELD_END(marschner_params_t, field)
+static const size_t params_field_ends[] = {
+    PARAMS_END(eta), PARAMS_END(sigma_a), PARAMS_END(eccentricity), PARAMS_END(alpha),
+    PARAMS_END(beta), PARAMS_END(glint_scale), PARAMS_END(glint_width), PARAMS_END(glint_fade),
+    PARAMS_END(glint_limit), PARAMS_END(kind), PARAMS_END(azimuthal), PARAMS_END(kk_diffuse),
+    PARAMS_END(kk_specular), PARAMS_END(kk_exponent), PARAMS_END(features),
+    PARAMS_END(longitudinal), PARAMS_END(glint_mode)};
+
+static const struct_layout params_layout = {
+    MARSCHNER_PARAMS_SIZE_1_0, sizeof(marschner_params_t), params_field_ends,
+    sizeof params_field_ends / sizeof params_field_ends[0],
+    /* Where the padding already ends the 1.2 fields (32-bit ABIs), it is no case. */
+    PARAMS_SIZE_1_2_PADDED == MARSCHNER_PARAMS_SIZE_1_2 ? 0 : PARAMS_SIZE_1_2_PADDED,
+    MARSCHNER_PARAMS_SIZE_1_2};
+
+int params_size_ok(size_t size) { return struct_fields_covered(&params_layout, size) != 0; }
+
+size_t params_fields_size(size_t size) { return struct_fields_covered(&params_layout, size); }
 
 marschner_result_t marschner_params_init(marschner_params_t *params, size_t size)
 {
@@ -113,6 +122,10 @@ marschner_result_t marschner_params_validate(const marschner_params_t *params)
     marschner_result_t rc = params_complete(params, &full);
     if (rc != MARSCHNER_SUCCESS) return rc;
     const marschner_params_t *p = &full;
+    /* The feature bits of the release whose fields the caller's size covers. */
+    uint32_t features_known = params_fields_size(params->size) >= PARAMS_END(longitudinal)
+                                  ? MARSCHNER_FEATURE_ALL_1_3
+                                  : MARSCHNER_FEATURE_ALL;
     /* The enums first: the bounds on eta depend on the azimuthal mode. */
     if (p->kind != MARSCHNER_KIND_MARSCHNER && p->kind != MARSCHNER_KIND_KAJIYA_KAY)
         return MARSCHNER_ERROR_INVALID_KIND;
@@ -143,7 +156,7 @@ marschner_result_t marschner_params_validate(const marschner_params_t *params)
             return MARSCHNER_ERROR_INVALID_KAJIYA_KAY;
     if (!in_range(p->kk_exponent, KK_EXPONENT_MIN, KK_EXPONENT_MAX))
         return MARSCHNER_ERROR_INVALID_KAJIYA_KAY;
-    if (p->features & ~(uint32_t)MARSCHNER_FEATURE_ALL_1_3) return MARSCHNER_ERROR_INVALID_FEATURES;
+    if (p->features & ~features_known) return MARSCHNER_ERROR_INVALID_FEATURES;
     if (p->longitudinal != MARSCHNER_LONGITUDINAL_GAUSSIAN &&
         p->longitudinal != MARSCHNER_LONGITUDINAL_DEON)
         return MARSCHNER_ERROR_INVALID_LONGITUDINAL;
@@ -158,13 +171,10 @@ marschner_result_t marschner_sigma_a_from_melanin(double eumelanin, double pheom
     /* d'Eon et al. 2011's absorption per unit concentration and fiber radius. */
     static const double eu[3] = {0.419, 0.697, 1.37}, pheo[3] = {0.187, 0.4, 1.05};
     if (!sigma_a) return MARSCHNER_ERROR_NULL_ARGUMENT;
-    /* Finite and >= 0, and so large that a sum overflows is refused too. */
+    /* Finite and >= 0. A sum past DBL_MAX rounds to +inf, an opaque channel; no NaN
+     * can arise, every term being finite and >= 0. */
     if (!in_range(eumelanin, 0.0, DBL_MAX) || !in_range(pheomelanin, 0.0, DBL_MAX))
         return MARSCHNER_ERROR_INVALID_MELANIN;
-    double out[3];
-    for (int c = 0; c < 3; ++c) out[c] = eumelanin * eu[c] + pheomelanin * pheo[c];
-    for (int c = 0; c < 3; ++c)
-        if (!isfinite(out[c])) return MARSCHNER_ERROR_INVALID_MELANIN;
-    for (int c = 0; c < 3; ++c) sigma_a[c] = out[c];
+    for (int c = 0; c < 3; ++c) sigma_a[c] = eumelanin * eu[c] + pheomelanin * pheo[c];
     return MARSCHNER_SUCCESS;
 }

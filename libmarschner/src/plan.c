@@ -14,6 +14,7 @@
 #include "marschner/plan.h"
 #include "numeric.h"
 #include "params_internal.h"
+#include "struct_size.h"
 
 #define CELLS_THETA 32 /* per theta range */
 #define CELLS_PHI 24
@@ -25,11 +26,27 @@ struct marschner_plan {
     marschner_plan_info_t info;
 };
 
-static int scene_size_ok(size_t size)
-{
-    return size >= offsetof(marschner_scene_t, floor) + sizeof(double) &&
-           size <= sizeof(marschner_scene_t);
-}
+/* params.h's size rule; sizeof is the documented size, padding included. */
+typedef char scene_size_is_documented[sizeof(marschner_scene_t) == MARSCHNER_SCENE_SIZE_1_2 ? 1 : -1];
+typedef char info_size_is_documented[sizeof(marschner_plan_info_t) == MARSCHNER_PLAN_INFO_SIZE_1_4 ? 1 : -1];
+
+#define SCENE_END(field) FIELD_END(marschner_scene_t, field)
+static const size_t scene_field_ends[] = {
+    SCENE_END(azimuthal), SCENE_END(eta), SCENE_END(sigma_a), SCENE_END(eccentricity),
+    SCENE_END(alpha_r), SCENE_END(beta_r), SCENE_END(glint_scale), SCENE_END(glint_width),
+    SCENE_END(glint_fade), SCENE_END(glint_limit), SCENE_END(theta_i), SCENE_END(theta_r),
+    SCENE_END(phi), SCENE_END(tolerance), SCENE_END(floor)};
+static const struct_layout scene_layout = {
+    MARSCHNER_SCENE_SIZE_1_2, sizeof(marschner_scene_t), scene_field_ends,
+    sizeof scene_field_ends / sizeof scene_field_ends[0], 0, 0};
+
+#define INFO_END(field) FIELD_END(marschner_plan_info_t, field)
+static const size_t info_field_ends[] = {
+    INFO_END(features), INFO_END(error_bound), INFO_END(omit_bound), INFO_END(cost_full),
+    INFO_END(cost_plan), INFO_END(memory), INFO_END(cells)};
+static const struct_layout info_layout = {
+    MARSCHNER_PLAN_INFO_SIZE_1_2, sizeof(marschner_plan_info_t), info_field_ends,
+    sizeof info_field_ends / sizeof info_field_ends[0], 0, 0};
 
 static marschner_range_t point(double x)
 {
@@ -40,7 +57,8 @@ static marschner_range_t point(double x)
 marschner_result_t marschner_scene_init(marschner_scene_t *scene, size_t size)
 {
     if (!scene) return MARSCHNER_ERROR_NULL_ARGUMENT;
-    if (!scene_size_ok(size)) return MARSCHNER_ERROR_STRUCT_SIZE;
+    size_t covered = struct_fields_covered(&scene_layout, size);
+    if (!covered) return MARSCHNER_ERROR_STRUCT_SIZE;
     marschner_params_t p;
     MARSCHNER_PARAMS_INIT(&p);
     marschner_scene_t s;
@@ -62,7 +80,7 @@ marschner_result_t marschner_scene_init(marschner_scene_t *scene, size_t size)
     s.phi.max = MARSCHNER_PI;
     s.tolerance = 1e-3;
     s.floor = 0.0;
-    memcpy(scene, &s, size);
+    memcpy(scene, &s, covered);
     return MARSCHNER_SUCCESS;
 }
 
@@ -341,10 +359,11 @@ static double cell_edge(marschner_range_t r, int k, int n)
 marschner_result_t marschner_plan_create(const marschner_scene_t *scene, marschner_plan_t **out)
 {
     if (!scene || !out) return MARSCHNER_ERROR_NULL_ARGUMENT;
-    if (!scene_size_ok(scene->size)) return MARSCHNER_ERROR_STRUCT_SIZE;
+    size_t covered = struct_fields_covered(&scene_layout, scene->size);
+    if (!covered) return MARSCHNER_ERROR_STRUCT_SIZE;
     marschner_scene_t s;
     marschner_scene_init(&s, sizeof s);
-    memcpy(&s, scene, scene->size);
+    memcpy(&s, scene, covered);
     s.size = sizeof s;
     marschner_result_t rc = scene_validate(&s);
     if (rc != MARSCHNER_SUCCESS) return rc;
@@ -407,9 +426,9 @@ void marschner_plan_destroy(marschner_plan_t *plan) { free(plan); }
 marschner_result_t marschner_plan_get_info(const marschner_plan_t *plan, marschner_plan_info_t *info)
 {
     if (!plan || !info) return MARSCHNER_ERROR_NULL_ARGUMENT;
-    size_t size = info->size;
-    if (size < sizeof(size_t) || size > sizeof *info) return MARSCHNER_ERROR_STRUCT_SIZE;
-    memcpy(info, &plan->info, size);
+    size_t size = info->size, covered = struct_fields_covered(&info_layout, size);
+    if (!covered) return MARSCHNER_ERROR_STRUCT_SIZE;
+    memcpy(info, &plan->info, covered);
     info->size = size;
     return MARSCHNER_SUCCESS;
 }

@@ -11,7 +11,8 @@ static const result_text texts[] = {
     {"MARSCHNER_SUCCESS", "success"},
     {"MARSCHNER_ERROR_NULL_ARGUMENT", "a required pointer argument was NULL"},
     {"MARSCHNER_ERROR_STRUCT_SIZE",
-     "params->size is not the size of a released marschner_params_t (1.0, 1.1, 1.2, 1.3)"},
+     "a struct's size is below its first released size or above this library's sizeof "
+     "(the size rule of marschner/params.h)"},
     {"MARSCHNER_ERROR_OUT_OF_MEMORY", "out of memory"},
     {"MARSCHNER_ERROR_INVALID_ETA",
      "eta must be finite and in (1.155, 1e6] with the cubic (whose TT map turns at "
@@ -31,15 +32,16 @@ static const result_text texts[] = {
      "an angle is not finite, or a theta is outside [-pi/2, pi/2]"},
     {"MARSCHNER_ERROR_INVALID_DIRECTION", "a direction is not finite or has zero length"},
     {"MARSCHNER_ERROR_INVALID_FRAME",
-     "the tangent is not finite or zero, v is not finite or (nearly) parallel to it, "
-     "or v is NULL for an elliptical fiber"},
+     "the tangent is not finite or zero, v is not finite or within 1e-9 rad of "
+     "parallel to it, or v is NULL for an elliptical fiber of the Marschner kind"},
     {"MARSCHNER_ERROR_INVALID_KIND", "kind must be MARSCHNER_KIND_MARSCHNER or MARSCHNER_KIND_KAJIYA_KAY"},
     {"MARSCHNER_ERROR_INVALID_AZIMUTHAL",
      "azimuthal must be MARSCHNER_AZIMUTHAL_CUBIC or MARSCHNER_AZIMUTHAL_EXACT"},
     {"MARSCHNER_ERROR_INVALID_KAJIYA_KAY",
      "Kajiya-Kay K_d and K_s must be in [0, 1e6], the exponent in [1, 1e4]"},
     {"MARSCHNER_ERROR_INVALID_FEATURES",
-     "features must be a combination of the MARSCHNER_FEATURE_* bits (MARSCHNER_FEATURE_ALL)"},
+     "features has a bit its struct's release does not define (a 1.2-sized struct takes "
+     "MARSCHNER_FEATURE_ALL's bits, a 1.3-sized one MARSCHNER_FEATURE_ALL_1_3's)"},
     {"MARSCHNER_ERROR_INVALID_SCENE",
      "a scene range is NaN, has min > max or lies outside the accepted values, or the "
      "tolerance is not > 0 or the floor not >= 0"},

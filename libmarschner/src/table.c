@@ -16,6 +16,7 @@
 #include "numeric.h"
 #include "simd/kernels.h"
 #include "simd/table_kernel.h"
+#include "struct_size.h"
 
 /* Sanity limits of a grid: per axis, and nodes in all (7 floats each at most). */
 #define TABLE_AXIS_LIMIT 65537u
@@ -40,10 +41,31 @@ struct marschner_table {
     table_layout layout;        /* what the kernel reads */
 };
 
+/* params.h's size rule; sizeof is the documented size, padding included. */
+typedef char desc_size_is_documented[sizeof(marschner_table_desc_t) == MARSCHNER_TABLE_DESC_SIZE_1_4 ? 1 : -1];
+typedef char info_size_is_documented[sizeof(marschner_table_info_t) == MARSCHNER_TABLE_INFO_SIZE_1_2 ? 1 : -1];
+
+#define DESC_END(field) FIELD_END(marschner_table_desc_t, field)
+static const size_t desc_field_ends[] = {
+    DESC_END(lobes), DESC_END(theta_d_count), DESC_END(phi_count), DESC_END(theta_d_min),
+    DESC_END(theta_d_max), DESC_END(tolerance), DESC_END(floor), DESC_END(max_count)};
+static const struct_layout desc_layout = {
+    MARSCHNER_TABLE_DESC_SIZE_1_2, sizeof(marschner_table_desc_t), desc_field_ends,
+    sizeof desc_field_ends / sizeof desc_field_ends[0], 0, 0};
+
+#define INFO_END(field) FIELD_END(marschner_table_info_t, field)
+static const size_t info_field_ends[] = {
+    INFO_END(lobes), INFO_END(theta_d_count), INFO_END(phi_count), INFO_END(theta_d_min),
+    INFO_END(theta_d_max), INFO_END(memory), INFO_END(probe_error), INFO_END(node_max)};
+static const struct_layout info_layout = {
+    MARSCHNER_TABLE_INFO_SIZE_1_2, sizeof(marschner_table_info_t), info_field_ends,
+    sizeof info_field_ends / sizeof info_field_ends[0], 0, 0};
+
 marschner_result_t marschner_table_desc_init(marschner_table_desc_t *desc, size_t size)
 {
     if (!desc) return MARSCHNER_ERROR_NULL_ARGUMENT;
-    if (size != sizeof(marschner_table_desc_t)) return MARSCHNER_ERROR_STRUCT_SIZE;
+    size_t covered = struct_fields_covered(&desc_layout, size);
+    if (!covered) return MARSCHNER_ERROR_STRUCT_SIZE;
     marschner_table_desc_t d;
     memset(&d, 0, sizeof d);
     d.size = size;
@@ -53,7 +75,7 @@ marschner_result_t marschner_table_desc_init(marschner_table_desc_t *desc, size_
     d.tolerance = 1e-3;
     d.floor = 1e-2;
     d.max_count = 4097;
-    memcpy(desc, &d, size);
+    memcpy(desc, &d, covered);
     return MARSCHNER_SUCCESS;
 }
 
@@ -267,11 +289,18 @@ static void choose_kernel(marschner_table_t *t)
 const char *table_isa(const marschner_table_t *table) { return table->isa; }
 
 marschner_result_t marschner_table_create(const marschner_model_t *model,
-                                          const marschner_table_desc_t *desc,
+                                          const marschner_table_desc_t *given,
                                           marschner_table_t **table)
 {
-    if (!model || !desc || !table) return MARSCHNER_ERROR_NULL_ARGUMENT;
-    if (desc->size != sizeof(marschner_table_desc_t)) return MARSCHNER_ERROR_STRUCT_SIZE;
+    if (!model || !given || !table) return MARSCHNER_ERROR_NULL_ARGUMENT;
+    size_t covered = struct_fields_covered(&desc_layout, given->size);
+    if (!covered) return MARSCHNER_ERROR_STRUCT_SIZE;
+    /* The caller's fields over the defaults, at this library's size. */
+    marschner_table_desc_t full;
+    marschner_table_desc_init(&full, sizeof full);
+    memcpy(&full, given, covered);
+    full.size = sizeof full;
+    const marschner_table_desc_t *desc = &full;
     if (!desc_ok(desc)) return MARSCHNER_ERROR_INVALID_TABLE;
     /* The residual lobe (uniform in phi, its own M) has no column in the table. */
     if (model->kajiya_kay || model->elliptical || model->residual)
@@ -315,9 +344,9 @@ marschner_result_t marschner_table_get_info(const marschner_table_t *table,
                                             marschner_table_info_t *info)
 {
     if (!table || !info) return MARSCHNER_ERROR_NULL_ARGUMENT;
-    size_t size = info->size;
-    if (size < sizeof(size_t) || size > sizeof *info) return MARSCHNER_ERROR_STRUCT_SIZE;
-    memcpy(info, &table->info, size);
+    size_t size = info->size, covered = struct_fields_covered(&info_layout, size);
+    if (!covered) return MARSCHNER_ERROR_STRUCT_SIZE;
+    memcpy(info, &table->info, covered);
     info->size = size;
     return MARSCHNER_SUCCESS;
 }

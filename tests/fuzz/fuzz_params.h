@@ -214,12 +214,24 @@ static inline int fuzz_in(double x, double lo, double hi, int open_lo, int *fuzz
     return (open_lo ? x > lo : x >= lo) && x <= hi;
 }
 
-/* The bytes of a struct of that size that hold fields: a 1.2 compiler's sizeof
- * pads its struct to 8 bytes (x86-64 and aarch64), and that padding holds none. */
+/* The bytes of a struct of that size that the library reads, by params.h's size
+ * rule: 0 for a size outside [1.0's size, sizeof]; a 1.2 compiler's sizeof, which
+ * pads its struct to 8 bytes (x86-64 and aarch64), is read as the 1.2 struct;
+ * else the end of the last field the size covers whole. */
 static inline size_t fuzz_fields_size(size_t size)
 {
     size_t padded_1_2 = (MARSCHNER_PARAMS_SIZE_1_2 + 7) / 8 * 8;
-    return size == padded_1_2 ? MARSCHNER_PARAMS_SIZE_1_2 : size;
+    if (size < MARSCHNER_PARAMS_SIZE_1_0 || size > sizeof(marschner_params_t)) return 0;
+    if (size == padded_1_2) return MARSCHNER_PARAMS_SIZE_1_2;
+#define FUZZ_END(field) (offsetof(marschner_params_t, field) + sizeof(((marschner_params_t *)0)->field))
+    const size_t ends[] = {FUZZ_END(glint_limit), FUZZ_END(kind), FUZZ_END(azimuthal),
+                           FUZZ_END(kk_diffuse), FUZZ_END(kk_specular), FUZZ_END(kk_exponent),
+                           FUZZ_END(features), FUZZ_END(longitudinal), FUZZ_END(glint_mode)};
+#undef FUZZ_END
+    size_t used = MARSCHNER_PARAMS_SIZE_1_0;
+    for (size_t k = 0; k < sizeof ends / sizeof ends[0]; ++k)
+        if (ends[k] <= size) used = ends[k];
+    return used;
 }
 
 /* The code result.h documents for *given: the enums first (eta's limit depends
@@ -229,12 +241,12 @@ static inline marschner_result_t fuzz_expected_params(const marschner_params_t *
                                                       int *fuzzy)
 {
     *fuzzy = 0;
-    /* Released sizes only, a 1.2 compiler's padded sizeof included. */
     size_t used = fuzz_fields_size(given->size);
-    if (used == given->size && given->size != MARSCHNER_PARAMS_SIZE_1_0 && given->size != MARSCHNER_PARAMS_SIZE_1_1 &&
-             given->size != MARSCHNER_PARAMS_SIZE_1_2 && given->size != MARSCHNER_PARAMS_SIZE_1_3 &&
-             given->size != sizeof *given)
-        return MARSCHNER_ERROR_STRUCT_SIZE;
+    if (!used) return MARSCHNER_ERROR_STRUCT_SIZE;
+    /* A struct without 1.3's fields knows the 1.2 bits alone. */
+    uint32_t known = used >= offsetof(marschner_params_t, longitudinal) + sizeof(int32_t)
+                         ? (uint32_t)MARSCHNER_FEATURE_ALL_1_3
+                         : (uint32_t)MARSCHNER_FEATURE_ALL;
     marschner_params_t full;
     MARSCHNER_PARAMS_INIT(&full);
     memcpy(&full, given, used);
@@ -269,7 +281,7 @@ static inline marschner_result_t fuzz_expected_params(const marschner_params_t *
             return MARSCHNER_ERROR_INVALID_KAJIYA_KAY;
     if (!fuzz_in(p->kk_exponent, FUZZ_KK_EXPONENT_MIN, FUZZ_KK_EXPONENT_MAX, 0, fuzzy))
         return MARSCHNER_ERROR_INVALID_KAJIYA_KAY;
-    if (p->features & ~(uint32_t)MARSCHNER_FEATURE_ALL_1_3) return MARSCHNER_ERROR_INVALID_FEATURES;
+    if (p->features & ~known) return MARSCHNER_ERROR_INVALID_FEATURES;
     if (p->longitudinal != MARSCHNER_LONGITUDINAL_GAUSSIAN && p->longitudinal != MARSCHNER_LONGITUDINAL_DEON)
         return MARSCHNER_ERROR_INVALID_LONGITUDINAL;
     if (p->glint_mode != MARSCHNER_GLINT_SCALE && p->glint_mode != MARSCHNER_GLINT_CONSERVE)

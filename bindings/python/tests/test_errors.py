@@ -88,7 +88,7 @@ def test_null_argument_from_the_library():
 
 def test_struct_size_from_the_library():
     struct = ffi.new("marschner_params_t *")
-    with pytest.raises(marschner.StructSizeError, match="not the size of a released"):
+    with pytest.raises(marschner.StructSizeError, match="below its first released size"):
         errors.check(lib.marschner_params_init(struct, 8))
     with pytest.raises(marschner.StructSizeError):
         errors.check(lib.marschner_params_init(struct, ffi.sizeof(struct[0]) + 8))

@@ -55,10 +55,14 @@ MARSCHNER_API marschner_result_t marschner_eval_angles(const marschner_model_t *
 
 /* Batch from world-space vectors, three doubles an item: wi towards the light, wr
  * towards the eye, tangent u (root to tip) and v, the frame axis that orients an
- * elliptical cross section (its major axis). None need be unit length; v need
- * only not be parallel to u, as its part along u is removed. v may be NULL for a
- * circular fiber (a = 1), whose S does not depend on it. A direction along the
- * fiber has azimuth 0. Since 1.0. */
+ * elliptical cross section (its major axis). None need be unit length; v's part
+ * along u is removed, and v must lie at least 1e-9 rad from u's line:
+ * |u x v|^2 >= 1e-18 |u|^2 |v|^2, else MARSCHNER_ERROR_INVALID_FRAME (closer, its
+ * part across u is too short to give a direction to rounding). v may be NULL for
+ * a circular fiber (a = 1, or MARSCHNER_FEATURE_ECCENTRICITY off) and for the
+ * Kajiya-Kay kind (since 1.4; 1.3 asked it of a Kajiya-Kay model with a < 1),
+ * whose S does not depend on it. A direction along the fiber has azimuth 0.
+ * Since 1.0. */
 MARSCHNER_API marschner_result_t marschner_eval_dirs_batch(const marschner_model_t *model,
                                                            size_t n, const double *wi,
                                                            const double *wr,

@@ -44,6 +44,10 @@ enum marschner_azimuthal {
  * lobe TRT's width, unshifted (Chiang et al. 2016, d'Eon et al. 2011); an
  * elliptical fiber's residual is the circular fiber's of the same eta. It does not
  * need the TRT bit: alone it is TRT's whole share.
+ * A struct that does not cover 1.3's fields (a 1.2-sized one) takes the 1.2 bits
+ * alone, as 1.2 did: a bit outside MARSCHNER_FEATURE_ALL there, RESIDUAL
+ * included, is MARSCHNER_ERROR_INVALID_FEATURES (1.3 gave such a struct the
+ * residual lobe).
  * The Kajiya-Kay kind ignores the bits. */
 enum marschner_feature {
     MARSCHNER_FEATURE_R = 1,            /* lobe R */
@@ -92,13 +96,31 @@ enum marschner_channel {
     MARSCHNER_CHANNEL_COUNT = 3
 };
 
+/* The size rule of every struct that begins with its size: marschner_params_t,
+ * marschner_scene_t and marschner_plan_info_t (plan.h), marschner_table_desc_t
+ * and marschner_table_info_t (table.h). As OpenEXRCore's initialisers do:
+ * - The caller sets `size` to the sizeof it was compiled with (the *_INIT macros
+ *   do; an FFI passes the size of its own copy of the struct).
+ * - The library reads a field (of a *_info struct: writes it) only when that size
+ *   covers the whole field; a field it does not cover takes its default
+ *   (*_info: is left as the caller had it).
+ * - Accepted: every size from the struct's first released size (its
+ *   *_SIZE_1_0 or *_SIZE_1_2 macro) up to this library's sizeof. A released
+ *   sizeof is read as that release's struct: the one that differs is the 1.2
+ *   marschner_params_t, whose compiler padded it where 1.3 put `longitudinal`,
+ *   so its sizeof gets the 1.2 fields alone.
+ * - Refused with MARSCHNER_ERROR_STRUCT_SIZE (nothing read or written): a
+ *   smaller size, and a larger one. A larger size comes from a newer header
+ *   whose fields this library does not know; ignoring them would make a model
+ *   other than the one asked for without a word.
+ * - A struct only grows at its end, and each ends in explicit padding where a
+ *   compiler would pad it, so that its sizeof equals its latest *_SIZE_* macro
+ *   on every ABI and a later field never lands in bytes an older caller's sizeof
+ *   covers but never set. Padding is never read or written. */
+
 /* Parameters of one fiber. Angles in radians, lengths in fiber radii.
- *
- * The struct begins with its size and only ever grows at its end: a caller sets
- * `size` to the sizeof it was compiled with (marschner_params_init does), and the
- * library reads a field only when that size covers it. Fill it with
- * marschner_params_init, change what you need, and pass it to
- * marschner_model_create, which validates every field. */
+ * Sized by the rule above. Fill it with marschner_params_init, change what you
+ * need, and pass it to marschner_model_create, which validates every field. */
 typedef struct marschner_params {
     size_t size;                       /* sizeof(marschner_params_t) of the caller */
     double eta;                        /* index of refraction, 1.55 */
@@ -121,28 +143,32 @@ typedef struct marschner_params {
     /* Since 1.3; a smaller struct gets the Gaussian and the scaled glint. */
     int32_t longitudinal;              /* enum marschner_longitudinal */
     int32_t glint_mode;                /* enum marschner_glint_mode */
+    /* Since 1.4: the padding a 1.3 compiler added after glint_mode, named (never
+     * read), so the next field starts past it. */
+    uint32_t padding_1_4;
 } marschner_params_t;
 
 /* The size of the 1.0 struct: the smallest size the library accepts. */
 #define MARSCHNER_PARAMS_SIZE_1_0 (offsetof(marschner_params_t, glint_limit) + sizeof(double))
 /* The size of the 1.1 struct. */
 #define MARSCHNER_PARAMS_SIZE_1_1 (offsetof(marschner_params_t, kk_exponent) + sizeof(double))
-/* The size of the 1.2 struct. */
+/* The size of the 1.2 struct (a 1.2 compiler's sizeof pads it: read as this). */
 #define MARSCHNER_PARAMS_SIZE_1_2 (offsetof(marschner_params_t, features) + sizeof(uint32_t))
-/* The size of the 1.3 struct. */
+/* The size of the 1.3 struct's fields (a 1.3 compiler's sizeof pads it to 1.4's). */
 #define MARSCHNER_PARAMS_SIZE_1_3 (offsetof(marschner_params_t, glint_mode) + sizeof(int32_t))
+/* The size of the 1.4 struct, its padding included: sizeof(marschner_params_t). */
+#define MARSCHNER_PARAMS_SIZE_1_4 (offsetof(marschner_params_t, padding_1_4) + sizeof(uint32_t))
 
 /* Writes the defaults into the fields of *params that `size` covers and sets
- * params->size = size. `size` is sizeof(marschner_params_t) as the caller sees
- * it (an FFI passes its own sizeof): a released struct's MARSCHNER_PARAMS_SIZE_*
- * or its sizeof with the compiler's tail padding (the 1.2 struct's padding holds
- * no field), else MARSCHNER_ERROR_STRUCT_SIZE.
+ * params->size = size; MARSCHNER_ERROR_STRUCT_SIZE for a size the size rule above
+ * refuses. `size` is sizeof(marschner_params_t) as the caller sees it.
  * Defaults: eta 1.55, sigma_a (0.5, 0.8, 1.4), a 1, alpha_R -7.5 deg and
  * beta_R 7.5 deg with TT and TRT tied to them (marschner_params_tie_lobes),
  * k_G 0.5, w_c 15 deg, d_eta' 0.3, dh_M 0.5; since 1.1 also kind Marschner,
  * azimuthal cubic, Kajiya-Kay K_d (0.1, 0.07, 0.05), K_s (0.3, 0.3, 0.3) and
  * exponent 40; since 1.2 features MARSCHNER_FEATURE_ALL; since 1.3 longitudinal
- * Gaussian and glint mode scale. Since 1.0. */
+ * Gaussian and glint mode scale. Since 1.0 (every size in the range since 1.4;
+ * 1.0 to 1.3 took the released sizes alone). */
 MARSCHNER_API marschner_result_t marschner_params_init(marschner_params_t *params, size_t size);
 
 /* Ties TT and TRT to R as the paper does: alpha_TT = -alpha_R / 2,
@@ -160,7 +186,9 @@ MARSCHNER_API marschner_result_t marschner_params_validate(const marschner_param
  * (d'Eon et al. 2011, as pbrt-v3 uses it): sigma_a per fiber radius =
  * eumelanin (0.419, 0.697, 1.37) + pheomelanin (0.187, 0.4, 1.05), RGB.
  * Both concentrations must be finite and >= 0, else MARSCHNER_ERROR_INVALID_MELANIN
- * and nothing is written. Since 1.3. */
+ * and nothing is written. Every such pair is accepted: a channel whose sum passes
+ * the largest double (a concentration above about 1.3e308) is +inf, an opaque
+ * channel, as the rounded sum is (1.3 refused those). Since 1.3. */
 MARSCHNER_API marschner_result_t marschner_sigma_a_from_melanin(double eumelanin,
                                                                 double pheomelanin,
                                                                 double sigma_a[3]);

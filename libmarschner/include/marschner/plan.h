@@ -21,8 +21,8 @@ typedef struct marschner_range {
     double min, max;
 } marschner_range_t;
 
-/* A scene. Begins with its size and only grows at its end, like
- * marschner_params_t. Angles in radians. Lobe shifts and widths are given for R;
+/* A scene, sized by params.h's size rule (its first released size is
+ * MARSCHNER_SCENE_SIZE_1_2, its sizeof). Angles in radians. Lobe shifts and widths are given for R;
  * TT and TRT take the tied ranges (alpha_TT = -alpha_R/2, alpha_TRT = -3 alpha_R/2,
  * beta_TT = beta_R/2, beta_TRT = 2 beta_R), whatever the models' own ties.
  *
@@ -48,10 +48,14 @@ typedef struct marschner_scene {
     double floor;                     /* S level below which error is absolute, >= 0 */
 } marschner_scene_t;
 
-/* Writes into the first `size` bytes of *scene: every range one value, the
+/* The size of the 1.2 struct, and of this one (it has no tail padding). */
+#define MARSCHNER_SCENE_SIZE_1_2 (offsetof(marschner_scene_t, floor) + sizeof(double))
+
+/* Writes into the fields of *scene that `size` covers: every range one value, the
  * defaults of marschner_params_init, every direction (theta_i, theta_r in
  * [-pi/2, pi/2], phi in [0, pi]), tolerance 1e-3, floor 0, the cubic mode.
- * MARSCHNER_ERROR_STRUCT_SIZE if size is not one this library knows. Since 1.2. */
+ * MARSCHNER_ERROR_STRUCT_SIZE for a size the size rule (params.h) refuses.
+ * Since 1.2. */
 MARSCHNER_API marschner_result_t marschner_scene_init(marschner_scene_t *scene, size_t size);
 
 #define MARSCHNER_SCENE_INIT(scene) marschner_scene_init((scene), sizeof *(scene))
@@ -59,7 +63,8 @@ MARSCHNER_API marschner_result_t marschner_scene_init(marschner_scene_t *scene, 
 /* An immutable plan: share it among threads. */
 typedef struct marschner_plan marschner_plan_t;
 
-/* What a plan chose. Begins with its size; the library fills what it covers. */
+/* What a plan chose. Sized by params.h's size rule: the library writes the
+ * fields the caller's size covers. */
 typedef struct marschner_plan_info {
     size_t size;                      /* set by the caller: sizeof(marschner_plan_info_t) */
     /* The MARSCHNER_FEATURE_* bits the scene keeps. GLINTS left out (with TRT kept)
@@ -75,7 +80,16 @@ typedef struct marschner_plan_info {
     double cost_plan;                 /* modelled ns per evaluation of the plan's model */
     size_t memory;                    /* bytes the plan's models take beyond a full model's */
     uint32_t cells;                   /* cells of the domain the bound was taken over */
+    /* Since 1.4: the padding a 1.2 compiler added after cells, named (never
+     * written), so the next field starts past it. */
+    uint32_t padding_1_4;
 } marschner_plan_info_t;
+
+/* The size of the 1.2 struct's fields: the smallest size accepted. */
+#define MARSCHNER_PLAN_INFO_SIZE_1_2 (offsetof(marschner_plan_info_t, cells) + sizeof(uint32_t))
+/* The size of the 1.4 struct, its padding included: sizeof(marschner_plan_info_t). */
+#define MARSCHNER_PLAN_INFO_SIZE_1_4 \
+    (offsetof(marschner_plan_info_t, padding_1_4) + sizeof(uint32_t))
 
 /* Validates the scene and makes its plan. MARSCHNER_ERROR_INVALID_SCENE names a
  * range that is NaN, reversed, outside what marschner_params_validate accepts, or
@@ -89,7 +103,9 @@ MARSCHNER_API marschner_result_t marschner_plan_create(const marschner_scene_t *
 /* Frees a plan; NULL is a no-op. Since 1.2. */
 MARSCHNER_API void marschner_plan_destroy(marschner_plan_t *plan);
 
-/* Fills the first info->size bytes of *info. Since 1.2. */
+/* Fills the fields of *info that info->size covers (the size rule, params.h:
+ * MARSCHNER_ERROR_STRUCT_SIZE for a size it refuses, and for a size below
+ * MARSCHNER_PLAN_INFO_SIZE_1_2 since 1.4). Since 1.2. */
 MARSCHNER_API marschner_result_t marschner_plan_get_info(const marschner_plan_t *plan,
                                                          marschner_plan_info_t *info);
 

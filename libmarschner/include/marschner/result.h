@@ -16,7 +16,8 @@ typedef int32_t marschner_result_t;
 enum marschner_result_code {
     MARSCHNER_SUCCESS = 0,
     MARSCHNER_ERROR_NULL_ARGUMENT = 1,        /* a required pointer was NULL */
-    MARSCHNER_ERROR_STRUCT_SIZE = 2,          /* params->size is not a released struct's size */
+    MARSCHNER_ERROR_STRUCT_SIZE = 2,          /* a struct's size outside what params.h's
+                                                 size rule accepts */
     MARSCHNER_ERROR_OUT_OF_MEMORY = 3,
     MARSCHNER_ERROR_INVALID_ETA = 4,          /* eta not finite or outside (1.155, 1e6]
                                                  (cubic) or (1, 1e6] (exact) */
@@ -30,14 +31,19 @@ enum marschner_result_code {
     MARSCHNER_ERROR_INVALID_GLINT_LIMIT = 12, /* dh_M outside [1e-6, 2] */
     MARSCHNER_ERROR_INVALID_ANGLE = 13,       /* an angle not finite, or |theta| > pi/2 */
     MARSCHNER_ERROR_INVALID_DIRECTION = 14,   /* a direction not finite or of zero length */
-    MARSCHNER_ERROR_INVALID_FRAME = 15,       /* tangent zero or not finite; v along the
-                                                 tangent; v missing for an elliptical fiber */
+    MARSCHNER_ERROR_INVALID_FRAME = 15,       /* tangent zero or not finite; v not finite,
+                                                 zero or within 1e-9 rad of the tangent's
+                                                 line (eval.h); v missing for an
+                                                 elliptical fiber of the Marschner kind */
     MARSCHNER_ERROR_INVALID_KIND = 16,        /* kind is not an enum marschner_kind (1.1) */
     MARSCHNER_ERROR_INVALID_AZIMUTHAL = 17,   /* azimuthal is not an enum marschner_azimuthal (1.1) */
     MARSCHNER_ERROR_INVALID_KAJIYA_KAY = 18,  /* a K_d or K_s not finite or negative, or the
                                                  exponent not in [1, 1e4] (1.1) */
-    MARSCHNER_ERROR_INVALID_FEATURES = 19,    /* features has a bit outside
-                                                 MARSCHNER_FEATURE_ALL (1.2) */
+    MARSCHNER_ERROR_INVALID_FEATURES = 19,    /* features has a bit its struct's release
+                                                 does not define: outside
+                                                 MARSCHNER_FEATURE_ALL for a 1.2-sized
+                                                 struct, MARSCHNER_FEATURE_ALL_1_3 for a
+                                                 1.3-sized one (1.2) */
     MARSCHNER_ERROR_INVALID_SCENE = 20,       /* a scene range NaN, reversed or outside the
                                                  accepted values; tolerance or floor wrong (1.2) */
     MARSCHNER_ERROR_OUTSIDE_SCENE = 21,       /* parameters outside the plan's scene (1.2) */
@@ -50,7 +56,8 @@ enum marschner_result_code {
     MARSCHNER_ERROR_INVALID_LONGITUDINAL = 26, /* longitudinal is not an enum
                                                   marschner_longitudinal (1.3) */
     MARSCHNER_ERROR_INVALID_GLINT_MODE = 27,  /* glint_mode is not an enum marschner_glint_mode (1.3) */
-    MARSCHNER_ERROR_INVALID_MELANIN = 28,     /* a melanin concentration not finite or negative (1.3) */
+    MARSCHNER_ERROR_INVALID_MELANIN = 28,     /* a melanin concentration not finite or
+                                                 negative (1.3) */
     MARSCHNER_ERROR_UNSUPPORTED_OPTION = 29,  /* the call cannot serve an option the model
                                                  uses (1.3; see the call's header) */
     MARSCHNER_ERROR_INVALID_UNIFORM = 30      /* a sampling uniform NaN or outside [0, 1) (1.3) */

@@ -45,8 +45,8 @@ MARSCHNER_API marschner_result_t marschner_pdf_angles_batch(
     const marschner_model_t *model, size_t n, const double *theta_i, const double *phi_i,
     const double *theta_r, const double *phi_r, double *pdf);
 
-/* From vectors, three doubles an item (eval.h: tangent u, v the major axis or NULL
- * for a circular fiber): wi receives the unit direction drawn. Since 1.3. */
+/* From vectors, three doubles an item (eval.h: tangent u, v the major axis, or
+ * NULL where eval.h allows it): wi receives the unit direction drawn. Since 1.3. */
 MARSCHNER_API marschner_result_t marschner_sample_dirs_batch(
     const marschner_model_t *model, size_t n, const double *wr, const double *tangent,
     const double *v, const double *u, double *wi, double *pdf, double *weight);

@@ -17,7 +17,8 @@
 
 MARSCHNER_EXTERN_C_BEGIN
 
-/* What to tabulate. Begins with its size and only grows at its end.
+/* What to tabulate. Sized by params.h's size rule (the first released size is
+ * MARSCHNER_TABLE_DESC_SIZE_1_2; 1.2 and 1.3 took their sizeof alone).
  *
  * Each lobe has a grid of its own. With both counts 0 its resolution is chosen
  * from `tolerance` and `floor`: the grid is refined until, per tabulated lobe and channel, the interpolated N_p
@@ -37,11 +38,22 @@ typedef struct marschner_table_desc {
     double tolerance;         /* > 0: the relative error the chosen grid keeps */
     double floor;             /* in [0, 1): relative to each lobe's largest value */
     uint32_t max_count;       /* largest count per axis the choice may reach, >= 2 */
+    /* Since 1.4: the padding a 1.2 compiler added after max_count, named (never
+     * read), so the next field starts past it. */
+    uint32_t padding_1_4;
 } marschner_table_desc_t;
 
-/* Writes into the first `size` bytes of *desc: every lobe, counts 0 (chosen),
- * |theta_d| in [0, pi/2], tolerance 1e-3, floor 1e-2, max_count 4097.
- * MARSCHNER_ERROR_STRUCT_SIZE if size is not one this library knows. Since 1.2. */
+/* The size of the 1.2 struct's fields: the smallest size accepted. */
+#define MARSCHNER_TABLE_DESC_SIZE_1_2 \
+    (offsetof(marschner_table_desc_t, max_count) + sizeof(uint32_t))
+/* The size of the 1.4 struct, its padding included: sizeof(marschner_table_desc_t). */
+#define MARSCHNER_TABLE_DESC_SIZE_1_4 \
+    (offsetof(marschner_table_desc_t, padding_1_4) + sizeof(uint32_t))
+
+/* Writes into the fields of *desc that `size` covers: every lobe, counts 0
+ * (chosen), |theta_d| in [0, pi/2], tolerance 1e-3, floor 1e-2, max_count 4097.
+ * MARSCHNER_ERROR_STRUCT_SIZE for a size the size rule (params.h) refuses.
+ * Since 1.2. */
 MARSCHNER_API marschner_result_t marschner_table_desc_init(marschner_table_desc_t *desc,
                                                            size_t size);
 
@@ -65,7 +77,8 @@ MARSCHNER_API marschner_result_t marschner_table_create(const marschner_model_t 
 /* Frees a table; NULL is a no-op. Since 1.2. */
 MARSCHNER_API void marschner_table_destroy(marschner_table_t *table);
 
-/* What a table holds. Begins with its size; the library fills what it covers. */
+/* What a table holds. Sized by params.h's size rule: the library writes the
+ * fields the caller's size covers. */
 typedef struct marschner_table_info {
     size_t size;              /* set by the caller: sizeof(marschner_table_info_t) */
     uint32_t lobes;           /* the tabulated lobes' MARSCHNER_FEATURE_* bits */
@@ -81,7 +94,12 @@ typedef struct marschner_table_info {
     double node_max[3];       /* N_max per lobe: its largest node value over channels */
 } marschner_table_info_t;
 
-/* Fills the first info->size bytes of *info. Since 1.2. */
+/* The size of the 1.2 struct, and of this one (it has no tail padding). */
+#define MARSCHNER_TABLE_INFO_SIZE_1_2 (offsetof(marschner_table_info_t, node_max) + 3 * sizeof(double))
+
+/* Fills the fields of *info that info->size covers (the size rule, params.h:
+ * MARSCHNER_ERROR_STRUCT_SIZE for a size it refuses, and for a size below
+ * MARSCHNER_TABLE_INFO_SIZE_1_2 since 1.4). Since 1.2. */
 MARSCHNER_API marschner_result_t marschner_table_get_info(const marschner_table_t *table,
                                                           marschner_table_info_t *info);
 

@@ -71,7 +71,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         }
     }
     /* A missing v for an elliptical fiber is no item's fault. */
-    if (!with_v && p.eccentricity < 1.0 && (p.features & MARSCHNER_FEATURE_ECCENTRICITY))
+    if (!with_v && p.kind == MARSCHNER_KIND_MARSCHNER && p.eccentricity < 1.0 &&
+        (p.features & MARSCHNER_FEATURE_ECCENTRICITY))
         want_index = n;
     size_t index = 12345;
     marschner_result_t got = marschner_check_dirs_batch(model, n, wi, wr, tg, v, &index);

@@ -68,8 +68,10 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     /* Allowed results: v's test is "parallel within 1e-9 rad", so a sine between
      * 1e-10 and 1e-8 may go either way. */
     int allow_success = 1, allow_dir = 0, allow_frame = 0;
-    /* v is needed for an elliptical fiber, unless the eccentricity feature is off. */
-    int needs_v = p.eccentricity < 1.0 && (p.features & MARSCHNER_FEATURE_ECCENTRICITY);
+    /* v is needed for an elliptical fiber, unless the eccentricity feature is off or
+     * the kind is Kajiya-Kay's. */
+    int needs_v = p.kind == MARSCHNER_KIND_MARSCHNER && p.eccentricity < 1.0 &&
+                  (p.features & MARSCHNER_FEATURE_ECCENTRICITY);
     if (!with_v && needs_v) {
         allow_success = 0, allow_frame = 1;
     } else {
