@@ -54,6 +54,14 @@ if find_program('pkg-config', required : false).found() and find_program('bash',
   test('install_consumer', find_program('install/check-install.sh'),
     args : [meson.project_build_root(), meson.project_source_root()],
     depends : libmarschner, suite : 'install', is_parallel : false)
+  # The README's commands for an install in a folder of one's own, as written: a
+  # core-only build installed into a scratch prefix (about a minute).
+  python3_for_install = find_program('python3', required : false)
+  if python3_for_install.found()
+    test('install_readme', python3_for_install,
+      args : [files('install/readme_consumer.py'), meson.project_source_root()],
+      suite : 'install', is_parallel : false, timeout : 900)
+  endif
 endif
 
 # The stability suite, against the quad-precision reference evaluation.
