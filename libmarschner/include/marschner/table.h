@@ -31,13 +31,14 @@ typedef struct marschner_table_desc {
     uint32_t lobes;           /* MARSCHNER_FEATURE_R, _TT, _TRT bits to tabulate; each
                                  must be on in the model. Lobes the model computes
                                  but the table does not are evaluated exactly. */
-    uint32_t theta_d_count;   /* nodes along |theta_d|, >= 2, or 0 with phi_count 0 */
-    uint32_t phi_count;       /* nodes along |phi| over [0, pi], >= 2, or 0 */
+    uint32_t theta_d_count;   /* nodes along |theta_d|, in [2, 65537], or 0 with phi_count 0;
+                                 theta_d_count * phi_count at most 2^24 */
+    uint32_t phi_count;       /* nodes along |phi| over [0, pi], in [2, 65537], or 0 */
     double theta_d_min;       /* |theta_d| range, 0 <= min < max <= pi/2 */
     double theta_d_max;
     double tolerance;         /* > 0: the relative error the chosen grid keeps */
     double floor;             /* in [0, 1): relative to each lobe's largest value */
-    uint32_t max_count;       /* largest count per axis the choice may reach, >= 2 */
+    uint32_t max_count;       /* largest count per axis the choice may reach, in [2, 65537] */
     /* Since 1.4: the padding a 1.2 compiler added after max_count, named (never
      * read), so the next field starts past it. */
     uint32_t padding_1_4;
