@@ -8,6 +8,8 @@ package_sources = files(
   'src/marschner/_bundled.py',
   'src/marschner/_handle.py',
   'src/marschner/_library.py',
+  'src/marschner/_native.pyi',
+  'src/marschner/_outputs.py',
   'src/marschner/baked.py',
   'src/marschner/cli.py',
   'src/marschner/enums.py',

@@ -114,8 +114,8 @@ def test_plan_errors():
         marschner.Plan(eta=(1.6, 1.5))
     with pytest.raises(marschner.InvalidSceneError):
         marschner.Plan(tolerance=0.0)
-    with pytest.raises(TypeError, match="unknown scene field"):
-        marschner.Plan(bogus=1)
+    with pytest.raises(TypeError, match="unexpected keyword argument 'bogus'"):
+        marschner.Plan(bogus=1)  # type: ignore[call-arg]
     with marschner.Plan(eta=(1.5, 1.6)) as plan:
         with pytest.raises(marschner.OutsideSceneError):
             plan.model(eta=1.7)

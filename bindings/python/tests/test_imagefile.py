@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 from PIL import Image
 
+from marschner._outputs import write_outputs
 from marschner.pictures import imagefile
 
 
@@ -54,7 +55,7 @@ def test_failed_write_leaves_the_old_file(tmp_path):
         raise OSError("disk full")
 
     with pytest.raises(OSError, match="disk full"):
-        imagefile.replace_atomically(path, failing)
+        write_outputs([(path, failing)])
     assert path.read_bytes() == b"old"
     assert sorted(os.listdir(tmp_path)) == ["image.png"]
 

@@ -147,8 +147,8 @@ def test_wrong_types_and_lengths(name, value, error):
 
 
 def test_unknown_fields():
-    with pytest.raises(TypeError, match="unknown parameter.*colour"):
-        marschner.Params(colour=1)
+    with pytest.raises(TypeError, match="unexpected keyword argument 'colour'"):
+        marschner.Params(colour=1)  # type: ignore[call-arg]
     p = marschner.Params()
     with pytest.raises(AttributeError, match="no field 'colour'"):
         p.colour = 1

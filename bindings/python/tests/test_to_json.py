@@ -4,6 +4,7 @@ significant digits) and from_json reads it back bit for bit."""
 
 import json
 import math
+import os
 
 import numpy as np
 import pytest
@@ -60,8 +61,41 @@ def test_a_fit_file_reads_and_rewrites_to_its_own_prefix(tmp_path):
     assert fit.startswith(params.to_json().rstrip("\n}"))
 
 
-def test_refusals():
-    with pytest.raises(ValueError, match="Marschner kind"):
-        marschner.Params(kind="kajiya_kay").to_json()
-    with pytest.raises(ValueError, match="JSON"):
-        marschner.Params(sigma_a=(math.inf, 1, 1)).to_json()
+def test_opaque_and_kajiya_kay_round_trip(tmp_path):
+    # 1.3 refused both ("the marschner-params format holds the Marschner kind only",
+    # "inf has no JSON number").
+    opaque = marschner.Params(sigma_a=(math.inf, 0.5, math.inf))
+    text = opaque.to_json(tmp_path / "opaque.json")
+    assert '"sigma_a": [1e999, 0.5, 1e999]' in text
+    assert json.loads(text)["sigma_a"] == [math.inf, 0.5, math.inf]  # JSON readers: infinity
+    assert marschner.Params.from_json(tmp_path / "opaque.json") == opaque
+    kk = marschner.Params(kind="kajiya_kay", kk_diffuse=(0.2, 0.1, 0.05),
+                          kk_specular=(0.4, 0.35, 0.3), kk_exponent=27.5, eccentricity=0.9)
+    text = kk.to_json(tmp_path / "kk.json")
+    entries = json.loads(text)
+    assert list(entries) == FIT_KEYS + ["kind", "kk_diffuse", "kk_specular", "kk_exponent"]
+    assert entries["kind"] == "kajiya_kay" and entries["kk_exponent"] == 27.5
+    assert marschner.Params.from_json(tmp_path / "kk.json") == kk
+
+
+def test_written_with_the_c_tools_mode(tmp_path):
+    # 1.3 wrote through mkstemp: 0600 whatever the umask.
+    old = os.umask(0o022)
+    try:
+        marschner.Params().to_json(tmp_path / "p.json")
+        os.umask(0o027)
+        marschner.Params().to_json(tmp_path / "q.json")
+    finally:
+        os.umask(old)
+    assert (tmp_path / "p.json").stat().st_mode & 0o777 == 0o644
+    assert (tmp_path / "q.json").stat().st_mode & 0o777 == 0o640
+    assert sorted(os.listdir(tmp_path)) == ["p.json", "q.json"]
+
+
+def test_never_over_a_folder_or_half_written(tmp_path):
+    (tmp_path / "d.json").mkdir()
+    with pytest.raises(ValueError, match="is a directory"):
+        marschner.Params().to_json(tmp_path / "d.json")
+    with pytest.raises(FileNotFoundError, match="does not exist"):
+        marschner.Params().to_json(tmp_path / "missing" / "p.json")
+    assert os.listdir(tmp_path) == ["d.json"]

@@ -61,7 +61,7 @@ LOBES = tuple(lobe.name for lobe in Lobe)
 CHANNELS = tuple(channel.name for channel in Channel)
 
 
-def library_version():
+def library_version() -> str:
     """The loaded library's version string, such as "1.3.0" (marschner_version_string);
     a wheel's own library reports the package's __version__."""
     return LIBRARY_VERSION_STRING

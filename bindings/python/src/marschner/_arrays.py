@@ -7,16 +7,24 @@ which copies unless the array already is C-contiguous float64, and every buffer
 is checked for dtype, contiguity and length right before the call.
 """
 
+from __future__ import annotations
+
+from typing import Any, List, Optional, Sequence, Tuple
+
 import numpy as np
+import numpy.typing as npt
 
 from ._native import ffi
+
+Shape = Tuple[int, ...]
+Array = npt.NDArray[Any]
 
 # Real dtypes converted to float64 exactly (every float16/float32 value, and
 # integers up to 2**53). longdouble would be rounded, so it is refused too.
 _ACCEPTED_KINDS = "fiu"
 
 
-def as_real_array(name, value):
+def as_real_array(name: str, value: object) -> Array:
     """`value` as an ndarray of a real dtype that float64 holds; TypeError if not."""
     if isinstance(value, np.ma.MaskedArray):
         raise TypeError(f"{name}: masked arrays are not accepted; fill or compress it first")
@@ -31,7 +39,7 @@ def as_real_array(name, value):
     return array
 
 
-def broadcast_shape(names, shapes):
+def broadcast_shape(names: Sequence[str], shapes: Sequence[Shape]) -> Shape:
     """np.broadcast_shapes with an error that names the arguments."""
     try:
         return np.broadcast_shapes(*shapes)
@@ -40,7 +48,7 @@ def broadcast_shape(names, shapes):
         raise ValueError(f"shapes do not broadcast: {described}") from None
 
 
-def flat_float64(array, shape):
+def flat_float64(array: Array, shape: Shape) -> npt.NDArray[np.float64]:
     """`array` broadcast to `shape`, as a new or existing C-contiguous float64
     array, flattened."""
     if array.shape != tuple(shape):
@@ -48,7 +56,7 @@ def flat_float64(array, shape):
     return np.ascontiguousarray(array, dtype=np.float64).reshape(-1)
 
 
-def check_output(name, out, shape):
+def check_output(name: str, out: object, shape: Shape) -> npt.NDArray[np.float64]:
     """Checks a caller's output array; returns it flattened (a view)."""
     if not isinstance(out, np.ndarray):
         raise TypeError(f"{name} must be a numpy.ndarray, got {type(out).__name__}")
@@ -63,7 +71,7 @@ def check_output(name, out, shape):
     return out.reshape(-1)
 
 
-def double_buffer(name, flat, count, writable=False):
+def double_buffer(name: str, flat: Array, count: int, writable: bool = False) -> Any:
     """A `double *` onto `flat` after checking that it holds exactly `count`
     C-contiguous float64 values."""
     if flat.dtype != np.float64 or not flat.flags.c_contiguous or flat.size != count:
@@ -76,7 +84,8 @@ def double_buffer(name, flat, count, writable=False):
 ANGLE_NAMES = ("theta_i", "phi_i", "theta_r", "phi_r")
 
 
-def angle_inputs(values):
+def angle_inputs(values: Sequence[npt.ArrayLike]
+                 ) -> Tuple[Shape, List[npt.NDArray[np.float64]]]:
     """The four angle arguments (theta_i, phi_i, theta_r, phi_r) broadcast
     together: (shape B, four flat C-contiguous float64 arrays of B's size)."""
     inputs = [as_real_array(n, x) for n, x in zip(ANGLE_NAMES, values)]
@@ -84,12 +93,13 @@ def angle_inputs(values):
     return shape, [flat_float64(a, shape) for a in inputs]
 
 
-def angle_buffers(flats, n):
+def angle_buffers(flats: Sequence[Array], n: int) -> List[Any]:
     """`double *` onto each of angle_inputs' arrays."""
     return [double_buffer(name, f, n) for name, f in zip(ANGLE_NAMES, flats)]
 
 
-def vector_inputs(named):
+def vector_inputs(named: Sequence[Tuple[str, Optional[npt.ArrayLike], int]]
+                  ) -> Tuple[Shape, List[str], List[npt.NDArray[np.float64]], List[int]]:
     """Arguments of shape (..., k), as (name, value, k) triples (value None is left
     out), broadcast over their leading shapes: (shape B, names, flat C-contiguous
     float64 arrays of B's size times k, and the k of each)."""

@@ -9,14 +9,17 @@ already loaded under the wanted soname. A package built against a library
 elsewhere (bindings/python/setup.py) has no copy here and loads nothing.
 """
 
+from __future__ import annotations
+
 import ctypes
 import os
+from typing import Optional
 
 SONAME = "libmarschner.so.1"
 PATH = os.path.join(os.path.dirname(os.path.abspath(__file__)), SONAME)
 
 
-def load():
+def load() -> Optional[str]:
     """The bundled library's path once loaded, or None when the package has none."""
     if not os.path.exists(PATH):
         return None

@@ -6,23 +6,27 @@ version means a different ABI; an older minor version may lack what the header
 declares (a smaller params struct, say). Either is refused at import.
 """
 
+from __future__ import annotations
+
+from typing import Tuple
+
 from ._native import ffi, lib
 from .errors import LibraryVersionError
 
 
-def _split(number):
+def _split(number: int) -> Tuple[int, int, int]:
     return (number // 10000, number // 100 % 100, number % 100)
 
 
-HEADER_VERSION = (lib.MARSCHNER_VERSION_MAJOR, lib.MARSCHNER_VERSION_MINOR,
+HEADER_VERSION: Tuple[int, int, int] = (lib.MARSCHNER_VERSION_MAJOR, lib.MARSCHNER_VERSION_MINOR,
                   lib.MARSCHNER_VERSION_PATCH)
 LIBRARY_VERSION = _split(lib.marschner_version_number())
-LIBRARY_VERSION_STRING = ffi.string(lib.marschner_version_string()).decode("ascii")
+LIBRARY_VERSION_STRING: str = ffi.string(lib.marschner_version_string()).decode("ascii")
 # The ABI is the major version (the library's soversion).
-ABI_VERSION = HEADER_VERSION[0]
+ABI_VERSION: int = HEADER_VERSION[0]
 
 
-def check_versions(header, library):
+def check_versions(header: Tuple[int, int, int], library: Tuple[int, int, int]) -> None:
     """Raises LibraryVersionError unless `library` (major, minor, patch) can serve
     an extension built against `header`."""
     h = ".".join(map(str, header))

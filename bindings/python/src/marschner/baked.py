@@ -9,10 +9,17 @@ with the same bilinear lookups as tools/marschner-bake/sampler.c, vectorised
 over numpy arrays that broadcast.
 """
 
+from __future__ import annotations
+
 import math
 import os
+from typing import Dict, Optional, Sequence, Tuple
 
 import numpy as np
+import numpy.typing as npt
+
+Array = npt.NDArray[np.float64]
+Range = Tuple[float, float]
 
 LOBE_FILES = ("N_R", "N_TT", "N_TRT")
 
@@ -21,34 +28,38 @@ class BakedTexture:
     """Texels on a grid's nodes: texel (x, y) at x_min + (x_max - x_min) x / (W - 1),
     likewise along y (one row for M). `texels` has shape (H, W, channels)."""
 
-    def __init__(self, texels, x_range, y_range=None):
+    def __init__(self, texels: npt.ArrayLike, x_range: Range,
+                 y_range: Optional[Range] = None) -> None:
         self.texels = np.asarray(texels, dtype=np.float64)
         self.x_range = x_range
         self.y_range = y_range
 
     @staticmethod
-    def _coordinate(x, lo, hi, count):
+    def _coordinate(x: Array, lo: float, hi: float, count: int
+                    ) -> Tuple[npt.NDArray[np.int64], Array]:
         u = np.clip((x - lo) * (count - 1) / (hi - lo), 0.0, count - 1)
         i = np.minimum(u.astype(np.int64), count - 2)
         return i, u - i
 
-    def sample(self, x, y=None):
+    def sample(self, x: npt.ArrayLike, y: Optional[npt.ArrayLike] = None) -> Array:
         """Every channel at (x, y), bilinear, clamped: shape x.shape + (channels,)."""
         height, width, _ = self.texels.shape
-        i, fu = self._coordinate(np.asarray(x, dtype=np.float64), *self.x_range, width)
+        x_lo, x_hi = self.x_range
+        i, fu = self._coordinate(np.asarray(x, dtype=np.float64), x_lo, x_hi, width)
         fu = fu[..., None]
-        if height == 1:
+        if height == 1 or self.y_range is None:
             row = self.texels[0]
-            return row[i] + fu * (row[i + 1] - row[i])
-        j, fv = self._coordinate(np.asarray(y, dtype=np.float64), *self.y_range, height)
+            return np.asarray(row[i] + fu * (row[i + 1] - row[i]), dtype=np.float64)
+        y_lo, y_hi = self.y_range
+        j, fv = self._coordinate(np.asarray(y, dtype=np.float64), y_lo, y_hi, height)
         fv = fv[..., None]
         t = self.texels
         top = t[j, i] + fu * (t[j, i + 1] - t[j, i])
         bottom = t[j + 1, i] + fu * (t[j + 1, i + 1] - t[j + 1, i])
-        return top + fv * (bottom - top)
+        return np.asarray(top + fv * (bottom - top), dtype=np.float64)
 
 
-def _read(path, channels):
+def _read(path: str, channels: Sequence[str]) -> BakedTexture:
     try:
         import OpenEXR
     except ImportError as e:
@@ -72,7 +83,7 @@ def _read(path, channels):
         if not np.all(np.isfinite(texels)) or np.any(texels < 0):
             raise ValueError(f"{path}: a texel is negative or not finite")
 
-        def axis(prefix):
+        def axis(prefix: str) -> Range:
             lo, hi = header.get(prefix + ".min"), header.get(prefix + ".max")
             if lo is None or hi is None or not (math.isfinite(lo) and math.isfinite(hi) and lo < hi):
                 raise ValueError(f"{path}: attributes {prefix}.min and {prefix}.max missing or wrong")
@@ -82,7 +93,7 @@ def _read(path, channels):
         return BakedTexture(texels, axis("x"), y_range)
 
 
-def load_baked(prefix):
+def load_baked(prefix: str) -> Dict[str, BakedTexture]:
     """{"M": texture, "N_R": ..., "N_TT": ..., "N_TRT": ...} for the files that exist."""
     baked = {"M": _read(f"{prefix}-M.exr", ("M_R", "M_TT", "M_TRT"))}
     for key in LOBE_FILES:
@@ -94,7 +105,8 @@ def load_baked(prefix):
     return baked
 
 
-def eval_baked(baked, theta_i, phi_i, theta_r, phi_r):
+def eval_baked(baked: Dict[str, BakedTexture], theta_i: npt.ArrayLike, phi_i: npt.ArrayLike,
+               theta_r: npt.ArrayLike, phi_r: npt.ArrayLike) -> Tuple[Array, Array]:
     """(S, lobes): S of shape (..., 3) and lobes (..., 3 lobes, 3 channels)."""
     theta_i, phi_i, theta_r, phi_r = np.broadcast_arrays(
         *(np.asarray(a, dtype=np.float64) for a in (theta_i, phi_i, theta_r, phi_r)))

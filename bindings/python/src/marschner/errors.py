@@ -6,6 +6,10 @@ angle, a direction, a frame, a NULL pointer) also derive from ValueError, so
 message is the library's own (marschner_result_message).
 """
 
+from __future__ import annotations
+
+from typing import Callable, Dict, Iterator, Optional, Sequence, Tuple, Type
+
 from ._native import ffi, lib
 
 
@@ -17,7 +21,8 @@ class MarschnerError(Exception):
     a batch refused over one bad item, that item's index into the inputs'
     broadcast shape (a tuple; the first bad item in C order), else None."""
 
-    def __init__(self, message, code=None, name=None, index=None):
+    def __init__(self, message: str, code: Optional[int] = None, name: Optional[str] = None,
+                 index: Optional[Tuple[int, ...]] = None) -> None:
         super().__init__(message)
         self.code = code
         self.name = name
@@ -33,7 +38,8 @@ class NullArgumentError(MarschnerInputError):
 
 
 class StructSizeError(MarschnerError):
-    """The params struct's size is not one the loaded library knows."""
+    """A struct's size is outside what the loaded library accepts (params.h's size
+    rule)."""
 
 
 class OutOfMemoryError(MarschnerError, MemoryError):
@@ -93,7 +99,7 @@ class InvalidKajiyaKayError(InvalidParameterError):
 
 
 class InvalidFeaturesError(InvalidParameterError):
-    """features has a bit outside MARSCHNER_FEATURE_ALL (since 1.2)."""
+    """features has a bit its struct's release does not define (since 1.2)."""
 
 
 class InvalidLongitudinalError(InvalidParameterError):
@@ -163,7 +169,7 @@ class LibraryVersionError(MarschnerError, ImportError):
 
 # C name of every result code -> its class. tests/test_errors.py checks that
 # every code of the header's enum is here.
-ERROR_CLASSES = {
+ERROR_CLASSES: Dict[str, Type[MarschnerError]] = {
     "MARSCHNER_ERROR_NULL_ARGUMENT": NullArgumentError,
     "MARSCHNER_ERROR_STRUCT_SIZE": StructSizeError,
     "MARSCHNER_ERROR_OUT_OF_MEMORY": OutOfMemoryError,
@@ -199,12 +205,12 @@ ERROR_CLASSES = {
 _SUCCESS = lib.MARSCHNER_SUCCESS
 
 
-def result_codes():
+def result_codes() -> Dict[str, int]:
     """{C name: value} of every result code in the header the module was built with."""
     return dict(ffi.typeof("enum marschner_result_code").relements)
 
 
-def error_for(code, context=None):
+def error_for(code: int, context: Optional[str] = None) -> MarschnerError:
     """The exception for a non-success result code, with the library's message
     (prefixed by `context`, such as the call, when given)."""
     name = ffi.string(lib.marschner_result_name(code)).decode("ascii")
@@ -215,13 +221,14 @@ def error_for(code, context=None):
     return cls(message, code=int(code), name=name)
 
 
-def check(code, context=None):
+def check(code: int, context: Optional[str] = None) -> None:
     """Raises the exception for `code` unless it is MARSCHNER_SUCCESS."""
     if code != _SUCCESS:
         raise error_for(code, context)
 
 
-def check_batch(code, context, locate, shape):
+def check_batch(code: int, context: str, locate: Callable[[], Tuple[int, int]],
+                shape: Sequence[int]) -> None:
     """As check, for a batch call: on an error, `locate()` runs the library's
     checker over the same inputs and returns (code, flat index); an index below
     the batch's size names the first bad item, which goes into the message and
@@ -240,9 +247,9 @@ def check_batch(code, context, locate, shape):
     raise error
 
 
-def _unravel(flat, shape):
+def _unravel(flat: int, shape: Sequence[int]) -> Iterator[int]:
     """The C-order index into `shape` of flat position `flat`."""
-    index = []
+    index: list[int] = []
     for extent in reversed(shape):
         flat, k = divmod(flat, extent)
         index.append(k)

@@ -6,16 +6,20 @@ Model at once; the C calls run without the GIL. close() while other threads
 are evaluating waits for none of them: the last call in flight frees the model.
 """
 
-from typing import TYPE_CHECKING, Iterable, Tuple  # noqa: F401  (annotations)
+from __future__ import annotations
+
+from typing import (TYPE_CHECKING, Any, Callable, Iterable, List, Literal, Optional, Sequence,
+                    Tuple, Union, overload)
 
 import numpy as np
-import numpy.typing  # noqa: F401  (annotations)
+import numpy.typing as npt
 
 from . import _arrays
 from ._handle import Owned
 from ._native import ffi, lib
 from .errors import check, check_batch
-from .params import Params
+from .params import (AzimuthalLike, FeatureLike, GlintModeLike, KindLike, LongitudinalLike,
+                     Pair, Params, Real, Triple, _show)
 
 if TYPE_CHECKING:
     from .enums import Param
@@ -23,8 +27,19 @@ if TYPE_CHECKING:
 _LOBES = lib.MARSCHNER_LOBE_COUNT
 _CHANNELS = lib.MARSCHNER_CHANNEL_COUNT
 
+Array = npt.NDArray[np.float64]
 
-def _destroy(model):
+
+def want_lobes(lobes: object) -> bool:
+    """The `lobes` flag of the eval calls: True or False, nothing else (a string
+    such as "TRRT" would be true)."""
+    if isinstance(lobes, (bool, np.bool_)):
+        return bool(lobes)
+    raise TypeError(f"lobes takes True or False: whether to return each lobe's share "
+                    f"(R, TT, TRT) beside S; got {lobes!r}")
+
+
+def _destroy(model: Any) -> None:
     lib.marschner_model_destroy(model)
 
 
@@ -40,7 +55,20 @@ class Model(Owned):
 
     _kind = "Model"
 
-    def __init__(self, params: "Params | None" = None, **fields: object) -> None:
+    def __init__(self, params: Optional[Params] = None, *, eta: Optional[Real] = None,
+                 sigma_a: Optional[Triple] = None, eccentricity: Optional[Real] = None,
+                 alpha: Optional[Triple] = None, beta: Optional[Triple] = None,
+                 glint_scale: Optional[Real] = None, glint_width: Optional[Real] = None,
+                 glint_fade: Optional[Real] = None, glint_limit: Optional[Real] = None,
+                 kind: Optional[KindLike] = None, azimuthal: Optional[AzimuthalLike] = None,
+                 kk_diffuse: Optional[Triple] = None, kk_specular: Optional[Triple] = None,
+                 kk_exponent: Optional[Real] = None, features: Optional[FeatureLike] = None,
+                 longitudinal: Optional[LongitudinalLike] = None,
+                 glint_mode: Optional[GlintModeLike] = None,
+                 melanin: Optional[Pair] = None) -> None:
+        arguments = locals()
+        fields = {k: v for k, v in arguments.items()
+                  if k not in ("self", "params", "__class__") and v is not None}
         if params is None:
             params = Params(**fields)
         elif not isinstance(params, Params):
@@ -66,54 +94,98 @@ class Model(Owned):
             self._release()
         return Params._from_struct(struct)
 
-    def __reduce__(self):
+    def __reduce__(self) -> Tuple[Any, Tuple[Params]]:
         # A copy for another process is a new model with the same parameters.
         return (Model, (self.params,))
 
-    def __repr__(self):
-        state = "closed" if self._closing else "open"
-        return f"<marschner.Model {state} eta={self.params.eta if not self._closing else '?'}>"
+    def __repr__(self) -> str:
+        if self._closing:
+            return "<marschner.Model closed>"
+        changed = self.params.changed()
+        shown = ", ".join(f"{k}={_show(v)}" for k, v in changed.items())
+        return f"<marschner.Model {shown or 'with the default parameters'}>"
 
     # -- evaluation ---------------------------------------------------------
 
-    def eval_angles(self, theta_i: "np.typing.ArrayLike", phi_i: "np.typing.ArrayLike",
-                    theta_r: "np.typing.ArrayLike", phi_r: "np.typing.ArrayLike", *,
-                    lobes: bool = False, out: "np.ndarray | None" = None,
-                    lobes_out: "np.ndarray | None" = None
-                    ) -> "np.ndarray | Tuple[np.ndarray, np.ndarray]":
+    @overload
+    def eval_angles(self, theta_i: npt.ArrayLike, phi_i: npt.ArrayLike,
+                    theta_r: npt.ArrayLike, phi_r: npt.ArrayLike, *,
+                    lobes: Literal[False] = False, out: Optional[Array] = None,
+                    lobes_out: None = None) -> Array:
+        ...
+
+    @overload
+    def eval_angles(self, theta_i: npt.ArrayLike, phi_i: npt.ArrayLike,
+                    theta_r: npt.ArrayLike, phi_r: npt.ArrayLike, *,
+                    lobes: Literal[True], out: Optional[Array] = None,
+                    lobes_out: Optional[Array] = None) -> Tuple[Array, Array]:
+        ...
+
+    @overload
+    def eval_angles(self, theta_i: npt.ArrayLike, phi_i: npt.ArrayLike,
+                    theta_r: npt.ArrayLike, phi_r: npt.ArrayLike, *,
+                    lobes: bool, out: Optional[Array] = None,
+                    lobes_out: Optional[Array] = None) -> Union[Array, Tuple[Array, Array]]:
+        ...
+
+    def eval_angles(self, theta_i: npt.ArrayLike, phi_i: npt.ArrayLike,
+                    theta_r: npt.ArrayLike, phi_r: npt.ArrayLike, *,
+                    lobes: bool = False, out: Optional[Array] = None,
+                    lobes_out: Optional[Array] = None) -> Union[Array, Tuple[Array, Array]]:
         """S for directions given as fiber-frame angles in radians: omega_i =
         (theta_i, phi_i) towards the light, omega_r = (theta_r, phi_r) towards
         the eye; theta in [-pi/2, pi/2] from the normal plane towards the tip.
 
         The four broadcast together to a shape B; the result is rgb of shape
         B + (3,), and with lobes=True the pair (rgb, lobes), lobes of shape
-        B + (3, 3). `out` and `lobes_out`, if given, must be C-contiguous
-        float64 arrays of exactly those shapes and are filled and returned."""
+        B + (3, 3) (lobe R, TT, TRT; lobes takes True or False only). `out` and
+        `lobes_out`, if given, must be C-contiguous float64 arrays of exactly
+        those shapes and are filled and returned."""
         names = ("theta_i", "phi_i", "theta_r", "phi_r")
         inputs = [_arrays.as_real_array(n, x)
                   for n, x in zip(names, (theta_i, phi_i, theta_r, phi_r))]
         shape = _arrays.broadcast_shape(names, [a.shape for a in inputs])
         flats = [_arrays.flat_float64(a, shape) for a in inputs]
 
-        def call(handle, n, ins, rgb, lob):
-            return lib.marschner_eval_angles_batch(handle, n, *ins, rgb, lob)
+        def call(handle: Any, n: int, ins: List[Any], rgb: Any, lob: Any) -> int:
+            return int(lib.marschner_eval_angles_batch(handle, n, *ins, rgb, lob))
 
-        def locate(handle, n, ins, index):
-            return lib.marschner_check_angles_batch(n, *ins, index)
+        def locate(handle: Any, n: int, ins: List[Any], index: Any) -> int:
+            return int(lib.marschner_check_angles_batch(n, *ins, index))
 
-        return self._run(shape, names, flats, 1, lobes, out, lobes_out, call,
+        return self._run(shape, names, flats, 1, want_lobes(lobes), out, lobes_out, call,
                          "marschner_eval_angles_batch", locate)
 
-    def eval_dirs(self, wi: "np.typing.ArrayLike", wr: "np.typing.ArrayLike",
-                  tangent: "np.typing.ArrayLike", v: "np.typing.ArrayLike | None" = None, *,
-                  lobes: bool = False, out: "np.ndarray | None" = None,
-                  lobes_out: "np.ndarray | None" = None
-                  ) -> "np.ndarray | Tuple[np.ndarray, np.ndarray]":
+    @overload
+    def eval_dirs(self, wi: npt.ArrayLike, wr: npt.ArrayLike, tangent: npt.ArrayLike,
+                  v: Optional[npt.ArrayLike] = None, *, lobes: Literal[False] = False,
+                  out: Optional[Array] = None, lobes_out: None = None) -> Array:
+        ...
+
+    @overload
+    def eval_dirs(self, wi: npt.ArrayLike, wr: npt.ArrayLike, tangent: npt.ArrayLike,
+                  v: Optional[npt.ArrayLike] = None, *, lobes: Literal[True],
+                  out: Optional[Array] = None,
+                  lobes_out: Optional[Array] = None) -> Tuple[Array, Array]:
+        ...
+
+    @overload
+    def eval_dirs(self, wi: npt.ArrayLike, wr: npt.ArrayLike, tangent: npt.ArrayLike,
+                  v: Optional[npt.ArrayLike] = None, *, lobes: bool,
+                  out: Optional[Array] = None,
+                  lobes_out: Optional[Array] = None) -> Union[Array, Tuple[Array, Array]]:
+        ...
+
+    def eval_dirs(self, wi: npt.ArrayLike, wr: npt.ArrayLike, tangent: npt.ArrayLike,
+                  v: Optional[npt.ArrayLike] = None, *, lobes: bool = False,
+                  out: Optional[Array] = None,
+                  lobes_out: Optional[Array] = None) -> Union[Array, Tuple[Array, Array]]:
         """S for world-space vectors of shape (..., 3): wi towards the light, wr
         towards the eye, the fiber tangent (root to tip) and, for an elliptical
         fiber, v, the axis that orients its cross section (the major axis; its
-        part along the tangent is removed). None need be unit length. v may be
-        None for a circular fiber, whose S does not depend on it.
+        part along the tangent is removed; it must lie 1e-9 rad or more from the
+        tangent's line). v may be None for a circular fiber and for Kajiya-Kay,
+        whose S does not depend on it. None need be unit length.
 
         The leading shapes broadcast to B; results as for eval_angles."""
         named = [("wi", wi), ("wr", wr), ("tangent", tangent)]
@@ -127,24 +199,23 @@ class Model(Owned):
         shape = _arrays.broadcast_shape(names, [a.shape[:-1] for a in inputs])
         flats = [_arrays.flat_float64(a, shape + (3,)) for a in inputs]
 
-        def call(handle, n, ins, rgb, lob):
+        def call(handle: Any, n: int, ins: List[Any], rgb: Any, lob: Any) -> int:
             v_buffer = ins[3] if len(ins) == 4 else ffi.NULL
-            return lib.marschner_eval_dirs_batch(handle, n, ins[0], ins[1], ins[2], v_buffer,
-                                                 rgb, lob)
+            return int(lib.marschner_eval_dirs_batch(handle, n, ins[0], ins[1], ins[2],
+                                                     v_buffer, rgb, lob))
 
-        def locate(handle, n, ins, index):
+        def locate(handle: Any, n: int, ins: List[Any], index: Any) -> int:
             v_buffer = ins[3] if len(ins) == 4 else ffi.NULL
-            return lib.marschner_check_dirs_batch(handle, n, ins[0], ins[1], ins[2], v_buffer,
-                                                  index)
+            return int(lib.marschner_check_dirs_batch(handle, n, ins[0], ins[1], ins[2],
+                                                      v_buffer, index))
 
-        return self._run(shape, names, flats, 3, lobes, out, lobes_out, call,
+        return self._run(shape, names, flats, 3, want_lobes(lobes), out, lobes_out, call,
                          "marschner_eval_dirs_batch", locate)
 
     # -- since 1.3: importance sampling ----------------------------------------
 
-    def sample(self, theta_r: "np.typing.ArrayLike", phi_r: "np.typing.ArrayLike",
-               u: "np.typing.ArrayLike"
-               ) -> "Tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]":
+    def sample(self, theta_r: npt.ArrayLike, phi_r: npt.ArrayLike, u: npt.ArrayLike
+               ) -> Tuple[Array, Array, Array, Array]:
         """Draws omega_i towards the light for omega_r = (theta_r, phi_r) towards
         the eye (fiber-frame angles in radians), from u, uniforms in [0, 1) of
         shape (..., 4): four an item.
@@ -173,8 +244,8 @@ class Model(Owned):
         check(code, "marschner_sample_angles_batch")
         return theta_i, phi_i, pdf, weight
 
-    def pdf(self, theta_i: "np.typing.ArrayLike", phi_i: "np.typing.ArrayLike",
-            theta_r: "np.typing.ArrayLike", phi_r: "np.typing.ArrayLike") -> np.ndarray:
+    def pdf(self, theta_i: npt.ArrayLike, phi_i: npt.ArrayLike, theta_r: npt.ArrayLike,
+            phi_r: npt.ArrayLike) -> Array:
         """The density per unit solid angle with which sample() draws omega_i =
         (theta_i, phi_i) for omega_r = (theta_r, phi_r), angles in radians
         broadcasting to B; returns shape B."""
@@ -191,13 +262,18 @@ class Model(Owned):
         check(code, "marschner_pdf_angles_batch")
         return pdf
 
-    def sample_dirs(self, wr: "np.typing.ArrayLike", tangent: "np.typing.ArrayLike",
-                    v: "np.typing.ArrayLike | None", u: "np.typing.ArrayLike"
-                    ) -> "Tuple[np.ndarray, np.ndarray, np.ndarray]":
-        """sample() from world vectors of shape (..., 3) (as eval_dirs; v may be
-        None for a circular fiber) and u of shape (..., 4). Returns (wi, pdf,
-        weight): wi (B + (3,)) the unit direction drawn towards the light, pdf
-        (B), weight (B + (3,)) = S' cos(theta_i) / pdf."""
+    def sample_dirs(self, wr: npt.ArrayLike, tangent: npt.ArrayLike,
+                    v: Optional[npt.ArrayLike] = None, u: Optional[npt.ArrayLike] = None
+                    ) -> Tuple[Array, Array, Array]:
+        """sample() from world vectors of shape (..., 3), in eval_dirs' and
+        pdf_dirs' order (v None for a circular fiber or Kajiya-Kay), and u, four
+        uniforms an item of shape (..., 4), required: sample_dirs(wr, tangent,
+        u=u) or sample_dirs(wr, tangent, v, u). Returns (wi, pdf, weight): wi
+        (B + (3,)) the unit direction drawn towards the light, pdf (B), weight
+        (B + (3,)) = S' cos(theta_i) / pdf."""
+        if u is None:
+            raise TypeError("sample_dirs needs u, the uniforms in [0, 1) of shape (..., 4): "
+                            "sample_dirs(wr, tangent, v=None, u=u)")
         shape, names, flats, widths = _arrays.vector_inputs(
             [("wr", wr, 3), ("tangent", tangent, 3), ("v", v, 3), ("u", u, 4)])
         n = int(np.prod(shape, dtype=np.int64))
@@ -216,9 +292,8 @@ class Model(Owned):
         check(code, "marschner_sample_dirs_batch")
         return wi, pdf, weight
 
-    def pdf_dirs(self, wi: "np.typing.ArrayLike", wr: "np.typing.ArrayLike",
-                 tangent: "np.typing.ArrayLike", v: "np.typing.ArrayLike | None" = None
-                 ) -> np.ndarray:
+    def pdf_dirs(self, wi: npt.ArrayLike, wr: npt.ArrayLike, tangent: npt.ArrayLike,
+                 v: Optional[npt.ArrayLike] = None) -> Array:
         """pdf() from world vectors of shape (..., 3), as eval_dirs; returns B."""
         shape, names, flats, _ = _arrays.vector_inputs(
             [("wi", wi, 3), ("wr", wr, 3), ("tangent", tangent, 3), ("v", v, 3)])
@@ -236,8 +311,11 @@ class Model(Owned):
         check(code, "marschner_pdf_dirs_batch")
         return pdf
 
-    def _run(self, shape, names, flats, per_item, want_lobes, out, lobes_out, call, name,
-             locate=None):
+    def _run(self, shape: Tuple[int, ...], names: Sequence[str], flats: List[Array],
+             per_item: int, want_lobes: bool, out: Optional[Array],
+             lobes_out: Optional[Array], call: Callable[[Any, int, List[Any], Any, Any], int],
+             name: str, locate: Optional[Callable[[Any, int, List[Any], Any], int]] = None
+             ) -> Union[Array, Tuple[Array, Array]]:
         n = int(np.prod(shape, dtype=np.int64))
         rgb_shape = shape + (_CHANNELS,)
         lobes_shape = shape + (_LOBES, _CHANNELS)
@@ -265,30 +343,32 @@ class Model(Owned):
         handle = self._acquire()
         try:
             code = call(handle, n, ins, rgb_buffer, lobes_buffer)
+            found: Tuple[int, int]
             if code != lib.MARSCHNER_SUCCESS and locate is not None:
                 # Rare: the checker names the bad item for the exception.
                 index = ffi.new("size_t *")
-                found = (locate(handle, n, ins, index), index[0])
+                found = (locate(handle, n, ins, index), int(index[0]))
             else:
                 found = (code, n)
         finally:
             self._release()
         check_batch(code, name, lambda: found, shape)
-        return (rgb, lobes_arr) if want_lobes else rgb
+        if lobes_arr is not None:
+            return rgb, lobes_arr
+        return rgb
 
     # -- since 1.2: the gradient; models made by a plan -----------------------
 
     @classmethod
-    def _adopt(cls, handle):
+    def _adopt(cls, handle: Any) -> "Model":
         """A Model owning `handle`, a marschner_model_t * made elsewhere (a plan)."""
         model = cls.__new__(cls)
         model._own(handle, _destroy)
         return model
 
-    def gradient(self, theta_i: "np.typing.ArrayLike", phi_i: "np.typing.ArrayLike",
-                 theta_r: "np.typing.ArrayLike", phi_r: "np.typing.ArrayLike",
-                 wanted: "Iterable[Param | str] | None" = None
-                 ) -> "Tuple[np.ndarray, np.ndarray]":
+    def gradient(self, theta_i: npt.ArrayLike, phi_i: npt.ArrayLike,
+                 theta_r: npt.ArrayLike, phi_r: npt.ArrayLike,
+                 wanted: "Iterable[Param | str] | None" = None) -> Tuple[Array, Array]:
         """S and its derivatives with respect to the parameters, at fiber-frame
         angles in radians (as eval_angles; the four broadcast to a shape B).
 
@@ -320,11 +400,11 @@ class Model(Owned):
         return rgb, grad
 
 
-def _param_mask(wanted):
+def _param_mask(wanted: "Iterable[Param | str] | None") -> int:
     """The `wanted` bit mask of gradient.h for an iterable of Param or names."""
     from .enums import Param
     if wanted is None:
-        return lib.MARSCHNER_PARAM_ALL
+        return int(lib.MARSCHNER_PARAM_ALL)
     if isinstance(wanted, (str, int)):
         raise TypeError("wanted takes an iterable of Param (or their names)")
     mask = 0

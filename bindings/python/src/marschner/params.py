@@ -3,21 +3,37 @@
 The fields, their types and array lengths are read from the cffi struct type,
 which the compiler checked against the header, and the struct is filled by
 marschner_params_init with ffi.sizeof, the header's own size. A field added at
-the struct's end becomes an attribute here once ffi/declarations.h lists it; a
-field it does not list yet still gets the library's default.
+the struct's end needs its line in ffi/declarations.h, and its keyword and
+annotation here (tests/test_signatures.py checks that they agree).
 
 Angles are in radians and lengths in fiber radii, as in C.
 """
 
+from __future__ import annotations
+
 import enum
 import numbers
 import os
+from typing import Any, Dict, Optional, Sequence, Tuple, Union, overload
 
 import numpy as np
+import numpy.typing as npt
 
 from ._native import ffi, lib
-from .enums import FIELD_ENUMS
-from .errors import check
+from ._outputs import write_outputs
+from .enums import FIELD_ENUMS, Azimuthal, Feature, GlintMode, Kind, Longitudinal
+from .errors import InvalidMelaninError, check
+
+# What a field's keyword takes: a real number, three of them (a sequence or an
+# array), or an enum member, its value or its name.
+Real = float
+Triple = Union[Sequence[float], "npt.NDArray[Any]"]
+Pair = Union[Sequence[float], "npt.NDArray[Any]"]
+KindLike = Union[Kind, int, str]
+AzimuthalLike = Union[Azimuthal, int, str]
+LongitudinalLike = Union[Longitudinal, int, str]
+GlintModeLike = Union[GlintMode, int, str]
+FeatureLike = Union[Feature, int]
 
 _STRUCT = "marschner_params_t"
 
@@ -25,7 +41,7 @@ _STRUCT = "marschner_params_t"
 class _Field:
     """One struct field: a scalar (double or integer) or a fixed-length array."""
 
-    def __init__(self, name, ctype):
+    def __init__(self, name: str, ctype: Any) -> None:
         self.name = name
         self.is_array = ctype.kind == "array"
         item = ctype.item if self.is_array else ctype
@@ -36,7 +52,7 @@ class _Field:
         if self.enum is not None:
             self.doc += f", a {self.enum.__name__}: " + ", ".join(m.name for m in self.enum)
 
-    def convert(self, value):
+    def convert(self, value: object) -> Any:
         """The Python value to store, or TypeError/ValueError naming the field."""
         if self.is_array:
             array = np.asarray(value)
@@ -49,7 +65,7 @@ class _Field:
             return [self._scalar(x) for x in array.tolist()]
         return self._scalar(value)
 
-    def _scalar(self, x):
+    def _scalar(self, x: object) -> Any:
         if self.enum is not None and isinstance(x, str):
             try:
                 return int(self.enum[x.upper().replace("-", "_")])
@@ -66,10 +82,10 @@ class _Field:
             raise TypeError(f"{self.name} takes an integer, got {type(x).__name__}")
         return int(x)
 
-    def read(self, struct):
+    def read(self, struct: Any) -> Any:
         value = getattr(struct, self.name)
         if self.is_array:
-            return tuple(value[k] for k in range(self.length))
+            return tuple(value[k] for k in range(self.length or 0))
         if self.enum is not None:
             try:
                 return self.enum(value)
@@ -77,7 +93,7 @@ class _Field:
                 return value
         return value
 
-    def write(self, struct, value):
+    def write(self, struct: Any, value: Any) -> None:
         try:
             setattr(struct, self.name, value)
         except OverflowError:
@@ -85,7 +101,7 @@ class _Field:
                              f"{self.doc}") from None
 
 
-def _struct_fields():
+def _struct_fields() -> Dict[str, _Field]:
     return {name: _Field(name, f.type) for name, f in ffi.typeof(_STRUCT).fields
             if name != "size"}
 
@@ -93,7 +109,7 @@ def _struct_fields():
 FIELDS = _struct_fields()
 
 
-def _new_struct():
+def _new_struct() -> Any:
     struct = ffi.new(f"{_STRUCT} *")
     check(lib.marschner_params_init(struct, ffi.sizeof(_STRUCT)), "marschner_params_init")
     return struct
@@ -103,40 +119,79 @@ class Params:
     """The parameters of one fiber, with the library's defaults.
 
     Params(eta=1.6, sigma_a=(0.3, 0.6, 1.2)) starts from the defaults and sets
-    the given fields. Every assignment is validated by the library at once: a bad
-    value raises an InvalidParameterError (a ValueError) carrying the library's
-    message, and the old value stays. Fields: see Params.field_names(). The
-    enum fields (kind, azimuthal) take a Kind/Azimuthal, its value, or its name
-    ("kajiya_kay", "exact"); the bounds of eta depend on azimuthal, so change
-    the two together with Params(...) or replace(...).
+    the given fields (a keyword left at None keeps the default). Every assignment
+    is validated by the library at once: a bad value raises an
+    InvalidParameterError (a ValueError) carrying the library's message, and the
+    old value stays. Fields: see Params.field_names(). The enum fields (kind,
+    azimuthal, longitudinal, glint_mode) take a member, its value, or its name
+    ("kajiya_kay", "exact"); the bounds of eta depend on azimuthal, so change the
+    two together with Params(...) or replace(...). melanin=(eumelanin,
+    pheomelanin) gives sigma_a from melanin concentrations
+    (sigma_a_from_melanin), as parameter files and the Mitsuba plugin take it;
+    it is not stored, and giving it with sigma_a is a ValueError.
     """
 
     __slots__ = ("_struct",)
+    _struct: Any  # the marschner_params_t, at the header's sizeof
 
-    def __init__(self, **fields: object) -> None:
+    # The fields as attributes (properties made from the struct below): their
+    # types when read. Assigning any value the keyword takes validates it.
+    eta: float
+    sigma_a: Tuple[float, float, float]
+    eccentricity: float
+    alpha: Tuple[float, float, float]
+    beta: Tuple[float, float, float]
+    glint_scale: float
+    glint_width: float
+    glint_fade: float
+    glint_limit: float
+    kind: Kind
+    azimuthal: Azimuthal
+    kk_diffuse: Tuple[float, float, float]
+    kk_specular: Tuple[float, float, float]
+    kk_exponent: float
+    features: int
+    longitudinal: Longitudinal
+    glint_mode: GlintMode
+
+    def __init__(self, *, eta: Optional[Real] = None, sigma_a: Optional[Triple] = None,
+                 eccentricity: Optional[Real] = None, alpha: Optional[Triple] = None,
+                 beta: Optional[Triple] = None, glint_scale: Optional[Real] = None,
+                 glint_width: Optional[Real] = None, glint_fade: Optional[Real] = None,
+                 glint_limit: Optional[Real] = None, kind: Optional[KindLike] = None,
+                 azimuthal: Optional[AzimuthalLike] = None,
+                 kk_diffuse: Optional[Triple] = None, kk_specular: Optional[Triple] = None,
+                 kk_exponent: Optional[Real] = None, features: Optional[FeatureLike] = None,
+                 longitudinal: Optional[LongitudinalLike] = None,
+                 glint_mode: Optional[GlintModeLike] = None,
+                 melanin: Optional[Pair] = None) -> None:
+        arguments = locals()  # before anything else is bound
         object.__setattr__(self, "_struct", _new_struct())
-        self._set_all(fields)
+        self._set_all({k: v for k, v in arguments.items() if k in FIELDS and v is not None},
+                      melanin)
 
     @staticmethod
-    def field_names():
+    def field_names() -> Tuple[str, ...]:
         """The struct's fields (after `size`), in struct order."""
         return tuple(FIELDS)
 
     @classmethod
-    def _from_struct(cls, struct):
+    def _from_struct(cls, struct: Any) -> "Params":
         params = cls.__new__(cls)
         object.__setattr__(params, "_struct", struct)
         return params
 
     @classmethod
     def from_json(cls, path: "os.PathLike[str] | str") -> "Params":
-        """The parameters in a file written by marschner-fit (docs/fit.md): the
-        model's fields in library units (or "melanin": [eumelanin, pheomelanin] in
-        place of sigma_a); its stddev_* and fit_* entries, the fit's record, are
-        left aside. ValueError names the file and the problem."""
+        """The parameters in a file written by marschner-fit or to_json
+        (docs/fit.md): the model's fields in library units (or "melanin":
+        [eumelanin, pheomelanin] in place of sigma_a; 1e999, a JSON number past
+        the double range, is an opaque channel's +inf); its stddev_* and fit_*
+        entries, the fit's record, are left aside. ValueError names the file and
+        the problem."""
         import json
 
-        def no_duplicates(pairs):
+        def no_duplicates(pairs: Sequence[Tuple[str, Any]]) -> Dict[str, Any]:
             keys = [k for k, _ in pairs]
             for k in keys:
                 if keys.count(k) > 1:
@@ -157,18 +212,15 @@ class Params:
             raise ValueError(f"{path}: format_version {entries.get('format_version')!r}; "
                              f"this reader knows 1")
         fields = {k: v for k, v in entries.items()
-                  if k not in ("format", "format_version")
+                  if k not in ("format", "format_version", "melanin")
                   and not k.startswith(("stddev_", "fit_"))}
         try:
-            if "melanin" in fields:
-                # [eumelanin, pheomelanin] in place of sigma_a (docs/fit.md).
-                if "sigma_a" in fields:
-                    raise ValueError("melanin and sigma_a both given: give one")
-                melanin = fields.pop("melanin")
-                if not isinstance(melanin, list) or len(melanin) != 2:
-                    raise ValueError("melanin takes [eumelanin, pheomelanin]")
-                fields["sigma_a"] = sigma_a_from_melanin(*melanin)
-            return cls(**fields)
+            unknown = sorted(set(fields) - set(FIELDS))
+            if unknown:
+                raise ValueError(f"unknown key(s) {', '.join(unknown)}")
+            params = cls()
+            params._set_all(fields, entries.get("melanin"))
+            return params
         except (TypeError, ValueError) as e:
             raise ValueError(f"{path}: {e}") from None
 
@@ -176,20 +228,23 @@ class Params:
         """The parameter file of docs/fit.md as marschner-fit writes it (its
         write_params_json, without the fit's stddev_* and fit_* record): the same
         keys in the same order, every number with 17 significant digits, so that
-        from_json gives back every field bit for bit. The Kajiya-Kay fields are not
-        in the format (a Kajiya-Kay kind raises ValueError; from_json gives the
-        kk_* fields their defaults). Returns the text, and writes it to `path`
-        when given. ValueError for a value JSON cannot hold (inf, NaN)."""
-        from .enums import Azimuthal, GlintMode, Kind, Longitudinal
-        if self.kind != Kind.MARSCHNER:
-            raise ValueError("the marschner-params format holds the Marschner kind only")
+        from_json gives back every field bit for bit. An opaque channel's
+        sigma_a = +inf is written 1e999, a valid JSON number beyond the double
+        range that JSON readers (Python's json, JavaScript's) read as infinity.
+        A Kajiya-Kay model adds "kind": "kajiya_kay" and its kk_diffuse,
+        kk_specular and kk_exponent (the fit's file, of the Marschner kind, has
+        neither). Returns the text, and writes it to `path` when given, by the
+        output rule of the C tools (a temporary file renamed into place, mode
+        0666 less the umask: 0644 under the usual 022)."""
 
-        def number(x):
+        def number(x: float) -> str:
+            if x == float("inf"):
+                return "1e999"
             if not np.isfinite(x):
                 raise ValueError(f"{x!r} has no JSON number")
             return f"{x:.17g}"
 
-        def triple(v):
+        def triple(v: Sequence[float]) -> str:
             return "[" + ", ".join(number(x) for x in v) + "]"
 
         entries = [
@@ -205,9 +260,17 @@ class Params:
             ("glint_mode", '"conserve"' if self.glint_mode == GlintMode.CONSERVE else '"scale"'),
             ("features", str(int(self.features))),
         ]
+        if self.kind != Kind.MARSCHNER:
+            entries += [("kind", f'"{Kind(self.kind).name.lower()}"'),
+                        ("kk_diffuse", triple(self.kk_diffuse)),
+                        ("kk_specular", triple(self.kk_specular)),
+                        ("kk_exponent", number(self.kk_exponent))]
         text = "{\n" + ",\n".join(f'  "{k}": {v}' for k, v in entries) + "\n}\n"
         if path is not None:
-            _write_text_atomically(path, text)
+            def write(tmp: str) -> None:
+                with open(tmp, "w", encoding="utf-8", newline="\n") as f:
+                    f.write(text)
+            write_outputs([(path, write)])
         return text
 
     def validate(self) -> None:
@@ -229,28 +292,51 @@ class Params:
         ffi.memmove(struct, self._struct, ffi.sizeof(_STRUCT))
         return Params._from_struct(struct)
 
-    def replace(self, **fields: object) -> "Params":
+    def replace(self, *, eta: Optional[Real] = None, sigma_a: Optional[Triple] = None,
+                eccentricity: Optional[Real] = None, alpha: Optional[Triple] = None,
+                beta: Optional[Triple] = None, glint_scale: Optional[Real] = None,
+                glint_width: Optional[Real] = None, glint_fade: Optional[Real] = None,
+                glint_limit: Optional[Real] = None, kind: Optional[KindLike] = None,
+                azimuthal: Optional[AzimuthalLike] = None,
+                kk_diffuse: Optional[Triple] = None, kk_specular: Optional[Triple] = None,
+                kk_exponent: Optional[Real] = None, features: Optional[FeatureLike] = None,
+                longitudinal: Optional[LongitudinalLike] = None,
+                glint_mode: Optional[GlintModeLike] = None,
+                melanin: Optional[Pair] = None) -> "Params":
         """A copy with the given fields changed together (validated once, so that
-        fields whose bounds depend on each other can change at once)."""
+        fields whose bounds depend on each other can change at once); None keeps a
+        field's value."""
+        arguments = locals()
         params = self.copy()
-        params._set_all(fields)
+        params._set_all({k: v for k, v in arguments.items() if k in FIELDS and v is not None},
+                        melanin)
         return params
 
-    def _set_all(self, fields):
+    def _set_all(self, fields: Dict[str, Any], melanin: object = None) -> None:
         unknown = sorted(set(fields) - set(FIELDS))
         if unknown:
             raise TypeError(f"unknown parameter(s) {', '.join(unknown)}; the fields are "
                             f"{', '.join(FIELDS)}")
+        if melanin is not None:
+            if "sigma_a" in fields:
+                raise ValueError("melanin and sigma_a both given: give one")
+            fields = dict(fields, sigma_a=_melanin_pair(melanin))
         converted = {name: FIELDS[name].convert(value) for name, value in fields.items()}
         for name, value in converted.items():
             FIELDS[name].write(self._struct, value)
         self.validate()
 
-    def to_dict(self) -> dict:
+    def _replaced(self, fields: Dict[str, Any]) -> "Params":
+        """replace() for fields named at run time (the CLI's, a scene's)."""
+        params = self.copy()
+        params._set_all(fields)
+        return params
+
+    def to_dict(self) -> Dict[str, Any]:
         """{field: value}; enum fields as their IntEnum, arrays as tuples."""
         return {name: field.read(self._struct) for name, field in FIELDS.items()}
 
-    def __setattr__(self, name, value):
+    def __setattr__(self, name: str, value: object) -> None:
         field = FIELDS.get(name)
         if field is None:
             raise AttributeError(f"Params has no field {name!r}; the fields are "
@@ -264,40 +350,50 @@ class Params:
             field.write(self._struct, list(old) if field.is_array else old)
             raise
 
-    def __eq__(self, other):
+    def __eq__(self, other: object) -> bool:
         if not isinstance(other, Params):
             return NotImplemented
         return self.to_dict() == other.to_dict()
 
-    __hash__ = None
+    __hash__ = None  # type: ignore[assignment]
 
-    def __repr__(self):
-        def show(v):
-            if isinstance(v, enum.Enum):
-                return f"{type(v).__name__}.{v.name}"
-            if isinstance(v, tuple):
-                return "(" + ", ".join(show(x) for x in v) + ")"
-            return repr(v)
-        inner = ", ".join(f"{k}={show(v)}" for k, v in self.to_dict().items())
+    def changed(self) -> Dict[str, Any]:
+        """{field: value} of the fields that differ from the library's defaults."""
+        defaults = _DEFAULTS.to_dict() if _DEFAULTS is not None else {}
+        return {k: v for k, v in self.to_dict().items() if defaults.get(k) != v}
+
+    def __repr__(self) -> str:
+        inner = ", ".join(f"{k}={_show(v)}" for k, v in self.to_dict().items())
         return f"Params({inner})"
 
-    def __reduce__(self):
+    def __reduce__(self) -> Tuple[Any, Tuple[Dict[str, Any]]]:
         return (_params_from_dict, (self.to_dict(),))
 
-    def __copy__(self):
+    def __copy__(self) -> "Params":
         return self.copy()
 
-    def __deepcopy__(self, memo):
+    def __deepcopy__(self, memo: object) -> "Params":
         return self.copy()
 
 
-def _params_from_dict(fields):
-    return Params(**fields)
+def _show(v: object) -> str:
+    """A field's value as its repr shows it: enum members by name, floats short."""
+    if isinstance(v, enum.Enum):
+        return f"{type(v).__name__}.{v.name}"
+    if isinstance(v, tuple):
+        return "(" + ", ".join(_show(x) for x in v) + ")"
+    return repr(v)
 
 
-def _field_property(field):
+def _params_from_dict(fields: Dict[str, Any]) -> Params:
+    params = Params()
+    params._set_all(fields)
+    return params
+
+
+def _field_property(field: _Field) -> property:
     # Assignment goes through Params.__setattr__, which validates.
-    def get(self):
+    def get(self: Params) -> Any:
         return field.read(self._struct)
 
     return property(get, doc=f"{field.name} ({field.doc})")
@@ -307,30 +403,78 @@ for _field in FIELDS.values():
     setattr(Params, _field.name, _field_property(_field))
 del _field
 
+_DEFAULTS: Optional[Params] = None
+_DEFAULTS = Params()
 
 
-def _write_text_atomically(path, text):
-    """`text` into `path` through a temporary file beside it renamed into place."""
-    import tempfile
-    directory = os.path.dirname(os.path.abspath(path))
-    fd, tmp = tempfile.mkstemp(prefix=os.path.basename(path) + ".tmp-", dir=directory)
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8", newline="\n") as f:
-            f.write(text)
-        os.replace(tmp, path)
-    except BaseException:
-        os.unlink(tmp)
-        raise
-
-
-def sigma_a_from_melanin(eumelanin: float, pheomelanin: float) -> "tuple[float, float, float]":
-    """sigma_a (RGB, 1/radius) from melanin concentrations, as a tuple of 3 floats:
-    eumelanin (0.419, 0.697, 1.37) + pheomelanin (0.187, 0.4, 1.05) (d'Eon et al.
-    2011). Negative or non-finite concentrations raise InvalidMelaninError."""
+def _melanin_pair(melanin: object) -> Tuple[float, float, float]:
+    """sigma_a for melanin=(eumelanin, pheomelanin) as Params takes it."""
+    pair = list(melanin) if isinstance(melanin, (tuple, list, np.ndarray)) else None
+    if pair is None or len(pair) != 2:
+        raise ValueError(f"melanin takes (eumelanin, pheomelanin), two numbers, got "
+                         f"{melanin!r}")
+    eumelanin, pheomelanin = pair
     for name, x in (("eumelanin", eumelanin), ("pheomelanin", pheomelanin)):
         if isinstance(x, (bool, np.bool_)) or not isinstance(x, numbers.Real):
-            raise TypeError(f"{name} takes a real number, got {type(x).__name__}")
-    out = ffi.new("double[3]")
-    check(lib.marschner_sigma_a_from_melanin(float(eumelanin), float(pheomelanin), out),
-          "marschner_sigma_a_from_melanin")
-    return tuple(out[k] for k in range(3))
+            raise TypeError(f"melanin: {name} takes a real number, got {x!r}")
+    return sigma_a_from_melanin(float(eumelanin), float(pheomelanin))
+
+
+@overload
+def sigma_a_from_melanin(eumelanin: float, pheomelanin: float) -> Tuple[float, float, float]:
+    ...
+
+
+@overload
+def sigma_a_from_melanin(eumelanin: "npt.NDArray[Any] | Sequence[float]",
+                         pheomelanin: "float | npt.NDArray[Any] | Sequence[float]"
+                         ) -> "npt.NDArray[np.float64]":
+    ...
+
+
+@overload
+def sigma_a_from_melanin(eumelanin: float,
+                         pheomelanin: "npt.NDArray[Any] | Sequence[float]"
+                         ) -> "npt.NDArray[np.float64]":
+    ...
+
+
+def sigma_a_from_melanin(eumelanin: "float | npt.ArrayLike",
+                         pheomelanin: "float | npt.ArrayLike"
+                         ) -> "Tuple[float, float, float] | npt.NDArray[np.float64]":
+    """sigma_a (RGB, 1/radius) from melanin concentrations: eumelanin (0.419,
+    0.697, 1.37) + pheomelanin (0.187, 0.4, 1.05) (d'Eon et al. 2011), by the
+    library's marschner_sigma_a_from_melanin for each item.
+
+    Two numbers give a tuple of 3 floats; arrays (or sequences) broadcast together
+    to a shape B and give a float64 array of shape B + (3,). A channel whose sum
+    passes the largest double is +inf (opaque). A negative or non-finite
+    concentration raises InvalidMelaninError naming the item."""
+    from ._arrays import as_real_array, broadcast_shape
+    scalar = all(isinstance(x, numbers.Real) for x in (eumelanin, pheomelanin))
+    for name, x in (("eumelanin", eumelanin), ("pheomelanin", pheomelanin)):
+        if isinstance(x, (bool, np.bool_, str, bytes)):
+            raise TypeError(f"{name} takes real numbers, got {x!r}")
+    eu = as_real_array("eumelanin", eumelanin)
+    pheo = as_real_array("pheomelanin", pheomelanin)
+    shape = broadcast_shape(("eumelanin", "pheomelanin"), (eu.shape, pheo.shape))
+    eu_flat = np.broadcast_to(eu, shape).astype(np.float64).reshape(-1)
+    pheo_flat = np.broadcast_to(pheo, shape).astype(np.float64).reshape(-1)
+    out = np.empty(shape + (3,))
+    flat = out.reshape(-1, 3)
+    buffer = ffi.new("double[3]")
+    for k in range(eu_flat.size):
+        code = lib.marschner_sigma_a_from_melanin(float(eu_flat[k]), float(pheo_flat[k]),
+                                                  buffer)
+        if code != lib.MARSCHNER_SUCCESS:
+            where = "" if scalar else f" at item {tuple(int(i) for i in np.unravel_index(k, shape))}"
+            try:
+                check(code, "marschner_sigma_a_from_melanin")
+            except InvalidMelaninError as e:
+                raise InvalidMelaninError(
+                    f"sigma_a_from_melanin: eumelanin {eu_flat[k]!r}, pheomelanin "
+                    f"{pheo_flat[k]!r}{where}: {e}", code=e.code, name=e.name) from None
+        flat[k] = (buffer[0], buffer[1], buffer[2])
+    if scalar:
+        return (float(flat[0, 0]), float(flat[0, 1]), float(flat[0, 2]))
+    return out

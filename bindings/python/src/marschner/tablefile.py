@@ -8,14 +8,24 @@ standard deviation per channel, and metadata (key = value strings, in order).
 The format is picked from the extension, .csv or .exr.
 """
 
+from __future__ import annotations
+
 import dataclasses
 import math
 import os
 import re
-import tempfile
-from typing import Dict, Optional
+from typing import Any, Callable, Dict, List, NoReturn, Optional, Tuple, Union
 
 import numpy as np
+import numpy.typing as npt
+
+from ._outputs import write_outputs
+
+Array = npt.NDArray[np.float64]
+PathLike = Union[str, "os.PathLike[str]"]
+Fail = Callable[[str], NoReturn]
+# An axis of an EXR grid: (min, max, count).
+Axis = Tuple[float, float, int]
 
 COLUMNS = ("theta_i", "phi_i", "theta_r", "phi_r", "R", "G", "B",
            "sigma_R", "sigma_G", "sigma_B")
@@ -40,68 +50,64 @@ class SampleTable:
     `quantity` and `units` metadata); sigma: (n, 3) standard deviations, or None;
     metadata: {key: value} strings in file order."""
 
-    theta_i: np.ndarray
-    phi_i: np.ndarray
-    theta_r: np.ndarray
-    phi_r: np.ndarray
-    value: np.ndarray
-    sigma: Optional[np.ndarray] = None
+    theta_i: Array
+    phi_i: Array
+    theta_r: Array
+    phi_r: Array
+    value: Array
+    sigma: Optional[Array] = None
     metadata: Dict[str, str] = dataclasses.field(default_factory=dict)
 
-    def __len__(self):
+    def __len__(self) -> int:
         return len(self.theta_i)
 
-    def radians(self):
+    def radians(self) -> Tuple[Array, Array, Array, Array]:
         """(theta_i, phi_i, theta_r, phi_r) in radians, for Model.eval_angles."""
-        return tuple(np.radians(getattr(self, name)) for name in ANGLES)
+        theta_i, phi_i, theta_r, phi_r = (np.radians(getattr(self, name)) for name in ANGLES)
+        return theta_i, phi_i, theta_r, phi_r
 
 
-def _format(path):
+def _format(path: PathLike) -> str:
     ext = os.path.splitext(os.fspath(path))[1].lower()
     if ext in (".csv", ".exr"):
         return ext[1:]
     raise TableFileError(f"{path}: unknown table format (the name must end in .csv or .exr)")
 
 
-def read_table(path: "os.PathLike[str] | str") -> SampleTable:
+def read_table(path: PathLike) -> SampleTable:
     """The SampleTable in `path` (.csv or .exr); TableFileError on a malformed file."""
     return _read_exr(path) if _format(path) == "exr" else _read_csv(path)
 
 
-def write_table(path: "os.PathLike[str] | str", table: SampleTable,
+def write_table(path: PathLike, table: SampleTable,
                 digits: int = 17) -> None:
-    """Writes `table` (a SampleTable) to `path` (.csv or .exr) through a temporary
-    file renamed into place, so a failed write leaves an old file as it was. CSV
-    values get `digits` significant digits (17 reproduce every double); EXR needs
-    a full, evenly spaced grid over the four angles and stores 32-bit floats."""
+    """Writes `table` (a SampleTable) to `path` (.csv or .exr) by the output rule of
+    every writer here (_outputs.write_outputs): a temporary file beside it, renamed
+    into place, so a failed write leaves an old file as it was; mode 0666 less the
+    umask, as the C tools write. CSV values get `digits` significant digits (17
+    reproduce every double); EXR needs a full, evenly spaced grid over the four
+    angles and stores 32-bit floats."""
     kind = _format(path)
     _validate(table, path)
-    directory = os.path.dirname(os.path.abspath(path))
-    fd, tmp = tempfile.mkstemp(prefix=os.path.basename(path) + ".tmp-", dir=directory)
-    os.close(fd)
-    mask = os.umask(0)
-    os.umask(mask)
-    os.chmod(tmp, 0o666 & ~mask)
-    try:
+
+    def write(tmp: str) -> None:
         if kind == "exr":
             _write_exr(tmp, path, table)
         else:
             _write_csv(tmp, table, digits)
-        os.replace(tmp, path)
-    except BaseException:
-        os.unlink(tmp)
-        raise
+
+    write_outputs([(path, write)])
 
 
 # -- checks shared by both formats ----------------------------------------------
 
-def _quoted(field):
+def _quoted(field: str) -> str:
     if len(field) <= 40:
         return f"'{field}'"
     return f"'{field[:40]}...' ({len(field)} characters)"
 
 
-def _validate(table, where):
+def _validate(table: object, where: PathLike) -> None:
     if not isinstance(table, SampleTable):
         raise TypeError(f"write_table takes a SampleTable, got {type(table).__name__}")
     n = len(table.theta_i)
@@ -136,15 +142,17 @@ def _validate(table, where):
         raise TableFileError(f"{where}: a sigma is not a finite number >= 0")
 
 
-def _table_from_rows(rows, has_sigma, metadata):
+def _table_from_rows(rows: List[List[float]], has_sigma: bool,
+                     metadata: Dict[str, str]) -> SampleTable:
     data = np.array(rows, dtype=np.float64).reshape(-1, 10 if has_sigma else 7)
-    return SampleTable(*(data[:, k].copy() for k in range(4)), value=data[:, 4:7].copy(),
+    return SampleTable(data[:, 0].copy(), data[:, 1].copy(), data[:, 2].copy(),
+                       data[:, 3].copy(), value=data[:, 4:7].copy(),
                        sigma=data[:, 7:10].copy() if has_sigma else None, metadata=metadata)
 
 
 # -- CSV --------------------------------------------------------------------------
 
-def _number(field, name, fail):
+def _number(field: str, name: str, fail: Fail) -> float:
     if not _DECIMAL.match(field):
         if field.lower().lstrip("+-") in ("nan", "inf", "infinity"):
             fail(f"column {name}: {_quoted(field)} is not a finite number")
@@ -155,16 +163,18 @@ def _number(field, name, fail):
     return value
 
 
-def _read_csv(path):
+def _read_csv(path: PathLike) -> SampleTable:
     try:
         with open(path, "rb") as f:
             raw = f.read()
     except OSError as e:
         raise TableFileError(f"{path}: cannot open: {e.strerror}") from None
-    metadata, columns, rows = {}, None, []
+    metadata: Dict[str, str] = {}
+    columns: Optional[List[str]] = None
+    rows: List[List[float]] = []
     line_no = 0
 
-    def fail(what):
+    def fail(what: str) -> NoReturn:
         raise TableFileError(f"{path}:{line_no}: {what}")
 
     for line_no, line in enumerate(raw.split(b"\n"), start=1):
@@ -214,8 +224,8 @@ def _read_csv(path):
     return _table_from_rows(rows, "sigma_R" in columns, metadata)
 
 
-def _header(fields, fail):
-    seen = []
+def _header(fields: List[str], fail: Fail) -> List[str]:
+    seen: List[str] = []
     for f in fields:
         if f not in COLUMNS:
             fail(f"unknown column {_quoted(f)} in the header")
@@ -231,7 +241,7 @@ def _header(fields, fail):
     return seen
 
 
-def _write_csv(tmp, table, digits):
+def _write_csv(tmp: str, table: SampleTable, digits: int) -> None:
     if not 1 <= digits <= 17:
         digits = 17
     columns = COLUMNS if table.sigma is not None else COLUMNS[:7]
@@ -247,20 +257,21 @@ def _write_csv(tmp, table, digits):
 
 # -- OpenEXR ----------------------------------------------------------------------
 
-def _openexr():
+def _openexr() -> Any:
     try:
         import OpenEXR
     except ImportError as e:
-        raise ImportError("EXR tables need the openexr package (pip install openexr)") from e
+        raise ImportError("EXR tables need the `openexr` package from PyPI "
+                          "(pip install openexr)") from e
     if not hasattr(OpenEXR, "File"):
         raise ImportError("EXR tables need openexr 3.3 or later (OpenEXR.File)")
     return OpenEXR
 
 
-def _axis_values(values):
+def _axis_values(values: Array) -> Optional[Axis]:
     """(min, max, count) of the evenly spaced grid `values` lie on, or None
     (the same tolerances as tools/tables/exr.cpp)."""
-    distinct = []
+    distinct: List[float] = []
     for x in sorted(values.tolist()):
         if not distinct or x - distinct[-1] > 1e-9 * max(1.0, abs(x)):
             distinct.append(x)
@@ -272,14 +283,14 @@ def _axis_values(values):
     return low, high, count
 
 
-def _index_on(axis, x):
+def _index_on(axis: Axis, x: Array) -> npt.NDArray[np.int64]:
     low, high, count = axis
     if count == 1:
         return np.zeros(x.shape, dtype=np.int64)
     return np.floor((x - low) / (high - low) * (count - 1) + 0.5).astype(np.int64)
 
 
-def _write_exr(tmp, path, table):
+def _write_exr(tmp: str, path: PathLike, table: SampleTable) -> None:
     OpenEXR = _openexr()
     axes = []
     for name in _EXR_AXES:
@@ -325,7 +336,7 @@ def _write_exr(tmp, path, table):
         f.write(tmp)
 
 
-def _exr_double(header, key, path):
+def _exr_double(header: Dict[str, Any], key: str, path: PathLike) -> Optional[float]:
     value = header.get(key)
     array = np.asarray(value) if value is not None else None
     if array is None or array.dtype != np.float64 or array.shape != (1,):
@@ -333,7 +344,7 @@ def _exr_double(header, key, path):
     return float(array[0])
 
 
-def _read_exr(path):
+def _read_exr(path: PathLike) -> SampleTable:
     OpenEXR = _openexr()
     if not os.path.isfile(path):
         raise TableFileError(f"{path}: cannot open: no such file")
@@ -395,7 +406,7 @@ def _read_exr(path):
         metadata[key[len(_EXR_META):]] = value
     y, x = np.divmod(np.arange(width * height), width)
 
-    def at(axis, k):
+    def at(axis: Axis, k: npt.NDArray[np.int64]) -> Array:
         low, high, count = axis
         return np.full(k.shape, low) if count == 1 else low + (high - low) * k / (count - 1)
 

@@ -8,33 +8,40 @@ g(beta_p; theta_h - alpha_p), whose peak is 1 / (beta_p sqrt(2 pi)). So:
   (theta_d, phi), since N_p does not depend on theta_h.
 """
 
+from __future__ import annotations
+
 import math
+from typing import Tuple
 
 import numpy as np
+import numpy.typing as npt
 
-from .. import Kind, Model
+from .. import Kind, Model, Params
+
+Array = npt.NDArray[np.float64]
 
 _SQRT_TWO_PI = math.sqrt(2.0 * math.pi)
 _HALF_PI = 0.5 * math.pi
 
 
-def _lobe_count(model):
+def _lobe_count(model: Model) -> int:
     return len(model.params.alpha)
 
 
-def _require_marschner_kind(params):
+def _require_marschner_kind(params: Params) -> None:
     if params.kind != Kind.MARSCHNER:
         raise ValueError(f"N_p and M_p are factors of the Marschner kind; a {params.kind.name} "
                          "model has none (its S is shown by bcsdf_grid)")
 
 
-def _check_theta(name, theta):
+def _check_theta(name: str, theta: npt.ArrayLike) -> None:
     if not np.all(np.abs(theta) <= _HALF_PI):
         raise ValueError(f"{name} leaves [-90, 90] degrees: theta_h and theta_d are too "
                          "large together")
 
 
-def azimuthal(model: Model, phi, theta_d=0.0, phi_h=0.0):
+def azimuthal(model: Model, phi: npt.ArrayLike, theta_d: float = 0.0,
+              phi_h: float = 0.0) -> Array:
     """N_p(phi) for each lobe at the given theta_d (radians), as an array of shape
     phi.shape + (3, 3): [..., lobe, channel]. phi_h = (phi_i + phi_r) / 2 matters
     for an elliptical fiber only."""
@@ -54,7 +61,7 @@ def azimuthal(model: Model, phi, theta_d=0.0, phi_h=0.0):
     return out
 
 
-def longitudinal(model: Model, theta_h, theta_d=0.0):
+def longitudinal(model: Model, theta_h: npt.ArrayLike, theta_d: float = 0.0) -> Array:
     """M_p(theta_h) for each lobe (in 1/radian), as an array of shape
     theta_h.shape + (3,): [..., lobe]. theta_h and theta_d in radians."""
     params = model.params
@@ -82,7 +89,8 @@ def longitudinal(model: Model, theta_h, theta_d=0.0):
     return out
 
 
-def bcsdf_grid(model: Model, theta_d=0.0, n_theta=181, n_phi=361):
+def bcsdf_grid(model: Model, theta_d: float = 0.0, n_theta: int = 181, n_phi: int = 361
+               ) -> Tuple[Array, Array, Array, Array]:
     """S over a grid of theta_h (rows, increasing) and phi (columns, -pi to pi)
     at fixed theta_d, as in the paper's pictures of the BCSDF. Returns
     (theta_h, phi, rgb, lobes) with rgb (n_theta, n_phi, 3) and lobes
@@ -102,7 +110,8 @@ def bcsdf_grid(model: Model, theta_d=0.0, n_theta=181, n_phi=361):
     return theta_h, phi, rgb, lobes
 
 
-def luminance(rgb):
+def luminance(rgb: npt.ArrayLike) -> Array:
     """Rec. 709 luminance of linear RGB (..., 3)."""
-    rgb = np.asarray(rgb)
-    return rgb @ np.array([0.2126, 0.7152, 0.0722])
+    linear = np.asarray(rgb, dtype=np.float64)
+    weights: Array = np.array([0.2126, 0.7152, 0.0722])
+    return linear @ weights

@@ -4,28 +4,33 @@ Figures are made with matplotlib's object API (Figure, not pyplot), so no
 window system or global figure state is involved.
 """
 
+from __future__ import annotations
+
 import math
+import os
+from typing import Any, Callable, Dict, Tuple
 
 import numpy as np
 
+from .. import Model
 from . import lobes as lobe_data
-from .imagefile import replace_atomically
+from .._outputs import PathLike, write_outputs
 
 LOBE_NAMES = ("R", "TT", "TRT")
 _CHANNEL_COLOURS = ("#c0392b", "#27ae60", "#2471a3")
 _LOBE_STYLES = ("-", "--", ":")
 
 
-def _figure(width, height):
+def _figure(width: float, height: float) -> Any:
     try:
         from matplotlib.figure import Figure
     except ImportError as e:
-        raise ImportError("plots need matplotlib: apt-get install python3-matplotlib, or "
-                          "pip install 'marschner[plot]'") from e
+        raise ImportError("plots need matplotlib: pip install matplotlib (or Debian's "
+                          "python3-matplotlib)") from e
     return Figure(figsize=(width, height), layout="constrained")
 
 
-def draw_azimuthal(ax, model, theta_d=0.0):
+def draw_azimuthal(ax: Any, model: Model, theta_d: float = 0.0) -> None:
     """N_p(phi) per lobe and channel, log scale, phi in degrees."""
     phi = np.linspace(-math.pi, math.pi, 1441)
     n_p = lobe_data.azimuthal(model, phi, theta_d)
@@ -49,7 +54,7 @@ def draw_azimuthal(ax, model, theta_d=0.0):
     ax.legend(fontsize="small", ncol=2)
 
 
-def draw_longitudinal(ax, model, theta_d=0.0):
+def draw_longitudinal(ax: Any, model: Model, theta_d: float = 0.0) -> None:
     """M_p(theta_h) per lobe, theta_h in degrees."""
     limit = 0.5 * math.pi - abs(theta_d)
     theta_h = np.linspace(-limit, limit, 721)
@@ -63,7 +68,8 @@ def draw_longitudinal(ax, model, theta_d=0.0):
     ax.legend(fontsize="small")
 
 
-def draw_bcsdf(ax, model, theta_d=0.0, n_theta=181, n_phi=361):
+def draw_bcsdf(ax: Any, model: Model, theta_d: float = 0.0, n_theta: int = 181,
+               n_phi: int = 361) -> None:
     """log10 of S's luminance over (phi, theta_h) at fixed theta_d."""
     theta_h, phi, rgb, _ = lobe_data.bcsdf_grid(model, theta_d, n_theta, n_phi)
     y = lobe_data.luminance(rgb)
@@ -79,7 +85,7 @@ def draw_bcsdf(ax, model, theta_d=0.0, n_theta=181, n_phi=361):
     ax.figure.colorbar(shown, ax=ax, label="log10 S (1/sr)")
 
 
-_DRAWERS = {
+_DRAWERS: Dict[str, Tuple[Callable[[Any, Model, float], None], Tuple[float, float]]] = {
     "azimuthal": (draw_azimuthal, (5.0, 3.6)),
     "longitudinal": (draw_longitudinal, (5.0, 3.6)),
     "bcsdf": (draw_bcsdf, (5.0, 3.6)),
@@ -88,7 +94,7 @@ _DRAWERS = {
 KINDS = (*_DRAWERS, "lobes")
 
 
-def figure(kind, model, theta_d=0.0):
+def figure(kind: str, model: Model, theta_d: float = 0.0) -> Any:
     """A Figure of one kind: azimuthal, longitudinal, bcsdf, or lobes (all three)."""
     if kind == "lobes":
         fig = _figure(13.5, 3.6)
@@ -104,7 +110,18 @@ def figure(kind, model, theta_d=0.0):
     return fig
 
 
-def save_figure(fig, path, dpi=100):
-    """Writes the figure to `path` (format from its suffix) through a temporary file."""
-    suffix = str(path).rsplit(".", 1)[-1] if "." in str(path) else "png"
-    replace_atomically(path, lambda tmp: fig.savefig(tmp, dpi=dpi, format=suffix))
+def figure_writer(fig: Any, path: PathLike, dpi: int = 100) -> Callable[[str], None]:
+    """A writer of the figure, in the format of `path`'s suffix (png without one),
+    at the path it is given."""
+    name = os.fspath(path)
+    suffix = name.rsplit(".", 1)[-1] if "." in os.path.basename(name) else "png"
+
+    def write(tmp: str) -> None:
+        fig.savefig(tmp, dpi=dpi, format=suffix)
+
+    return write
+
+
+def save_figure(fig: Any, path: PathLike, dpi: int = 100) -> None:
+    """Writes the figure to `path` (format from its suffix), all or nothing."""
+    write_outputs([(path, figure_writer(fig, path, dpi))])

@@ -4,14 +4,21 @@ World space: x to the right, y up, z towards the camera. A strand is a
 polyline of shape (N, 3), root first, so its tangent points root to tip.
 """
 
+from __future__ import annotations
+
 import math
+from typing import List, Tuple
 
 import numpy as np
+import numpy.typing as npt
+
+Array = npt.NDArray[np.float64]
+Point = Tuple[float, float, float]
 
 STYLES = ("straight", "wavy", "both")
 
 
-def _over_arc(root, length, s, radius):
+def _over_arc(root: Point, length: float, s: Array, radius: float) -> Tuple[Array, Array]:
     """Points along a circular arc in the y-z plane, as hair lying over a head:
     the strand starts going away from the camera and ends coming towards it, so
     its angle to the camera sweeps and a highlight band crosses the swatch."""
@@ -22,7 +29,8 @@ def _over_arc(root, length, s, radius):
     return y, z
 
 
-def _straight(rng, root, length, s, radius):
+def _straight(rng: np.random.Generator, root: Point, length: float, s: Array,
+              radius: float) -> Array:
     # A slight lean, so that straight hair is not a ruled grid.
     lean = rng.normal(0.0, 0.03)
     y, z = _over_arc(root, length, s, radius)
@@ -30,7 +38,8 @@ def _straight(rng, root, length, s, radius):
     return np.stack([x, y, z], axis=1)
 
 
-def _wavy(rng, root, length, s, radius, wavelength, amplitude):
+def _wavy(rng: np.random.Generator, root: Point, length: float, s: Array, radius: float,
+          wavelength: float, amplitude: float) -> Array:
     # A helix about the arc: its tangent turns out of the image plane and back,
     # so the highlights break up along the strand.
     lam = wavelength * rng.uniform(0.85, 1.15)
@@ -44,8 +53,9 @@ def _wavy(rng, root, length, s, radius, wavelength, amplitude):
     return np.stack([x, y, z], axis=1)
 
 
-def hair_swatch(count=300, style="both", seed=1, length=1.7, samples=400,
-                radius=2.0, wavelength=0.45, amplitude=0.03):
+def hair_swatch(count: int = 300, style: str = "both", seed: int = 1, length: float = 1.7,
+                samples: int = 400, radius: float = 2.0, wavelength: float = 0.45,
+                amplitude: float = 0.03) -> List[Array]:
     """`count` strands with roots spread along y = 0.85, x in [-0.85, 0.85].
 
     style: "straight", "wavy", or "both" (straight on the left half, wavy on the
@@ -60,7 +70,7 @@ def hair_swatch(count=300, style="both", seed=1, length=1.7, samples=400,
         raise ValueError("samples must be an integer >= 2")
     rng = np.random.default_rng(seed)
     s = np.linspace(0.0, 1.0, samples)
-    strands = []
+    strands: List[Array] = []
     for k in range(count):
         x0 = -0.85 + 1.7 * (k + rng.uniform(0.0, 1.0)) / count
         root = (x0, 0.85, rng.uniform(-0.15, 0.15))
