@@ -359,8 +359,8 @@ class Params:
 
     def changed(self) -> Dict[str, Any]:
         """{field: value} of the fields that differ from the library's defaults."""
-        defaults = _DEFAULTS.to_dict() if _DEFAULTS is not None else {}
-        return {k: v for k, v in self.to_dict().items() if defaults.get(k) != v}
+        defaults = _DEFAULTS.to_dict()
+        return {k: v for k, v in self.to_dict().items() if defaults[k] != v}
 
     def __repr__(self) -> str:
         inner = ", ".join(f"{k}={_show(v)}" for k, v in self.to_dict().items())
@@ -403,8 +403,7 @@ for _field in FIELDS.values():
     setattr(Params, _field.name, _field_property(_field))
 del _field
 
-_DEFAULTS: Optional[Params] = None
-_DEFAULTS = Params()
+_DEFAULTS = Params()  # for changed()
 
 
 def _melanin_pair(melanin: object) -> Tuple[float, float, float]:
