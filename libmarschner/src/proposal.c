@@ -286,8 +286,22 @@ double proposal_pdf(const proposal *pr, const marschner_model_t *m, double theta
     return proposal_pdf_from(pr, m, theta_i, &za);
 }
 
+/* The three-uniform draw (sample.h, since 1.4): TRT's choice between its glints (share
+ * q, q/2 a side) and its lobe is made by u2 itself, and what u2 leaves of the part it
+ * fell in, rescaled to [0, 1), draws the glint offset or h. u_choice takes u2, which
+ * falls below q/2 and q exactly where the four-uniform draw's u3 would; the pair has
+ * the law of two independent uniforms, so the density is the four-uniform draw's. */
+static void trt_uniforms_from_one(double q, double u2, double *u_azimuth, double *u_choice)
+{
+    double half = 0.5 * q; /* exact */
+    double rest = u2 < half ? u2 / half
+                            : (u2 < q ? (u2 - half) / half : (u2 - q) / (1.0 - q));
+    *u_choice = u2;
+    *u_azimuth = rest < 1.0 ? rest : 0x1.fffffffffffffp-1; /* rounding can reach 1 */
+}
+
 /* The relative azimuth phi = phi_r - phi_i drawn for component c from u2 (and u3,
- * TRT's choice between its lobe and its glints). */
+ * TRT's choice between its lobe and its glints, or PROPOSAL_CHOICE_FROM_U2). */
 static double draw_azimuth(const marschner_model_t *m, int c, const refraction *r, double u2,
                            double u3)
 {
@@ -304,6 +318,10 @@ static double draw_azimuth(const marschner_model_t *m, int c, const refraction *
     case MARSCHNER_LOBE_TRT: {
         exit_map_init(&map, r, 2, m->exact);
         double q = glint_share(m, &map);
+        if (u3 == PROPOSAL_CHOICE_FROM_U2) { /* the three-uniform draw */
+            trt_uniforms_from_one(q, u2, &u2, &u3);
+            gamma = asin(2.0 * u2 - 1.0 + 0x1p-53);
+        }
         if (u3 < q) {
             double w = m->glint.width;
             normal_interval cut;
@@ -356,4 +374,11 @@ void proposal_draw(const proposal *pr, const marschner_model_t *m, double phi_r,
         phi = draw_azimuth(m, c, &r, u[2], u[3]);
     }
     *phi_i = wrap_angle(reduce_angle(phi_r) - phi);
+}
+
+void proposal_draw3(const proposal *pr, const marschner_model_t *m, double phi_r,
+                    const double u[3], double *theta_i, double *phi_i)
+{
+    const double four[4] = {u[0], u[1], u[2], PROPOSAL_CHOICE_FROM_U2};
+    proposal_draw(pr, m, phi_r, four, theta_i, phi_i);
 }

@@ -62,4 +62,12 @@ double proposal_pdf_from(const proposal *pr, const marschner_model_t *m, double 
 void proposal_draw(const proposal *pr, const marschner_model_t *m, double phi_r,
                    const double u[4], double *theta_i, double *phi_i);
 
+/* The same from three uniforms in [0, 1) (sample.h's three-uniform calls): TRT's
+ * choice between its lobe and its glints comes from u[2], whose remainder then draws
+ * the azimuth; the density is proposal_draw's. It passes proposal_draw this value as
+ * u[3], which no checked uniform can be. */
+#define PROPOSAL_CHOICE_FROM_U2 (-1.0)
+void proposal_draw3(const proposal *pr, const marschner_model_t *m, double phi_r,
+                    const double u[3], double *theta_i, double *phi_i);
+
 #endif /* MARSCHNER_PROPOSAL_H */

@@ -10,11 +10,22 @@
 #include "numeric.h"
 #include "proposal.h"
 
-static int uniforms_ok(const double *u)
+/* `uniforms` an item: 4, or 3 for the three-uniform calls (since 1.4). */
+static int uniforms_ok(const double *u, int uniforms)
 {
-    for (int k = 0; k < 4; ++k)
+    for (int k = 0; k < uniforms; ++k)
         if (!(u[k] >= 0.0 && u[k] < 1.0)) return 0;
     return 1;
+}
+
+/* An item's draw from its `uniforms` (4 or 3) uniforms. */
+static void draw(const proposal *pr, const marschner_model_t *m, double phi_r, const double *u,
+                 int uniforms, double *theta_i, double *phi_i)
+{
+    if (uniforms == 4)
+        proposal_draw(pr, m, phi_r, u, theta_i, phi_i);
+    else
+        proposal_draw3(pr, m, phi_r, u, theta_i, phi_i);
 }
 
 static int outgoing_ok(double theta_r, double phi_r)
@@ -25,12 +36,12 @@ static int outgoing_ok(double theta_r, double phi_r)
 /* One item, with S and the pdf from one evaluation (eval_item_azimuths): the path
  * of a batch on the scalar path, bit for bit its evaluation's S. */
 static void sample_item(const marschner_model_t *m, double theta_r, double phi_r,
-                        const double u[4], double *theta_i, double *phi_i, double *pdf,
-                        double weight[3])
+                        const double *u, int uniforms, double *theta_i, double *phi_i,
+                        double *pdf, double weight[3])
 {
     proposal pr;
     proposal_init(&pr, m, theta_r);
-    proposal_draw(&pr, m, phi_r, u, theta_i, phi_i);
+    draw(&pr, m, phi_r, u, uniforms, theta_i, phi_i);
     /* S, and for a circular fiber the azimuths the pdf needs, from one evaluation. */
     double rgb[3];
     eval_azimuths za;
@@ -46,19 +57,19 @@ static void sample_item(const marschner_model_t *m, double theta_r, double phi_r
  * comes from eval_block over the drawn directions, as the eval calls take it, so
  * the weight is S' cos theta_i / pdf with the eval call's S to the last bit. */
 static void sample_block(const marschner_model_t *m, size_t n, const double *theta_r,
-                         const double *phi_r, const double *u, double *theta_i, double *phi_i,
-                         double *pdf, double *weight)
+                         const double *phi_r, const double *u, int uniforms, double *theta_i,
+                         double *phi_i, double *pdf, double *weight)
 {
     if (!eval_block_vectorised(m, n)) {
         for (size_t i = 0; i < n; ++i)
-            sample_item(m, theta_r[i], phi_r[i], u + 4 * i, theta_i + i, phi_i + i, pdf + i,
-                        weight + 3 * i);
+            sample_item(m, theta_r[i], phi_r[i], u + (size_t)uniforms * i, uniforms, theta_i + i,
+                        phi_i + i, pdf + i, weight + 3 * i);
         return;
     }
     for (size_t i = 0; i < n; ++i) {
         proposal pr;
         proposal_init(&pr, m, theta_r[i]);
-        proposal_draw(&pr, m, phi_r[i], u + 4 * i, theta_i + i, phi_i + i);
+        draw(&pr, m, phi_r[i], u + (size_t)uniforms * i, uniforms, theta_i + i, phi_i + i);
         pdf[i] = proposal_pdf(&pr, m, theta_i[i], phi_i[i], phi_r[i]);
     }
     eval_block(m, n, theta_i, phi_i, theta_r, phi_r, weight, NULL);
@@ -76,10 +87,10 @@ static double pdf_item(const marschner_model_t *m, double theta_i, double phi_i,
     return proposal_pdf(&pr, m, theta_i, phi_i, phi_r);
 }
 
-marschner_result_t marschner_sample_angles_batch(const marschner_model_t *model, size_t n,
-                                                 const double *theta_r, const double *phi_r,
-                                                 const double *u, double *theta_i,
-                                                 double *phi_i, double *pdf, double *weight)
+static marschner_result_t sample_angles(const marschner_model_t *model, size_t n,
+                                        const double *theta_r, const double *phi_r,
+                                        const double *u, int uniforms, double *theta_i,
+                                        double *phi_i, double *pdf, double *weight)
 {
     if (!model) return MARSCHNER_ERROR_NULL_ARGUMENT;
     if (n == 0) return MARSCHNER_SUCCESS;
@@ -87,10 +98,27 @@ marschner_result_t marschner_sample_angles_batch(const marschner_model_t *model,
         return MARSCHNER_ERROR_NULL_ARGUMENT;
     for (size_t i = 0; i < n; ++i) {
         if (!outgoing_ok(theta_r[i], phi_r[i])) return MARSCHNER_ERROR_INVALID_ANGLE;
-        if (!uniforms_ok(u + 4 * i)) return MARSCHNER_ERROR_INVALID_UNIFORM;
+        if (!uniforms_ok(u + (size_t)uniforms * i, uniforms))
+            return MARSCHNER_ERROR_INVALID_UNIFORM;
     }
-    sample_block(model, n, theta_r, phi_r, u, theta_i, phi_i, pdf, weight);
+    sample_block(model, n, theta_r, phi_r, u, uniforms, theta_i, phi_i, pdf, weight);
     return MARSCHNER_SUCCESS;
+}
+
+marschner_result_t marschner_sample_angles_batch(const marschner_model_t *model, size_t n,
+                                                 const double *theta_r, const double *phi_r,
+                                                 const double *u, double *theta_i,
+                                                 double *phi_i, double *pdf, double *weight)
+{
+    return sample_angles(model, n, theta_r, phi_r, u, 4, theta_i, phi_i, pdf, weight);
+}
+
+marschner_result_t marschner_sample_angles3_batch(const marschner_model_t *model, size_t n,
+                                                  const double *theta_r, const double *phi_r,
+                                                  const double *u, double *theta_i,
+                                                  double *phi_i, double *pdf, double *weight)
+{
+    return sample_angles(model, n, theta_r, phi_r, u, 3, theta_i, phi_i, pdf, weight);
 }
 
 marschner_result_t marschner_pdf_angles_batch(const marschner_model_t *model, size_t n,
@@ -116,7 +144,7 @@ marschner_result_t marschner_pdf_angles_batch(const marschner_model_t *model, si
  * uniforms; u NULL for the pdf call, wi NULL for the sample call. */
 static marschner_result_t dirs_all_ok(const marschner_model_t *m, size_t n, const double *wi,
                                       const double *wr, const double *tangent, const double *v,
-                                      const double *u)
+                                      const double *u, int uniforms)
 {
     if (!v && m->elliptical) return MARSCHNER_ERROR_INVALID_FRAME;
     for (size_t i = 0; i < n; ++i) {
@@ -125,7 +153,8 @@ static marschner_result_t dirs_all_ok(const marschner_model_t *m, size_t n, cons
                                                  tangent + 3 * i, v ? v + 3 * i : NULL, a, b,
                                                  t, vs);
         if (rc != MARSCHNER_SUCCESS) return rc;
-        if (u && !uniforms_ok(u + 4 * i)) return MARSCHNER_ERROR_INVALID_UNIFORM;
+        if (u && !uniforms_ok(u + (size_t)uniforms * i, uniforms))
+            return MARSCHNER_ERROR_INVALID_UNIFORM;
     }
     return MARSCHNER_SUCCESS;
 }
@@ -140,22 +169,22 @@ static void dirs_frame(const double *wr, const double *tangent, const double *v,
     frame_make(t, v ? vs : NULL, f);
 }
 
-marschner_result_t marschner_sample_dirs_batch(const marschner_model_t *model, size_t n,
-                                               const double *wr, const double *tangent,
-                                               const double *v, const double *u, double *wi,
-                                               double *pdf, double *weight)
+static marschner_result_t sample_dirs(const marschner_model_t *model, size_t n,
+                                      const double *wr, const double *tangent, const double *v,
+                                      const double *u, int uniforms, double *wi, double *pdf,
+                                      double *weight)
 {
     if (!model) return MARSCHNER_ERROR_NULL_ARGUMENT;
     if (n == 0) return MARSCHNER_SUCCESS;
     if (!wr || !tangent || !u || !wi || !pdf || !weight) return MARSCHNER_ERROR_NULL_ARGUMENT;
-    marschner_result_t rc = dirs_all_ok(model, n, NULL, wr, tangent, v, u);
+    marschner_result_t rc = dirs_all_ok(model, n, NULL, wr, tangent, v, u, uniforms);
     if (rc != MARSCHNER_SUCCESS) return rc;
     /* Each drawn wi is turned back into angles as the eval and pdf calls turn it,
      * and S and the pdf are taken there: sample, pdf_dirs and eval_dirs then agree
      * on the drawn wi to the last bit. */
     double ti[SAMPLE_DIRS_BLOCK], pi_[SAMPLE_DIRS_BLOCK], tr[SAMPLE_DIRS_BLOCK],
         pr[SAMPLE_DIRS_BLOCK], t_r[SAMPLE_DIRS_BLOCK], p_r[SAMPLE_DIRS_BLOCK];
-    proposal draw[SAMPLE_DIRS_BLOCK];
+    proposal drawn[SAMPLE_DIRS_BLOCK];
     for (size_t start = 0; start < n; start += SAMPLE_DIRS_BLOCK) {
         size_t count = n - start < SAMPLE_DIRS_BLOCK ? n - start : SAMPLE_DIRS_BLOCK, bad;
         const double *vb = v ? v + 3 * start : NULL;
@@ -168,16 +197,16 @@ marschner_result_t marschner_sample_dirs_batch(const marschner_model_t *model, s
             frame f;
             double t_i, p_i;
             dirs_frame(wr + 3 * i, tangent + 3 * i, v ? v + 3 * i : NULL, &f);
-            proposal_init(&draw[k], model, t_r[k]);
-            proposal_draw(&draw[k], model, p_r[k], u + 4 * i, &t_i, &p_i);
+            proposal_init(&drawn[k], model, t_r[k]);
+            draw(&drawn[k], model, p_r[k], u + (size_t)uniforms * i, uniforms, &t_i, &p_i);
             frame_from_angles(&f, t_i, p_i, wi + 3 * i);
         }
         model->dirs_angles(count, wi + 3 * start, wr + 3 * start, tangent + 3 * start, vb,
                            model->elliptical, ti, pi_, tr, pr, &bad);
         for (size_t k = 0; k < count; ++k) {
             /* theta_r comes from wr alone: the same bits, and the same proposal. */
-            if (tr[k] != t_r[k]) proposal_init(&draw[k], model, tr[k]);
-            pdf[start + k] = proposal_pdf(&draw[k], model, ti[k], pi_[k], pr[k]);
+            if (tr[k] != t_r[k]) proposal_init(&drawn[k], model, tr[k]);
+            pdf[start + k] = proposal_pdf(&drawn[k], model, ti[k], pi_[k], pr[k]);
         }
         double *w = weight + 3 * start;
         eval_block(model, count, ti, pi_, tr, pr, w, NULL);
@@ -189,6 +218,22 @@ marschner_result_t marschner_sample_dirs_batch(const marschner_model_t *model, s
     return MARSCHNER_SUCCESS;
 }
 
+marschner_result_t marschner_sample_dirs_batch(const marschner_model_t *model, size_t n,
+                                               const double *wr, const double *tangent,
+                                               const double *v, const double *u, double *wi,
+                                               double *pdf, double *weight)
+{
+    return sample_dirs(model, n, wr, tangent, v, u, 4, wi, pdf, weight);
+}
+
+marschner_result_t marschner_sample_dirs3_batch(const marschner_model_t *model, size_t n,
+                                                const double *wr, const double *tangent,
+                                                const double *v, const double *u, double *wi,
+                                                double *pdf, double *weight)
+{
+    return sample_dirs(model, n, wr, tangent, v, u, 3, wi, pdf, weight);
+}
+
 marschner_result_t marschner_pdf_dirs_batch(const marschner_model_t *model, size_t n,
                                             const double *wi, const double *wr,
                                             const double *tangent, const double *v,
@@ -197,7 +242,7 @@ marschner_result_t marschner_pdf_dirs_batch(const marschner_model_t *model, size
     if (!model) return MARSCHNER_ERROR_NULL_ARGUMENT;
     if (n == 0) return MARSCHNER_SUCCESS;
     if (!wi || !wr || !tangent || !pdf) return MARSCHNER_ERROR_NULL_ARGUMENT;
-    marschner_result_t rc = dirs_all_ok(model, n, wi, wr, tangent, v, NULL);
+    marschner_result_t rc = dirs_all_ok(model, n, wi, wr, tangent, v, NULL, 0);
     if (rc != MARSCHNER_SUCCESS) return rc;
     /* The angles by the model's conversion, as the eval and sample calls take them. */
     double ti[SAMPLE_DIRS_BLOCK], pi_[SAMPLE_DIRS_BLOCK], tr[SAMPLE_DIRS_BLOCK],

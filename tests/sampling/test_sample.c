@@ -6,7 +6,10 @@
  *     is S' cos theta_i / pdf from marschner_eval_angles;
  *   - weights and pdfs are finite and > 0 everywhere, theta_r = +-fl(pi/2) included;
  *   - vectors agree with angles; batch and single calls agree bit for bit;
- *   - bad input is refused with its code and nothing written.
+ *   - bad input is refused with its code and nothing written;
+ *   - the three-uniform calls (since 1.4): their pdf is the pdf calls' bit for bit,
+ *     their mean weight the quadrature's, and with no glints their draw is the
+ *     four-uniform draw's bit for bit (test_sample_chi2 fits their histogram).
  * It also prints the weight's coefficient of variation against uniform sphere
  * sampling (docs/sampling.md) and checks importance sampling is the better. */
 #include <float.h>
@@ -372,6 +375,126 @@ static void check_bad_input(void)
     marschner_model_destroy(ellipse);
 }
 
+/* The three-uniform calls, against the pdf and eval calls and the quadrature. */
+static void check_three_uniforms(void)
+{
+    enum { N = 2000, DRAWS = 200000, CHUNK = 2000 };
+    rng r = {3};
+    double tangent[3] = {0.3, -0.5, 0.8}, v[3] = {0.9, 0.1, -0.3};
+    int items = 0, same_as_four = 0;
+    printf("\n%-28s %7s %12s %12s %8s  (three uniforms)\n", "setup", "theta_r", "mean weight G",
+           "quadrature", "z");
+    for (int i = 0; i < SAMPLING_SETUP_COUNT; ++i) {
+        const sampling_setup *s = &sampling_setups[i];
+        marschner_model_t *m = sampling_model(s);
+        static double tr[N], pr[N], u3[3 * N], u4[4 * N], ti[N], pi_[N], pdf[N], w[3 * N],
+            again[N], ti4[N], pi4[N], pdf4[N], w4[3 * N], wr[3 * N], tg[3 * N], vv[3 * N],
+            wi[3 * N], pdf_d[N], pdf_back[N], w_d[3 * N];
+        int n = s->slow ? 64 : 512;
+        for (int k = 0; k < n; ++k) {
+            tr[k] = k < 8 ? (k - 3.5) / 3.5 * HALF_PI : rng_range(&r, -HALF_PI, HALF_PI);
+            pr[k] = rng_range(&r, -PI, PI);
+            for (int j = 0; j < 3; ++j) u4[4 * k + j] = u3[3 * k + j] = rng_uniform(&r);
+            u4[4 * k + 3] = rng_uniform(&r);
+            if (k % 7 == 0) u3[3 * k + 2] = u4[4 * k + 2] = k % 14 ? 0.0 : 1.0 - DBL_EPSILON / 2;
+            double ct = cos(tr[k]);
+            /* wr in a fixed tilted frame: tangent along z here, the call scales it */
+            for (int j = 0; j < 3; ++j) tg[3 * k + j] = tangent[j], vv[3 * k + j] = v[j];
+            wr[3 * k] = ct * cos(pr[k]), wr[3 * k + 1] = ct * sin(pr[k]), wr[3 * k + 2] = sin(tr[k]);
+        }
+        CHECK(marschner_sample_angles3_batch(m, (size_t)n, tr, pr, u3, ti, pi_, pdf, w) ==
+                  MARSCHNER_SUCCESS, "%s: sample_angles3", s->name);
+        CHECK(marschner_pdf_angles_batch(m, (size_t)n, ti, pi_, tr, pr, again) ==
+                  MARSCHNER_SUCCESS, "%s: pdf", s->name);
+        marschner_sample_angles_batch(m, (size_t)n, tr, pr, u4, ti4, pi4, pdf4, w4);
+        const double *vp = s->eccentricity < 1.0 ? vv : NULL;
+        CHECK(marschner_sample_dirs3_batch(m, (size_t)n, wr, tg, vp, u3, wi, pdf_d, w_d) ==
+                  MARSCHNER_SUCCESS, "%s: sample_dirs3", s->name);
+        marschner_pdf_dirs_batch(m, (size_t)n, wi, wr, tg, vp, pdf_back);
+        int glints = (s->features & MARSCHNER_FEATURE_GLINTS) && (s->features & MARSCHNER_FEATURE_TRT);
+        for (int k = 0; k < n; ++k, ++items) {
+            CHECK(isfinite(pdf[k]) && pdf[k] > 0.0 && fabs(ti[k]) <= HALF_PI,
+                  "%s: three uniforms drew theta_i %g with pdf %g", s->name, ti[k], pdf[k]);
+            CHECK(memcmp(&again[k], &pdf[k], sizeof pdf[k]) == 0,
+                  "%s item %d: pdf %.17g from sample3, %.17g from pdf", s->name, k, pdf[k],
+                  again[k]);
+            CHECK(memcmp(&pdf_back[k], &pdf_d[k], sizeof pdf_d[k]) == 0,
+                  "%s item %d: pdf_dirs %.17g, sample_dirs3 %.17g", s->name, k, pdf_back[k],
+                  pdf_d[k]);
+            double rgb[3];
+            marschner_eval_angles(m, ti[k], pi_[k], tr[k], pr[k], rgb, NULL);
+            for (int c = 0; c < 3; ++c) {
+                double expect = 0.5 * rgb[c] * cos(ti[k]) / pdf[k];
+                CHECK(fabs(w[3 * k + c] - expect) <= 1e-15 * fabs(expect),
+                      "%s: weight %.17g, S' cos / pdf %.17g", s->name, w[3 * k + c], expect);
+            }
+            /* Without glints u[3] is never read: the draws are the same bits. */
+            int same = memcmp(&ti[k], &ti4[k], 8) == 0 && memcmp(&pi_[k], &pi4[k], 8) == 0;
+            same_as_four += same;
+            if (!glints)
+                CHECK(same, "%s item %d: no glints, yet three uniforms drew (%.17g, %.17g) and "
+                      "four (%.17g, %.17g)", s->name, k, ti[k], pi_[k], ti4[k], pi4[k]);
+        }
+        /* The mean weight against the quadrature of S' cos theta_i (as
+         * check_unbiased_and_efficiency does for four uniforms). */
+        if (!s->slow) {
+            double theta_r = s->theta_r_deg * DEG, phi_r = 0.3;
+            double sum[3] = {0, 0, 0}, sum2[3] = {0, 0, 0};
+            for (int k = 0; k < CHUNK; ++k) tr[k] = theta_r, pr[k] = phi_r;
+            for (int done = 0; done < DRAWS; done += CHUNK) {
+                for (int k = 0; k < 3 * CHUNK; ++k) u3[k] = rng_uniform(&r);
+                marschner_sample_angles3_batch(m, CHUNK, tr, pr, u3, ti, pi_, pdf, w);
+                for (int k = 0; k < 3 * CHUNK; ++k) sum[k % 3] += w[k], sum2[k % 3] += w[k] * w[k];
+            }
+            estimate e;
+            finish(&e, sum, sum2, DRAWS);
+            double zmax = 0.0;
+            for (int c = 0; c < 3; ++c) {
+                pair_context ctx = {m, theta_r, phi_r, c};
+                double q = sphere_integrate(pair_function, &ctx, 48, 32, 1e-9);
+                double z = (e.mean[c] - q) / fmax(e.se[c], 1e-300);
+                CHECK(fabs(z) < 3.0 || fabs(e.mean[c] - q) <= 1e-6 * fabs(q),
+                      "%s channel %d, three uniforms: mean weight %.8g, quadrature %.8g (z = "
+                      "%.2f)", s->name, c, e.mean[c], q, z);
+                if (fabs(z) > fabs(zmax)) zmax = z;
+                if (c == 1)
+                    printf("%-28s %7.1f %12.6g %12.6g %8.2f\n", s->name, s->theta_r_deg,
+                           e.mean[c], q, zmax);
+            }
+        }
+        marschner_model_destroy(m);
+    }
+    printf("%d draws from three uniforms: pdf = pdf() bit for bit (angles and vectors), "
+           "weight S' cos / pdf; %d the four-uniform draw's bits\n", items, same_as_four);
+
+    /* Bad uniforms: the stride is three, so a bad u[5] is item 1's and u[6] is not read. */
+    marschner_model_t *m = sampling_model(&sampling_setups[0]);
+    double tr2[2] = {0.1, 0.2}, pr2[2] = {0.3, 0.4}, out[12];
+    double wr2[6] = {1, 0, 0, 0, 1, 0}, tg2[6] = {0, 0, 1, 0, 0, 1};
+    static const double bad_u[] = {NAN, -1e-300, 1.0, INFINITY, -1.0};
+    for (size_t b = 0; b < sizeof bad_u / sizeof bad_u[0]; ++b)
+        for (int j = 0; j < 6; ++j) {
+            double u[7] = {0.1, 0.2, 0.3, 0.4, 0.5, 0.6, NAN};
+            u[j] = bad_u[b];
+            fill(out, 12);
+            CHECK(marschner_sample_angles3_batch(m, 2, tr2, pr2, u, out, out + 2, out + 4,
+                                                 out + 6) == MARSCHNER_ERROR_INVALID_UNIFORM,
+                  "three uniforms: u[%d] = %g", j, bad_u[b]);
+            CHECK(marschner_sample_dirs3_batch(m, 2, wr2, tg2, NULL, u, out, out + 6, out + 8) ==
+                      MARSCHNER_ERROR_INVALID_UNIFORM, "three uniforms, dirs: u[%d] = %g", j,
+                  bad_u[b]);
+            CHECK(untouched(out, 12), "three uniforms: a bad u[%d] wrote outputs", j);
+        }
+    double u_ok[7] = {0.1, 0.2, 0.3, 0.4, 0.5, 0.6, NAN};
+    CHECK(marschner_sample_angles3_batch(m, 2, tr2, pr2, u_ok, out, out + 2, out + 4, out + 6) ==
+              MARSCHNER_SUCCESS, "three uniforms read past 3 n");
+    CHECK(marschner_sample_angles3_batch(m, 2, tr2, pr2, NULL, out, out + 2, out + 4, out + 6) ==
+              MARSCHNER_ERROR_NULL_ARGUMENT, "three uniforms: NULL u");
+    CHECK(marschner_sample_dirs3_batch(NULL, 2, wr2, tg2, NULL, u_ok, out, out + 6, out + 8) ==
+              MARSCHNER_ERROR_NULL_ARGUMENT, "three uniforms: NULL model");
+    marschner_model_destroy(m);
+}
+
 int main(void)
 {
     check_bad_input();
@@ -380,5 +503,6 @@ int main(void)
     check_finite_and_consistent();
     check_pdf_normalised();
     check_unbiased_and_efficiency();
+    check_three_uniforms();
     return check_finish("test_sample");
 }

@@ -2,7 +2,8 @@
  * do it: a histogram over (sin theta_i, phi_i) of 1e6 draws against the integral of
  * marschner_pdf_angles over each cell (sphere_quadrature.h), cells of expected
  * count below 5 pooled. The p-values must all exceed 0.01 after Sidak's correction
- * for the number of setups. */
+ * for the number of tests. Each setup is drawn twice, from four uniforms an item
+ * and from three (marschner_sample_angles3_batch, since 1.4), against the one pdf. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -66,23 +67,20 @@ static double chi2_upper(double dof, double x)
     return exp(-z + a * log(z) - lg) * h;
 }
 
-static double run_setup(const sampling_setup *s, double *total_mass)
+/* The histogram of DRAWS draws from `uniforms` (4 or 3) uniforms an item. */
+static void draw_histogram(const marschner_model_t *m, const sampling_setup *s, int uniforms,
+                           double *observed)
 {
-    marschner_model_t *m = sampling_model(s);
-    g_model = m;
-    g_theta_r = s->theta_r_deg * DEG;
-    static double observed[CELLS_S * CELLS_PHI], expected[CELLS_S * CELLS_PHI];
-    for (int k = 0; k < CELLS_S * CELLS_PHI; ++k) observed[k] = expected[k] = 0.0;
-
-    rng r = {0x5eed0000u + (uint64_t)(s - sampling_setups)};
+    rng r = {0x5eed0000u + (uint64_t)(s - sampling_setups) + 0x1000u * (uint64_t)(4 - uniforms)};
     static double tr[CHUNK], pr[CHUNK], u[4 * CHUNK], ti[CHUNK], pi_[CHUNK], pdf[CHUNK],
         w[3 * CHUNK];
     for (int k = 0; k < CHUNK; ++k) tr[k] = g_theta_r, pr[k] = PHI_R;
     for (int done = 0; done < DRAWS; done += CHUNK) {
         int n = DRAWS - done < CHUNK ? DRAWS - done : CHUNK;
-        for (int k = 0; k < 4 * n; ++k) u[k] = rng_uniform(&r);
+        for (int k = 0; k < uniforms * n; ++k) u[k] = rng_uniform(&r);
         marschner_result_t res =
-            marschner_sample_angles_batch(m, (size_t)n, tr, pr, u, ti, pi_, pdf, w);
+            uniforms == 4 ? marschner_sample_angles_batch(m, (size_t)n, tr, pr, u, ti, pi_, pdf, w)
+                          : marschner_sample_angles3_batch(m, (size_t)n, tr, pr, u, ti, pi_, pdf, w);
         if (res != MARSCHNER_SUCCESS) {
             fprintf(stderr, "%s: sample failed: %s\n", s->name, marschner_result_message(res));
             exit(2);
@@ -97,6 +95,48 @@ static double run_setup(const sampling_setup *s, double *total_mass)
             observed[is * CELLS_PHI + ip] += 1.0;
         }
     }
+}
+
+/* Pearson's statistic of `observed` against `expected`, cells expected below 5
+ * pooled into one; the p-value. */
+static double chi2_p(const double *observed, const double *expected, double *chi2_out,
+                     int *bins_out)
+{
+    double chi2 = 0.0, pooled_obs = 0.0, pooled_exp = 0.0;
+    int bins = 0;
+    for (int k = 0; k < CELLS_S * CELLS_PHI; ++k) {
+        if (expected[k] < 5.0) {
+            pooled_obs += observed[k];
+            pooled_exp += expected[k];
+            continue;
+        }
+        double d = observed[k] - expected[k];
+        chi2 += d * d / expected[k];
+        ++bins;
+    }
+    if (pooled_exp >= 5.0) {
+        double d = pooled_obs - pooled_exp;
+        chi2 += d * d / pooled_exp;
+        ++bins;
+    } else if (pooled_obs > 0.0 && pooled_exp <= 0.0) {
+        chi2 = INFINITY; /* draws where the pdf says none can land */
+    }
+    *chi2_out = chi2;
+    *bins_out = bins;
+    return chi2_upper(bins - 1, chi2);
+}
+
+/* p4 and p3: the p-values of the four- and three-uniform draws. */
+static void run_setup(const sampling_setup *s, double *total_mass, double *p4, double *p3)
+{
+    marschner_model_t *m = sampling_model(s);
+    g_model = m;
+    g_theta_r = s->theta_r_deg * DEG;
+    static double observed[CELLS_S * CELLS_PHI], observed3[CELLS_S * CELLS_PHI],
+        expected[CELLS_S * CELLS_PHI];
+    for (int k = 0; k < CELLS_S * CELLS_PHI; ++k) observed[k] = observed3[k] = expected[k] = 0.0;
+    draw_histogram(m, s, 4, observed);
+    draw_histogram(m, s, 3, observed3);
 
     /* Expected counts: int pdf cos theta dtheta dphi over each cell. */
     double mass = 0.0;
@@ -117,31 +157,14 @@ static double run_setup(const sampling_setup *s, double *total_mass)
     }
     *total_mass = mass;
 
-    /* Pool the cells expected below 5 into one. */
-    double chi2 = 0.0, pooled_obs = 0.0, pooled_exp = 0.0;
-    int bins = 0;
-    for (int k = 0; k < CELLS_S * CELLS_PHI; ++k) {
-        if (expected[k] < 5.0) {
-            pooled_obs += observed[k];
-            pooled_exp += expected[k];
-            continue;
-        }
-        double d = observed[k] - expected[k];
-        chi2 += d * d / expected[k];
-        ++bins;
-    }
-    if (pooled_exp >= 5.0) {
-        double d = pooled_obs - pooled_exp;
-        chi2 += d * d / pooled_exp;
-        ++bins;
-    } else if (pooled_obs > 0.0 && pooled_exp <= 0.0) {
-        chi2 = INFINITY; /* draws where the pdf says none can land */
-    }
     marschner_model_destroy(m);
-    double p = chi2_upper(bins - 1, chi2);
-    printf("%-28s theta_r %6.1f: chi2 %10.1f over %4d bins, p = %.4g, pdf mass %.6f\n",
-           s->name, s->theta_r_deg, chi2, bins, p, mass);
-    return p;
+    double chi2, chi2_3;
+    int bins, bins3;
+    *p4 = chi2_p(observed, expected, &chi2, &bins);
+    *p3 = chi2_p(observed3, expected, &chi2_3, &bins3);
+    printf("%-28s theta_r %6.1f: chi2 %10.1f over %4d bins, p = %.4g; three uniforms: chi2 "
+           "%10.1f, p = %.4g; pdf mass %.6f\n",
+           s->name, s->theta_r_deg, chi2, bins, *p4, chi2_3, *p3, mass);
 }
 
 int main(int argc, char **argv)
@@ -150,12 +173,16 @@ int main(int argc, char **argv)
     int fast = argc > 1 && argv[1][0] == '-';
     int count = 0;
     for (int i = 0; i < SAMPLING_SETUP_COUNT; ++i) count += !(fast && sampling_setups[i].slow);
-    /* Sidak: each p must exceed 1 - (1 - 0.01)^(1/count). */
-    double threshold = 1.0 - pow(0.99, 1.0 / count), p_min = 1.0, p_max = 0.0;
+    /* Sidak: each of the 2 count p-values must exceed 1 - (1 - 0.01)^(1/(2 count)). */
+    double threshold = 1.0 - pow(0.99, 1.0 / (2 * count)), p_min = 1.0, p_max = 0.0;
     for (int i = 0; i < SAMPLING_SETUP_COUNT; ++i) {
         if (fast && sampling_setups[i].slow) continue;
-        double mass, p = run_setup(&sampling_setups[i], &mass);
+        double mass, p, p3;
+        run_setup(&sampling_setups[i], &mass, &p, &p3);
         CHECK(p > threshold, "%s: p = %g <= %g", sampling_setups[i].name, p, threshold);
+        CHECK(p3 > threshold, "%s, three uniforms: p = %g <= %g", sampling_setups[i].name, p3,
+              threshold);
+        p = fmin(p, p3);
         CHECK(fabs(mass - 1.0) < 1e-3, "%s: the pdf integrates to %.8f", sampling_setups[i].name,
               mass);
         p_min = fmin(p_min, p);

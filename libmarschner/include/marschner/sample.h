@@ -56,6 +56,37 @@ MARSCHNER_API marschner_result_t marschner_pdf_dirs_batch(
     const marschner_model_t *model, size_t n, const double *wi, const double *wr,
     const double *tangent, const double *v, double *pdf);
 
+/* The same draws from three uniforms an item (u[3 i] .. u[3 i + 2]), for renderers
+ * that hand a BSDF three (Mitsuba 3's sample1 and sample2, pbrt's uc and u): the
+ * density drawn from is the four-uniform calls' (the pdf calls above give it, bit
+ * for bit as there), and every uniform is used at its full precision; only what is
+ * left of one after a choice is narrower. Each uniform's role:
+ *   - u[0] chooses the lobe (or the residual; an elliptical fiber's uniform share
+ *     first); with d'Eon's lobe what it leaves of the chosen lobe's share, rescaled
+ *     to [0, 1), is the vMF draw's own azimuth;
+ *   - u[1] draws theta_i (the lobe's longitudinal draw);
+ *   - u[2] draws the azimuth through the offset h across the fiber; for TRT it also
+ *     chooses between the lobe and the glints (share q, q/2 a side), as pbrt-v3/v4
+ *     reuse the lobe choice's remainder: the glints take u[2] < q, the lobe the rest,
+ *     and what u[2] leaves of that part, rescaled to [0, 1), draws h or the glint's
+ *     offset.
+ * A remainder after a choice of probability q keeps about b + log2(q) of a b-bit
+ * uniform's bits: a double's 53 less log2(1/q), a renderer's 23- or 24-bit float
+ * less log2(1/q), so a glint share q of 0.1 leaves about 19 of Mitsuba's 23 bits for
+ * the glint's offset (the choices themselves are exact). The four-uniform calls take
+ * TRT's choice from u[3] instead. With no glints (q = 0) the three-uniform draw is
+ * the four-uniform draw's, bit for bit, for any u[3]. Checks and errors as above. */
+
+/* From angles, as marschner_sample_angles_batch. Since 1.4. */
+MARSCHNER_API marschner_result_t marschner_sample_angles3_batch(
+    const marschner_model_t *model, size_t n, const double *theta_r, const double *phi_r,
+    const double *u, double *theta_i, double *phi_i, double *pdf, double *weight);
+
+/* From vectors, as marschner_sample_dirs_batch. Since 1.4. */
+MARSCHNER_API marschner_result_t marschner_sample_dirs3_batch(
+    const marschner_model_t *model, size_t n, const double *wr, const double *tangent,
+    const double *v, const double *u, double *wi, double *pdf, double *weight);
+
 /* One item each. Since 1.3. */
 MARSCHNER_API marschner_result_t marschner_sample_angles(const marschner_model_t *model,
                                                          double theta_r, double phi_r,
