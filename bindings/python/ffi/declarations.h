@@ -163,6 +163,13 @@ marschner_result_t marschner_sample_dirs_batch(
 marschner_result_t marschner_pdf_dirs_batch(
     const marschner_model_t *model, size_t n, const double *wi, const double *wr,
     const double *tangent, const double *v, double *pdf);
+/* sample.h (since 1.4): three uniforms an item */
+marschner_result_t marschner_sample_angles3_batch(
+    const marschner_model_t *model, size_t n, const double *theta_r, const double *phi_r,
+    const double *u, double *theta_i, double *phi_i, double *pdf, double *weight);
+marschner_result_t marschner_sample_dirs3_batch(
+    const marschner_model_t *model, size_t n, const double *wr, const double *tangent,
+    const double *v, const double *u, double *wi, double *pdf, double *weight);
 
 /* gradient.h (since 1.2) */
 enum marschner_param {

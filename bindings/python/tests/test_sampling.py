@@ -118,8 +118,12 @@ def test_errors():
             model.sample(2.0, 0.2, [0.1, 0.2, 0.3, 0.4])
         with pytest.raises(marschner.InvalidAngleError):
             model.pdf(0.1, np.inf, 0.1, 0.2)
-        with pytest.raises(ValueError, match=r"u must have shape \(..., 4\)"):
-            model.sample(0.1, 0.2, [0.1, 0.2, 0.3])
+        with pytest.raises(ValueError, match=r"u must have shape \(..., 4\) or \(..., 3\)"):
+            model.sample(0.1, 0.2, [0.1, 0.2])
+        with pytest.raises(ValueError, match=r"u must have shape \(..., 4\) or \(..., 3\)"):
+            model.sample_dirs([0, 1, 0], [0, 0, 1], None, [0.1, 0.2, 0.3, 0.4, 0.5])
+        with pytest.raises(marschner.InvalidUniformError, match="marschner_sample_dirs3_batch"):
+            model.sample_dirs([0, 1, 0], [0, 0, 1], None, [0.1, 1.0, 0.3])
         with pytest.raises(TypeError, match="u: dtype"):
             model.sample(0.1, 0.2, np.array(["a", "b", "c", "d"]))
         with pytest.raises(ValueError, match="shapes do not broadcast"):
@@ -131,3 +135,31 @@ def test_errors():
     with marschner.Model(eccentricity=0.85) as ellipse:
         with pytest.raises(marschner.InvalidFrameError):
             ellipse.sample_dirs([0, 1, 0], [0, 0, 1], None, [0.1, 0.2, 0.3, 0.4])
+
+
+def test_three_uniforms_draw_the_same_density(rng):
+    """u of shape (..., 3) takes marschner_sample_*3_batch: the pdf it writes is
+    pdf_dirs' bit for bit; without glints the draw is the four-uniform draw's,
+    bit for bit; with glints both draws' mean weights (the eye-fixed integral of
+    S' cos theta_i) agree within 4 standard errors of their difference."""
+    n = 200_000
+    wr = rng.normal(size=(n, 3))
+    tangent = np.broadcast_to([0.2, 0.3, 0.93], (n, 3))
+    u4 = rng.random((n, 4))
+    with marschner.Model(features=int(marschner.Feature.R | marschner.Feature.TT
+                                      | marschner.Feature.TRT)) as plain:
+        wi3, pdf3, w3 = plain.sample_dirs(wr[:2000], tangent[:2000], None, u4[:2000, :3])
+        wi4, pdf4, w4 = plain.sample_dirs(wr[:2000], tangent[:2000], None, u4[:2000])
+        assert np.array_equal(wi3, wi4) and np.array_equal(pdf3, pdf4)
+    with marschner.Model(glint_scale=2.0) as model:
+        wi3, pdf3, w3 = model.sample_dirs(wr[:2000], tangent[:2000], None, u4[:2000, :3])
+        assert np.array_equal(model.pdf_dirs(wi3, wr[:2000], tangent[:2000]), pdf3)
+        assert not np.array_equal(wi3, model.sample_dirs(wr[:2000], tangent[:2000], None,
+                                                         u4[:2000])[0])
+        # One eye direction, many draws: the mean weight is one number per channel.
+        one = np.broadcast_to([0.6, 0.0, 0.8], (n, 3))
+        _, _, w3 = model.sample_dirs(one, tangent, None, rng.random((n, 3)))
+        _, _, w4 = model.sample_dirs(one, tangent, None, rng.random((n, 4)))
+        diff = w3.mean(axis=0) - w4.mean(axis=0)
+        se = np.sqrt(w3.var(axis=0) / n + w4.var(axis=0) / n)
+        assert np.all(np.abs(diff) < 4 * se), (w3.mean(axis=0), w4.mean(axis=0), se)

@@ -147,7 +147,9 @@ class Model(Owned):
                ) -> "Tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]":
         """Draws omega_i towards the light for omega_r = (theta_r, phi_r) towards
         the eye (fiber-frame angles in radians), from u, uniforms in [0, 1) of
-        shape (..., 4): four an item.
+        shape (..., 4): four an item, or (..., 3): three an item, the draw of
+        marschner_sample_angles3_batch (since 1.4; the same density, TRT's
+        choice between lobe and glints made by u[..., 2], sample.h).
 
         theta_r, phi_r and u's leading shape broadcast to B. Returns (theta_i,
         phi_i, pdf, weight): the drawn angles (B), pdf (B) the density per unit
@@ -156,8 +158,9 @@ class Model(Owned):
         # The angles as vectors of one component, broadcast with u's leading shape.
         tr = _arrays.as_real_array("theta_r", theta_r)[..., None]
         pr = _arrays.as_real_array("phi_r", phi_r)[..., None]
+        uniforms = _uniform_count(u)
         shape, names, flats, widths = _arrays.vector_inputs(
-            [("theta_r", tr, 1), ("phi_r", pr, 1), ("u", u, 4)])
+            [("theta_r", tr, 1), ("phi_r", pr, 1), ("u", u, uniforms)])
         n = int(np.prod(shape, dtype=np.int64))
         ins = [_arrays.double_buffer(nm, f, k * n) for nm, f, k in zip(names, flats, widths)]
         theta_i, phi_i, pdf = np.empty(shape), np.empty(shape), np.empty(shape)
@@ -167,10 +170,13 @@ class Model(Owned):
                                  ("pdf", pdf, 1), ("weight", weight, _CHANNELS))]
         handle = self._acquire()
         try:
-            code = lib.marschner_sample_angles_batch(handle, n, *ins, *outs)
+            call = (lib.marschner_sample_angles_batch if uniforms == 4
+                    else lib.marschner_sample_angles3_batch)
+            code = call(handle, n, *ins, *outs)
         finally:
             self._release()
-        check(code, "marschner_sample_angles_batch")
+        check(code, "marschner_sample_angles_batch" if uniforms == 4
+              else "marschner_sample_angles3_batch")
         return theta_i, phi_i, pdf, weight
 
     def pdf(self, theta_i: "np.typing.ArrayLike", phi_i: "np.typing.ArrayLike",
@@ -195,11 +201,13 @@ class Model(Owned):
                     v: "np.typing.ArrayLike | None", u: "np.typing.ArrayLike"
                     ) -> "Tuple[np.ndarray, np.ndarray, np.ndarray]":
         """sample() from world vectors of shape (..., 3) (as eval_dirs; v may be
-        None for a circular fiber) and u of shape (..., 4). Returns (wi, pdf,
+        None for a circular fiber) and u of shape (..., 4) or (..., 3) (three
+        uniforms an item, as sample()). Returns (wi, pdf,
         weight): wi (B + (3,)) the unit direction drawn towards the light, pdf
         (B), weight (B + (3,)) = S' cos(theta_i) / pdf."""
+        uniforms = _uniform_count(u)
         shape, names, flats, widths = _arrays.vector_inputs(
-            [("wr", wr, 3), ("tangent", tangent, 3), ("v", v, 3), ("u", u, 4)])
+            [("wr", wr, 3), ("tangent", tangent, 3), ("v", v, 3), ("u", u, uniforms)])
         n = int(np.prod(shape, dtype=np.int64))
         ins = [_arrays.double_buffer(nm, f, k * n) for nm, f, k in zip(names, flats, widths)]
         if v is None:
@@ -210,10 +218,13 @@ class Model(Owned):
                 for nm, a, k in (("wi", wi, 3), ("pdf", pdf, 1), ("weight", weight, _CHANNELS))]
         handle = self._acquire()
         try:
-            code = lib.marschner_sample_dirs_batch(handle, n, *ins, *outs)
+            call = (lib.marschner_sample_dirs_batch if uniforms == 4
+                    else lib.marschner_sample_dirs3_batch)
+            code = call(handle, n, *ins, *outs)
         finally:
             self._release()
-        check(code, "marschner_sample_dirs_batch")
+        check(code, "marschner_sample_dirs_batch" if uniforms == 4
+              else "marschner_sample_dirs3_batch")
         return wi, pdf, weight
 
     def pdf_dirs(self, wi: "np.typing.ArrayLike", wr: "np.typing.ArrayLike",
@@ -318,6 +329,15 @@ class Model(Owned):
             self._release()
         check(code, "marschner_eval_gradient_batch")
         return rgb, grad
+
+
+def _uniform_count(u):
+    """4 or 3, the uniforms an item of u (its last dimension)."""
+    shape = np.shape(u)
+    if len(shape) == 0 or shape[-1] not in (3, 4):
+        raise ValueError(f"u must have shape (..., 4) or (..., 3): four or three uniforms "
+                         f"an item, got {shape}")
+    return shape[-1]
 
 
 def _param_mask(wanted):
