@@ -1,20 +1,35 @@
-"""libmarschner as a Mitsuba 3 BSDF (the `mitsuba` package from PyPI, scalar RGB variants).
+"""libmarschner as a Mitsuba 3 BSDF (the `mitsuba` package from PyPI): the scalar
+RGB variants and the vectorised ones (llvm_ad_rgb, cuda_ad_rgb where a GPU is).
 
-    import mitsuba as mi, marschner.mitsuba
-    mi.set_variant("scalar_rgb")
+    import marschner.mitsuba                # first: it points Dr.Jit at an LLVM that works
+    import mitsuba as mi
+    marschner.mitsuba.set_variant("llvm_ad_rgb")   # or mi.set_variant, then register()
     marschner.mitsuba.register()            # the plugin "marschner"
     hair = mi.load_dict({"type": "marschner", "eta": 1.55, "eumelanin": 0.8})
 
-Attach it to Mitsuba's curve shapes (bsplinecurve, linearcurve). The value the
-BSDF returns is the radiance form with its cosine, S' cos(theta_i), S' = S / 2,
-theta_i the longitudinal angle of the light direction from the fiber's normal
-plane (docs/tracer.md), which is what Mitsuba's integrators multiply by; its
-own `hair` BSDF returns the same kind of value. mitsuba is imported only when
-register() or plugin_class() is called, so marschner imports without it.
+Attach it to Mitsuba's curve shapes (bsplinecurve; linearcurve in the scalar
+variants only, see below). The value the BSDF returns is the radiance form with
+its cosine, S' cos(theta_i), S' = S / 2, theta_i the longitudinal angle of the
+light direction from the fiber's normal plane (docs/tracer.md), which is what
+Mitsuba's integrators multiply by; its own `hair` BSDF returns the same kind of
+value. mitsuba is imported only when register(), set_variant() or
+plugin_class() is called, so marschner imports without it.
+
+In the vectorised variants each of sample, eval, pdf and eval_pdf receives a
+whole wavefront and makes one batch call of the library on its active lanes
+(docs/mitsuba.md). That needs Dr.Jit's wavefront mode: SymbolicCalls and
+SymbolicLoops off, which register() sets (with a warning if they were on); a
+call made inside a symbolic scope anyway raises RuntimeError. Adjoint transport
+(Mitsuba's ptracer and light tracing) is refused: the BSDF draws towards the
+light from the eye, and d'Eon's lobe is not reciprocal, so the adjoint is not
+the same function.
 """
 
 import math
+import os
 import threading
+import time
+import warnings
 
 import numpy as np
 
@@ -25,6 +40,46 @@ _ARRAY_PROPS = ("sigma_a", "alpha", "beta", "kk_diffuse", "kk_specular")
 _CLASSES = {}
 _CLASSES_LOCK = threading.Lock()
 
+# Debian bookworm's libllvm19. Dr.Jit 1.5 emits llvm.maximum, which the LLVM 15 of
+# bookworm cannot compile ("LLVM ERROR: Cannot select: f32 = fmaximum", an abort);
+# Dr.Jit reads DRJIT_LIBLLVM_PATH once, when drjit is imported.
+DEBIAN_LLVM = "/usr/lib/x86_64-linux-gnu/libLLVM.so.19.1"
+_LLVM_MIN_MAJOR = 16
+_LLVM_HELP = ("install Debian's libllvm19 (apt-get install libllvm19; scripts/install-deps.sh "
+              "does) and import marschner.mitsuba before mitsuba, or set DRJIT_LIBLLVM_PATH "
+              f"to an LLVM of version {_LLVM_MIN_MAJOR} or later (Debian's: {DEBIAN_LLVM}) "
+              "before Python imports drjit")
+
+
+def _point_drjit_at_llvm():
+    """Sets DRJIT_LIBLLVM_PATH to Debian's libLLVM 19 where it is unset, the file
+    exists and drjit is not imported yet (later it would not read it)."""
+    import sys
+    if ("DRJIT_LIBLLVM_PATH" not in os.environ and "drjit" not in sys.modules
+            and os.path.exists(DEBIAN_LLVM)):
+        os.environ["DRJIT_LIBLLVM_PATH"] = DEBIAN_LLVM
+
+
+_point_drjit_at_llvm()
+
+
+def _check_llvm(dr):
+    """A clear error where Dr.Jit's LLVM backend is missing or too old to compile
+    what Dr.Jit emits (where it would abort the process at the first render)."""
+    if not dr.has_backend(dr.JitBackend.LLVM):
+        raise RuntimeError(f"marschner.mitsuba: Dr.Jit's LLVM backend is not available (no "
+                           f"libLLVM found): {_LLVM_HELP}")
+    version = tuple(dr.detail.llvm_version())
+    if version[0] < _LLVM_MIN_MAJOR:
+        raise RuntimeError(f"marschner.mitsuba: Dr.Jit loaded libLLVM "
+                           f"{'.'.join(map(str, version))}, which cannot compile what Dr.Jit "
+                           f"emits (its renders abort with 'LLVM ERROR: Cannot select: f32 = "
+                           f"fmaximum'): {_LLVM_HELP}")
+
+
+def _is_vector(variant):
+    return variant.startswith("llvm_") or variant.startswith("cuda_")
+
 
 def _import_mitsuba():
     try:
@@ -34,14 +89,51 @@ def _import_mitsuba():
                           f"mitsuba): {e}") from e
     variant = mitsuba.variant()
     if variant is None:
-        raise RuntimeError("no Mitsuba variant is set: call mitsuba.set_variant('scalar_rgb') "
-                           "before marschner.mitsuba.register()")
-    # The plugin evaluates one interaction a call through numpy; JIT variants hand it
-    # whole wavefronts of symbolic arrays, spectral variants wavelengths, not RGB.
-    if not variant.startswith("scalar_") or not variant.endswith("_rgb"):
-        raise RuntimeError(f"marschner.mitsuba works in the scalar RGB variants "
-                           f"(scalar_rgb, scalar_mono_rgb is not one); the variant is {variant}")
+        raise RuntimeError("no Mitsuba variant is set: call marschner.mitsuba.set_variant("
+                           "'llvm_ad_rgb') (or mitsuba.set_variant) before "
+                           "marschner.mitsuba.register()")
+    # The library's S is RGB: spectral and monochrome variants hand a BSDF
+    # wavelengths or one channel, and polarised ones Mueller matrices.
+    if not variant.endswith("_rgb") or "_mono" in variant or "polarized" in variant:
+        raise RuntimeError(f"marschner.mitsuba runs in Mitsuba's RGB variants (scalar_rgb, "
+                           f"llvm_ad_rgb, llvm_rgb, cuda_ad_rgb, cuda_rgb): the library "
+                           f"evaluates three colour channels, and the variant set is {variant}")
+    if variant.startswith("llvm_"):
+        import drjit
+        _check_llvm(drjit)
     return mitsuba
+
+
+def set_variant(variant: str) -> None:
+    """mitsuba.set_variant(variant) with the checks the plugin needs: for an llvm_*
+    variant, an LLVM that can compile Dr.Jit's code (a clear error naming what to
+    install otherwise, instead of an abort at the first render)."""
+    _point_drjit_at_llvm()
+    try:
+        import mitsuba
+    except ImportError as e:
+        raise ImportError(f"marschner.mitsuba needs the mitsuba package (pip install "
+                          f"mitsuba): {e}") from e
+    try:
+        mitsuba.set_variant(variant)
+    except ImportError as e:
+        if variant.startswith("llvm_"):
+            raise RuntimeError(f"marschner.mitsuba: Mitsuba's {variant} variant does not "
+                               f"load ({e}): {_LLVM_HELP}") from e
+        raise
+    _import_mitsuba()
+
+
+def _wavefront_mode(dr):
+    """Turns off Dr.Jit's symbolic calls and loops, so that a Python BSDF receives
+    whole evaluated wavefronts; warns where they were on."""
+    on = [f.name for f in (dr.JitFlag.SymbolicCalls, dr.JitFlag.SymbolicLoops) if dr.flag(f)]
+    if on:
+        dr.set_flag(dr.JitFlag.SymbolicCalls, False)
+        dr.set_flag(dr.JitFlag.SymbolicLoops, False)
+        warnings.warn(f"marschner.mitsuba turned off Dr.Jit's {' and '.join(on)}: the plugin "
+                      f"evaluates whole wavefronts through numpy (Dr.Jit's wavefront mode)",
+                      stacklevel=3)
 
 
 def register(name: str = "marschner", params: "Params | None" = None) -> None:
@@ -57,10 +149,15 @@ def register(name: str = "marschner", params: "Params | None" = None) -> None:
       "alpha_r", "beta_r": the R lobe's shift and width, TT and TRT set from
       them by the paper's ratios (alpha -1/2 and -3/2, beta 1/2 and 2);
       "major_axis": a world-space vector orienting an elliptical fiber's cross
-      section (eccentricity < 1 needs it; a circular fiber ignores it)."""
+      section (eccentricity < 1 needs it; a circular fiber ignores it).
+    In a vectorised variant it also turns on Dr.Jit's wavefront mode (module
+    docstring)."""
     mi = _import_mitsuba()
     if params is not None and not isinstance(params, Params):
         raise TypeError(f"params must be a marschner.Params, got {type(params).__name__}")
+    if _is_vector(mi.variant()):
+        import drjit
+        _wavefront_mode(drjit)
     cls = plugin_class()
     defaults = params
     mi.register_bsdf(name, lambda props: cls(props, defaults))
@@ -155,42 +252,92 @@ def _features(value):
     return bits
 
 
-def _split_uniform(x):
-    """Two uniforms in [0, 1) from one: its top 12 bits and the 12 after them (a
-    float32 uniform has 24), since Mitsuba hands a BSDF three and sample_dirs takes four."""
-    scaled = min(max(float(x), 0.0), 1.0 - 2.0 ** -24) * 4096.0
-    high = math.floor(scaled)
-    return (high + 0.5) / 4096.0, scaled - high
+class Timing:
+    """Where a plugin's time went: `library`, seconds inside the library's batch
+    calls; `plugin`, seconds inside the plugin's methods in all (the library's
+    included: the rest is numpy and the conversions to and from Dr.Jit); `calls`,
+    the methods' calls; `lanes`, the items handed to the library."""
+
+    def __init__(self):
+        self.reset()
+
+    def reset(self):
+        self.library = self.plugin = 0.0
+        self.calls = self.lanes = 0
+
+    def __repr__(self):
+        return (f"Timing(library={self.library:.3f} s, plugin={self.plugin:.3f} s, "
+                f"calls={self.calls}, lanes={self.lanes})")
 
 
-def _make_class(mi):
+def _component_flags(mi):
     Flags = mi.BSDFFlags
     # Glossy both ways (TT leaves through the far side), both sides, and no delta
     # lobe: Mitsuba's integrators then sample emitters as well (MIS).
-    component = (Flags.GlossyReflection | Flags.GlossyTransmission | Flags.FrontSide
-                 | Flags.BackSide | Flags.Anisotropic | Flags.NonSymmetric)
+    return (Flags.GlossyReflection | Flags.GlossyTransmission | Flags.FrontSide
+            | Flags.BackSide | Flags.Anisotropic | Flags.NonSymmetric)
+
+
+def _setup(bsdf, mi, props, defaults):
+    """The state both plugin classes share, from the scene's properties."""
+    major = props["major_axis"] if "major_axis" in props.keys() else None
+    bsdf.params = params_from_props(props, defaults)
+    bsdf.model = Model(bsdf.params)
+    bsdf.major_axis = None
+    if major is not None:
+        bsdf.major_axis = np.asarray(_three_numbers("major_axis", major))
+        if not np.all(np.isfinite(bsdf.major_axis)) or not bsdf.major_axis.any():
+            raise ValueError(f"marschner BSDF: major_axis must be a finite non-zero "
+                             f"vector, got {tuple(bsdf.major_axis)}")
+    elif bsdf.params.eccentricity != 1.0:
+        raise ValueError("marschner BSDF: an elliptical fiber (eccentricity "
+                         f"{bsdf.params.eccentricity}) needs major_axis, a "
+                         "world-space vector orienting its cross section")
+    component = _component_flags(mi)
+    bsdf.m_components = [component]
+    bsdf.m_flags = component
+    bsdf.timing = Timing()
+
+
+def _check_mode(mi, ctx):
+    if ctx.mode != mi.TransportMode.Radiance:
+        raise NotImplementedError(
+            "marschner BSDF: radiance transport only (paths traced from the camera, as "
+            "Mitsuba's path, direct and volpath integrators do); adjoint transport "
+            "(ptracer, light paths) is refused: the BSDF draws omega_i towards the light "
+            "given omega_r towards the eye, and d'Eon's lobe is not reciprocal")
+
+
+def _axis_from(dp_dv, dp_du):
+    """The fiber's axis from a bsplinecurve hit's derivatives: Mitsuba's dp_dv leans
+    off the axis by a few degrees towards dp_du (the way round the tube, which is
+    across the axis), so that part is taken out (left within 3e-7 of the axis)."""
+    across = np.dot(dp_du, dp_du)
+    return dp_dv - (np.dot(dp_dv, dp_du) / across) * dp_du if across > 0 else dp_dv
+
+
+def _to_string(p):
+    return (f"MarschnerBSDF[eta={p.eta}, sigma_a={p.sigma_a}, "
+            f"azimuthal={p.azimuthal.name}, longitudinal={p.longitudinal.name}]")
+
+
+def _make_class(mi):
+    if _is_vector(mi.variant()):
+        return _make_vector_class(mi)
+    return _make_scalar_class(mi)
+
+
+def _make_scalar_class(mi):
+    Flags = mi.BSDFFlags
     linear_curve = int(mi.ShapeType.LinearCurve)
 
     class MarschnerBSDF(mi.BSDF):
-        """libmarschner's fiber BCSDF; see marschner.mitsuba.register."""
+        """libmarschner's fiber BCSDF, one interaction a call; see
+        marschner.mitsuba.register."""
 
         def __init__(self, props, defaults=None):
             mi.BSDF.__init__(self, props)
-            major = props["major_axis"] if "major_axis" in props.keys() else None
-            self.params = params_from_props(props, defaults)
-            self.model = Model(self.params)
-            self.major_axis = None
-            if major is not None:
-                self.major_axis = np.asarray(_three_numbers("major_axis", major))
-                if not np.all(np.isfinite(self.major_axis)) or not self.major_axis.any():
-                    raise ValueError(f"marschner BSDF: major_axis must be a finite non-zero "
-                                     f"vector, got {tuple(self.major_axis)}")
-            elif self.params.eccentricity != 1.0:
-                raise ValueError("marschner BSDF: an elliptical fiber (eccentricity "
-                                 f"{self.params.eccentricity}) needs major_axis, a "
-                                 "world-space vector orienting its cross section")
-            self.m_components = [component]
-            self.m_flags = component
+            _setup(self, mi, props, defaults)
             self._segments = {}  # linearcurve shapes' control points, by shape
             self._segments_lock = threading.Lock()
 
@@ -199,9 +346,10 @@ def _make_class(mi):
         def _tangent_world(self, si):
             # Both curve shapes' parameter v runs along the fiber, root to tip; Mitsuba
             # 3.9's linearcurve leaves dp_dv zero, so its segment gives the axis.
-            d = si.dp_dv
-            if d[0] != 0 or d[1] != 0 or d[2] != 0:
-                return np.array((d[0], d[1], d[2]))
+            d = np.array((si.dp_dv[0], si.dp_dv[1], si.dp_dv[2]), dtype=np.float64)
+            if d.any():
+                return _axis_from(d, np.array((si.dp_du[0], si.dp_du[1], si.dp_du[2]),
+                                              dtype=np.float64))
             shape = si.shape
             if shape is not None and int(shape.shape_type()) == linear_curve:
                 points, indices = self._linear_segments(shape)
@@ -235,11 +383,6 @@ def _make_class(mi):
             wr = np.array((si.wi[0], si.wi[1], si.wi[2]))
             return wr, tangent, v
 
-        def _check_mode(self, ctx):
-            if ctx.mode != mi.TransportMode.Radiance:
-                raise NotImplementedError("marschner BSDF: radiance transport only (paths "
-                                          "traced from the camera)")
-
         def _value(self, wi, wr, tangent, v):
             """S' cos(theta_i) at local directions (numpy)."""
             s = self.model.eval_dirs(wi, wr, tangent, v)
@@ -252,9 +395,10 @@ def _make_class(mi):
             bs = mi.BSDFSample3f()
             if not active or not ctx.is_enabled(Flags.Glossy, 0):
                 return bs, mi.Color3f(0.0)
-            self._check_mode(ctx)
+            _check_mode(mi, ctx)
             wr, tangent, v = self._frame(si)
-            u = (*_split_uniform(sample1), float(sample2[0]), float(sample2[1]))
+            # Mitsuba's three uniforms, each at its full precision (sample.h).
+            u = (float(sample1), float(sample2[0]), float(sample2[1]))
             wi, pdf, weight = self.model.sample_dirs(wr, tangent, v, u)
             pdf = float(pdf)
             if not (math.isfinite(pdf) and np.all(np.isfinite(weight)) and np.all(np.isfinite(wi))):
@@ -276,7 +420,7 @@ def _make_class(mi):
         def eval(self, ctx, si, wo, active=True):
             if not active or not ctx.is_enabled(Flags.Glossy, 0):
                 return mi.Color3f(0.0)
-            self._check_mode(ctx)
+            _check_mode(mi, ctx)
             wr, tangent, v = self._frame(si)
             rgb = self._value(np.array((wo[0], wo[1], wo[2])), wr, tangent, v)
             return mi.Color3f(float(rgb[0]), float(rgb[1]), float(rgb[2]))
@@ -284,14 +428,14 @@ def _make_class(mi):
         def pdf(self, ctx, si, wo, active=True):
             if not active or not ctx.is_enabled(Flags.Glossy, 0):
                 return 0.0
-            self._check_mode(ctx)
+            _check_mode(mi, ctx)
             wr, tangent, v = self._frame(si)
             return float(self.model.pdf_dirs(np.array((wo[0], wo[1], wo[2])), wr, tangent, v))
 
         def eval_pdf(self, ctx, si, wo, active=True):
             if not active or not ctx.is_enabled(Flags.Glossy, 0):
                 return mi.Color3f(0.0), 0.0
-            self._check_mode(ctx)
+            _check_mode(mi, ctx)
             wr, tangent, v = self._frame(si)
             wi = np.array((wo[0], wo[1], wo[2]))
             rgb = self._value(wi, wr, tangent, v)
@@ -302,8 +446,210 @@ def _make_class(mi):
             pass  # the parameters live in the C model, which is immutable
 
         def to_string(self):
-            p = self.params
-            return (f"MarschnerBSDF[eta={p.eta}, sigma_a={p.sigma_a}, "
-                    f"azimuthal={p.azimuthal.name}, longitudinal={p.longitudinal.name}]")
+            return _to_string(self.params)
 
     return MarschnerBSDF
+
+
+# The library's batch calls run without the GIL: a wavefront's call is split over the
+# machine's cores (Dr.Jit's own threads are idle while the BSDF runs).
+_POOL = None
+_POOL_LOCK = threading.Lock()
+_MIN_CHUNK = 4096
+
+
+def _cores():
+    try:
+        return max(1, len(os.sched_getaffinity(0)))
+    except AttributeError:
+        return max(1, os.cpu_count() or 1)
+
+
+def _split_call(call, n, *arrays):
+    """call(*arrays) on row ranges of `n` rows run on the cores at once, the results
+    (a tuple of arrays or one array) joined in order. None arrays are passed as None."""
+    parts = min(_cores(), n // _MIN_CHUNK)
+    if parts <= 1:
+        return call(*arrays)
+    global _POOL
+    with _POOL_LOCK:
+        if _POOL is None:
+            from concurrent.futures import ThreadPoolExecutor
+            _POOL = ThreadPoolExecutor(max_workers=_cores(), thread_name_prefix="marschner")
+    edges = np.linspace(0, n, parts + 1).astype(np.int64)
+    futures = [_POOL.submit(call, *[None if a is None else a[lo:hi] for a in arrays])
+               for lo, hi in zip(edges[:-1], edges[1:])]
+    results = [f.result() for f in futures]
+    if isinstance(results[0], tuple):
+        return tuple(np.concatenate(r) for r in zip(*results))
+    return np.concatenate(results)
+
+
+def _numpy_rows(x, n):
+    """A Dr.Jit 3-vector of width 1 or n as float64 rows of shape (n, 3)."""
+    a = np.asarray(x.numpy(), dtype=np.float64).reshape(3, -1)
+    return np.ascontiguousarray(np.broadcast_to(a.T, (n, 3)))
+
+
+def _numpy_lanes(x, n, dtype=np.float64):
+    if isinstance(x, (bool, int, float)):
+        return np.full(n, x, dtype=dtype)
+    return np.broadcast_to(np.asarray(x.numpy(), dtype=dtype).reshape(-1), (n,))
+
+
+def _make_vector_class(mi):
+    import drjit as dr
+    Flags = mi.BSDFFlags
+    reflection, transmission = int(Flags.GlossyReflection), int(Flags.GlossyTransmission)
+
+    class MarschnerWavefrontBSDF(mi.BSDF):
+        """libmarschner's fiber BCSDF over whole wavefronts (Dr.Jit's wavefront
+        mode): each method converts its wavefront to numpy once, hands the active
+        lanes to one batch call of the library and scatters the results back."""
+
+        def __init__(self, props, defaults=None):
+            mi.BSDF.__init__(self, props)
+            _setup(self, mi, props, defaults)
+
+        def _lanes(self, ctx, si, active, *more):
+            """The wavefront as numpy: (n, wr, tangent, v, lanes, more...), wr, tangent
+            and v of shape (n, 3) in the local frame, `lanes` the indices of the
+            active lanes with a fiber direction; `more` are 3-vectors or floats."""
+            if dr.flag(dr.JitFlag.SymbolicScope):
+                raise RuntimeError(
+                    "marschner BSDF: called inside a symbolic Dr.Jit scope, where no value "
+                    "can reach numpy: turn off dr.JitFlag.SymbolicCalls and SymbolicLoops "
+                    "(marschner.mitsuba.register() does) and render again")
+            _check_mode(mi, ctx)
+            # The axis as _axis_from takes it: dp_dv less its part along dp_du.
+            du, dv = si.dp_du, si.dp_dv
+            across = dr.squared_norm(du)
+            axis_world = dv - du * dr.select(across > 0, dr.dot(dv, du) / across, 0.0)
+            tangent = si.to_local(axis_world)
+            axis = None if self.major_axis is None else si.to_local(mi.Vector3f(self.major_axis))
+            act = active if isinstance(active, bool) else mi.Bool(active)
+            values = [si.wi, tangent, act] + list(more) + ([axis] if axis is not None else [])
+            dr.eval(*[x for x in values if not isinstance(x, bool)])
+            n = max(dr.width(si.wi), dr.width(si.dp_dv), 1 if isinstance(act, bool) else dr.width(act))
+            wr = _numpy_rows(si.wi, n)
+            tangent = _numpy_rows(tangent, n)
+            v = _numpy_rows(axis, n) if axis is not None else None
+            on = _numpy_lanes(act, n, bool)
+            has_axis = np.any(tangent != 0.0, axis=1)
+            if np.any(on & ~has_axis):
+                raise ValueError("marschner BSDF: an interaction has no fiber direction "
+                                 "(dp_dv is zero): in the vectorised variants attach the BSDF "
+                                 "to a bsplinecurve (Mitsuba 3.9's linearcurve leaves dp_dv "
+                                 "zero; the scalar variants read its segments)")
+            rest = [_numpy_rows(x, n) if dr.depth_v(x) > 1 else _numpy_lanes(x, n)
+                    for x in more]
+            # Inactive lanes come with zero directions, which the library refuses.
+            lanes = np.flatnonzero(on & np.any(wr != 0.0, axis=1))
+            return (n, wr, tangent, v, lanes, *rest)
+
+        def _value(self, wi, wr, tangent, v):
+            """S' cos(theta_i) for rows of local vectors, and the library's seconds."""
+            start = time.perf_counter()
+            s = _split_call(self.model.eval_dirs, len(wi), wi, wr, tangent, v)
+            seconds = time.perf_counter() - start
+            t = tangent / np.linalg.norm(tangent, axis=1, keepdims=True)
+            sin_i = np.einsum("ij,ij->i", wi, t) / np.linalg.norm(wi, axis=1)
+            return 0.5 * s * np.sqrt(np.maximum(0.0, 1.0 - sin_i * sin_i))[:, None], seconds
+
+        def _count(self, start, library, lanes):
+            self.timing.plugin += time.perf_counter() - start
+            self.timing.library += library
+            self.timing.calls += 1
+            self.timing.lanes += lanes
+
+        def sample(self, ctx, si, sample1, sample2, active=True):
+            n = dr.width(si.wi)
+            if not ctx.is_enabled(Flags.Glossy, 0):
+                return dr.zeros(mi.BSDFSample3f, n), dr.zeros(mi.Color3f, n)
+            start = time.perf_counter()
+            n, wr, tangent, v, lanes, u1, u2 = self._lanes(ctx, si, active, sample1,
+                                                           mi.Vector3f(sample2.x, sample2.y, 0))
+            # Mitsuba's three uniforms, each at its full precision (sample.h).
+            u = np.stack((u1[lanes], u2[lanes, 0], u2[lanes, 1]), axis=-1)
+            vl = None if v is None else v[lanes]
+            t0 = time.perf_counter()
+            wi, pdf, weight = _split_call(self.model.sample_dirs, len(lanes), wr[lanes],
+                                          tangent[lanes], vl, u)
+            library = time.perf_counter() - t0
+            if not (np.all(np.isfinite(pdf)) and np.all(np.isfinite(weight))
+                    and np.all(np.isfinite(wi))):
+                bad = np.flatnonzero(~(np.isfinite(pdf) & np.all(np.isfinite(weight), axis=1)
+                                       & np.all(np.isfinite(wi), axis=1)))[0]
+                raise ArithmeticError(f"marschner BSDF: sample_dirs returned a non-finite "
+                                      f"sample (wi {tuple(wi[bad])}, pdf {pdf[bad]}, weight "
+                                      f"{tuple(weight[bad])}) for wr {tuple(wr[lanes][bad])}, "
+                                      f"tangent {tuple(tangent[lanes][bad])}, u {tuple(u[bad])}")
+            # A sample the sampler could not use ends its path (pdf 0, weight 0).
+            usable = (pdf > 0.0) & np.any(weight > 0.0, axis=1)
+            keep = lanes[usable]
+            wo_all, pdf_all = np.zeros((n, 3)), np.zeros(n)
+            weight_all = np.zeros((n, 3))
+            wo_all[keep], pdf_all[keep], weight_all[keep] = wi[usable], pdf[usable], weight[usable]
+            same_side = (wo_all[:, 2] > 0) == (wr[:, 2] > 0)
+            bs = dr.zeros(mi.BSDFSample3f, n)
+            bs.wo = mi.Vector3f(wo_all.T.astype(np.float32))
+            bs.pdf = mi.Float(pdf_all.astype(np.float32))
+            bs.eta = mi.Float(1.0)
+            bs.sampled_type = mi.UInt32(np.where(same_side, reflection, transmission)
+                                        .astype(np.uint32))
+            bs.sampled_component = mi.UInt32(0)
+            result = mi.Color3f(weight_all.T.astype(np.float32))
+            self._count(start, library, len(lanes))
+            return bs, result
+
+        def eval(self, ctx, si, wo, active=True):
+            n = dr.width(si.wi)
+            if not ctx.is_enabled(Flags.Glossy, 0):
+                return dr.zeros(mi.Color3f, n)
+            start = time.perf_counter()
+            n, wr, tangent, v, lanes, wi = self._lanes(ctx, si, active, wo)
+            lanes = lanes[np.any(wi[lanes] != 0.0, axis=1)]
+            vl = None if v is None else v[lanes]
+            rgb = np.zeros((n, 3))
+            rgb[lanes], library = self._value(wi[lanes], wr[lanes], tangent[lanes], vl)
+            self._count(start, library, len(lanes))
+            return mi.Color3f(rgb.T.astype(np.float32))
+
+        def pdf(self, ctx, si, wo, active=True):
+            n = dr.width(si.wi)
+            if not ctx.is_enabled(Flags.Glossy, 0):
+                return dr.zeros(mi.Float, n)
+            start = time.perf_counter()
+            n, wr, tangent, v, lanes, wi = self._lanes(ctx, si, active, wo)
+            lanes = lanes[np.any(wi[lanes] != 0.0, axis=1)]
+            vl = None if v is None else v[lanes]
+            pdf = np.zeros(n)
+            t0 = time.perf_counter()
+            pdf[lanes] = _split_call(self.model.pdf_dirs, len(lanes), wi[lanes], wr[lanes],
+                                     tangent[lanes], vl)
+            self._count(start, time.perf_counter() - t0, len(lanes))
+            return mi.Float(pdf.astype(np.float32))
+
+        def eval_pdf(self, ctx, si, wo, active=True):
+            n = dr.width(si.wi)
+            if not ctx.is_enabled(Flags.Glossy, 0):
+                return dr.zeros(mi.Color3f, n), dr.zeros(mi.Float, n)
+            start = time.perf_counter()
+            n, wr, tangent, v, lanes, wi = self._lanes(ctx, si, active, wo)
+            lanes = lanes[np.any(wi[lanes] != 0.0, axis=1)]
+            vl = None if v is None else v[lanes]
+            rgb, pdf = np.zeros((n, 3)), np.zeros(n)
+            rgb[lanes], library = self._value(wi[lanes], wr[lanes], tangent[lanes], vl)
+            t0 = time.perf_counter()
+            pdf[lanes] = _split_call(self.model.pdf_dirs, len(lanes), wi[lanes], wr[lanes],
+                                     tangent[lanes], vl)
+            self._count(start, library + time.perf_counter() - t0, len(lanes))
+            return mi.Color3f(rgb.T.astype(np.float32)), mi.Float(pdf.astype(np.float32))
+
+        def traverse(self, callback):
+            pass  # the parameters live in the C model, which is immutable
+
+        def to_string(self):
+            return _to_string(self.params)
+
+    return MarschnerWavefrontBSDF
