@@ -16,6 +16,9 @@ packages=(
   # the ABI baseline test, sanitizers, valgrind and fuzzing
   abigail-tools clang libclang-rt-14-dev valgrind
 )
+# Mitsuba 3's llvm_* variants (the wavefront plugin, marschner.mitsuba, and its tests):
+# Dr.Jit 1.5 needs an LLVM newer than bookworm's default 15, which aborts on its code.
+packages+=(libllvm19)
 # The Rust consumer needs only rustc; Debian's (1.63 on bookworm) builds it. A
 # toolchain already on PATH (rustup's, say) is used as it is.
 command -v rustc >/dev/null 2>&1 || packages+=(rustc)
