@@ -12,6 +12,7 @@ package_sources = files(
   'src/marschner/cli.py',
   'src/marschner/enums.py',
   'src/marschner/errors.py',
+  'src/marschner/hairfile.py',
   'src/marschner/mitsuba.py',
   'src/marschner/model.py',
   'src/marschner/params.py',
