@@ -2,7 +2,10 @@
 beside Mitsuba's own `hair` BSDF (Chiang et al. 2016) on the same curves, lights and
 camera, written side by side as a PNG.
 
-    build/python-venv/bin/python examples/mitsuba_swatch.py [-o docs/images/mitsuba-swatch.png]
+    build/python-venv/bin/python examples/mitsuba_swatch.py [-o PATH]
+
+The picture goes to the system's temporary folder unless -o says where
+(docs/images/mitsuba-swatch.png for the README).
 
 Both fibers: eumelanin 0.8 and pheomelanin 0.1 (the same sigma_a, 1/radius),
 eta 1.55, longitudinal width about 10 degrees (beta_R 0.1745 rad; Mitsuba's
@@ -73,15 +76,16 @@ def to_srgb8(image):
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("-o", "--output", default="docs/images/mitsuba-swatch.png")
+    parser.add_argument("-o", "--output",
+                        default=str(pathlib.Path(tempfile.gettempdir()) / "mitsuba-swatch.png"))
     parser.add_argument("--width", type=int, default=200)
     parser.add_argument("--height", type=int, default=200)
     parser.add_argument("--spp", type=int, default=16)
     args = parser.parse_args()
 
+    import marschner.mitsuba  # before mitsuba: it points Dr.Jit at a working LLVM
     import mitsuba as mi
-    mi.set_variant("scalar_rgb")
-    import marschner.mitsuba
+    marschner.mitsuba.set_variant("scalar_rgb")
     marschner.mitsuba.register("marschner")
     from PIL import Image, ImageDraw
 
@@ -107,8 +111,11 @@ def main():
     for k, (name, pixels) in enumerate(images):
         canvas.paste(Image.fromarray(pixels), (k * (args.width + gap), 18))
         draw.text((k * (args.width + gap) + 4, 3), name, fill=(0, 0, 0))
-    pathlib.Path(args.output).parent.mkdir(parents=True, exist_ok=True)
-    canvas.save(args.output, optimize=True)
+    output = pathlib.Path(args.output)
+    output.parent.mkdir(parents=True, exist_ok=True)
+    tmp_output = output.with_name(output.name + ".tmp.png")
+    canvas.save(tmp_output, optimize=True)
+    tmp_output.replace(output)  # never a half-written picture
     print(f"wrote {args.output} ({pathlib.Path(args.output).stat().st_size} bytes)")
 
 
