@@ -70,23 +70,39 @@ def bsdfs():
     return ours, theirs
 
 
-def time_render(mi, sc, repeats, bsdf=None):
-    mi.render(sc, seed=99)  # compiles (and caches) the kernels
-    times, library, conversions = [], [], []
+def set_symbolic(dr, on):
+    dr.set_flag(dr.JitFlag.SymbolicCalls, on)
+    dr.set_flag(dr.JitFlag.SymbolicLoops, on)
+
+
+def time_configs(mi, dr, configs, repeats):
+    """configs: (name, scene, symbolic, plugin BSDF or None). Each is rendered once
+    to compile its kernels, then the configs take turns `repeats` times (so that a
+    change in the machine's load falls on all of them). Returns, per name, the
+    median seconds, the library's and the conversions' shares of that render, and
+    its image."""
+    for _, sc, symbolic, _ in configs:
+        set_symbolic(dr, symbolic)
+        mi.render(sc, seed=99)
+    runs = {name: [] for name, _, _, _ in configs}
     for k in range(repeats):
-        if bsdf is not None:
-            bsdf.timing.reset()
-        start = time.perf_counter()
-        image = mi.render(sc, seed=k)
-        np.asarray(image)  # the render is finished once its image is read
-        seconds = time.perf_counter() - start
-        times.append(seconds)
-        if bsdf is not None:
-            library.append(bsdf.timing.library / seconds)
-            conversions.append((bsdf.timing.plugin - bsdf.timing.library) / seconds)
-    k = int(np.argsort(times)[len(times) // 2])
-    return statistics.median(times), (library[k] if library else None), \
-        (conversions[k] if conversions else None), np.asarray(image)
+        for name, sc, symbolic, bsdf in configs:
+            set_symbolic(dr, symbolic)
+            if bsdf is not None:
+                bsdf.timing.reset()
+            start = time.perf_counter()
+            image = np.asarray(mi.render(sc, seed=k))  # finished once its image is read
+            seconds = time.perf_counter() - start
+            shares = (None, None) if bsdf is None else (
+                bsdf.timing.library / seconds,
+                (bsdf.timing.plugin - bsdf.timing.library) / seconds)
+            runs[name].append((seconds, *shares, image))
+    set_symbolic(dr, False)
+    result = {}
+    for name, values in runs.items():
+        values.sort(key=lambda v: v[0])
+        result[name] = values[len(values) // 2]
+    return result
 
 
 def main():
@@ -106,23 +122,29 @@ def main():
             plugin.set_variant(variant)
             vector = not variant.startswith("scalar_")
             ours, theirs = bsdfs()
-            if vector:  # Mitsuba's own first, in its default symbolic mode
-                dr.set_flag(dr.JitFlag.SymbolicCalls, True)
-                dr.set_flag(dr.JitFlag.SymbolicLoops, True)
-                sc = scene(mi, strands, theirs, args.size, args.spp)
-                seconds, _, _, _ = time_render(mi, sc, args.repeats)
-                rows.append((variant, "hair (symbolic)", seconds, None, None))
             plugin.register("marschner")  # wavefront mode in a vector variant
-            sc = scene(mi, strands, theirs, args.size, args.spp)
-            seconds, _, _, image_theirs = time_render(mi, sc, args.repeats)
-            rows.append((variant, "hair" + (" (wavefront)" if vector else ""), seconds, None,
-                         None))
-            sc = scene(mi, strands, ours, args.size, args.spp)
-            bsdf = sc.shapes()[0].bsdf()
-            seconds, library, conversions, image = time_render(mi, sc, args.repeats, bsdf)
-            rows.append((variant, "marschner", seconds, library, conversions))
-            print(f"{variant}: image means, marschner {image.reshape(-1, 3).mean(0)}, hair "
-                  f"{image_theirs.reshape(-1, 3).mean(0)}", file=sys.stderr)
+            sc_theirs = scene(mi, strands, theirs, args.size, args.spp)
+            result = {}
+            if vector:
+                # Dr.Jit's symbolic calls trace every BSDF of the variant, so Mitsuba's
+                # hair runs symbolically before any of the plugin's BSDFs exists; the
+                # wavefront hair is timed beside both.
+                result.update(time_configs(mi, dr, [
+                    ("hair (symbolic)", sc_theirs, True, None),
+                    ("hair (wavefront, beside symbolic)", sc_theirs, False, None)],
+                    args.repeats))
+            sc_ours = scene(mi, strands, ours, args.size, args.spp)
+            bsdf = sc_ours.shapes()[0].bsdf()
+            hair_name = "hair (wavefront)" if vector else "hair"
+            result.update(time_configs(mi, dr, [(hair_name, sc_theirs, False, None),
+                                                ("marschner", sc_ours, False, bsdf)],
+                                       args.repeats))
+            configs = [(name, None, None, None) for name in result]
+            for name, _, _, _ in configs:
+                seconds, library, conversions, image = result[name]
+                rows.append((variant, name, seconds, library, conversions))
+                print(f"{variant}, {name}: image mean {image.reshape(-1, 3).mean(0)}",
+                      file=sys.stderr)
     print(f"\n{args.size} x {args.size}, {args.spp} spp, path max_depth 4, "
           f"median of {args.repeats}\n")
     print("| variant | BSDF | spp | seconds | library share | numpy and Dr.Jit conversions |")
