@@ -8,7 +8,8 @@
  * otherwise success with theta_i in [-pi/2, pi/2], phi_i in (-pi, pi], pdf finite
  * and > 0, every weight finite and >= 0, marschner_pdf_angles_batch giving the
  * sample's pdf bit for bit, and the vector calls succeeding with the same promises
- * (marschner_pdf_dirs of the drawn wi the sample's pdf bit for bit). */
+ * (marschner_pdf_dirs of the drawn wi the sample's pdf bit for bit); the same of the
+ * three-uniform calls on each item's first three uniforms. */
 #include <marschner/sample.h>
 
 #include "../fuzz_params.h"
@@ -118,6 +119,33 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         FUZZ_REQUIRE(marschner_pdf_dirs(model, wi, wr, tangent, v, &back) == MARSCHNER_SUCCESS &&
                          memcmp(&back, &pdf_d, sizeof back) == 0,
                      "item %zu: pdf_dirs of the drawn wi %.17g, the sample's %.17g", i, back, pdf_d);
+    }
+
+    /* The three-uniform calls (since 1.4) on each item's first three uniforms: the
+     * same promises, the pdf calls' density bit for bit. */
+    double u3[3 * MAX_ITEMS], pad[4 * MAX_ITEMS], wi3[3 * MAX_ITEMS], pdf3[MAX_ITEMS];
+    for (size_t i = 0; i < n; ++i)
+        for (int k = 0; k < 4; ++k) {
+            pad[4 * i + k] = k < 3 ? u[4 * i + k] : 0.0;
+            if (k < 3) u3[3 * i + k] = u[4 * i + k];
+        }
+    FUZZ_REQUIRE(marschner_sample_angles3_batch(model, n, tr, pr, u3, ti, pi_, pdf, w) ==
+                     MARSCHNER_SUCCESS, "sample_angles3 refused what sample_angles took");
+    FUZZ_REQUIRE(marschner_pdf_angles_batch(model, n, ti, pi_, tr, pr, again) == MARSCHNER_SUCCESS,
+                 "pdf refused the three-uniform sample's angles");
+    for (size_t i = 0; i < n; ++i) {
+        require_draw(ti[i], pi_[i], pdf[i], w + 3 * i, tr[i], pr[i], pad + 4 * i);
+        FUZZ_REQUIRE(memcmp(&again[i], &pdf[i], sizeof pdf[i]) == 0,
+                     "item %zu, three uniforms: pdf %.17g from sample, %.17g from pdf", i,
+                     pdf[i], again[i]);
+        double wr[3] = {cos(tr[i]) * cos(pr[i]), cos(tr[i]) * sin(pr[i]), sin(tr[i])}, back;
+        FUZZ_REQUIRE(marschner_sample_dirs3_batch(model, 1, wr, tangent, v, u3 + 3 * i,
+                                                  wi3 + 3 * i, pdf3 + i, w) == MARSCHNER_SUCCESS,
+                     "sample_dirs3 refused item %zu", i);
+        FUZZ_REQUIRE(marschner_pdf_dirs(model, wi3 + 3 * i, wr, tangent, v, &back) ==
+                         MARSCHNER_SUCCESS && memcmp(&back, &pdf3[i], sizeof back) == 0,
+                     "item %zu: pdf_dirs of the three-uniform wi %.17g, the sample's %.17g", i,
+                     back, pdf3[i]);
     }
     marschner_model_destroy(model);
     return 0;
