@@ -93,9 +93,11 @@ def time_configs(mi, dr, configs, repeats):
             start = time.perf_counter()
             image = np.asarray(mi.render(sc, seed=k))  # finished once its image is read
             seconds = time.perf_counter() - start
+            # The scalar plugin times its library calls only (a call per ray).
             shares = (None, None) if bsdf is None else (
                 bsdf.timing.library / seconds,
-                (bsdf.timing.plugin - bsdf.timing.library) / seconds)
+                (bsdf.timing.plugin - bsdf.timing.library) / seconds
+                if bsdf.timing.plugin > 0 else None)
             runs[name].append((seconds, *shares, image))
     set_symbolic(dr, False)
     result = {}

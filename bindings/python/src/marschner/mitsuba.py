@@ -301,6 +301,34 @@ def _setup(bsdf, mi, props, defaults):
     bsdf.timing = Timing()
 
 
+class _TimedModel:
+    """A Model whose direction calls add their seconds and items to a Timing (the
+    scalar plugin's; the wavefront one times its calls itself)."""
+
+    def __init__(self, model, timing):
+        self._model, self._timing = model, timing
+
+    def _timed(self, name, *args):
+        start = time.perf_counter()
+        try:
+            return getattr(self._model, name)(*args)
+        finally:
+            self._timing.library += time.perf_counter() - start
+            self._timing.lanes += 1
+
+    def sample_dirs(self, *args):
+        return self._timed("sample_dirs", *args)
+
+    def eval_dirs(self, *args):
+        return self._timed("eval_dirs", *args)
+
+    def pdf_dirs(self, *args):
+        return self._timed("pdf_dirs", *args)
+
+    def __getattr__(self, name):
+        return getattr(self._model, name)
+
+
 def _check_mode(mi, ctx):
     if ctx.mode != mi.TransportMode.Radiance:
         raise NotImplementedError(
@@ -340,6 +368,7 @@ def _make_scalar_class(mi):
         def __init__(self, props, defaults=None):
             mi.BSDF.__init__(self, props)
             _setup(self, mi, props, defaults)
+            self.model = _TimedModel(self.model, self.timing)
             self._segments = {}  # linearcurve shapes' control points, by shape
             self._segments_lock = threading.Lock()
 
