@@ -516,16 +516,31 @@ def _split_call(call, n, *arrays):
     return np.concatenate(results)
 
 
-def _numpy_rows(x, n):
-    """A Dr.Jit 3-vector of width 1 or n as float64 rows of shape (n, 3)."""
-    a = np.asarray(x.numpy(), dtype=np.float64).reshape(3, -1)
-    return np.ascontiguousarray(np.broadcast_to(a.T, (n, 3)))
+def _columns(x, n):
+    """A Dr.Jit 3-vector of width 1 or n as numpy float32 columns, shape (3, n)."""
+    a = np.asarray(x.numpy()).reshape(3, -1)
+    return a if a.shape[1] == n else np.broadcast_to(a, (3, n))
 
 
-def _numpy_lanes(x, n, dtype=np.float64):
+def _values(x, n, dtype):
+    """A Dr.Jit array (or a Python scalar) of width 1 or n as numpy, shape (n,)."""
     if isinstance(x, (bool, int, float)):
         return np.full(n, x, dtype=dtype)
-    return np.broadcast_to(np.asarray(x.numpy(), dtype=dtype).reshape(-1), (n,))
+    a = np.asarray(x.numpy(), dtype=dtype).reshape(-1)
+    return a if a.shape[0] == n else np.broadcast_to(a, (n,))
+
+
+def _rows(columns, lanes):
+    """The chosen lanes of (3, n) columns as float64 rows, (len(lanes), 3), contiguous:
+    the one copy a library call's input needs."""
+    return np.ascontiguousarray(columns[:, lanes].T, dtype=np.float64)
+
+
+def _scatter(n, lanes, rows):
+    """Float32 columns (3, n), zero but on `lanes`, which take `rows` ((k, 3))."""
+    out = np.zeros((3, n), dtype=np.float32)
+    out[:, lanes] = rows.T
+    return out
 
 
 def _make_vector_class(mi):
@@ -542,10 +557,11 @@ def _make_vector_class(mi):
             mi.BSDF.__init__(self, props)
             _setup(self, mi, props, defaults)
 
-        def _lanes(self, ctx, si, active, *more):
-            """The wavefront as numpy: (n, wr, tangent, v, lanes, more...), wr, tangent
-            and v of shape (n, 3) in the local frame, `lanes` the indices of the
-            active lanes with a fiber direction; `more` are 3-vectors or floats."""
+        def _lanes(self, ctx, si, active, wo=None, sample1=None, sample2=None):
+            """The wavefront's lanes for the library: (n, lanes, wr, tangent, v, extra)
+            with `lanes` the indices of the active lanes with non-zero directions,
+            wr, tangent and v (or None) their local vectors as float64 rows; extra is
+            (wo rows, cos theta_i) given wo, (uniform rows,) given the samples."""
             if dr.flag(dr.JitFlag.SymbolicScope):
                 raise RuntimeError(
                     "marschner BSDF: called inside a symbolic Dr.Jit scope, where no value "
@@ -555,37 +571,58 @@ def _make_vector_class(mi):
             # The axis as _axis_from takes it: dp_dv less its part along dp_du.
             du, dv = si.dp_du, si.dp_dv
             across = dr.squared_norm(du)
-            axis_world = dv - du * dr.select(across > 0, dr.dot(dv, du) / across, 0.0)
-            tangent = si.to_local(axis_world)
+            tangent = si.to_local(dv - du * dr.select(across > 0, dr.dot(dv, du) / across, 0.0))
             axis = None if self.major_axis is None else si.to_local(mi.Vector3f(self.major_axis))
             act = active if isinstance(active, bool) else mi.Bool(active)
-            values = [si.wi, tangent, act] + list(more) + ([axis] if axis is not None else [])
-            dr.eval(*[x for x in values if not isinstance(x, bool)])
-            n = max(dr.width(si.wi), dr.width(si.dp_dv), 1 if isinstance(act, bool) else dr.width(act))
-            wr = _numpy_rows(si.wi, n)
-            tangent = _numpy_rows(tangent, n)
-            v = _numpy_rows(axis, n) if axis is not None else None
-            on = _numpy_lanes(act, n, bool)
-            has_axis = np.any(tangent != 0.0, axis=1)
+            pending = [si.wi, tangent] + ([] if isinstance(act, bool) else [act])
+            if axis is not None:
+                pending.append(axis)
+            if wo is not None:
+                # cos theta_i as the length of wo across the axis, accurate near the
+                # axis; wo = 0 (an inactive lane) is left out below.
+                length = dr.norm(wo) * dr.norm(tangent)
+                cos_i = dr.norm(dr.cross(wo, tangent)) / dr.select(length > 0, length, 1.0)
+                pending += [wo, cos_i]
+            if sample1 is not None:
+                pending += [sample1, sample2]
+            dr.eval(*pending)  # one kernel for what the BSDF reads
+            n = max(dr.width(x) for x in pending)
+            wr_c, t_c = _columns(si.wi, n), _columns(tangent, n)
+            on = _values(act, n, bool)
+            has_axis = np.any(t_c != 0.0, axis=0)
             if np.any(on & ~has_axis):
                 raise ValueError("marschner BSDF: an interaction has no fiber direction "
                                  "(dp_dv is zero): in the vectorised variants attach the BSDF "
                                  "to a bsplinecurve (Mitsuba 3.9's linearcurve leaves dp_dv "
                                  "zero; the scalar variants read its segments)")
-            rest = [_numpy_rows(x, n) if dr.depth_v(x) > 1 else _numpy_lanes(x, n)
-                    for x in more]
             # Inactive lanes come with zero directions, which the library refuses.
-            lanes = np.flatnonzero(on & np.any(wr != 0.0, axis=1))
-            return (n, wr, tangent, v, lanes, *rest)
+            keep = on & np.any(wr_c != 0.0, axis=0)
+            if wo is not None:
+                wo_c = _columns(wo, n)
+                keep &= np.any(wo_c != 0.0, axis=0)
+            lanes = np.flatnonzero(keep)
+            v = None if axis is None else _rows(_columns(axis, n), lanes)
+            if wo is not None:
+                extra = (_rows(wo_c, lanes), _values(cos_i, n, np.float64)[lanes])
+            elif sample1 is not None:
+                u = np.empty((len(lanes), 3))
+                u[:, 0] = _values(sample1, n, np.float64)[lanes]
+                u[:, 1:] = _columns_2(sample2, n)[:, lanes].T
+                extra = (u,)
+            else:
+                extra = ()
+            return n, lanes, _rows(wr_c, lanes), _rows(t_c, lanes), v, extra
 
-        def _value(self, wi, wr, tangent, v):
+        def _value(self, wi, cos_i, wr, tangent, v):
             """S' cos(theta_i) for rows of local vectors, and the library's seconds."""
             start = time.perf_counter()
             s = _split_call(self.model.eval_dirs, len(wi), wi, wr, tangent, v)
-            seconds = time.perf_counter() - start
-            t = tangent / np.linalg.norm(tangent, axis=1, keepdims=True)
-            sin_i = np.einsum("ij,ij->i", wi, t) / np.linalg.norm(wi, axis=1)
-            return 0.5 * s * np.sqrt(np.maximum(0.0, 1.0 - sin_i * sin_i))[:, None], seconds
+            return 0.5 * s * cos_i[:, None], time.perf_counter() - start
+
+        def _pdf(self, wi, wr, tangent, v):
+            start = time.perf_counter()
+            pdf = _split_call(self.model.pdf_dirs, len(wi), wi, wr, tangent, v)
+            return pdf, time.perf_counter() - start
 
         def _count(self, start, library, lanes):
             self.timing.plugin += time.perf_counter() - start
@@ -598,38 +635,36 @@ def _make_vector_class(mi):
             if not ctx.is_enabled(Flags.Glossy, 0):
                 return dr.zeros(mi.BSDFSample3f, n), dr.zeros(mi.Color3f, n)
             start = time.perf_counter()
-            n, wr, tangent, v, lanes, u1, u2 = self._lanes(ctx, si, active, sample1,
-                                                           mi.Vector3f(sample2.x, sample2.y, 0))
+            n, lanes, wr, tangent, v, (u,) = self._lanes(ctx, si, active, sample1=sample1,
+                                                         sample2=sample2)
             # Mitsuba's three uniforms, each at its full precision (sample.h).
-            u = np.stack((u1[lanes], u2[lanes, 0], u2[lanes, 1]), axis=-1)
-            vl = None if v is None else v[lanes]
             t0 = time.perf_counter()
-            wi, pdf, weight = _split_call(self.model.sample_dirs, len(lanes), wr[lanes],
-                                          tangent[lanes], vl, u)
+            wi, pdf, weight = _split_call(self.model.sample_dirs, len(lanes), wr, tangent, v, u)
             library = time.perf_counter() - t0
-            if not (np.all(np.isfinite(pdf)) and np.all(np.isfinite(weight))
-                    and np.all(np.isfinite(wi))):
-                bad = np.flatnonzero(~(np.isfinite(pdf) & np.all(np.isfinite(weight), axis=1)
-                                       & np.all(np.isfinite(wi), axis=1)))[0]
+            finite = (np.isfinite(pdf) & np.all(np.isfinite(weight), axis=1)
+                      & np.all(np.isfinite(wi), axis=1))
+            if not finite.all():
+                bad = int(np.flatnonzero(~finite)[0])
                 raise ArithmeticError(f"marschner BSDF: sample_dirs returned a non-finite "
                                       f"sample (wi {tuple(wi[bad])}, pdf {pdf[bad]}, weight "
-                                      f"{tuple(weight[bad])}) for wr {tuple(wr[lanes][bad])}, "
-                                      f"tangent {tuple(tangent[lanes][bad])}, u {tuple(u[bad])}")
+                                      f"{tuple(weight[bad])}) for wr {tuple(wr[bad])}, "
+                                      f"tangent {tuple(tangent[bad])}, u {tuple(u[bad])}")
             # A sample the sampler could not use ends its path (pdf 0, weight 0).
             usable = (pdf > 0.0) & np.any(weight > 0.0, axis=1)
             keep = lanes[usable]
-            wo_all, pdf_all = np.zeros((n, 3)), np.zeros(n)
-            weight_all = np.zeros((n, 3))
-            wo_all[keep], pdf_all[keep], weight_all[keep] = wi[usable], pdf[usable], weight[usable]
-            same_side = (wo_all[:, 2] > 0) == (wr[:, 2] > 0)
+            wo_c = _scatter(n, keep, wi[usable])
+            pdf_all = np.zeros(n, dtype=np.float32)
+            pdf_all[keep] = pdf[usable]
+            same_side = (wi[usable, 2] > 0) == (wr[usable, 2] > 0)
+            kind = np.full(n, reflection, dtype=np.uint32)
+            kind[keep] = np.where(same_side, reflection, transmission)
             bs = dr.zeros(mi.BSDFSample3f, n)
-            bs.wo = mi.Vector3f(wo_all.T.astype(np.float32))
-            bs.pdf = mi.Float(pdf_all.astype(np.float32))
+            bs.wo = mi.Vector3f(wo_c)
+            bs.pdf = mi.Float(pdf_all)
             bs.eta = mi.Float(1.0)
-            bs.sampled_type = mi.UInt32(np.where(same_side, reflection, transmission)
-                                        .astype(np.uint32))
+            bs.sampled_type = mi.UInt32(kind)
             bs.sampled_component = mi.UInt32(0)
-            result = mi.Color3f(weight_all.T.astype(np.float32))
+            result = mi.Color3f(_scatter(n, keep, weight[usable]))
             self._count(start, library, len(lanes))
             return bs, result
 
@@ -638,44 +673,35 @@ def _make_vector_class(mi):
             if not ctx.is_enabled(Flags.Glossy, 0):
                 return dr.zeros(mi.Color3f, n)
             start = time.perf_counter()
-            n, wr, tangent, v, lanes, wi = self._lanes(ctx, si, active, wo)
-            lanes = lanes[np.any(wi[lanes] != 0.0, axis=1)]
-            vl = None if v is None else v[lanes]
-            rgb = np.zeros((n, 3))
-            rgb[lanes], library = self._value(wi[lanes], wr[lanes], tangent[lanes], vl)
+            n, lanes, wr, tangent, v, (wi, cos_i) = self._lanes(ctx, si, active, wo)
+            rgb, library = self._value(wi, cos_i, wr, tangent, v)
             self._count(start, library, len(lanes))
-            return mi.Color3f(rgb.T.astype(np.float32))
+            return mi.Color3f(_scatter(n, lanes, rgb))
 
         def pdf(self, ctx, si, wo, active=True):
             n = dr.width(si.wi)
             if not ctx.is_enabled(Flags.Glossy, 0):
                 return dr.zeros(mi.Float, n)
             start = time.perf_counter()
-            n, wr, tangent, v, lanes, wi = self._lanes(ctx, si, active, wo)
-            lanes = lanes[np.any(wi[lanes] != 0.0, axis=1)]
-            vl = None if v is None else v[lanes]
-            pdf = np.zeros(n)
-            t0 = time.perf_counter()
-            pdf[lanes] = _split_call(self.model.pdf_dirs, len(lanes), wi[lanes], wr[lanes],
-                                     tangent[lanes], vl)
-            self._count(start, time.perf_counter() - t0, len(lanes))
-            return mi.Float(pdf.astype(np.float32))
+            n, lanes, wr, tangent, v, (wi, _) = self._lanes(ctx, si, active, wo)
+            pdf, library = self._pdf(wi, wr, tangent, v)
+            pdf_all = np.zeros(n, dtype=np.float32)
+            pdf_all[lanes] = pdf
+            self._count(start, library, len(lanes))
+            return mi.Float(pdf_all)
 
         def eval_pdf(self, ctx, si, wo, active=True):
             n = dr.width(si.wi)
             if not ctx.is_enabled(Flags.Glossy, 0):
                 return dr.zeros(mi.Color3f, n), dr.zeros(mi.Float, n)
             start = time.perf_counter()
-            n, wr, tangent, v, lanes, wi = self._lanes(ctx, si, active, wo)
-            lanes = lanes[np.any(wi[lanes] != 0.0, axis=1)]
-            vl = None if v is None else v[lanes]
-            rgb, pdf = np.zeros((n, 3)), np.zeros(n)
-            rgb[lanes], library = self._value(wi[lanes], wr[lanes], tangent[lanes], vl)
-            t0 = time.perf_counter()
-            pdf[lanes] = _split_call(self.model.pdf_dirs, len(lanes), wi[lanes], wr[lanes],
-                                     tangent[lanes], vl)
-            self._count(start, library + time.perf_counter() - t0, len(lanes))
-            return mi.Color3f(rgb.T.astype(np.float32)), mi.Float(pdf.astype(np.float32))
+            n, lanes, wr, tangent, v, (wi, cos_i) = self._lanes(ctx, si, active, wo)
+            rgb, library = self._value(wi, cos_i, wr, tangent, v)
+            pdf, seconds = self._pdf(wi, wr, tangent, v)
+            pdf_all = np.zeros(n, dtype=np.float32)
+            pdf_all[lanes] = pdf
+            self._count(start, library + seconds, len(lanes))
+            return mi.Color3f(_scatter(n, lanes, rgb)), mi.Float(pdf_all)
 
         def traverse(self, callback):
             pass  # the parameters live in the C model, which is immutable
@@ -684,3 +710,9 @@ def _make_vector_class(mi):
             return _to_string(self.params)
 
     return MarschnerWavefrontBSDF
+
+
+def _columns_2(x, n):
+    """A Dr.Jit 2-vector (Point2f) of width 1 or n as numpy columns, shape (2, n)."""
+    a = np.asarray(x.numpy()).reshape(2, -1)
+    return a if a.shape[1] == n else np.broadcast_to(a, (2, n))
