@@ -643,3 +643,23 @@ def test_variant_and_llvm_errors_say_what_to_do(monkeypatch):
     monkeypatch.setattr(mi, "variant", lambda: "scalar_spectral")
     with pytest.raises(RuntimeError, match="RGB variants.*scalar_spectral"):
         plugin.register()
+
+
+@pytest.mark.skipif(not os.path.exists(plugin.DEBIAN_LLVM),
+                    reason="Debian's libllvm19 is not installed (scripts/install-deps.sh)")
+def test_the_package_points_drjit_at_debians_llvm():
+    """Importing marschner.mitsuba before drjit sets DRJIT_LIBLLVM_PATH to Debian's
+    libLLVM 19 where it is unset; a path the user set, or a drjit already imported
+    (which has read it), is left alone."""
+    def run(code, **env):
+        environ = {k: v for k, v in os.environ.items() if k != "DRJIT_LIBLLVM_PATH"}
+        environ.update(env)
+        return subprocess.run([sys.executable, "-c", code], env=environ, check=True,
+                              capture_output=True, text=True).stdout.strip()
+
+    show = "import os; import marschner.mitsuba; print(os.environ.get('DRJIT_LIBLLVM_PATH'))"
+    assert run(show) == plugin.DEBIAN_LLVM
+    assert run(show, DRJIT_LIBLLVM_PATH="/opt/llvm/libLLVM.so") == "/opt/llvm/libLLVM.so"
+    # As if drjit were imported already: too late to point it anywhere.
+    assert run("import sys, os; sys.modules['drjit'] = object(); " + show.split("; ", 1)[1]) \
+        == "None"
