@@ -21,10 +21,10 @@ whole wavefront and makes one batch call of the library on its active lanes
 SymbolicLoops off, which register() sets (with a warning if they were on); a
 call made inside a symbolic scope anyway raises RuntimeError. Dr.Jit's symbolic
 calls trace every BSDF of the variant, so while a marschner BSDF exists every
-render of that variant must run in wavefront mode, whatever its scene holds. Adjoint transport
-(Mitsuba's ptracer and light tracing) is refused: the BSDF draws towards the
-light from the eye, and d'Eon's lobe is not reciprocal, so the adjoint is not
-the same function.
+render of that variant must run in wavefront mode, whatever its scene holds.
+Adjoint transport (Mitsuba's ptracer and light tracing) is refused: the BSDF
+draws towards the light from the eye, and d'Eon's lobe is not reciprocal, so the
+adjoint is not the same function.
 """
 
 import math
