@@ -17,7 +17,6 @@ calls the library once a ray, so its scalar_rgb render is slow (tens of seconds)
 import argparse
 import math
 import pathlib
-import statistics
 import sys
 import tempfile
 import time
