@@ -2,8 +2,9 @@
  * do it: a histogram over (sin theta_i, phi_i) of 1e6 draws against the integral of
  * marschner_pdf_angles over each cell (sphere_quadrature.h), cells of expected
  * count below 5 pooled. The p-values must all exceed 0.01 after Sidak's correction
- * for the number of tests. Each setup is drawn twice, from four uniforms an item
- * and from three (marschner_sample_angles3_batch, since 1.4), against the one pdf. */
+ * for the number of tests. Each setup with TRT's glints is drawn twice, from four
+ * uniforms an item and from three (marschner_sample_angles3_batch, since 1.4),
+ * against the one pdf; without them the two draws are the same bits. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -136,7 +137,11 @@ static void run_setup(const sampling_setup *s, double *total_mass, double *p4, d
         expected[CELLS_S * CELLS_PHI];
     for (int k = 0; k < CELLS_S * CELLS_PHI; ++k) observed[k] = observed3[k] = expected[k] = 0.0;
     draw_histogram(m, s, 4, observed);
-    draw_histogram(m, s, 3, observed3);
+    /* Without TRT's glints the three-uniform draw is the four-uniform one, bit for
+     * bit (test_sample checks it): only the setups with them are drawn again. */
+    int glints = s->kind == MARSCHNER_KIND_MARSCHNER && (s->features & MARSCHNER_FEATURE_TRT) &&
+                 (s->features & MARSCHNER_FEATURE_GLINTS);
+    if (glints) draw_histogram(m, s, 3, observed3);
 
     /* Expected counts: int pdf cos theta dtheta dphi over each cell. */
     double mass = 0.0;
@@ -161,10 +166,15 @@ static void run_setup(const sampling_setup *s, double *total_mass, double *p4, d
     double chi2, chi2_3;
     int bins, bins3;
     *p4 = chi2_p(observed, expected, &chi2, &bins);
-    *p3 = chi2_p(observed3, expected, &chi2_3, &bins3);
-    printf("%-28s theta_r %6.1f: chi2 %10.1f over %4d bins, p = %.4g; three uniforms: chi2 "
-           "%10.1f, p = %.4g; pdf mass %.6f\n",
-           s->name, s->theta_r_deg, chi2, bins, *p4, chi2_3, *p3, mass);
+    *p3 = glints ? chi2_p(observed3, expected, &chi2_3, &bins3) : *p4;
+    if (glints)
+        printf("%-28s theta_r %6.1f: chi2 %10.1f over %4d bins, p = %.4g; three uniforms: "
+               "chi2 %10.1f, p = %.4g; pdf mass %.6f\n",
+               s->name, s->theta_r_deg, chi2, bins, *p4, chi2_3, *p3, mass);
+    else
+        printf("%-28s theta_r %6.1f: chi2 %10.1f over %4d bins, p = %.4g (three uniforms: "
+               "the same draw); pdf mass %.6f\n",
+               s->name, s->theta_r_deg, chi2, bins, *p4, mass);
 }
 
 int main(int argc, char **argv)
