@@ -153,16 +153,25 @@ def main():
         for bsdf in (ours, theirs):
             with symbolic(bsdf is theirs):
                 render_timed(mi, scene(mi, curves, bsdf, 32, 32, 4))
+        # Mitsuba's hair at the same time: the two BSDFs' seconds a sample from short
+        # renders taking turns (the machine's load moves), then its spp for the time.
+        probe = {id(ours): [], id(theirs): []}
+        for _ in range(3):
+            for bsdf in (ours, theirs):
+                with symbolic(bsdf is theirs):
+                    probe[id(bsdf)].append(render_timed(
+                        mi, scene(mi, curves, bsdf, *size, 8))[1])
+        ratio = float(np.median(probe[id(ours)]) / np.median(probe[id(theirs)]))
+        their_spp = max(1, int(round(args.spp * ratio)))
         image, ours_seconds = render_timed(mi, scene(mi, curves, ours, *size, args.spp))
         panels.append((f"libmarschner, {args.spp} spp, {ours_seconds:.1f} s", image))
-        # Mitsuba's hair at the same time: its seconds = a + b spp from two short renders.
         with symbolic(True):
-            probes = [(spp, render_timed(mi, scene(mi, curves, theirs, *size, spp))[1])
-                      for spp in (4, 12)]
-            b = max(1e-6, (probes[1][1] - probes[0][1]) / (probes[1][0] - probes[0][0]))
-            a = probes[0][1] - b * probes[0][0]
-            their_spp = max(1, int(round((ours_seconds - a) / b)))
             image, their_seconds = render_timed(mi, scene(mi, curves, theirs, *size, their_spp))
+            if abs(their_seconds - ours_seconds) > 0.08 * ours_seconds:
+                # Once more, in proportion: the short renders' fixed costs differ.
+                their_spp = max(1, int(round(their_spp * ours_seconds / their_seconds)))
+                image, their_seconds = render_timed(mi, scene(mi, curves, theirs, *size,
+                                                              their_spp))
         panels.append((f"Mitsuba hair, {their_spp} spp, {their_seconds:.1f} s", image))
     for name, _ in panels:
         print(f"{name} ({args.width} x {args.height}, llvm_ad_rgb)")
