@@ -195,6 +195,16 @@ static void azimuthal(const marschner_params_t *P, const lobe_geom *g, q phi, q 
 void quad_eval(const marschner_params_t *P, int exact, q theta_i, q phi_i, q theta_r, q phi_r,
                q lobes[9])
 {
+    if (P->longitudinal == MARSCHNER_LONGITUDINAL_DEON) {
+        /* d'Eon's configuration is normalised at the eye: the light-normalised form
+         * below with the directions exchanged (docs/model.md, "Energy"). */
+        q t = theta_i;
+        theta_i = theta_r;
+        theta_r = t;
+        t = phi_i;
+        phi_i = phi_r;
+        phi_r = t;
+    }
     q th = (theta_i + theta_r) / 2, td = (theta_r - theta_i) / 2;
     q phi = wrapq(fmodq(phi_r - phi_i, 2 * QPI));
     q a = P->eccentricity, eta = P->eta;
@@ -207,7 +217,7 @@ void quad_eval(const marschner_params_t *P, int exact, q theta_i, q phi_i, q the
         g.p = p;
         g.exact = exact;
         g.eta = p == 2 ? eta_star : eta;
-        /* N_p refracts at theta_d, or at theta_i with d'Eon's lobe (params.h). */
+        /* N_p refracts at theta_d, or at the fixed end with d'Eon's lobe (params.h). */
         q tn = P->longitudinal == MARSCHNER_LONGITUDINAL_DEON ? theta_i : td;
         g.theta_d = tn;
         g.etap = sqrtq(g.eta * g.eta - sinq(tn) * sinq(tn)) / cosq(tn);

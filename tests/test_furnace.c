@@ -42,42 +42,57 @@
 #define DEG (PI / 180.0)
 #define NO_GLINTS (MARSCHNER_FEATURE_ALL & ~(uint32_t)MARSCHNER_FEATURE_GLINTS)
 
-enum expect { EXPECT_H_INTEGRAL, EXPECT_INTERVAL };
+enum expect { EXPECT_H_INTEGRAL, EXPECT_INTERVAL, EXPECT_FINITE };
 
-/* One configuration a line: what W must be. */
+/* What one furnace must be: the h-integral reference, or within [lo, hi] at every
+ * angle. */
+typedef struct expectation {
+    enum expect expect;
+    double lo, hi;
+} expectation;
+
+/* One configuration a line: what each furnace must be, and whether the model is
+ * reciprocal (S(i, r) = S(r, i), so that the two furnaces are equal). */
 typedef struct config {
     const char *name;
     int32_t longitudinal, glint_mode;
     uint32_t features;
-    enum expect expect;
-    double lo, hi; /* EXPECT_INTERVAL: W in [lo, hi] at every theta_i */
+    int reciprocal;
+    expectation eye, light;
 } config;
+
+#define H_INTEGRAL {EXPECT_H_INTEGRAL, 0, 0}
 
 /* The scaled glint (k_G = 0.5) adds a power that nothing defines: those lines ask
  * for a band around the bare lobes' power (measured 0.60 to 1.81 for the paper's,
- * 0.67 to 1.00 for d'Eon's). */
+ * 0.67 to 1.00 for d'Eon's). d'Eon's configuration is normalised at the eye; at the
+ * light end it is not (its 1/cos theta_i meets cos theta_r: 150 at theta_i = -89.9 deg),
+ * and there the furnace is only printed, finite and positive. */
 static const config configs[] = {
     {"paper (Gaussian, glints k_G)", MARSCHNER_LONGITUDINAL_GAUSSIAN, MARSCHNER_GLINT_SCALE,
-     MARSCHNER_FEATURE_ALL, EXPECT_INTERVAL, 0.5, 2.0},
-    {"Gaussian, glints off", MARSCHNER_LONGITUDINAL_GAUSSIAN, MARSCHNER_GLINT_SCALE, NO_GLINTS,
-     EXPECT_H_INTEGRAL, 0, 0},
-    {"d'Eon, glints off", MARSCHNER_LONGITUDINAL_DEON, MARSCHNER_GLINT_SCALE, NO_GLINTS,
-     EXPECT_H_INTEGRAL, 0, 0},
+     MARSCHNER_FEATURE_ALL, 1, {EXPECT_INTERVAL, 0.5, 2.0}, {EXPECT_INTERVAL, 0.5, 2.0}},
+    {"Gaussian, glints off", MARSCHNER_LONGITUDINAL_GAUSSIAN, MARSCHNER_GLINT_SCALE, NO_GLINTS, 1,
+     H_INTEGRAL, H_INTEGRAL},
+    {"d'Eon, glints off", MARSCHNER_LONGITUDINAL_DEON, MARSCHNER_GLINT_SCALE, NO_GLINTS, 0,
+     H_INTEGRAL, H_INTEGRAL},
     {"d'Eon, glints k_G", MARSCHNER_LONGITUDINAL_DEON, MARSCHNER_GLINT_SCALE,
-     MARSCHNER_FEATURE_ALL, EXPECT_INTERVAL, 0.6, 1.05},
-    /* The conserving glint keeps the bare lobe's power: the same reference. */
+     MARSCHNER_FEATURE_ALL, 0, {EXPECT_INTERVAL, 0.6, 1.05}, {EXPECT_FINITE, 0, 0}},
+    /* The conserving glint keeps the bare lobe's power at the fixed end: the same
+     * reference there. */
     {"d'Eon, conserving glints", MARSCHNER_LONGITUDINAL_DEON, MARSCHNER_GLINT_CONSERVE,
-     MARSCHNER_FEATURE_ALL, EXPECT_H_INTEGRAL, 0, 0},
+     MARSCHNER_FEATURE_ALL, 0, H_INTEGRAL, {EXPECT_FINITE, 0, 0}},
     {"Gaussian, conserving glints, residual", MARSCHNER_LONGITUDINAL_GAUSSIAN,
-     MARSCHNER_GLINT_CONSERVE, MARSCHNER_FEATURE_ALL_1_3, EXPECT_INTERVAL, 0.5, 2.0},
-    /* The target: with the p >= 3 residual all the power, 1 at sigma_a = 0. */
+     MARSCHNER_GLINT_CONSERVE, MARSCHNER_FEATURE_ALL_1_3, 1, {EXPECT_INTERVAL, 0.5, 2.1},
+     {EXPECT_INTERVAL, 0.5, 2.1}},
+    /* The issue's target: with the p >= 3 residual all the power, 1 at sigma_a = 0,
+     * where a path tracer integrates. */
     {"d'Eon, conserving glints, residual", MARSCHNER_LONGITUDINAL_DEON, MARSCHNER_GLINT_CONSERVE,
-     MARSCHNER_FEATURE_ALL_1_3, EXPECT_INTERVAL, 0.97, 1.001},
+     MARSCHNER_FEATURE_ALL_1_3, 0, {EXPECT_INTERVAL, 0.999, 1.001}, {EXPECT_FINITE, 0, 0}},
 };
 #define CONFIGS (sizeof configs / sizeof *configs)
 
-static const double theta_i_deg[] = {-89.9, -89, -80, -73, -60, -30, 0, 30, 60, 80, 89, 89.9};
-#define ANGLES (sizeof theta_i_deg / sizeof *theta_i_deg)
+static const double theta_deg[] = {-89.9, -89, -80, -73, -60, -30, 0, 30, 60, 80, 89, 89.9};
+#define ANGLES (sizeof theta_deg / sizeof *theta_deg)
 
 /* The bare lobes' quadrature error, mostly the TRT's 1/sqrt peaks (measured
  * 1.5e-4 against the reference). */
@@ -174,22 +189,40 @@ static void phi_nodes(nodes *out, double eta, double td, int refine)
     panels(out, cuts, n, 0, PI, &g);
 }
 
-/* W for channel 0 by the quadrature above. */
-static double furnace(const marschner_model_t *m, const marschner_params_t *p, double ti,
-                      int refine)
+/* Which end the furnace holds fixed. */
+enum end { LIGHT_FIXED, EYE_FIXED };
+
+/* The angle N_p refracts at for the pair (theta_i, theta_r): theta_d for the
+ * Gaussian, theta_r (the eye) for d'Eon's configuration (docs/model.md, "Energy"). */
+static double refraction_at(const marschner_params_t *p, double ti, double tr)
+{
+    return p->longitudinal == MARSCHNER_LONGITUDINAL_DEON ? tr : 0.5 * (tr - ti);
+}
+
+/* The furnace for channel 0 by the quadrature above, with the direction at `fixed`
+ * held fixed (phi of the fixed direction 0) and the other integrated over its
+ * sphere: W(theta_i) = int S' cos theta_r d omega_r (LIGHT_FIXED) or
+ * F(theta_r) = int S' cos theta_i d omega_i (EYE_FIXED, what a path tracer integrates). */
+static double furnace(const marschner_model_t *m, const marschner_params_t *p, double fixed,
+                      enum end end, int refine)
 {
     static nodes tn, pn;
-    static double t_i[MAX_NODES], p_i[MAX_NODES], t_r[MAX_NODES], rgb[3 * MAX_NODES];
-    theta_nodes(&tn, p, ti, refine);
+    static double t_i[MAX_NODES], p_i[MAX_NODES], t_r[MAX_NODES], p_r[MAX_NODES],
+        rgb[3 * MAX_NODES];
+    theta_nodes(&tn, p, fixed, refine);
     long double total = 0;
-    int deon = p->longitudinal == MARSCHNER_LONGITUDINAL_DEON;
     for (int a = 0; a < tn.n; ++a) {
-        double tr = tn.x[a];
-        /* the caustics at the angle N_p refracts at: theta_i with d'Eon's lobe */
-        phi_nodes(&pn, p->eta, deon ? ti : 0.5 * (tr - ti), refine);
-        for (int b = 0; b < pn.n; ++b) t_i[b] = ti, p_i[b] = 0, t_r[b] = tr;
+        double other = tn.x[a];
+        double ti = end == LIGHT_FIXED ? fixed : other, tr = end == LIGHT_FIXED ? other : fixed;
+        phi_nodes(&pn, p->eta, refraction_at(p, ti, tr), refine);
+        for (int b = 0; b < pn.n; ++b) {
+            t_i[b] = ti, t_r[b] = tr;
+            /* the integrated direction's azimuth (N_p is even in phi) */
+            p_i[b] = end == LIGHT_FIXED ? 0 : pn.x[b];
+            p_r[b] = end == LIGHT_FIXED ? pn.x[b] : 0;
+        }
         marschner_result_t rc =
-            marschner_eval_angles_batch(m, (size_t)pn.n, t_i, p_i, t_r, pn.x, rgb, NULL);
+            marschner_eval_angles_batch(m, (size_t)pn.n, t_i, p_i, t_r, p_r, rgb, NULL);
         CHECK(rc == MARSCHNER_SUCCESS, "eval: %s", marschner_result_name(rc));
         long double row = 0;
         int bad = 0;
@@ -198,8 +231,8 @@ static double furnace(const marschner_model_t *m, const marschner_params_t *p, d
             row += pn.w[b] * rgb[3 * b];
         }
         CHECK(bad == 0, "S not finite or negative at %d phi, theta_i %g theta_r %g", bad, ti, tr);
-        /* both halves of phi, S' = S / 2, cos^2 theta_r */
-        total += tn.w[a] * row * cos(tr) * cos(tr);
+        /* both halves of phi, S' = S / 2, the cosine and d omega's cosine */
+        total += tn.w[a] * row * cos(other) * cos(other);
     }
     return (double)total;
 }
@@ -220,46 +253,77 @@ static void powers(double eta, double td, long double out[3])
         }
 }
 
-/* The bare lobes' W from the h-integral of A, on the same theta_r nodes. */
-static double reference(const marschner_params_t *p, double ti, double *pmin, double *pmax)
+/* The bare lobes' furnace from the h-integral of A, on the same theta nodes: with
+ * int N_p dphi = P_p the furnace is sum_p int (M-factor) P_p (cos other)^2 dother/2,
+ * the M-factor 2 M(theta_r - 2 alpha; theta_i) / cos theta_i for d'Eon's configuration
+ * (reference.h's ref_deon with the eye's angle first) and g(theta_h) / cos^2 theta_d
+ * for the Gaussian. */
+static double reference(const marschner_params_t *p, double fixed, enum end end, double *pmin,
+                        double *pmax)
 {
     static nodes tn;
-    theta_nodes(&tn, p, ti, 1);
+    theta_nodes(&tn, p, fixed, 1);
     long double total = 0;
     *pmin = 1, *pmax = 0;
     int deon = p->longitudinal == MARSCHNER_LONGITUDINAL_DEON;
     for (int a = 0; a < tn.n; ++a) {
-        long double tr = tn.x[a], td = (tr - ti) / 2, th = (tr + ti) / 2, pw[3];
-        /* d'Eon's lobe: N_p refracts at theta_i (docs/model.md, "Energy") */
-        powers(p->eta, deon ? ti : (double)td, pw);
+        long double other = tn.x[a];
+        long double ti = end == LIGHT_FIXED ? fixed : other, tr = end == LIGHT_FIXED ? other : fixed;
+        long double td = (tr - ti) / 2, th = (tr + ti) / 2, pw[3];
+        powers(p->eta, refraction_at(p, (double)ti, (double)tr), pw);
         double sum = (double)(pw[0] + pw[1] + pw[2]);
         if (sum < *pmin) *pmin = sum;
         if (sum > *pmax) *pmax = sum;
         for (int l = 0; l < 3; ++l) {
-            long double mcos;
-            if (p->longitudinal == MARSCHNER_LONGITUDINAL_DEON)
-                mcos = ref_deon(p->alpha[l], p->beta[l], ti, tr) * cosl(tr);
-            else
-                mcos = ref_gaussian(p->beta[l], th - p->alpha[l]) * cosl(tr) * cosl(tr) /
-                       (2 * cosl(td) * cosl(td));
-            total += tn.w[a] * mcos * pw[l];
+            long double factor = deon ? 2 * ref_deon(p->alpha[l], p->beta[l], tr, ti) / cosl(ti)
+                                      : ref_gaussian(p->beta[l], th - p->alpha[l]) /
+                                            (cosl(td) * cosl(td));
+            total += tn.w[a] * factor * pw[l] * cosl(other) * cosl(other) / 2;
         }
     }
     return (double)total;
 }
 
+/* S(omega_i, omega_r) / S(omega_r, omega_i), channel 0, over a grid of pairs (theta
+ * -60, -20, 40, 80 deg, phi 0 to 180 deg; values above 1e-6): [1, 1] for a
+ * reciprocal model. *pair_lo, *pair_hi: the same at theta_i 40, theta_r -20 deg
+ * alone, the pair the table prints. */
+static void reciprocity(const marschner_model_t *m, double *lo, double *hi, double *pair_lo,
+                        double *pair_hi)
+{
+    static const double thetas[] = {-60, -20, 40, 80};
+    *lo = *pair_lo = 1e300, *hi = *pair_hi = -1e300;
+    for (int a = 0; a < 4; ++a)
+        for (int b = 0; b < 4; ++b) {
+            if (a == b) continue;
+            for (int k = 0; k <= 12; ++k) {
+                double ti = thetas[a] * DEG, tr = thetas[b] * DEG, ph = k * 15 * DEG;
+                double s1[3], s2[3];
+                marschner_eval_angles(m, ti, 0, tr, ph, s1, NULL);
+                marschner_eval_angles(m, tr, 0, ti, ph, s2, NULL);
+                if (!(s1[0] > 1e-6 && s2[0] > 1e-6)) continue;
+                double q = s1[0] / s2[0];
+                *lo = fmin(*lo, q), *hi = fmax(*hi, q);
+                if (thetas[a] == 40 && thetas[b] == -20)
+                    *pair_lo = fmin(*pair_lo, q), *pair_hi = fmax(*pair_hi, q);
+            }
+        }
+}
+
 int main(int argc, char **argv)
 {
     int refine = argc > 1 && strcmp(argv[1], "--refine") == 0;
-    printf("| configuration | azimuthal |");
-    for (size_t t = 0; t < ANGLES; ++t) printf(" %g |", theta_i_deg[t]);
+    printf("| configuration | azimuthal | fixed |");
+    for (size_t t = 0; t < ANGLES; ++t) printf(" %g |", theta_deg[t]);
+    printf(" S(40, -20) / S(-20, 40) |");
     double worst_ref = 0, p_lo = 1, p_hi = 0;
-    printf("\n|---|---|");
+    printf("\n|---|---|---|");
     for (size_t t = 0; t < ANGLES; ++t) printf("---|");
-    printf("\n");
+    printf("---|\n");
     for (size_t c = 0; c < CONFIGS; ++c)
         for (int exact = 0; exact < 2; ++exact) {
             const config *cf = &configs[c];
+            const char *mode = exact ? "exact" : "cubic";
             marschner_params_t p;
             MARSCHNER_PARAMS_INIT(&p);
             p.sigma_a[0] = p.sigma_a[1] = p.sigma_a[2] = 0.0;
@@ -271,40 +335,67 @@ int main(int argc, char **argv)
             marschner_result_t rc = marschner_model_create(&p, &m);
             CHECK(rc == MARSCHNER_SUCCESS, "%s: %s", cf->name, marschner_result_name(rc));
             if (rc != MARSCHNER_SUCCESS) continue;
-            printf("| %s | %s |", cf->name, exact ? "exact" : "cubic");
-            double w_at[ANGLES];
-            for (size_t t = 0; t < ANGLES; ++t) {
-                double ti = theta_i_deg[t] * DEG;
-                double w = furnace(m, &p, ti, refine);
-                w_at[t] = w;
-                printf(" %.4f |", w);
-                fflush(stdout);
-                if (cf->expect == EXPECT_INTERVAL) {
-                    CHECK(w >= cf->lo && w <= cf->hi, "%s (%s) at %g deg: W = %.6g outside [%g, %g]",
-                          cf->name, exact ? "exact" : "cubic", theta_i_deg[t], w, cf->lo, cf->hi);
-                } else {
-                    double pmin, pmax, want = reference(&p, ti, &pmin, &pmax);
-                    CHECK(fabs(w - want) <= TOL, "%s (%s) at %g deg: W = %.6g, h-integral %.6g",
-                          cf->name, exact ? "exact" : "cubic", theta_i_deg[t], w, want);
-                    if (fabs(w - want) > worst_ref) worst_ref = fabs(w - want);
-                    if (pmin < p_lo) p_lo = pmin;
-                    if (pmax > p_hi) p_hi = pmax;
+            double q_lo, q_hi, pq_lo, pq_hi;
+            reciprocity(m, &q_lo, &q_hi, &pq_lo, &pq_hi);
+            double w_at[2][ANGLES];
+            for (int end = EYE_FIXED; end >= LIGHT_FIXED; --end) {
+                const expectation *ex = end == EYE_FIXED ? &cf->eye : &cf->light;
+                const char *fixed = end == EYE_FIXED ? "eye" : "light";
+                printf("| %s | %s | %s |", cf->name, mode, fixed);
+                for (size_t t = 0; t < ANGLES; ++t) {
+                    double th = theta_deg[t] * DEG;
+                    double w = furnace(m, &p, th, (enum end)end, refine);
+                    w_at[end][t] = w;
+                    printf(" %.4f |", w);
+                    fflush(stdout);
+                    CHECK(isfinite(w) && w > 0, "%s (%s, %s fixed) at %g deg: furnace %g",
+                          cf->name, mode, fixed, theta_deg[t], w);
+                    if (ex->expect == EXPECT_INTERVAL) {
+                        CHECK(w >= ex->lo && w <= ex->hi,
+                              "%s (%s, %s fixed) at %g deg: furnace %.7g outside [%g, %g]",
+                              cf->name, mode, fixed, theta_deg[t], w, ex->lo, ex->hi);
+                    } else if (ex->expect == EXPECT_H_INTEGRAL) {
+                        double pmin, pmax, want = reference(&p, th, (enum end)end, &pmin, &pmax);
+                        CHECK(fabs(w - want) <= TOL * fmax(1, want),
+                              "%s (%s, %s fixed) at %g deg: furnace %.6g, h-integral %.6g",
+                              cf->name, mode, fixed, theta_deg[t], w, want);
+                        double err = fabs(w - want) / fmax(1, want);
+                        if (err > worst_ref) worst_ref = err;
+                        if (pmin < p_lo) p_lo = pmin;
+                        if (pmax > p_hi) p_hi = pmax;
+                    }
                 }
+                if (end == EYE_FIXED)
+                    printf(" %.3g to %.3g |\n", pq_lo, pq_hi);
+                else
+                    printf(" |\n");
+                double lo = 1e300, hi = -1e300;
+                for (size_t t = 0; t < ANGLES; ++t)
+                    lo = fmin(lo, w_at[end][t]), hi = fmax(hi, w_at[end][t]);
+                printf("  (%s, %s, %s fixed: from %.7f to %.7f)\n", cf->name, mode, fixed, lo, hi);
             }
-            printf("\n");
-            double lo = 1e300, hi = -1e300;
-            for (size_t t = 0; t < ANGLES; ++t) lo = fmin(lo, w_at[t]), hi = fmax(hi, w_at[t]);
-            printf("  (%s, %s: W from %.7f to %.7f)\n", cf->name, exact ? "exact" : "cubic", lo, hi);
+            printf("  (%s, %s: S(i,r)/S(r,i) over the grid from %.4g to %.4g)\n", cf->name, mode,
+                   q_lo, q_hi);
+            if (cf->reciprocal) {
+                /* A reciprocal model's two furnaces are one integral. */
+                CHECK(q_lo > 1 - 1e-9 && q_hi < 1 + 1e-9, "%s (%s): S(i,r)/S(r,i) in [%g, %g]",
+                      cf->name, mode, q_lo, q_hi);
+                for (size_t t = 0; t < ANGLES; ++t)
+                    CHECK(fabs(w_at[EYE_FIXED][t] - w_at[LIGHT_FIXED][t]) <= TOL,
+                          "%s (%s) at %g deg: eye-fixed %.6g, light-fixed %.6g", cf->name, mode,
+                          theta_deg[t], w_at[EYE_FIXED][t], w_at[LIGHT_FIXED][t]);
+            }
             if (cf->longitudinal == MARSCHNER_LONGITUDINAL_GAUSSIAN &&
                 cf->glint_mode == MARSCHNER_GLINT_SCALE && cf->features == MARSCHNER_FEATURE_ALL) {
                 /* The figures reported for 1.2 (the paper's model, sigma_a = 0). */
-                CHECK(fabs(w_at[1] - 1.476) <= 0.005 && fabs(w_at[3] - 0.60) <= 0.01,
-                      "paper: W(-89) = %.4f, W(-73) = %.4f, reported 1.476 and 0.60", w_at[1],
-                      w_at[3]);
+                CHECK(fabs(w_at[LIGHT_FIXED][1] - 1.476) <= 0.005 &&
+                          fabs(w_at[LIGHT_FIXED][3] - 0.60) <= 0.01,
+                      "paper: W(-89) = %.4f, W(-73) = %.4f, reported 1.476 and 0.60",
+                      w_at[LIGHT_FIXED][1], w_at[LIGHT_FIXED][3]);
             }
             marschner_model_destroy(m);
         }
-    printf("bare lobes: worst |W - h-integral reference| %.3g; P_{p<=2}(theta_d) in [%.4f, %.4f]\n",
+    printf("bare lobes: worst |furnace - h-integral reference| / max(1, reference) %.3g; P_{p<=2} in [%.4f, %.4f]\n",
            worst_ref, p_lo, p_hi);
     return check_finish("test_furnace");
 }

@@ -23,8 +23,10 @@
 
 static double weight(const marschner_params_t *p, int lobe, double ti, double tr)
 {
-    if (p->longitudinal == MARSCHNER_LONGITUDINAL_DEON) /* 2 M_p / cos theta_r */
-        return (double)(2 * ref_deon(p->alpha[lobe], p->beta[lobe], ti, tr) / cosl(tr));
+    /* d'Eon's configuration, normalised at the eye: 2 M_p(theta_r - 2 alpha; theta_i) /
+     * cos theta_i (docs/model.md, "Energy") */
+    if (p->longitudinal == MARSCHNER_LONGITUDINAL_DEON)
+        return (double)(2 * ref_deon(p->alpha[lobe], p->beta[lobe], tr, ti) / cosl(ti));
     double th = 0.5 * (ti + tr), td = 0.5 * (tr - ti), b = p->beta[lobe];
     double x = th - p->alpha[lobe];
     return exp(-x * x / (2.0 * b * b)) / (b * sqrt(2.0 * PI)) / (cos(td) * cos(td));
@@ -47,9 +49,9 @@ static void dense_errors(const marschner_params_t *p, marschner_model_t *model,
         ti_[k] = th - td;
         tr_[k] = th + td;
         if (fabs(ti_[k]) > 0.5 * PI || fabs(tr_[k]) > 0.5 * PI) { ti_[k] = -td; tr_[k] = td; }
-        /* d'Eon's lobe refracts at theta_i, the table's axis then (table.h): keep
-         * |theta_i| within the 80 degrees too. */
-        if (p->longitudinal == MARSCHNER_LONGITUDINAL_DEON && fabs(ti_[k]) > 1.399) {
+        /* d'Eon's lobe refracts at theta_r, the table's axis then (table.h): keep
+         * |theta_r| within the 80 degrees too. */
+        if (p->longitudinal == MARSCHNER_LONGITUDINAL_DEON && fabs(tr_[k]) > 1.399) {
             ti_[k] = -td;
             tr_[k] = td;
         }

@@ -31,8 +31,9 @@ static inline double cos_theta_d(double theta_i, double theta_r)
 }
 
 /* The longitudinal angle whose Bravais refraction N_p uses, as |sin| and cos: theta_d
- * for the paper's Gaussian M_p; theta_i, the direction the furnace holds fixed, for
- * d'Eon's (with deon set), so that a lobe's power does not vary across its
+ * for the paper's Gaussian M_p; with deon set, the first angle, the direction the
+ * furnace holds fixed (eval.c passes omega_r there: d'Eon's configuration is
+ * normalised at the eye), so that a lobe's power does not vary across its
  * longitudinal spread and the furnace closes (docs/model.md, "Energy"). On the
  * specular cone, where theta_r = -theta_i, the two agree. */
 static inline void refraction_angle(int deon, double theta_i, double theta_r, double *sin_n,

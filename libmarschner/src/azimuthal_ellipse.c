@@ -16,7 +16,11 @@ static void add_ellipse_path(const ellipse_map *m, const ellipse_path *path, dou
 {
     double length = path->length / m->r->cos_theta_t;
     for (int c = 0; c < 3; ++c) {
-        double a = path->surface * exp(-sigma_a[c] * length);
+        /* A path of no length (a caustic at the grazing edge, eta near 1) absorbs
+         * nothing, whatever sigma_a: the limit as sigma_a -> inf of 0 is 0, where
+         * inf * 0 would be NaN. */
+        double tau = length > 0.0 ? sigma_a[c] * length : 0.0;
+        double a = path->surface * exp(-tau);
         out[c] += weight * a;
         if (d_sigma) d_sigma[c] -= length * weight * a;
     }

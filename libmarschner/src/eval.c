@@ -160,9 +160,22 @@ static void eval_item_full(const marschner_model_t *m, double theta_i, double ph
         eval_kajiya_kay(m, theta_i, theta_r, az, rgb, lobes);
         return;
     }
+    int deon = m->params.longitudinal == MARSCHNER_LONGITUDINAL_DEON;
+    if (deon) {
+        /* d'Eon's configuration is normalised at the eye, the end a path tracer holds
+         * fixed: it is the light-normalised form below with the two directions
+         * exchanged, so that the lobe's shift and 1/cos, N_p's refraction and an
+         * ellipse's trace and width all take omega_r (docs/model.md, "Energy"). */
+        double t = theta_i;
+        theta_i = theta_r;
+        theta_r = t;
+        t = pi_r;
+        pi_r = pr_r;
+        pr_r = t;
+        az = relative_azimuth(pi_r, pr_r);
+    }
     /* |theta| <= fl(pi/2) < pi/2, so cos theta_d > 0. */
     double cos_td = cos_theta_d(theta_i, theta_r);
-    int deon = m->params.longitudinal == MARSCHNER_LONGITUDINAL_DEON;
     longitudinal_geometry lg;
     longitudinal_geometry_init(&lg, deon, theta_i, theta_r, cos_td);
 

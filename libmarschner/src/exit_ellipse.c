@@ -120,7 +120,9 @@ static void trace(const ellipse_map *m, double s, ellipse_path *out, int with_su
     out->length = 0.0;
     for (int k = 0; k < m->p; ++k) {
         dual len = chord(m, q, d);
-        out->length += len.v;
+        /* A grazing chord can round a few ulp below 0 (eta near 1): absorption takes
+         * it as 0, where -sigma_a L with sigma_a = inf would be +inf. */
+        out->length += fmax(len.v, 0.0);
         q = vaxpy(q, len, d);
         n = normal_at(m, q);
         c = vdot(d, n); /* cos of the internal angle, > 0 */

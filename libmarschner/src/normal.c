@@ -34,15 +34,48 @@ double normal_lower_quantile(double p)
     return x;
 }
 
+double normal_mills(double x)
+{
+    /* R(x) = 1/(x + 1/(x + 2/(x + 3/(x + ...)))): from depth 24 at x >= 20 the tail
+     * of the fraction moves R by less than 1e-30 relative. */
+    double t = x;
+    for (int k = 24; k >= 1; --k) t = x + k / t;
+    return 1.0 / t;
+}
+
 /* Below it a tail is under 2^-54, and of an interval about 0 (whose mass is then
  * at least 1/2) it is taken as 0. */
 #define NEGLIGIBLE_TAIL -8.3
 
+#define LOG_SQRT_TWO_PI 0.91893853320467274178
+
+/* exp(-(x^2 - x0^2) / 2) for the far form: (x - x0)(x + x0) has no cancellation. */
+static double far_ratio(double x, double x0)
+{
+    return exp(-0.5 * (x - x0) * (x + x0));
+}
+
 void normal_interval_init(normal_interval *s, double a, double b)
 {
-    int about_zero = a < 0.0 && b > 0.0;
     s->a = a;
     s->b = b;
+    s->far = a >= NORMAL_FAR || b <= -NORMAL_FAR;
+    if (s->far) {
+        /* In the upper tail (a >= 20; the lower one mirrored): mass / phi(a) =
+         * R(a) - e^{-(b^2 - a^2)/2} R(b) = (R(a) - R(b)) + R(b)(1 - e^{-(b^2 - a^2)/2}),
+         * both terms >= 0. */
+        double lo = a >= NORMAL_FAR ? a : -b, hi = a >= NORMAL_FAR ? b : -a;
+        double rh = isinf(hi) ? 0.0 : normal_mills(hi);
+        s->x0 = a >= NORMAL_FAR ? a : b;
+        s->m = (normal_mills(lo) - rh) + rh * -expm1(-0.5 * (hi - lo) * (hi + lo));
+        s->log_mass = -0.5 * lo * lo - LOG_SQRT_TWO_PI + log(s->m);
+        s->mass = exp(s->log_mass); /* underflows far out: not used there */
+        s->lower = s->upper = 0.0;
+        return;
+    }
+    int about_zero = a < 0.0 && b > 0.0;
+    s->x0 = 0.0;
+    s->m = 0.0;
     s->lower = about_zero && a < NEGLIGIBLE_TAIL ? 0.0 : normal_lower(a);
     s->upper = about_zero && -b < NEGLIGIBLE_TAIL ? 0.0 : normal_lower(-b);
     if (b <= 0.0)
@@ -52,15 +85,49 @@ void normal_interval_init(normal_interval *s, double a, double b)
     else
         s->mass = (0.5 - s->lower) + (0.5 - s->upper);
     if (s->mass < 0.0) s->mass = 0.0;
+    s->log_mass = log(s->mass);
+}
+
+double normal_interval_density(const normal_interval *s, double x)
+{
+    static const double inv_sqrt_two_pi = 0.39894228040143267794;
+    if (s->far) return far_ratio(x, s->x0) / s->m; /* phi(x) / (phi(x0) m) */
+    return inv_sqrt_two_pi * exp(-0.5 * x * x) / s->mass;
+}
+
+/* The far upper tail's inversion: the x in [a, b] with P(X >= x | [a, b]) = w, i.e.
+ * e^{-(x^2 - a^2)/2} R(x) = w m + e^{-(b^2 - a^2)/2} R(b) =: T, by Newton on the
+ * log, g(x) = -(x^2 - a^2)/2 + log R(x) - log T, g' = -1/R(x), from
+ * x^2 = a^2 - 2 log(T a) (R ~ 1/x). */
+static double far_upper_draw(double a, double b, double m, double w)
+{
+    double rb = isinf(b) ? 0.0 : normal_mills(b) * far_ratio(b, a);
+    double log_t = log(w * m + rb);
+    double x = sqrt(fmax(a * a - 2.0 * (log_t + log(a)), a * a));
+    for (int k = 0; k < 6; ++k) {
+        double r = normal_mills(x);
+        double step = r * (-0.5 * (x - a) * (x + a) + log(r) - log_t);
+        x += step;
+        if (x < a) x = a;
+        if (x > b) x = b;
+        if (fabs(step) <= 1e-16 * x) break;
+    }
+    return x;
 }
 
 double normal_interval_draw(const normal_interval *s, double u)
 {
     double a = s->a, b = s->b;
-    if (!(s->mass > 0.0)) return a > 0.0 ? a : (b < 0.0 ? b : 0.0);
     /* u in [0, 1) taken into [2^-54, 1 - 2^-53]: never a cut end itself, where the
      * density can underflow to 0 (a cut 1e8 standard deviations out). */
     double v = 0x1p-54 + u * (1.0 - 0x1p-53);
+    if (s->far) {
+        /* P(X <= x) = v mass: the upper tail keeps 1 - v above x, the mirrored lower
+         * tail v below it. */
+        return a >= NORMAL_FAR ? far_upper_draw(a, b, s->m, 1.0 - v)
+                               : -far_upper_draw(-b, -a, s->m, v);
+    }
+    if (!(s->mass > 0.0)) return a > 0.0 ? a : (b < 0.0 ? b : 0.0);
     /* P(X <= x) = Phi(a) + v mass; past one half the same point as the upper tail
      * 1 - Phi(b) + (1 - v) mass, so the quantile is always taken of a tail. */
     double p = s->lower + v * s->mass;

@@ -14,8 +14,10 @@
 #include "proposal.h"
 
 /* The uniform sphere's share for elliptical fibers, whose lobes can leave where the
- * circular proposal never goes: it keeps the pdf > 0 wherever S is. */
+ * circular proposal never goes, and for every other model (2^-12: it costs a
+ * draw's weight at most 1 / (1 - 2^-12) more): it keeps the pdf > 0 wherever S is. */
 #define ELLIPSE_UNIFORM_SHARE 0.1
+#define DEFENSIVE_UNIFORM_SHARE 0x1p-12
 
 /* The glint component's share of TRT from its power G against the lobe's (about
  * 1 in h): G / (1 + G). For conserved glints G is taken as half the strength t. */
@@ -117,17 +119,20 @@ void proposal_table_init(proposal_table *t, const marschner_model_t *m)
         refracted_powers(m, MARSCHNER_HALF_PI * k / (PROPOSAL_REFRACTED_NODES - 1),
                          t->refracted[k]);
     /* Over the angles its N_p refracts at across its spread: theta_d = theta_r -
-     * alpha -+ beta for the Gaussian, theta_i = 2 alpha - theta_r -+ 2 beta for
-     * d'Eon's (angles.h), weighted 1/4, 1/2, 1/4. */
+     * alpha -+ beta for the Gaussian, weighted 1/4, 1/2, 1/4; d'Eon's lobe refracts
+     * at theta_r itself (angles.h), the same across its spread. */
     int deon = m->params.longitudinal == MARSCHNER_LONGITUDINAL_DEON;
     for (int k = 0; k < PROPOSAL_TABLE_NODES; ++k) {
         double theta_r = MARSCHNER_PI * k / (PROPOSAL_TABLE_NODES - 1) - MARSCHNER_HALF_PI;
         for (int c = 0; c < PROPOSAL_COMPONENTS; ++c) {
+            if (deon) {
+                t->power[k][c] = refracted_power(t, c, theta_r);
+                continue;
+            }
             double alpha = component_alpha(m, c), beta = component_beta(m, c);
-            double centre = deon ? 2.0 * alpha - theta_r : theta_r - alpha;
-            double spread = deon ? 2.0 * beta : beta, sum = 0.0;
+            double centre = theta_r - alpha, sum = 0.0;
             for (int j = -1; j <= 1; ++j) {
-                double theta = fmin(MARSCHNER_HALF_PI, fmax(-MARSCHNER_HALF_PI, centre + j * spread));
+                double theta = fmin(MARSCHNER_HALF_PI, fmax(-MARSCHNER_HALF_PI, centre + j * beta));
                 sum += (j == 0 ? 0.5 : 0.25) * refracted_power(t, c, theta);
             }
             t->power[k][c] = sum;
@@ -151,35 +156,37 @@ void proposal_init(proposal *pr, const marschner_model_t *m, double theta_r)
     pr->theta_r = theta_r;
     pr->deon = m->params.longitudinal == MARSCHNER_LONGITUDINAL_DEON;
     pr->uniform = 0.0;
-    for (int c = 0; c < PROPOSAL_COMPONENTS; ++c) pr->choice[c] = pr->height[c] = 0.0;
+    for (int c = 0; c < PROPOSAL_COMPONENTS; ++c) pr->choice[c] = 0.0;
     if (m->kajiya_kay) return;
-    double power[PROPOSAL_COMPONENTS], mass[PROPOSAL_COMPONENTS], total = 0.0;
+    double power[PROPOSAL_COMPONENTS], log_weight[PROPOSAL_COMPONENTS], top = -INFINITY;
     component_powers(m, theta_r, power);
     /* theta_i in [-pi/2, pi/2] is theta_h in [(theta_r - pi/2) / 2, (theta_r + pi/2) / 2]. */
     double lo = 0.5 * (theta_r - MARSCHNER_HALF_PI), hi = 0.5 * (theta_r + MARSCHNER_HALF_PI);
     for (int c = 0; c < PROPOSAL_COMPONENTS; ++c) {
-        mass[c] = 0.0;
-        if (!component_on(m, c)) continue;
-        if (pr->deon) { /* the vMF draw covers all of [-pi/2, pi/2] */
-            mass[c] = 1.0;
-        } else {
+        log_weight[c] = -INFINITY;
+        if (!component_on(m, c) || !(power[c] > 0.0)) continue;
+        /* Each component's power times its lobe's mass inside the range, in logs: a
+         * lobe 38 widths outside the range has a mass of 1e-314, which must neither
+         * vanish nor, alone, divide its density into an overflow. */
+        double log_mass = 0.0; /* the vMF draw covers all of [-pi/2, pi/2] */
+        if (!pr->deon) {
             double alpha = component_alpha(m, c), beta = component_beta(m, c);
             normal_interval_init(&pr->range[c], (lo - alpha) / beta, (hi - alpha) / beta);
-            mass[c] = pr->range[c].mass;
+            log_mass = pr->range[c].log_mass;
         }
-        total += power[c] * mass[c];
+        log_weight[c] = log(power[c]) + log_mass;
+        if (log_weight[c] > top) top = log_weight[c];
     }
-    if (!(total > 0.0 && total <= DBL_MAX)) { /* no lobe carries power here (opaque, lobes off) */
+    if (!(top > -INFINITY && top < INFINITY)) { /* no lobe carries power here (opaque, lobes off) */
         pr->uniform = 1.0;
         return;
     }
-    for (int c = 0; c < PROPOSAL_COMPONENTS; ++c) {
-        if (!(mass[c] > 0.0)) continue;
-        pr->choice[c] = power[c] * mass[c] / total;
-        /* choice / (2 beta mass): the density of theta_i = 2 theta_h - theta_r */
-        pr->height[c] = power[c] / (2.0 * component_beta(m, c) * total);
-    }
-    if (m->elliptical) pr->uniform = ELLIPSE_UNIFORM_SHARE;
+    double total = 0.0;
+    for (int c = 0; c < PROPOSAL_COMPONENTS; ++c) total += exp(log_weight[c] - top);
+    for (int c = 0; c < PROPOSAL_COMPONENTS; ++c) pr->choice[c] = exp(log_weight[c] - top) / total;
+    /* A defensive share of the uniform sphere keeps the pdf > 0 and the weight finite
+     * wherever S is, far outside every lobe's draw included. */
+    pr->uniform = m->elliptical ? ELLIPSE_UNIFORM_SHARE : DEFENSIVE_UNIFORM_SHARE;
 }
 
 /* The glint component's share of the TRT azimuth for this map. */
@@ -215,8 +222,10 @@ static void proposal_refraction(const marschner_model_t *m, double theta_i, doub
                                 refraction *r)
 {
     double sin_n, cos_n;
-    refraction_angle(m->params.longitudinal == MARSCHNER_LONGITUDINAL_DEON, theta_i, theta_r,
-                     &sin_n, &cos_n);
+    if (m->params.longitudinal == MARSCHNER_LONGITUDINAL_DEON)
+        refraction_angle(1, theta_r, theta_i, &sin_n, &cos_n); /* at the eye, as eval.c */
+    else
+        refraction_angle(0, theta_i, theta_r, &sin_n, &cos_n);
     refraction_init(r, m->params.eta, m->params.eta - 1.0, sin_n, cos_n);
 }
 
@@ -240,7 +249,10 @@ static void proposal_azimuths(const proposal *pr, const marschner_model_t *m, do
                               double phi_i, double phi_r, eval_azimuths *za)
 {
     za->ok = 1;
-    za->az = relative_azimuth(reduce_angle(phi_i), reduce_angle(phi_r));
+    /* as eval.c forms it: from the eye's azimuth with d'Eon's lobe (the two directions
+     * exchanged), so that the roots, and the pdf, are the same to the bit */
+    za->az = pr->deon ? relative_azimuth(reduce_angle(phi_r), reduce_angle(phi_i))
+                      : relative_azimuth(reduce_angle(phi_i), reduce_angle(phi_r));
     refraction r;
     proposal_refraction(m, theta_i, pr->theta_r, &r);
     if (pr->choice[MARSCHNER_LOBE_R] > 0.0)
@@ -269,8 +281,10 @@ double proposal_pdf_from(const proposal *pr, const marschner_model_t *m, double 
         if (pr->deon) {
             longitudinal = pr->choice[c] * deon_proposal(m, c, theta_i, pr->theta_r);
         } else {
-            double x = (theta_h - component_alpha(m, c)) / component_beta(m, c);
-            longitudinal = pr->height[c] * MARSCHNER_INV_SQRT_TWO_PI * exp(-0.5 * x * x) / cos_i;
+            /* theta_i = 2 (alpha + beta x) - theta_r: d theta_i = 2 beta dx */
+            double beta = component_beta(m, c), x = (theta_h - component_alpha(m, c)) / beta;
+            longitudinal = pr->choice[c] * normal_interval_density(&pr->range[c], x) /
+                           (2.0 * beta * cos_i);
         }
         if (longitudinal > 0.0) sum += longitudinal * component_azimuth(m, c, za);
     }
@@ -318,6 +332,15 @@ static double draw_azimuth(const marschner_model_t *m, int c, const refraction *
     }
 }
 
+/* u + 1/2 modulo 1 (a Cranley-Patterson rotation by a half): it preserves the
+ * uniform measure, so the density is unchanged, and takes u = 0, a low-discrepancy
+ * sequence's first point, to each draw's median instead of the far edge of its
+ * lobe (theta_i along the fiber, h at grazing), where S is nil. */
+static double half_turn(double u)
+{
+    return u < 0.5 ? fmin(u + 0.5, 1.0 - 0x1p-53) : u - 0.5;
+}
+
 void proposal_draw(const proposal *pr, const marschner_model_t *m, double phi_r,
                    const double u[4], double *theta_i, double *phi_i)
 {
@@ -328,8 +351,8 @@ void proposal_draw(const proposal *pr, const marschner_model_t *m, double phi_r,
         *theta_i = asin(sqrt(u[1]) * cos(MARSCHNER_TWO_PI * u[2]));
         phi = MARSCHNER_PI * (2.0 * u[0] - 1.0);
     } else if (u[0] < pr->uniform) {
-        *theta_i = asin(2.0 * u[1] - 1.0);
-        phi = MARSCHNER_PI * (2.0 * u[2] - 1.0);
+        *theta_i = asin(2.0 * half_turn(u[1]) - 1.0);
+        phi = MARSCHNER_PI * (2.0 * half_turn(u[2]) - 1.0);
     } else {
         double v = pr->uniform > 0.0 ? (u[0] - pr->uniform) / (1.0 - pr->uniform) : u[0];
         int c = -1;
@@ -340,12 +363,13 @@ void proposal_draw(const proposal *pr, const marschner_model_t *m, double phi_r,
             below += pr->choice[k];
             if (v < below) break;
         }
+        double u1 = half_turn(u[1]), u2 = half_turn(u[2]);
         if (pr->deon) {
             /* what v leaves of component c's share is uniform again: the vMF's azimuth */
             double rest = (v - (below - pr->choice[c])) / pr->choice[c];
-            *theta_i = deon_draw(m, c, pr->theta_r, u[1], rest < 0.0 ? 0.0 : (rest >= 1.0 ? 0.0 : rest));
+            *theta_i = deon_draw(m, c, pr->theta_r, u1, rest < 0.0 ? 0.0 : (rest >= 1.0 ? 0.0 : rest));
         } else {
-            double x = normal_interval_draw(&pr->range[c], u[1]);
+            double x = normal_interval_draw(&pr->range[c], u1);
             double theta_h = component_alpha(m, c) + component_beta(m, c) * x;
             double t = 2.0 * theta_h - pr->theta_r;
             *theta_i = t < -MARSCHNER_HALF_PI ? -MARSCHNER_HALF_PI
@@ -353,7 +377,7 @@ void proposal_draw(const proposal *pr, const marschner_model_t *m, double phi_r,
         }
         refraction r;
         proposal_refraction(m, *theta_i, pr->theta_r, &r);
-        phi = draw_azimuth(m, c, &r, u[2], u[3]);
+        phi = draw_azimuth(m, c, &r, u2, u[3]);
     }
     *phi_i = wrap_angle(reduce_angle(phi_r) - phi);
 }

@@ -37,8 +37,6 @@ typedef struct proposal {
     int deon;
     double choice[PROPOSAL_COMPONENTS]; /* probability of each component */
     normal_interval range[PROPOSAL_COMPONENTS]; /* Gaussian: the theta_h range, standardised */
-    double height[PROPOSAL_COMPONENTS]; /* Gaussian: choice / (2 beta mass), the scale of
-                                           its theta_i density */
     double uniform;                     /* the uniform sphere's share (defensive, elliptical) */
 } proposal;
 

@@ -335,11 +335,11 @@ marschner_result_t marschner_table_get(const marschner_table_t *table, int32_t l
     return MARSCHNER_SUCCESS;
 }
 
-/* Where an item lies on the table's theta_d axis: |theta_d|, or |theta_i| with
- * d'Eon's lobe, whose N_p refracts at theta_i (angles.h). */
+/* Where an item lies on the table's theta_d axis: |theta_d|, or |theta_r| with
+ * d'Eon's lobe, whose N_p refracts at the eye (angles.h). */
 static double table_axis_angle(const marschner_model_t *m, double theta_i, double theta_r)
 {
-    if (m->params.longitudinal == MARSCHNER_LONGITUDINAL_DEON) return fabs(theta_i);
+    if (m->params.longitudinal == MARSCHNER_LONGITUDINAL_DEON) return fabs(theta_r);
     return fabs(0.5 * (theta_r - theta_i));
 }
 
@@ -352,7 +352,12 @@ static void table_item(const marschner_table_t *t, double theta_i, double phi_i,
     double cos_td = cos_theta_d(theta_i, theta_r);
     int deon = m->params.longitudinal == MARSCHNER_LONGITUDINAL_DEON;
     /* The table's axis is the angle N_p refracts at (angles.h). */
-    double abs_td = table_axis_angle(m, theta_i, theta_r), cos_n = deon ? cos(theta_i) : cos_td;
+    double abs_td = table_axis_angle(m, theta_i, theta_r), cos_n = deon ? cos(theta_r) : cos_td;
+    if (deon) { /* the light-normalised form with the directions exchanged, as eval.c */
+        double t_i = theta_i;
+        theta_i = theta_r;
+        theta_r = t_i;
+    }
     longitudinal_geometry lg;
     longitudinal_geometry_init(&lg, deon, theta_i, theta_r, cos_td);
     double dt = abs_td - t->info.theta_d_min, abs_phi = fabs(az.phi);

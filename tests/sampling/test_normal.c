@@ -44,9 +44,43 @@ int main(void)
           "u = 0 with a cut 1e8 out: %.17g, inside the density", at_zero);
     normal_interval_init(&s, -1.0, 2.0);
     CHECK(fabs(s.mass - 0.8185946141203637) < 1e-15, "mass of [-1, 2]: %.17g", s.mass);
-    normal_interval_init(&s, 40.0, 41.0);
-    CHECK(normal_interval_draw(&s, 0.5) == 40.0 && s.mass == 0.0,
-          "underflowed mass: the end nearest 0");
+    /* Far out (normal.h's NORMAL_FAR), where the mass is below 1e-88 or underflows:
+     * the draw's quantile, the density and log(mass) against long double, whose
+     * exponent reaches 1e-4951 (erfcl(41 / sqrt 2) = 1e-367 is a normal number there). */
+    static const double far[][2] = {{20.0, 21.0}, {40.0, 41.0}, {38.0, 1000.0}, {-41.0, -40.0},
+                                    {25.0, 25.5}, {-1e3, -37.9}};
+    double worst_far = 0.0;
+    for (size_t f = 0; f < sizeof far / sizeof *far; ++f) {
+        double a = far[f][0], b = far[f][1];
+        normal_interval_init(&s, a, b);
+        /* P(X >= x) in the upper tail, P(X <= x) in the lower one, each from its own
+         * erfcl so that nothing cancels */
+        int upper = a > 0.0;
+        long double qa = 0.5L * erfcl((upper ? 1 : -1) * (long double)a / sqrtl(2.0L));
+        long double qb = 0.5L * erfcl((upper ? 1 : -1) * (long double)b / sqrtl(2.0L));
+        long double mass_ref = upper ? qa - qb : qb - qa; /* P(a <= X <= b) */
+        CHECK(fabsl((s.log_mass - logl(mass_ref)) / logl(mass_ref)) < 1e-15,
+              "[%g, %g]: log mass %.17g, long double %.20Lg", a, b, s.log_mass, logl(mass_ref));
+        for (int k = 0; k < 9; ++k) {
+            double u = k == 0 ? 0.0 : k / 9.0;
+            double x = normal_interval_draw(&s, u);
+            /* where x falls in the interval's CDF, against the u it came from */
+            long double v = 0x1p-54L + u * (1.0L - 0x1p-53L);
+            long double qx = 0.5L * erfcl((upper ? 1 : -1) * (long double)x / sqrtl(2.0L));
+            long double cdf = (upper ? qa - qx : qx - qa) / mass_ref;
+            long double dens = expl(-0.5L * (long double)x * x) / sqrtl(2.0L * 3.14159265358979323846L) /
+                               mass_ref;
+            /* the error in x, in units of one ulp of x */
+            double err = (double)(fabsl(cdf - v) / dens) / (fabs(x) * 2.220446049250313e-16);
+            worst_far = fmax(worst_far, err);
+            CHECK(x >= a && x <= b && err < 64.0, "[%g, %g] at u %g: x %.17g off by %.3g ulp", a,
+                  b, u, x, err);
+            double got = normal_interval_density(&s, x);
+            CHECK(fabsl((got - dens) / dens) < 1e-12, "[%g, %g]: density at %.17g %.17g, long "
+                  "double %.20Lg", a, b, x, got, dens);
+        }
+    }
+    printf("far intervals: draws within %.1f ulp of x\n", worst_far);
     normal_interval_init(&s, 8.0, 9.0);
     double x = normal_interval_draw(&s, 0.5), mass = s.mass;
     long double lo = 0.5L * erfcl(8.0L / sqrtl(2.0L)), hi = 0.5L * erfcl(9.0L / sqrtl(2.0L));

@@ -29,7 +29,8 @@ typedef struct pair_context {
     int channel; /* S' cos theta_i of this channel; -1: the pdf */
 } pair_context;
 
-/* Where sample() never lands the pdf is exactly 0: TT leaves a circular fiber only at
+/* Where no lobe's draw lands the pdf is exactly the defensive uniform share's
+ * 2^-12 / (4 pi) (proposal.c): TT leaves a circular fiber only at
  * |phi| >= 2 asin(1/eta') (exact map, theta_d 0), so not backwards. */
 static void check_zero_outside(void)
 {
@@ -44,10 +45,11 @@ static void check_zero_outside(void)
         double phi = (edge - 0.05) * (2.0 * k / 49.0 - 1.0); /* relative azimuth inside */
         marschner_pdf_angles(m, 0.0, -phi, 0.0, 0.0, &pdf);
         marschner_eval_angles(m, 0.0, -phi, 0.0, 0.0, rgb, NULL);
-        CHECK(pdf == 0.0 && rgb[1] == 0.0, "TT only at phi %g: pdf %g, S %g", phi, pdf, rgb[1]);
+        CHECK(pdf == 0x1p-12 / (4.0 * PI) && rgb[1] == 0.0, "TT only at phi %g: pdf %g, S %g",
+              phi, pdf, rgb[1]);
     }
     marschner_pdf_angles(m, 0.0, -3.0, 0.0, 0.0, &pdf);
-    CHECK(pdf > 0.0, "TT only at phi 3: pdf %g", pdf);
+    CHECK(pdf > 1e-3, "TT only at phi 3: pdf %g", pdf);
     marschner_model_destroy(m);
 }
 
