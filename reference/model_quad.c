@@ -1,10 +1,31 @@
 /* The quad-precision reference model (model_quad.h). */
 #include <quadmath.h>
 
+#include <string.h>
+
 #include "ellipse_quad.h"
+#include "exit_ellipse.h"
 #include "model_quad.h"
+#include "power.h"
 
 typedef __float128 q;
+
+/* The traced ellipse's bare TRT power over the circle's (power.h's table), for the
+ * cubic ellipse, built once per fiber (eta, a, sigma_a) and kept. */
+static void trt_power_scale(const marschner_params_t *P, double sin_n, double cos_n, double phi,
+                            double scale[3])
+{
+    static ellipse_residual_table table;
+    static double key[5] = {-1, -1, -1, -1, -1};
+    double want[5] = {P->eta, P->eccentricity, P->sigma_a[0], P->sigma_a[1], P->sigma_a[2]};
+    if (memcmp(key, want, sizeof key) != 0) {
+        double A, B;
+        ellipse_axes(P->eccentricity, &A, &B);
+        ellipse_residual_table_init(&table, P->eta, A, B, P->sigma_a);
+        memcpy(key, want, sizeof key);
+    }
+    ellipse_trt_scale(&table, sin_n, cos_n, phi, scale);
+}
 
 #define QPI M_PIq
 
@@ -58,10 +79,13 @@ static q fresnel3d(q eta, q cos_chi)
     return (rs * rs + rp * rp) / 2;
 }
 
-/* One lobe's fiber and geometry. */
+/* One lobe's fiber and geometry: eta and etap its exit-angle map's (the paper's eta*
+ * for a cubic ellipse's TRT), eta_att and etap_att the fiber's own, which its
+ * Fresnel factors and chords take. */
 typedef struct lobe_geom {
     int p, exact;
     q eta, etap, theta_d, c, a1, a3;
+    q eta_att, etap_att;
 } lobe_geom;
 
 static q odd(const lobe_geom *g, q gamma)
@@ -123,13 +147,13 @@ static int roots(const lobe_geom *g, q phi, q out[8])
  * 2 cos gamma_t / cos theta_t. */
 static void attenuation(const lobe_geom *g, const double sigma[3], q gamma, q out[3])
 {
-    q f = fresnel3d(g->eta, cosq(g->theta_d) * cosq(gamma));
+    q f = fresnel3d(g->eta_att, cosq(g->theta_d) * cosq(gamma));
     if (g->p == 0) {
         out[0] = out[1] = out[2] = f;
         return;
     }
-    q gt = asinq(sinq(gamma) / g->etap);
-    q st = sinq(g->theta_d) / g->eta, ct = sqrtq(1 - st * st);
+    q gt = asinq(sinq(gamma) / g->etap_att);
+    q st = sinq(g->theta_d) / g->eta_att, ct = sqrtq(1 - st * st);
     q surface = (1 - f) * (1 - f) * powq(f, g->p - 1);
     for (int c = 0; c < 3; ++c)
         out[c] = surface * expq(-(q)sigma[c] * g->p * 2 * cosq(gt) / ct);
@@ -209,9 +233,11 @@ void quad_eval(const marschner_params_t *P, int exact, q theta_i, q phi_i, q the
     q phi = wrapq(fmodq(phi_r - phi_i, 2 * QPI));
     q a = P->eccentricity, eta = P->eta;
     q e1 = 2 * (eta - 1) * a * a - eta + 2, e2 = 2 * (eta - 1) / (a * a) - eta + 2;
-    /* The paper's formula with its angle from the minor axis: phi_h - pi/2 from v,
-     * the major axis (MODEL.md), so cos(2 phi_h) enters with its sign turned. */
-    q eta_star = a < 1 && !exact && (P->features & MARSCHNER_FEATURE_ECCENTRICITY) ? (e1 + e2) / 2 - cosq(phi_i + phi_r) * (e1 - e2) / 2 : eta;
+    /* The paper's formula at the beam's azimuth phi_i (docs/model.md, "The cubic: the
+     * paper's eta*"), its angle from the minor axis: phi_i - pi/2 from v, the major
+     * axis (MODEL.md), so cos(2 phi_i) enters with its sign turned. */
+    int eta_star_trt = a < 1 && !exact && (P->features & MARSCHNER_FEATURE_ECCENTRICITY);
+    q eta_star = eta_star_trt ? (e1 + e2) / 2 - cosq(2 * phi_i) * (e1 - e2) / 2 : eta;
     for (int p = 0; p < 3; ++p) {
         lobe_geom g;
         g.p = p;
@@ -221,6 +247,8 @@ void quad_eval(const marschner_params_t *P, int exact, q theta_i, q phi_i, q the
         q tn = P->longitudinal == MARSCHNER_LONGITUDINAL_DEON ? theta_i : td;
         g.theta_d = tn;
         g.etap = sqrtq(g.eta * g.eta - sinq(tn) * sinq(tn)) / cosq(tn);
+        g.eta_att = eta;
+        g.etap_att = sqrtq(eta * eta - sinq(tn) * sinq(tn)) / cosq(tn);
         g.c = asinq(1 / g.etap);
         g.a1 = 6 * p * g.c / QPI - 2;
         g.a3 = -8 * p * g.c / (QPI * QPI * QPI);
@@ -230,6 +258,13 @@ void quad_eval(const marschner_params_t *P, int exact, q theta_i, q phi_i, q the
             quad_ellipse_azimuthal(P, p, tn, phi_i, phi, n);
         else
             azimuthal(P, &g, phi, n);
+        if (p == 2 && eta_star_trt) {
+            /* Its power the traced ellipse's: the library's own tabulated ratio
+             * (power.h), the one factor this reference takes from the library. */
+            double scale[3];
+            trt_power_scale(P, (double)fabsq(sinq(tn)), (double)cosq(tn), (double)phi_i, scale);
+            for (int c = 0; c < 3; ++c) n[c] *= scale[c];
+        }
         /* The factor of N_p: the Gaussian's M_p / cos^2 theta_d, d'Eon's 2 M_p / cos theta_r. */
         q m = P->longitudinal == MARSCHNER_LONGITUDINAL_DEON
                   ? 2 * deon(P->alpha[p], P->beta[p], theta_i, theta_r) / cosq(theta_r)

@@ -17,6 +17,7 @@ public_tests = [
   'test_table',
   'test_params_1_3',
   'test_furnace',
+  'test_furnace_ellipse',
   'test_power_energy',
 ]
 
@@ -94,4 +95,8 @@ if is_variable('trace_dep')
     dependencies : [marschner_dep, trace_dep],
     override_options : ['cpp_std=c++17'])
   test('test_power_trace', test_power_trace_exe, suite : 'trace', timeout : 120)
+  test_ellipse_energy_exe = executable('test_ellipse_energy', 'test_ellipse_energy.cpp',
+    dependencies : [marschner_dep, trace_dep],
+    override_options : ['cpp_std=c++17'])
+  test('test_ellipse_energy', test_ellipse_energy_exe, suite : 'trace', timeout : 600)
 endif

@@ -1,8 +1,9 @@
-/* Symmetries the model must have: reciprocity S(i, r) = S(r, i) (also for
- * elliptical fibers in the cubic, whose eta*(phi_h) is symmetric in i and r); N
- * even in phi for a = 1; a circular fiber's S independent of phi_h; a -> 1
- * joining the circular case; and an elliptical fiber's TRT that does depend on
- * phi_h. The exact ellipse is normalised per intercepted power, as the tracer:
+/* Symmetries the model must have: reciprocity S(i, r) = S(r, i) for a circular
+ * fiber (an elliptical one's R and TT in the cubic, which stay circular; its TRT takes
+ * eta* and its power from the beam's side, per intercepted power as the exact
+ * mode's, docs/model.md); N even in phi for a = 1; a circular fiber's S independent
+ * of phi_h; a -> 1 joining the circular case; and an elliptical fiber's TRT that does
+ * depend on phi_h. The exact ellipse is normalised per intercepted power, as the tracer:
  * there the reciprocal quantity is the cross-section W(phi_i) S(i, r), W the
  * shadow's width, checked on its bare lobes (the glint lobe is the paper's
  * construction around the caustics seen from the light, not reciprocal). */
@@ -93,8 +94,9 @@ static void check_mode(void)
             const marschner_model_t *m = e ? ellip : round;
             eval(m, ti, pi_, tr, pr, a);
             eval(m, tr, pr, ti, pi_, b);
+            if (e) a[6] = a[7] = a[8] = b[6] = b[7] = b[8] = 0.0; /* TRT: the beam's side */
             CHECK(lobes_close(a, b, 1e-12), "reciprocity (a = %s) at %g %g %g %g",
-                  e ? "0.85" : "1", ti, pi_, tr, pr);
+                  e ? "0.85, R and TT" : "1", ti, pi_, tr, pr);
         }
         /* Even in phi for a = 1. */
         double phi = pr - pi_;

@@ -43,7 +43,7 @@ static void eval_kajiya_kay(const marschner_model_t *m, double theta_i, double t
 /* N_p of a circular fiber, or of an elliptical one through the paper's
  * eta*(phi_h) in TRT (the cubic's approximation). */
 static void eval_circle_or_eta_star(const marschner_model_t *m, const refraction *r, double pi_r,
-                                    double pr_r, double sin_n, double cos_n, azimuth az,
+                                    double sin_n, double cos_n, azimuth az,
                                     double n[][3], azimuthal_derivatives *dn, int want_d,
                                     eval_azimuths *za)
 {
@@ -65,24 +65,41 @@ static void eval_circle_or_eta_star(const marschner_model_t *m, const refraction
                      za ? &za->bare[MARSCHNER_LOBE_TT] : NULL);
     }
     if (m->lobe_on[MARSCHNER_LOBE_TRT]) {
-        const refraction *r_trt = r;
+        const refraction *r_map = r;
         refraction r_star;
         if (m->elliptical) {
-            /* TRT sees eta*(phi_h), phi_h = (phi_i + phi_r) / 2 from v, the major
-             * axis. The paper's formula measures its angle from the minor axis, so
-             * it takes phi_h - pi/2: 1 - cos(2 phi_h - pi) = 2 cos^2 phi_h, and light
-             * along the major axis meets the tight end of the ellipse, eta*_2. */
-            double ch = cos(0.5 * (pi_r + pr_r));
+            /* TRT's exit angles see the paper's eta*, taken at the azimuth pi_r of the
+             * beam (the light; the eye with d'Eon's lobe) from v, the major axis, not at
+             * the paper's phi_h: a map that moves with the other direction does not
+             * keep its power over it (0.68-1.63 of the traced ellipse's; 0.95-1.06
+             * so, test_ellipse_energy). The formula measures its angle from the minor
+             * axis, so it takes pi_r - pi/2: 1 - cos(2 pi_r - pi) = 2 cos^2 pi_r, and
+             * light along the major axis meets the tight end of the ellipse, eta*_2.
+             * Its Fresnel factors and chords stay eta's (r): eta* places the
+             * caustics, it is not the fiber's index. */
+            double ch = cos(pi_r);
             double star_minus_1 = (m->params.eta - 1.0) *
                                   (m->eta_star_b_min + 2.0 * ch * ch * m->eta_star_b_span);
             refraction_init(&r_star, 1.0 + star_minus_1, star_minus_1, sin_n, cos_n);
-            r_trt = &r_star;
+            r_map = &r_star;
         }
         exit_map trt;
-        exit_map_init(&trt, r_trt, 2, m->exact);
-        azimuthal_trt(&trt, r_trt, phi, m->sigma_a, &m->glint, n[MARSCHNER_LOBE_TRT],
+        exit_map_init(&trt, r_map, 2, m->exact);
+        azimuthal_trt(&trt, r, phi, m->sigma_a, &m->glint, n[MARSCHNER_LOBE_TRT],
                       want_d ? &dn[MARSCHNER_LOBE_TRT] : NULL,
                       za ? &za->bare[MARSCHNER_LOBE_TRT] : NULL);
+        if (m->elliptical) {
+            /* its power the traced ellipse's for the beam from pi_r (power.h) */
+            double scale[3];
+            ellipse_trt_scale(&m->residual_ellipse, sin_n, cos_n, pi_r, scale);
+            for (int c = 0; c < 3; ++c) {
+                n[MARSCHNER_LOBE_TRT][c] *= scale[c];
+                if (want_d) {
+                    dn[MARSCHNER_LOBE_TRT].sigma_a[c] *= scale[c];
+                    dn[MARSCHNER_LOBE_TRT].glint_scale[c] *= scale[c];
+                }
+            }
+        }
         if (za) za->trt = trt;
     }
 }
@@ -111,14 +128,20 @@ static void eval_ellipse(const marschner_model_t *m, const refraction *r, double
 }
 
 /* The p >= 3 paths as one lobe, in TRT's share: N = P_c / (2 pi), uniform in phi,
- * with P_c their power (power.h). An elliptical fiber's residual is the circular
- * fiber's of the same eta (r). */
-static void add_residual(const marschner_model_t *m, const refraction *r,
-                         const longitudinal_geometry *lg, double *rgb, double *lobes,
-                         eval_derivatives *d)
+ * with P_c their power (power.h): the circle's from its geometric series at the
+ * refraction r, an ellipse's from its traced table at the refraction angle (sin_n,
+ * cos_n) and the azimuth pi_r of the beam (the light, or the eye with d'Eon's lobe). */
+static void add_residual(const marschner_model_t *m, const refraction *r, double sin_n,
+                         double cos_n, double pi_r, const longitudinal_geometry *lg,
+                         double *rgb, double *lobes, eval_derivatives *d)
 {
     double power[3], d_power[3];
-    power_residual(power_rule(POWER_RESIDUAL_NODES), r, m->sigma_a, power, d ? d_power : NULL);
+    if (m->elliptical)
+        ellipse_residual_lookup(&m->residual_ellipse, sin_n, cos_n, pi_r, power,
+                                d ? d_power : NULL);
+    else
+        power_residual(power_rule(POWER_RESIDUAL_NODES), r, m->sigma_a, power,
+                       d ? d_power : NULL);
     double mp = longitudinal_factor(&m->residual_lobe, lg) / MARSCHNER_TWO_PI;
     for (int c = 0; c < 3; ++c) {
         double s = mp * power[c];
@@ -131,8 +154,8 @@ static void add_residual(const marschner_model_t *m, const refraction *r,
     }
 }
 
-void eval_add_residual(const marschner_model_t *m, double theta_i, double theta_r, double *rgb,
-                       double *lobes)
+void eval_add_residual(const marschner_model_t *m, double theta_i, double phi_i, double theta_r,
+                       double *rgb, double *lobes)
 {
     /* eval_item's geometry for the paper's Gaussian M_p, which the kernels take. */
     double cos_td = cos_theta_d(theta_i, theta_r);
@@ -142,7 +165,7 @@ void eval_add_residual(const marschner_model_t *m, double theta_i, double theta_
     refraction_angle(0, theta_i, theta_r, &sin_n, &cos_n);
     refraction r;
     refraction_init(&r, m->params.eta, m->params.eta - 1.0, sin_n, cos_n);
-    add_residual(m, &r, &lg, rgb, lobes, NULL);
+    add_residual(m, &r, sin_n, cos_n, reduce_angle(phi_i), &lg, rgb, lobes, NULL);
 }
 
 static void eval_item_full(const marschner_model_t *m, double theta_i, double phi_i,
@@ -194,7 +217,7 @@ static void eval_item_full(const marschner_model_t *m, double theta_i, double ph
     if (m->ellipse_exact) {
         eval_ellipse(m, &r, pi_r, az, n, dn, d != NULL);
     } else {
-        eval_circle_or_eta_star(m, &r, pi_r, pr_r, sin_n, cos_n, az, n, dn, d != NULL, za);
+        eval_circle_or_eta_star(m, &r, pi_r, sin_n, cos_n, az, n, dn, d != NULL, za);
     }
 
     rgb[0] = rgb[1] = rgb[2] = 0.0;
@@ -214,7 +237,7 @@ static void eval_item_full(const marschner_model_t *m, double theta_i, double ph
             if (d && p == MARSCHNER_LOBE_TRT) d->glint_scale[c] = mp * dn[p].glint_scale[c];
         }
     }
-    if (m->residual) add_residual(m, &r, &lg, rgb, lobes, d);
+    if (m->residual) add_residual(m, &r, sin_n, cos_n, pi_r, &lg, rgb, lobes, d);
 }
 
 void eval_item(const marschner_model_t *m, double theta_i, double phi_i, double theta_r,

@@ -29,8 +29,8 @@ void eval_item(const marschner_model_t *m, double theta_i, double phi_i, double 
 /* Adds the residual lobe (MARSCHNER_FEATURE_RESIDUAL) to an item's S and TRT share,
  * as eval_item does last, for a model with the Gaussian M_p: the vector kernels'
  * scalar tail. */
-void eval_add_residual(const marschner_model_t *m, double theta_i, double theta_r, double *rgb,
-                       double *lobes);
+void eval_add_residual(const marschner_model_t *m, double theta_i, double phi_i, double theta_r,
+                       double *rgb, double *lobes);
 
 /* A direction item's error, or MARSCHNER_SUCCESS, in eval.h's order (wi or wr, then
  * the frame), with the vectors scaled (frame.h) for frame_angles into a, b, t and

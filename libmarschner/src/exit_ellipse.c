@@ -155,6 +155,97 @@ static void trace(const ellipse_map *m, double s, ellipse_path *out, int with_su
 
 void ellipse_trace(const ellipse_map *m, double s, ellipse_path *out) { trace(m, s, out, 1); }
 
+/* ---- The p >= 3 paths' power (the residual lobe) --------------------------- */
+
+/* One path entering at s, followed chord by chord: adds to acc, per channel,
+ * weight times the power that leaves after its third chord or later (and to trt what
+ * leaves after its second, the bare TRT lobe's), each internal
+ * hit reflecting F (1 past the critical angle) and transmitting 1 - F. What is still
+ * inside after ELLIPSE_RESIDUAL_CHORDS chords (a whispering-gallery orbit of total
+ * internal reflection) leaves sooner or later where nothing absorbs, and is
+ * absorbed otherwise. */
+static void residual_path(const ellipse_map *m, double s, double weight,
+                          const double sigma_a[3], double acc[3], double d_acc[3],
+                          double trt[3])
+{
+    const refraction *r = m->r;
+    double x = r->inv_eta_prime, t = m->t0 + s;
+    double qx = m->A * cos(t), qy = m->B * sin(t);
+    double nx = qx / (m->A * m->A), ny = qy / (m->B * m->B), nn = 1.0 / hypot(nx, ny);
+    nx *= nn, ny *= nn;
+    double dx = -m->wx, dy = -m->wy;
+    double c = -(dx * nx + dy * ny), tx = dx + c * nx, ty = dy + c * ny;
+    double cos_in = sqrt(fmax(0.0, 1.0 - x * x * (tx * tx + ty * ty)));
+    dx = x * tx - cos_in * nx, dy = x * ty - cos_in * ny;
+    double cos_gi = fmax(c, 0.0), f, tf;
+    fresnel(r, cos_gi, refraction_cos_gamma_t(r, cos_gi), &f, &tf);
+    double inside = tf, length = 0.0;
+    for (int k = 1; k <= ELLIPSE_RESIDUAL_CHORDS; ++k) {
+        /* The chord to the far side: |X + L D| = 1 in coordinates scaled to the
+         * unit circle (chord() above, without the derivative). */
+        double xs = qx / m->A, ys = qy / m->B, ex = dx / m->A, ey = dy / m->B;
+        double len = fmax(0.0, -2.0 * (xs * ex + ys * ey) / (ex * ex + ey * ey));
+        length += len;
+        qx += len * dx, qy += len * dy;
+        nx = qx / (m->A * m->A), ny = qy / (m->B * m->B), nn = 1.0 / hypot(nx, ny);
+        nx *= nn, ny *= nn;
+        c = dx * nx + dy * ny;
+        tx = dx - c * nx, ty = dy - c * ny;
+        fresnel_inside(r, fabs(c), tx * tx + ty * ty, &f, &tf);
+        double path = length / r->cos_theta_t, strongest = 0.0;
+        for (int ch = 0; ch < 3; ++ch) {
+            double tau = path > 0.0 ? sigma_a[ch] * path : 0.0;
+            double kept = inside * exp(-tau);
+            if (k == 2) trt[ch] += weight * kept * tf;
+            if (k >= 3) {
+                acc[ch] += weight * kept * tf;
+                d_acc[ch] -= path * weight * kept * tf; /* d/dsigma_a of exp(-sigma_a L) */
+            }
+            strongest = fmax(strongest, kept * f);
+        }
+        inside *= f;
+        if (strongest < 1e-17) return; /* below any channel's rounding */
+        dx -= 2.0 * c * nx, dy -= 2.0 * c * ny;
+    }
+    double path = length / r->cos_theta_t;
+    for (int ch = 0; ch < 3; ++ch)
+        if (sigma_a[ch] == 0.0 || path == 0.0) acc[ch] += weight * inside;
+}
+
+void ellipse_residual(const refraction *r, double A, double B, double phi_i,
+                      const double sigma_a[3], double out[3], double d_out[3], double trt[3])
+{
+    /* Gauss-Legendre, 8 nodes on each of 16 panels of s in [-pi/2, pi/2] (measured
+     * against 4096 trapezoids in test_ellipse_energy). */
+    static const double x8[4] = {0.18343464249564980494, 0.52553240991632898582,
+                                 0.79666647741362673959, 0.96028985649753623168};
+    static const double w8[4] = {0.36268378337836198297, 0.31370664587788728734,
+                                 0.22238103445337447054, 0.10122853629037625915};
+    ellipse_map m;
+    m.r = r;
+    m.p = 3;
+    m.A = A;
+    m.B = B;
+    m.wx = cos(phi_i);
+    m.wy = sin(phi_i);
+    m.phi_in = atan2(m.wy, m.wx);
+    m.t0 = atan2(A * m.wy, B * m.wx);
+    out[0] = out[1] = out[2] = 0.0;
+    d_out[0] = d_out[1] = d_out[2] = 0.0;
+    trt[0] = trt[1] = trt[2] = 0.0;
+    const int panels = 16;
+    double half = 0.5 * MARSCHNER_PI / panels;
+    for (int k = 0; k < panels; ++k) {
+        double mid = -MARSCHNER_HALF_PI + (2 * k + 1) * half;
+        for (int j = 0; j < 4; ++j)
+            for (int sign = -1; sign <= 1; sign += 2) {
+                double s = mid + sign * half * x8[j];
+                /* per intercepted power: (1/2) cos s ds, the circle's (1/2) dh */
+                residual_path(&m, s, 0.5 * cos(s) * half * w8[j], sigma_a, out, d_out, trt);
+            }
+    }
+}
+
 /* The zero of f between a and b, whose values fa, fb differ in sign: Illinois'
  * regula falsi (an end kept twice has its value halved), to |b - a| <= tol.
  * Returns the end on a's side (keep_a) or the end nearer the zero. */

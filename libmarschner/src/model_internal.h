@@ -6,6 +6,7 @@
 
 #include "azimuthal.h"
 #include "longitudinal.h"
+#include "power.h"
 #include "proposal.h"
 #include "simd/kernels.h"
 
@@ -26,6 +27,8 @@ struct marschner_model {
     int lobe_on[MARSCHNER_LOBE_COUNT];   /* params.features' lobe bits: a lobe off is skipped */
     int residual;                        /* MARSCHNER_FEATURE_RESIDUAL: the p >= 3 lobe, in TRT's share */
     longitudinal_lobe residual_lobe;     /* its M: alpha 0, beta_TRT */
+    ellipse_residual_table residual_ellipse; /* its power on an elliptical fiber (power.h),
+                                                set where elliptical and residual are */
     proposal_table proposal;             /* the sampler's lobe powers (proposal.h) */
     eval_block_fn block_kernel;          /* eval_block's vector kernel, NULL: eval_item's loop */
     const char *isa;                     /* the path it runs: scalar, sse2, avx2, avx512 */

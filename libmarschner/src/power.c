@@ -3,6 +3,7 @@
 #include <stddef.h>
 
 #include "power.h"
+#include "exit_ellipse.h"
 #include "numeric.h"
 
 /* Nodes x_k > 0 and weights of the n-point rules on [-1, 1] (Legendre roots by
@@ -191,5 +192,72 @@ void power_residual(const gauss_rule *rule, const refraction *r, const double si
     for (int c = 0; c < 3; ++c) {
         power[c] = acc[c];
         if (d_power) d_power[c] = acc[3 + c];
+    }
+}
+
+/* ---- The residual of an elliptical fiber, tabulated ----------------------- */
+
+void ellipse_residual_table_init(ellipse_residual_table *t, double eta, double A, double B,
+                                 const double sigma_a[3])
+{
+    for (int i = 0; i < ELLIPSE_RESIDUAL_THETA_NODES; ++i) {
+        double theta = MARSCHNER_HALF_PI * i / (ELLIPSE_RESIDUAL_THETA_NODES - 1);
+        refraction r;
+        refraction_init(&r, eta, eta - 1.0, sin(theta), cos(theta));
+        double circle[3], d_circle[3];
+        ellipse_residual(&r, 1.0, 1.0, 0.0, sigma_a, circle, d_circle, t->circle_trt[i]);
+        for (int j = 0; j < ELLIPSE_RESIDUAL_PHI_NODES; ++j) {
+            double phi = MARSCHNER_HALF_PI * j / (ELLIPSE_RESIDUAL_PHI_NODES - 1);
+            ellipse_residual(&r, A, B, phi, sigma_a, t->power[i][j], t->d_power[i][j],
+                             t->trt[i][j]);
+        }
+    }
+}
+
+/* Where (theta, phi) falls in the table: the cell (i, j) and the fractions u, v. */
+typedef struct table_point {
+    int i, j;
+    double u, v;
+} table_point;
+
+static table_point table_locate(double sin_n, double cos_n, double phi)
+{
+    /* |phi| modulo pi, then folded about pi/2: the ellipse is symmetric about v and w */
+    double f = fabs(remainder(phi, MARSCHNER_PI));
+    double x = atan2(sin_n, cos_n) * ((ELLIPSE_RESIDUAL_THETA_NODES - 1) / MARSCHNER_HALF_PI);
+    double y = f * ((ELLIPSE_RESIDUAL_PHI_NODES - 1) / MARSCHNER_HALF_PI);
+    table_point q;
+    q.i = (int)x;
+    q.j = (int)y;
+    if (q.i > ELLIPSE_RESIDUAL_THETA_NODES - 2) q.i = ELLIPSE_RESIDUAL_THETA_NODES - 2;
+    if (q.j > ELLIPSE_RESIDUAL_PHI_NODES - 2) q.j = ELLIPSE_RESIDUAL_PHI_NODES - 2;
+    q.u = x - q.i;
+    q.v = y - q.j;
+    return q;
+}
+
+static double bilinear(const double plane[][ELLIPSE_RESIDUAL_PHI_NODES][3], table_point q, int c)
+{
+    return (1 - q.u) * ((1 - q.v) * plane[q.i][q.j][c] + q.v * plane[q.i][q.j + 1][c]) +
+           q.u * ((1 - q.v) * plane[q.i + 1][q.j][c] + q.v * plane[q.i + 1][q.j + 1][c]);
+}
+
+void ellipse_residual_lookup(const ellipse_residual_table *t, double sin_n, double cos_n,
+                             double phi, double power[3], double d_power[3])
+{
+    table_point q = table_locate(sin_n, cos_n, phi);
+    for (int c = 0; c < 3; ++c) {
+        power[c] = bilinear(t->power, q, c);
+        if (d_power) d_power[c] = bilinear(t->d_power, q, c);
+    }
+}
+
+void ellipse_trt_scale(const ellipse_residual_table *t, double sin_n, double cos_n, double phi,
+                       double scale[3])
+{
+    table_point q = table_locate(sin_n, cos_n, phi);
+    for (int c = 0; c < 3; ++c) {
+        double circle = (1 - q.u) * t->circle_trt[q.i][c] + q.u * t->circle_trt[q.i + 1][c];
+        scale[c] = circle > 0.0 ? bilinear(t->trt, q, c) / circle : 1.0;
     }
 }

@@ -34,4 +34,33 @@ void power_trt_removed(const gauss_rule *rule, const exit_map *m, const refracti
 void power_residual(const gauss_rule *rule, const refraction *r, const double sigma_a[3],
                     double power[3], double d_power[3]);
 
+/* An elliptical fiber's traced powers (ellipse_residual), tabulated when the model is
+ * made over the angle N_p refracts at, |theta| in [0, pi/2], and the azimuth of the
+ * direction the beam comes from, folded into [0, pi/2] about the axes (the ellipse is
+ * symmetric about both), and interpolated bilinearly (docs/model.md, "The residual
+ * lobe" and "The cubic: the paper's eta*"): the p >= 3 paths' power for the residual
+ * lobe, and the bare TRT lobe's power beside the circle's at the same theta, which
+ * scales the cubic's TRT to the traced ellipse's power. */
+#define ELLIPSE_RESIDUAL_THETA_NODES 19
+#define ELLIPSE_RESIDUAL_PHI_NODES 19
+typedef struct ellipse_residual_table {
+    double power[ELLIPSE_RESIDUAL_THETA_NODES][ELLIPSE_RESIDUAL_PHI_NODES][3];
+    double d_power[ELLIPSE_RESIDUAL_THETA_NODES][ELLIPSE_RESIDUAL_PHI_NODES][3];
+    double trt[ELLIPSE_RESIDUAL_THETA_NODES][ELLIPSE_RESIDUAL_PHI_NODES][3];
+    double circle_trt[ELLIPSE_RESIDUAL_THETA_NODES][3]; /* the circle's, same paths */
+} ellipse_residual_table;
+
+void ellipse_residual_table_init(ellipse_residual_table *t, double eta, double A, double B,
+                                 const double sigma_a[3]);
+
+/* The residual's power (and d power / d sigma_a, or NULL) at refraction angle theta
+ * (|sin| and cos given) for a beam from azimuth phi (from v). */
+void ellipse_residual_lookup(const ellipse_residual_table *t, double sin_n, double cos_n,
+                             double phi, double power[3], double d_power[3]);
+
+/* The traced ellipse's bare TRT power over the circle's, per channel (1 where the
+ * circle's is 0), at the same angles. */
+void ellipse_trt_scale(const ellipse_residual_table *t, double sin_n, double cos_n, double phi,
+                       double scale[3]);
+
 #endif /* MARSCHNER_POWER_H */

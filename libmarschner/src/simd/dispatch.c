@@ -38,7 +38,9 @@ static int isa_supported(void)
  * by the scalar code after the kernel's lobes. */
 static int cubic_kernel_fits(const marschner_model_t *m)
 {
-    return !m->kajiya_kay && !m->exact &&
+    /* An elliptical cubic's TRT takes its power from the traced ellipse (power.h):
+     * the scalar path. */
+    return !m->kajiya_kay && !m->exact && !m->elliptical &&
            m->params.longitudinal == MARSCHNER_LONGITUDINAL_GAUSSIAN &&
            !(m->glint.conserve && m->glint.on);
 }

@@ -97,7 +97,7 @@ static void write_block(const marschner_model_t *m, const block_in *b, size_t nb
     }
     if (m->residual)
         for (size_t l = 0; l < nb; ++l)
-            eval_add_residual(m, b->ti[l], b->tr[l], rgb + 3 * (first + l),
+            eval_add_residual(m, b->ti[l], b->pi[l], b->tr[l], rgb + 3 * (first + l),
                               lobes ? lobes + 9 * (first + l) : NULL);
     fix_scalar_lanes(m, b, nb, first, rgb, lobes);
 }
