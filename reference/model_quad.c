@@ -4,27 +4,32 @@
 #include <string.h>
 
 #include "ellipse_quad.h"
-#include "exit_ellipse.h"
+#include "model_internal.h"
 #include "model_quad.h"
 #include "power.h"
 
 typedef __float128 q;
 
-/* The traced ellipse's bare TRT power over the circle's (power.h's table), for the
- * cubic ellipse, built once per fiber (eta, a, sigma_a) and kept. */
+/* The cubic ellipse's TRT power scale, the traced ellipse's bare TRT power over the
+ * power the cubic's own lobe carries (power.h's table of a library model of the same
+ * fiber), kept for the last fiber. */
 static void trt_power_scale(const marschner_params_t *P, double sin_n, double cos_n, double phi,
                             double scale[3])
 {
-    static ellipse_residual_table table;
-    static double key[5] = {-1, -1, -1, -1, -1};
-    double want[5] = {P->eta, P->eccentricity, P->sigma_a[0], P->sigma_a[1], P->sigma_a[2]};
-    if (memcmp(key, want, sizeof key) != 0) {
-        double A, B;
-        ellipse_axes(P->eccentricity, &A, &B);
-        ellipse_residual_table_init(&table, P->eta, A, B, P->sigma_a);
-        memcpy(key, want, sizeof key);
+    static marschner_model_t *model;
+    static marschner_params_t key;
+    if (!model || memcmp(&key, P, sizeof key) != 0) {
+        marschner_model_destroy(model);
+        model = NULL;
+        marschner_params_t p = *P;
+        p.azimuthal = MARSCHNER_AZIMUTHAL_CUBIC;
+        if (marschner_model_create(&p, &model) != MARSCHNER_SUCCESS) {
+            scale[0] = scale[1] = scale[2] = NAN;
+            return;
+        }
+        key = *P;
     }
-    ellipse_trt_scale(&table, sin_n, cos_n, phi, scale);
+    ellipse_trt_scale(&model->residual_ellipse, sin_n, cos_n, phi, scale, NULL);
 }
 
 #define QPI M_PIq
@@ -233,11 +238,10 @@ void quad_eval(const marschner_params_t *P, int exact, q theta_i, q phi_i, q the
     q phi = wrapq(fmodq(phi_r - phi_i, 2 * QPI));
     q a = P->eccentricity, eta = P->eta;
     q e1 = 2 * (eta - 1) * a * a - eta + 2, e2 = 2 * (eta - 1) / (a * a) - eta + 2;
-    /* The paper's formula at the beam's azimuth phi_i (docs/model.md, "The cubic: the
-     * paper's eta*"), its angle from the minor axis: phi_i - pi/2 from v, the major
-     * axis (MODEL.md), so cos(2 phi_i) enters with its sign turned. */
+    /* The paper's formula with its angle from the minor axis: phi_h - pi/2 from v,
+     * the major axis (MODEL.md), so cos(2 phi_h) enters with its sign turned. */
     int eta_star_trt = a < 1 && !exact && (P->features & MARSCHNER_FEATURE_ECCENTRICITY);
-    q eta_star = eta_star_trt ? (e1 + e2) / 2 - cosq(2 * phi_i) * (e1 - e2) / 2 : eta;
+    q eta_star = eta_star_trt ? (e1 + e2) / 2 - cosq(phi_i + phi_r) * (e1 - e2) / 2 : eta;
     for (int p = 0; p < 3; ++p) {
         lobe_geom g;
         g.p = p;

@@ -4,10 +4,10 @@
  * bisection-safeguarded Newton on each monotone piece, not by the library's closed
  * forms; the 3D Fresnel at the true incidence angle stands in for the 2D form.
  * Exact mode on an elliptical fiber (a < 1, ECCENTRICITY on) traces the ellipse
- * (ellipse_quad.h); the cubic keeps the paper's eta* for TRT's exit angles, and
- * takes one factor from the library: its TRT power scale, the library's table of the
- * traced ellipse (power.h), which test_ellipse_energy holds against the ray-traced
- * fiber. Not thread-safe (it keeps that table for the last fiber). */
+ * (ellipse_quad.h); the cubic keeps the paper's eta*(phi_h) for TRT's exit angles,
+ * and takes one factor from the library: its TRT power scale, the library's table of
+ * the traced ellipse (power.h), which test_ellipse_energy holds against the
+ * ray-traced fiber. Not thread-safe (it keeps a model of the last fiber). */
 #ifndef MARSCHNER_MODEL_QUAD_H
 #define MARSCHNER_MODEL_QUAD_H
 

@@ -4,8 +4,9 @@
  * (since 1.3): at least the suppressed TRT of k_G = 0 everywhere, and equal to it
  * where the suppression is 1 to rounding; its power is checked against the
  * h-integral of A in test_energy_integral. RESIDUAL (1.3) adds its share to TRT's
- * entry and leaves everything bit-identical when off; the elliptical fiber's
- * residual is the circular one's. CONSERVE with glints off is the bare lobe. */
+ * entry and leaves everything bit-identical when off; since 1.4 an elliptical
+ * fiber's residual is its own (the traced ellipse's, test_ellipse_energy), not the
+ * circular one's. CONSERVE with glints off is the bare lobe. */
 #include <math.h>
 #include <stdint.h>
 #include <string.h>
@@ -59,7 +60,7 @@ static void check_fiber(const marschner_params_t *base, const char *name)
     marschner_model_destroy(m);
 
     /* The residual alone, of the elliptical fiber and of the circular one of the same
-     * eta: the elliptical fiber's residual is the circular fiber's. */
+     * eta: an elliptical fiber's residual is its own. */
     static double residual[9 * N_DIRS], residual_circular[9 * N_DIRS];
     p = *base;
     p.features = MARSCHNER_FEATURE_RESIDUAL | MARSCHNER_FEATURE_ECCENTRICITY;
@@ -76,8 +77,9 @@ static void check_fiber(const marschner_params_t *base, const char *name)
             residual_differs += !same_bits(residual[9 * i + 6 + c], residual_circular[9 * i + 6 + c]);
             residual_positive += residual[9 * i + 6 + c] > 0.0;
         }
-    CHECK(residual_differs == 0, "%s: %d residual values differ from the circular fiber's", name,
-          residual_differs);
+    int elliptical = base->eccentricity < 1.0;
+    CHECK(elliptical ? residual_differs > 0 : residual_differs == 0,
+          "%s: %d residual values differ from the circular fiber's", name, residual_differs);
     CHECK(residual_positive > 0, "%s: the residual is never positive", name);
 
     /* Every combination of the 1.3 bits: RESIDUAL off is bit-identical to the
@@ -94,7 +96,8 @@ static void check_fiber(const marschner_params_t *base, const char *name)
         for (int i = 0; i < N_DIRS; ++i)
             for (int c = 0; c < 3; ++c) {
                 double sum = 0.0;
-                double res = (f & MARSCHNER_FEATURE_RESIDUAL) ? residual[9 * i + 6 + c] : 0.0;
+                const double *res_ref = ecc ? residual : residual_circular;
+                double res = (f & MARSCHNER_FEATURE_RESIDUAL) ? res_ref[9 * i + 6 + c] : 0.0;
                 for (int l = 0; l < 3; ++l) {
                     double v = lobes[9 * i + 3 * l + c];
                     double want = (f & (1u << l)) ? ref[9 * i + 3 * l + c] : 0.0;

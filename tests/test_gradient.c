@@ -107,7 +107,7 @@ static void reference_derivative(const marschner_params_t *p, int k, double h, s
 static void check_fiber(const char *name, const marschner_params_t *p, rng *r)
 {
     double ti[N], pi_[N], tr[N], pr[N], rgb[3 * N], s[3 * N];
-    static double grad[3 * N * MARSCHNER_PARAM_COUNT], ref[3 * N];
+    static double grad[3 * N * MARSCHNER_PARAM_COUNT], ref[3 * N], ref_fine[3 * N];
     for (int i = 0; i < N; ++i) {
         ti[i] = rng_range(r, -70, 70) * DEG;
         tr[i] = rng_range(r, -70, 70) * DEG;
@@ -132,6 +132,13 @@ static void check_fiber(const char *name, const marschner_params_t *p, rng *r)
         /* S near the caustic has a third derivative in a some 1e4 times its first. */
         if (k == MARSCHNER_PARAM_ECCENTRICITY) h = 1e-5;
         reference_derivative(p, k, h, N, ti, pi_, tr, pr, ref);
+        /* The same with a quarter of the step: where the two disagree beyond the
+         * tolerance S is not smooth on the stencil (an item whose exit azimuth lies
+         * next to a TRT caustic that the parameter moves, where S has a 1/sqrt peak
+         * in it, or where the traced powers' quadrature noise of an elliptical fiber
+         * shows), and the item is left out, counted (at most 24 of the 144 values:
+         * up to 17 seen in eta for the elliptical fibers below). */
+        reference_derivative(p, k, 0.25 * h, N, ti, pi_, tr, pr, ref_fine);
         /* The tolerance: 1e-6 relative (1e-5 for the library's own differences,
          * whose truncation error reaches that near the caustic), plus the rounding noise of S (taken as
          * 1e-12 S, a few thousand ulps, which covers the condition of S in each
@@ -140,20 +147,34 @@ static void check_fiber(const char *name, const marschner_params_t *p, rng *r)
         int differenced = k == MARSCHNER_PARAM_ETA || k == MARSCHNER_PARAM_ECCENTRICITY ||
                           k >= MARSCHNER_PARAM_GLINT_WIDTH;
         double amplification = 1.0 / h + (differenced ? 131072.0 / x : 0.0);
-        /* The exact ellipse (gradient.h), also d/da at a = 1 from the inside: its
-         * traced roots and caustics leave S a relative noise near 1e-10, which a
-         * step of 2^-17 x amplifies to about 1e-4. */
-        int traced = p->azimuthal == MARSCHNER_AZIMUTHAL_EXACT &&
-                     (p->eccentricity < 1.0 || k == MARSCHNER_PARAM_ECCENTRICITY);
+        /* The traced ellipse (gradient.h), also d/da at a = 1 from the inside: in
+         * exact mode its traced roots and caustics, and in both modes the traced
+         * powers tabulated by quadrature (the cubic's TRT and the residual), leave S
+         * a relative noise near 1e-10 to 1e-9 in eta and a, which a step of 2^-17 x
+         * amplifies to about 1e-4. */
+        int traced = (p->eccentricity < 1.0 || k == MARSCHNER_PARAM_ECCENTRICITY) &&
+                     (p->azimuthal == MARSCHNER_AZIMUTHAL_EXACT ||
+                      (p->features & (MARSCHNER_FEATURE_TRT | MARSCHNER_FEATURE_RESIDUAL)));
         double diff_tol = traced ? 3e-4 : 1e-5; /* traced: seen up to 2.1e-4 */
+        /* S's relative noise in the parameter: rounding (1e-12), or for an elliptical
+         * cubic or residual the traced powers' quadrature over s, whose nodes the
+         * Fresnel factors' critical-angle kinks cross as eta and a move (its second
+         * difference in eta measured up to 1.1e-7 S on 200 items of the conserving
+         * elliptical fiber below: twice that; docs/model.md) */
+        int tabulated = (p->eccentricity < 1.0 || k == MARSCHNER_PARAM_ECCENTRICITY) &&
+                        (p->azimuthal == MARSCHNER_AZIMUTHAL_CUBIC ||
+                         (p->features & MARSCHNER_FEATURE_RESIDUAL)) &&
+                        (k == MARSCHNER_PARAM_ETA || k == MARSCHNER_PARAM_ECCENTRICITY);
+        double noise = tabulated ? 2.2e-7 : 1e-12;
         /* d/da at a = 1 in exact mode is one-sided into the traced ellipse, where S
          * can curve fast (S'' near 2e4 S at theta_d 50 deg, in the glint's fade):
          * the library's second-order difference is then off by up to 1.1e-3 of the
          * item's largest derivative (seen against the reference from inside). */
-        int edge_a = traced && k == MARSCHNER_PARAM_ECCENTRICITY && p->eccentricity == 1.0;
+        int edge_a = traced && p->azimuthal == MARSCHNER_AZIMUTHAL_EXACT &&
+                     k == MARSCHNER_PARAM_ECCENTRICITY && p->eccentricity == 1.0;
         if (edge_a) diff_tol = 2e-3;
         double worst = 0.0;
-        int bad = 0;
+        int bad = 0, unresolved = 0;
         for (int j = 0; j < 3 * N; ++j) {
             double g = grad[(size_t)j * MARSCHNER_PARAM_COUNT + (size_t)k];
             /* At the a = 1 edge, relative to the item's largest derivative: a channel
@@ -161,7 +182,11 @@ static void check_fiber(const char *name, const marschner_params_t *p, rng *r)
             double scale = fabs(ref[j]);
             if (edge_a)
                 for (int c = 0; c < 3; ++c) scale = fmax(scale, fabs(ref[j - j % 3 + c]));
-            double tol = (differenced ? diff_tol : 1e-6) * scale + 1e-12 * s[j] * amplification;
+            double tol = (differenced ? diff_tol : 1e-6) * scale + noise * s[j] * amplification;
+            if (fabs(ref[j] - ref_fine[j]) > tol) {
+                ++unresolved;
+                continue;
+            }
             double ratio = isfinite(g) ? fabs(g - ref[j]) / tol : INFINITY;
             if (tol == 0.0) ratio = g == ref[j] ? 0.0 : INFINITY;
             worst = fmax(worst, ratio);
@@ -169,7 +194,10 @@ static void check_fiber(const char *name, const marschner_params_t *p, rng *r)
         }
         CHECK(bad == 0, "%s: parameter %d: %d of %d derivatives off, worst %.3g of the tolerance",
               name, k, bad, 3 * N, worst);
-        printf("%-28s param %2d: worst difference %.2e of the tolerance\n", name, k, worst);
+        CHECK(unresolved <= 24, "%s: parameter %d: %d of %d values not smooth on the stencil", name,
+              k, unresolved, 3 * N);
+        printf("%-28s param %2d: worst difference %.2e of the tolerance (%d unresolved)\n", name,
+               k, worst, unresolved);
     }
 }
 

@@ -40,8 +40,265 @@ static void eval_kajiya_kay(const marschner_model_t *m, double theta_i, double t
     }
 }
 
-/* N_p of a circular fiber, or of an elliptical one through the paper's
- * eta*(phi_h) in TRT (the cubic's approximation). */
+/* N_TRT of a circular fiber, or of an elliptical one in the cubic: its exit angles
+ * from the paper's eta*(phi_h), phi_h = (phi_i + phi_r) / 2 = pi_r + phi / 2 from v,
+ * the major axis (pi_r the beam's azimuth: the light, or the eye with d'Eon's lobe,
+ * phi the relative azimuth from it). The formula measures its angle from the minor
+ * axis, so it takes phi_h - pi/2: 1 - cos(2 phi_h - pi) = 2 cos^2 phi_h, and light
+ * along the major axis meets the tight end of the ellipse, eta*_2. Its Fresnel factors
+ * and chords stay eta's (r): eta* places the caustics, it is not the fiber's index.
+ * g: the model's glints, or a variant of them (eval_trt_power_init). Unscaled: for an
+ * ellipse eval_circle_or_eta_star gives it the traced ellipse's power. */
+static void trt_lobe(const marschner_model_t *m, const refraction *r, const glint_params *g,
+                     double pi_r, double sin_n, double cos_n, double phi, double out[3],
+                     azimuthal_derivatives *dn, exit_map *map, double *bare)
+{
+    const refraction *r_map = r;
+    refraction r_star;
+    if (m->elliptical) {
+        double ch = cos(pi_r + 0.5 * phi); /* its square has period pi: any wrap of phi */
+        double star_minus_1 = (m->params.eta - 1.0) *
+                              (m->eta_star_b_min + 2.0 * ch * ch * m->eta_star_b_span);
+        refraction_init(&r_star, 1.0 + star_minus_1, star_minus_1, sin_n, cos_n);
+        r_map = &r_star;
+    }
+    exit_map_init(map, r_map, 2, m->exact);
+    azimuthal_trt(map, r, phi, m->sigma_a, g, out, dn, bare);
+}
+
+/* The conserving glint's shape of a map, (g(w_c; phi - phi_c) + g(w_c; phi + phi_c)) /
+ * (2 erf(pi / (sqrt 2 w_c))) times the fade t: on a fixed map it integrates to t. */
+static double glint_shape(const exit_map *map, const glint_params *g, double phi)
+{
+    double one_minus_t, t = glint_strength(map, g, &one_minus_t);
+    if (!(t > 0.0)) return 0.0;
+    double dp = wrap_angle(phi - map->phi_c), dm = wrap_angle(phi + map->phi_c);
+    return t * g->norm * g->inv_two_erf *
+           (exp(-dp * dp * g->inv_two_var) + exp(-dm * dm * g->inv_two_var));
+}
+
+/* A beam's cubic elliptical N_TRT over phi does not integrate to the power of its
+ * own A(2, h): the map moves with phi_h along the integral (0.68 to 1.63 of the
+ * traced ellipse's power). What it does carry is tabulated when the model is made,
+ * over the traced ellipse's nodes (power.h), as integrals over h, where nothing is
+ * singular: each h leaves at the phi that solves phi = Phi(h; eta*(pi_r + phi/2))
+ * (mod 2 pi), and N's sum over the paths to phi integrates to
+ *     int N dphi = (1/2) int A(2, h) S(phi(h)) / |1 - (d Phi / d eta*) (d eta* / d phi)| dh,
+ * S the glint suppression at phi(h) (1 for the bare lobe), since dphi/dh along the
+ * paths is dPhi/dh over that denominator. The glint's shape (glint_shape) is smooth
+ * in phi and is integrated there. Gauss-Legendre, 16 panels of 12 nodes each in
+ * gamma (h = sin gamma) and in phi: deterministic nodes, so the tables are smooth in
+ * eta and a (the gradient's differences). From them the conserving glint's height
+ * is what the suppression removed at that beam, so that with CONSERVE the lobe keeps
+ * the bare lobe's power. */
+
+/* eta*(phi_h) - 1 and its derivative in phi = 2 (phi_h - pi_r), as trt_lobe takes it. */
+static double eta_star_minus_1(const marschner_model_t *m, double phi_h, double *d_dphi)
+{
+    double ch = cos(phi_h);
+    *d_dphi = -(m->params.eta - 1.0) * m->eta_star_b_span * sin(2.0 * phi_h);
+    return (m->params.eta - 1.0) * (m->eta_star_b_min + 2.0 * ch * ch * m->eta_star_b_span);
+}
+
+/* The cubic TRT map's exit azimuth Phi(gamma; eta*) and d Phi / d eta* (through c). */
+static double cubic_trt_phi(double star_minus_1, double sin_n, double cos_n, double gamma,
+                            double *d_deta, exit_map *map)
+{
+    refraction rs;
+    refraction_init(&rs, 1.0 + star_minus_1, star_minus_1, sin_n, cos_n);
+    exit_map_init(map, &rs, 2, 0);
+    /* dPhi/dc = (12/pi) gamma - (16/pi^3) gamma^3; c = asin(x), x = cos / sqrt(eta*^2 -
+     * sin^2): dc / d eta* = -x eta* / ((eta*^2 - sin^2) sqrt(1 - x^2)) */
+    double eta = 1.0 + star_minus_1, x = rs.inv_eta_prime;
+    double q = eta * eta - sin_n * sin_n;
+    double dc = -x * eta / (q * rs.cos_c);
+    double pi3 = MARSCHNER_PI * MARSCHNER_PI * MARSCHNER_PI;
+    *d_deta = (12.0 / MARSCHNER_PI * gamma - 16.0 / pi3 * gamma * gamma * gamma) * dc;
+    return exit_map_odd(map, gamma) + MARSCHNER_TWO_PI;
+}
+
+static double trt_h_powers(const marschner_model_t *m, const refraction *r, double pi_r,
+                           double sin_n, double cos_n, double bare[3], double d_bare[3],
+                           double supp[3], double d_supp[3], double *area)
+{
+    double least = HUGE_VAL; /* the least 1 - (d Phi / d eta*)(d eta* / d phi) */
+    static const double x12[6] = {0.98156063424671925069, 0.90411725637047485668,
+                                  0.76990267419430468704, 0.5873179542866174473,
+                                  0.36783149899818019375, 0.12523340851146891547};
+    static const double w12[6] = {0.047175336386511827195, 0.10693932599531843096,
+                                  0.16007832854334622633, 0.20316742672306592175,
+                                  0.23349253653835480876, 0.249147045813402785};
+    const int panels = 16;
+    for (int c = 0; c < 3; ++c) bare[c] = d_bare[c] = supp[c] = d_supp[c] = 0.0;
+    *area = 0.0;
+    const glint_params *g = &m->glint;
+    for (int k = 0; k < panels; ++k)
+        for (int j = 0; j < 12; ++j) {
+            double x = j < 6 ? -x12[j] : x12[11 - j], w = w12[j < 6 ? j : 11 - j];
+            /* gamma in [-pi/2, pi/2], phi in (-pi, pi], the same panels */
+            double half = 0.5 * MARSCHNER_PI / panels;
+            double gamma = -MARSCHNER_HALF_PI + (2 * k + 1) * half + half * x;
+            double phi_g = -MARSCHNER_PI + 2.0 * ((2 * k + 1) * half + half * x);
+            /* The exit azimuth of h = sin gamma: Newton on phi - Phi(gamma; eta*(phi)) */
+            exit_map map;
+            double de_dphi, dphi_de, phi = 0.0, jac = 1.0;
+            for (int it = 0; it < 30; ++it) {
+                double sm1 = eta_star_minus_1(m, pi_r + 0.5 * phi, &de_dphi);
+                double target = cubic_trt_phi(sm1, sin_n, cos_n, gamma, &dphi_de, &map);
+                double f = wrap_angle(phi - target);
+                jac = 1.0 - dphi_de * de_dphi;
+                double step = f / jac;
+                phi = wrap_angle(phi - step);
+                if (fabs(step) <= 1e-15) break;
+            }
+            double sm1 = eta_star_minus_1(m, pi_r + 0.5 * phi, &de_dphi);
+            cubic_trt_phi(sm1, sin_n, cos_n, gamma, &dphi_de, &map);
+            jac = 1.0 - dphi_de * de_dphi;
+            least = fmin(least, jac);
+            jac = fabs(jac);
+            double cos_g = cos(gamma), cos_gt = refraction_cos_gamma_t(r, cos_g), a[3];
+            attenuation_internal(r, 2, cos_g, cos_gt, m->sigma_a, a);
+            double length = 4.0 * cos_gt / r->cos_theta_t; /* two chords */
+            double one_minus_t, t = glint_strength(&map, g, &one_minus_t);
+            double dp = wrap_angle(phi - map.phi_c), dm = wrap_angle(phi + map.phi_c);
+            double sp = 1.0 - t * exp(-dp * dp * g->inv_two_var);
+            double sn = 1.0 - t * exp(-dm * dm * g->inv_two_var);
+            double weight = 0.5 * half * w * cos_g / jac; /* (1/2) dh, dh = cos gamma dgamma */
+            for (int c = 0; c < 3; ++c) {
+                bare[c] += weight * a[c];
+                d_bare[c] -= weight * length * a[c];
+                supp[c] += weight * a[c] * sp * sn;
+                d_supp[c] -= weight * length * a[c] * sp * sn;
+            }
+            /* the glint's shape over phi, at the map phi itself sees */
+            exit_map at_phi;
+            double sm1_g = eta_star_minus_1(m, pi_r + 0.5 * phi_g, &de_dphi);
+            cubic_trt_phi(sm1_g, sin_n, cos_n, 0.0, &dphi_de, &at_phi);
+            *area += 2.0 * half * w * glint_shape(&at_phi, g, phi_g);
+        }
+    return least;
+}
+
+/* The same over phi, where the map folds over phi_h (a below about 0.83 for eta
+ * 1.55: some h then leave towards three phi and the h integral has peaks at the
+ * folds): adaptive Simpson, 64 panels refined to 1e-9 of the power, which resolves
+ * the bare lobe's integrable caustic peaks; slower (0.5 to 1 s a model) and its
+ * adaptive nodes move with eta and a (the gradient's differences see 2e-7 of S). */
+typedef struct trt_integrand {
+    const marschner_model_t *m;
+    const refraction *r;
+    glint_params bare, suppressed;
+    double pi_r, sin_n, cos_n;
+} trt_integrand;
+
+enum { TRT_VALUES = 13 }; /* bare, d bare, suppressed, d suppressed (3 each), shape */
+
+static void trt_at(const trt_integrand *f, double phi, double out[TRT_VALUES])
+{
+    exit_map map;
+    azimuthal_derivatives dn;
+    trt_lobe(f->m, f->r, &f->bare, f->pi_r, f->sin_n, f->cos_n, phi, out, &dn, &map, NULL);
+    for (int c = 0; c < 3; ++c) out[3 + c] = dn.sigma_a[c];
+    trt_lobe(f->m, f->r, &f->suppressed, f->pi_r, f->sin_n, f->cos_n, phi, out + 6, &dn, &map,
+             NULL);
+    for (int c = 0; c < 3; ++c) out[9 + c] = dn.sigma_a[c];
+    out[12] = glint_shape(&map, &f->m->glint, phi);
+}
+
+static void trt_simpson(const trt_integrand *f, double a, double b, const double *fa,
+                        const double *fm, const double *fb, const double *whole, double tol,
+                        int depth, double acc[TRT_VALUES])
+{
+    double mid = 0.5 * (a + b), l[TRT_VALUES], r[TRT_VALUES], left[TRT_VALUES],
+        right[TRT_VALUES], err = 0.0;
+    trt_at(f, 0.5 * (a + mid), l);
+    trt_at(f, 0.5 * (mid + b), r);
+    double h = (b - a) / 12.0;
+    for (int k = 0; k < TRT_VALUES; ++k) {
+        left[k] = h * (fa[k] + 4.0 * l[k] + fm[k]);
+        right[k] = h * (fm[k] + 4.0 * r[k] + fb[k]);
+        if (k < 3 || (k >= 6 && k < 9)) err = fmax(err, fabs(left[k] + right[k] - whole[k]));
+    }
+    if (depth <= 0 || err <= 15.0 * tol) {
+        for (int k = 0; k < TRT_VALUES; ++k)
+            acc[k] += left[k] + right[k] + (left[k] + right[k] - whole[k]) / 15.0;
+        return;
+    }
+    trt_simpson(f, a, mid, fa, l, fm, left, 0.5 * tol, depth - 1, acc);
+    trt_simpson(f, mid, b, fm, r, fb, right, 0.5 * tol, depth - 1, acc);
+}
+
+static void trt_phi_powers(const marschner_model_t *m, const refraction *r, double pi_r,
+                           double sin_n, double cos_n, double scale, double bare[3],
+                           double d_bare[3], double supp[3], double d_supp[3], double *area)
+{
+    trt_integrand f;
+    f.m = m;
+    f.r = r;
+    f.bare = m->glint;
+    f.bare.on = 0; /* the bare lobe */
+    f.bare.scale = 0.0;
+    f.suppressed = m->glint;
+    f.suppressed.conserve = 0; /* the suppression alone: SCALE with k_G = 0 */
+    f.suppressed.scale = 0.0;
+    f.pi_r = pi_r, f.sin_n = sin_n, f.cos_n = cos_n;
+    double acc[TRT_VALUES] = {0.0};
+    const int panels = 64;
+    double tol = fmax(1e-9 * scale, 1e-15) / panels;
+    for (int k = 0; k < panels; ++k) {
+        double a = -MARSCHNER_PI + MARSCHNER_TWO_PI * k / panels;
+        double b = a + MARSCHNER_TWO_PI / panels, fa[TRT_VALUES], fm[TRT_VALUES], fb[TRT_VALUES],
+               whole[TRT_VALUES];
+        trt_at(&f, a, fa);
+        trt_at(&f, 0.5 * (a + b), fm);
+        trt_at(&f, b, fb);
+        for (int q = 0; q < TRT_VALUES; ++q) whole[q] = (b - a) / 6.0 * (fa[q] + 4.0 * fm[q] + fb[q]);
+        trt_simpson(&f, a, b, fa, fm, fb, whole, tol, 24, acc);
+    }
+    for (int c = 0; c < 3; ++c) {
+        bare[c] = acc[c];
+        d_bare[c] = acc[3 + c];
+        supp[c] = acc[6 + c];
+        d_supp[c] = acc[9 + c];
+    }
+    *area = acc[12];
+}
+
+/* Below it some h leave towards more than one phi (the map folds over phi_h). */
+#define TRT_FOLD_MARGIN 0.05
+
+void eval_trt_power_init(marschner_model_t *m)
+{
+    ellipse_residual_table *t = &m->residual_ellipse;
+    double least = HUGE_VAL;
+    for (int pass = 0; pass < 2; ++pass) {
+        int over_phi = pass == 1;
+        for (int i = 0; i < ELLIPSE_RESIDUAL_THETA_NODES; ++i) {
+            double theta = MARSCHNER_HALF_PI * i / (ELLIPSE_RESIDUAL_THETA_NODES - 1);
+            double sin_n = sin(theta), cos_n = cos(theta);
+            refraction r;
+            refraction_init(&r, m->params.eta, m->params.eta - 1.0, sin_n, cos_n);
+            for (int j = 0; j < ELLIPSE_RESIDUAL_PHI_NODES; ++j) {
+                double pi_r = MARSCHNER_HALF_PI * j / (ELLIPSE_RESIDUAL_PHI_NODES - 1);
+                if (over_phi) {
+                    double scale = fmax(fmax(t->trt[i][j][0], t->trt[i][j][1]), t->trt[i][j][2]);
+                    trt_phi_powers(m, &r, pi_r, sin_n, cos_n, scale, t->model_trt[i][j],
+                                   t->d_model_trt[i][j], t->suppressed_trt[i][j],
+                                   t->d_suppressed_trt[i][j], &t->glint_area[i][j]);
+                } else {
+                    least = fmin(least, trt_h_powers(m, &r, pi_r, sin_n, cos_n,
+                                                     t->model_trt[i][j], t->d_model_trt[i][j],
+                                                     t->suppressed_trt[i][j],
+                                                     t->d_suppressed_trt[i][j],
+                                                     &t->glint_area[i][j]));
+                }
+            }
+        }
+        if (least > TRT_FOLD_MARGIN) return;
+    }
+}
+
+/* N_p of a circular fiber, or of an elliptical one in the cubic (trt_lobe). */
 static void eval_circle_or_eta_star(const marschner_model_t *m, const refraction *r, double pi_r,
                                     double sin_n, double cos_n, azimuth az,
                                     double n[][3], azimuthal_derivatives *dn, int want_d,
@@ -65,39 +322,44 @@ static void eval_circle_or_eta_star(const marschner_model_t *m, const refraction
                      za ? &za->bare[MARSCHNER_LOBE_TT] : NULL);
     }
     if (m->lobe_on[MARSCHNER_LOBE_TRT]) {
-        const refraction *r_map = r;
-        refraction r_star;
-        if (m->elliptical) {
-            /* TRT's exit angles see the paper's eta*, taken at the azimuth pi_r of the
-             * beam (the light; the eye with d'Eon's lobe) from v, the major axis, not at
-             * the paper's phi_h: a map that moves with the other direction does not
-             * keep its power over it (0.68-1.63 of the traced ellipse's; 0.95-1.06
-             * so, test_ellipse_energy). The formula measures its angle from the minor
-             * axis, so it takes pi_r - pi/2: 1 - cos(2 pi_r - pi) = 2 cos^2 pi_r, and
-             * light along the major axis meets the tight end of the ellipse, eta*_2.
-             * Its Fresnel factors and chords stay eta's (r): eta* places the
-             * caustics, it is not the fiber's index. */
-            double ch = cos(pi_r);
-            double star_minus_1 = (m->params.eta - 1.0) *
-                                  (m->eta_star_b_min + 2.0 * ch * ch * m->eta_star_b_span);
-            refraction_init(&r_star, 1.0 + star_minus_1, star_minus_1, sin_n, cos_n);
-            r_map = &r_star;
-        }
         exit_map trt;
-        exit_map_init(&trt, r_map, 2, m->exact);
-        azimuthal_trt(&trt, r, phi, m->sigma_a, &m->glint, n[MARSCHNER_LOBE_TRT],
-                      want_d ? &dn[MARSCHNER_LOBE_TRT] : NULL,
-                      za ? &za->bare[MARSCHNER_LOBE_TRT] : NULL);
-        if (m->elliptical) {
-            /* its power the traced ellipse's for the beam from pi_r (power.h) */
-            double scale[3];
-            ellipse_trt_scale(&m->residual_ellipse, sin_n, cos_n, pi_r, scale);
+        double *out = n[MARSCHNER_LOBE_TRT];
+        azimuthal_derivatives *d_out = want_d ? &dn[MARSCHNER_LOBE_TRT] : NULL;
+        int conserve_ellipse = m->elliptical && m->glint.on && m->glint.conserve;
+        if (conserve_ellipse) {
+            /* the suppressed lobe plus the glint whose height is what the suppression
+             * removed at this beam (eval_trt_power_init) */
+            glint_params suppressed = m->glint;
+            suppressed.conserve = 0;
+            suppressed.scale = 0.0;
+            trt_lobe(m, r, &suppressed, pi_r, sin_n, cos_n, phi, out, d_out, &trt,
+                     za ? &za->bare[MARSCHNER_LOBE_TRT] : NULL);
+            double height[3], d_height[3], shape = glint_shape(&trt, &m->glint, phi);
+            ellipse_trt_removed(&m->residual_ellipse, sin_n, cos_n, pi_r, height,
+                                want_d ? d_height : NULL);
             for (int c = 0; c < 3; ++c) {
-                n[MARSCHNER_LOBE_TRT][c] *= scale[c];
-                if (want_d) {
-                    dn[MARSCHNER_LOBE_TRT].sigma_a[c] *= scale[c];
-                    dn[MARSCHNER_LOBE_TRT].glint_scale[c] *= scale[c];
+                out[c] += height[c] * shape;
+                if (d_out) {
+                    d_out->sigma_a[c] += d_height[c] * shape;
+                    d_out->glint_scale[c] = 0.0; /* k_G does not enter CONSERVE */
                 }
+            }
+        } else {
+            trt_lobe(m, r, &m->glint, pi_r, sin_n, cos_n, phi, out, d_out, &trt,
+                     za ? &za->bare[MARSCHNER_LOBE_TRT] : NULL);
+        }
+        if (m->elliptical) {
+            /* the bare lobe's power the traced ellipse's for the beam from pi_r
+             * (power.h) */
+            double scale[3], d_scale[3];
+            ellipse_trt_scale(&m->residual_ellipse, sin_n, cos_n, pi_r, scale,
+                              want_d ? d_scale : NULL);
+            for (int c = 0; c < 3; ++c) {
+                if (d_out) { /* (s N)' = s N' + s' N */
+                    d_out->sigma_a[c] = scale[c] * d_out->sigma_a[c] + d_scale[c] * out[c];
+                    d_out->glint_scale[c] *= scale[c];
+                }
+                out[c] *= scale[c];
             }
         }
         if (za) za->trt = trt;

@@ -18,6 +18,10 @@ typedef struct eval_derivatives {
                               has alpha 0 and beta_TRT */
 } eval_derivatives;
 
+/* Fills m->residual_ellipse's model_trt and d_model_trt, the power its unscaled
+ * cubic elliptical TRT carries at each node (eval.c), after the traced powers. */
+void eval_trt_power_init(marschner_model_t *m);
+
 /* Whether the four angles are ones the eval calls accept (eval.h). */
 int eval_angles_ok(double theta_i, double phi_i, double theta_r, double phi_r);
 

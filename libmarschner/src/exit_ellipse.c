@@ -166,7 +166,7 @@ void ellipse_trace(const ellipse_map *m, double s, ellipse_path *out) { trace(m,
  * absorbed otherwise. */
 static void residual_path(const ellipse_map *m, double s, double weight,
                           const double sigma_a[3], double acc[3], double d_acc[3],
-                          double trt[3])
+                          double trt[3], double d_trt[3])
 {
     const refraction *r = m->r;
     double x = r->inv_eta_prime, t = m->t0 + s;
@@ -179,7 +179,7 @@ static void residual_path(const ellipse_map *m, double s, double weight,
     dx = x * tx - cos_in * nx, dy = x * ty - cos_in * ny;
     double cos_gi = fmax(c, 0.0), f, tf;
     fresnel(r, cos_gi, refraction_cos_gamma_t(r, cos_gi), &f, &tf);
-    double inside = tf, length = 0.0;
+    double inside = tf, length = 0.0, leave_sum = 0.0;
     for (int k = 1; k <= ELLIPSE_RESIDUAL_CHORDS; ++k) {
         /* The chord to the far side: |X + L D| = 1 in coordinates scaled to the
          * unit circle (chord() above, without the derivative). */
@@ -196,7 +196,10 @@ static void residual_path(const ellipse_map *m, double s, double weight,
         for (int ch = 0; ch < 3; ++ch) {
             double tau = path > 0.0 ? sigma_a[ch] * path : 0.0;
             double kept = inside * exp(-tau);
-            if (k == 2) trt[ch] += weight * kept * tf;
+            if (k == 2) {
+                trt[ch] += weight * kept * tf;
+                d_trt[ch] -= path * weight * kept * tf;
+            }
             if (k >= 3) {
                 acc[ch] += weight * kept * tf;
                 d_acc[ch] -= path * weight * kept * tf; /* d/dsigma_a of exp(-sigma_a L) */
@@ -204,16 +207,30 @@ static void residual_path(const ellipse_map *m, double s, double weight,
             strongest = fmax(strongest, kept * f);
         }
         inside *= f;
+        leave_sum += tf;
         if (strongest < 1e-17) return; /* below any channel's rounding */
         dx -= 2.0 * c * nx, dy -= 2.0 * c * ny;
     }
-    double path = length / r->cos_theta_t;
-    for (int ch = 0; ch < 3; ++ch)
-        if (sigma_a[ch] == 0.0 || path == 0.0) acc[ch] += weight * inside;
+    /* What is still inside leaves at the path's mean rate per chord l, against its
+     * mean absorption per chord 1 - T: the share l / (l + 1 - T), 1 where nothing
+     * absorbs and continuous in sigma_a. */
+    double per_chord = length / r->cos_theta_t / ELLIPSE_RESIDUAL_CHORDS;
+    double l = leave_sum / ELLIPSE_RESIDUAL_CHORDS;
+    double path = per_chord * ELLIPSE_RESIDUAL_CHORDS;
+    for (int ch = 0; ch < 3; ++ch) {
+        double tau = per_chord > 0.0 ? sigma_a[ch] * per_chord : 0.0;
+        double absorbed = -expm1(-tau), kept = inside * exp(-tau * ELLIPSE_RESIDUAL_CHORDS);
+        double denom = l + absorbed, share = denom > 0.0 ? l / denom : 1.0;
+        acc[ch] += weight * kept * share;
+        /* d/dsigma_a: -L kept share + kept d share, d share = -l c e^{-tau} / denom^2 */
+        double d_share = denom > 0.0 ? -l * per_chord * (1.0 - absorbed) / (denom * denom) : 0.0;
+        d_acc[ch] += weight * kept * (d_share - path * share);
+    }
 }
 
 void ellipse_residual(const refraction *r, double A, double B, double phi_i,
-                      const double sigma_a[3], double out[3], double d_out[3], double trt[3])
+                      const double sigma_a[3], double out[3], double d_out[3], double trt[3],
+                      double d_trt[3])
 {
     /* Gauss-Legendre, 8 nodes on each of 16 panels of s in [-pi/2, pi/2] (measured
      * against 4096 trapezoids in test_ellipse_energy). */
@@ -233,6 +250,7 @@ void ellipse_residual(const refraction *r, double A, double B, double phi_i,
     out[0] = out[1] = out[2] = 0.0;
     d_out[0] = d_out[1] = d_out[2] = 0.0;
     trt[0] = trt[1] = trt[2] = 0.0;
+    d_trt[0] = d_trt[1] = d_trt[2] = 0.0;
     const int panels = 16;
     double half = 0.5 * MARSCHNER_PI / panels;
     for (int k = 0; k < panels; ++k) {
@@ -241,7 +259,7 @@ void ellipse_residual(const refraction *r, double A, double B, double phi_i,
             for (int sign = -1; sign <= 1; sign += 2) {
                 double s = mid + sign * half * x8[j];
                 /* per intercepted power: (1/2) cos s ds, the circle's (1/2) dh */
-                residual_path(&m, s, 0.5 * cos(s) * half * w8[j], sigma_a, out, d_out, trt);
+                residual_path(&m, s, 0.5 * cos(s) * half * w8[j], sigma_a, out, d_out, trt, d_trt);
             }
     }
 }

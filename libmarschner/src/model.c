@@ -3,6 +3,7 @@
 #include <string.h>
 
 #include "marschner/model.h"
+#include "eval_internal.h"
 #include "model_internal.h"
 #include "params_internal.h"
 
@@ -53,8 +54,11 @@ marschner_result_t marschner_model_create(const marschner_params_t *params,
      * cubic's TRT power (about 70 ms: only these models). */
     if (m->elliptical && (m->residual || (!m->exact && m->lobe_on[MARSCHNER_LOBE_TRT])) &&
         !m->kajiya_kay)
+    {
         ellipse_residual_table_init(&m->residual_ellipse, p->eta, m->axis_major, m->axis_minor,
                                     m->sigma_a);
+        if (!m->exact && m->lobe_on[MARSCHNER_LOBE_TRT]) eval_trt_power_init(m);
+    }
     if (!m->kajiya_kay) proposal_table_init(&m->proposal, m);
     /* Last: the kernel's choice reads the configuration above. */
     m->block_kernel = simd_select(m, &m->isa);

@@ -204,12 +204,10 @@ void ellipse_residual_table_init(ellipse_residual_table *t, double eta, double A
         double theta = MARSCHNER_HALF_PI * i / (ELLIPSE_RESIDUAL_THETA_NODES - 1);
         refraction r;
         refraction_init(&r, eta, eta - 1.0, sin(theta), cos(theta));
-        double circle[3], d_circle[3];
-        ellipse_residual(&r, 1.0, 1.0, 0.0, sigma_a, circle, d_circle, t->circle_trt[i]);
         for (int j = 0; j < ELLIPSE_RESIDUAL_PHI_NODES; ++j) {
             double phi = MARSCHNER_HALF_PI * j / (ELLIPSE_RESIDUAL_PHI_NODES - 1);
             ellipse_residual(&r, A, B, phi, sigma_a, t->power[i][j], t->d_power[i][j],
-                             t->trt[i][j]);
+                             t->trt[i][j], t->d_trt[i][j]);
         }
     }
 }
@@ -253,11 +251,30 @@ void ellipse_residual_lookup(const ellipse_residual_table *t, double sin_n, doub
 }
 
 void ellipse_trt_scale(const ellipse_residual_table *t, double sin_n, double cos_n, double phi,
-                       double scale[3])
+                       double scale[3], double d_scale[3])
 {
     table_point q = table_locate(sin_n, cos_n, phi);
     for (int c = 0; c < 3; ++c) {
-        double circle = (1 - q.u) * t->circle_trt[q.i][c] + q.u * t->circle_trt[q.i + 1][c];
-        scale[c] = circle > 0.0 ? bilinear(t->trt, q, c) / circle : 1.0;
+        double own = bilinear(t->model_trt, q, c), ellipse = bilinear(t->trt, q, c);
+        scale[c] = own > 0.0 ? ellipse / own : 1.0;
+        if (!d_scale) continue;
+        /* (E / C)' = (E' - (E / C) C') / C */
+        d_scale[c] = own > 0.0 ? (bilinear(t->d_trt, q, c) - scale[c] * bilinear(t->d_model_trt, q, c)) / own
+                               : 0.0;
+    }
+}
+
+void ellipse_trt_removed(const ellipse_residual_table *t, double sin_n, double cos_n, double phi,
+                         double height[3], double d_height[3])
+{
+    table_point q = table_locate(sin_n, cos_n, phi);
+    double area = (1 - q.u) * ((1 - q.v) * t->glint_area[q.i][q.j] + q.v * t->glint_area[q.i][q.j + 1]) +
+                  q.u * ((1 - q.v) * t->glint_area[q.i + 1][q.j] + q.v * t->glint_area[q.i + 1][q.j + 1]);
+    for (int c = 0; c < 3; ++c) {
+        double removed = bilinear(t->model_trt, q, c) - bilinear(t->suppressed_trt, q, c);
+        height[c] = area > 0.0 ? removed / area : 0.0;
+        if (d_height)
+            d_height[c] = area > 0.0 ? (bilinear(t->d_model_trt, q, c) - bilinear(t->d_suppressed_trt, q, c)) / area
+                                     : 0.0;
     }
 }

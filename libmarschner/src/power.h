@@ -39,15 +39,22 @@ void power_residual(const gauss_rule *rule, const refraction *r, const double si
  * direction the beam comes from, folded into [0, pi/2] about the axes (the ellipse is
  * symmetric about both), and interpolated bilinearly (docs/model.md, "The residual
  * lobe" and "The cubic: the paper's eta*"): the p >= 3 paths' power for the residual
- * lobe, and the bare TRT lobe's power beside the circle's at the same theta, which
- * scales the cubic's TRT to the traced ellipse's power. */
+ * lobe, and the bare TRT lobe's power beside the power the cubic's TRT carries, whose
+ * ratio scales the cubic's TRT to the traced ellipse's power. */
 #define ELLIPSE_RESIDUAL_THETA_NODES 19
 #define ELLIPSE_RESIDUAL_PHI_NODES 19
 typedef struct ellipse_residual_table {
     double power[ELLIPSE_RESIDUAL_THETA_NODES][ELLIPSE_RESIDUAL_PHI_NODES][3];
     double d_power[ELLIPSE_RESIDUAL_THETA_NODES][ELLIPSE_RESIDUAL_PHI_NODES][3];
     double trt[ELLIPSE_RESIDUAL_THETA_NODES][ELLIPSE_RESIDUAL_PHI_NODES][3];
-    double circle_trt[ELLIPSE_RESIDUAL_THETA_NODES][3]; /* the circle's, same paths */
+    double d_trt[ELLIPSE_RESIDUAL_THETA_NODES][ELLIPSE_RESIDUAL_PHI_NODES][3];
+    /* what the cubic's own TRT carries at each node (eval_trt_power_init): the bare
+     * lobe's power, the suppressed lobe's, and the area of the glint's shape */
+    double model_trt[ELLIPSE_RESIDUAL_THETA_NODES][ELLIPSE_RESIDUAL_PHI_NODES][3];
+    double d_model_trt[ELLIPSE_RESIDUAL_THETA_NODES][ELLIPSE_RESIDUAL_PHI_NODES][3];
+    double suppressed_trt[ELLIPSE_RESIDUAL_THETA_NODES][ELLIPSE_RESIDUAL_PHI_NODES][3];
+    double d_suppressed_trt[ELLIPSE_RESIDUAL_THETA_NODES][ELLIPSE_RESIDUAL_PHI_NODES][3];
+    double glint_area[ELLIPSE_RESIDUAL_THETA_NODES][ELLIPSE_RESIDUAL_PHI_NODES];
 } ellipse_residual_table;
 
 void ellipse_residual_table_init(ellipse_residual_table *t, double eta, double A, double B,
@@ -58,9 +65,16 @@ void ellipse_residual_table_init(ellipse_residual_table *t, double eta, double A
 void ellipse_residual_lookup(const ellipse_residual_table *t, double sin_n, double cos_n,
                              double phi, double power[3], double d_power[3]);
 
-/* The traced ellipse's bare TRT power over the circle's, per channel (1 where the
- * circle's is 0), at the same angles. */
+/* The traced ellipse's bare TRT power over the cubic's own, per channel (1 where the
+ * cubic's is 0), at the same angles, and (d_scale, or NULL) its derivative in
+ * sigma_a per channel. */
 void ellipse_trt_scale(const ellipse_residual_table *t, double sin_n, double cos_n, double phi,
-                       double scale[3]);
+                       double scale[3], double d_scale[3]);
+
+/* The conserving glint's height on a cubic ellipse: the power the suppression removed
+ * at this beam over the glint shape's area, (bare - suppressed) / area, and (d_height,
+ * or NULL) its derivative in sigma_a. */
+void ellipse_trt_removed(const ellipse_residual_table *t, double sin_n, double cos_n, double phi,
+                         double height[3], double d_height[3]);
 
 #endif /* MARSCHNER_POWER_H */
