@@ -18,6 +18,10 @@ typedef struct eval_derivatives {
                               has alpha 0 and beta_TRT */
 } eval_derivatives;
 
+/* Fills m->residual_ellipse's model_trt and d_model_trt, the power its unscaled
+ * cubic elliptical TRT carries at each node (eval.c), after the traced powers. */
+void eval_trt_power_init(marschner_model_t *m);
+
 /* Whether the four angles are ones the eval calls accept (eval.h). */
 int eval_angles_ok(double theta_i, double phi_i, double theta_r, double phi_r);
 
@@ -29,8 +33,8 @@ void eval_item(const marschner_model_t *m, double theta_i, double phi_i, double 
 /* Adds the residual lobe (MARSCHNER_FEATURE_RESIDUAL) to an item's S and TRT share,
  * as eval_item does last, for a model with the Gaussian M_p: the vector kernels'
  * scalar tail. */
-void eval_add_residual(const marschner_model_t *m, double theta_i, double theta_r, double *rgb,
-                       double *lobes);
+void eval_add_residual(const marschner_model_t *m, double theta_i, double phi_i, double theta_r,
+                       double *rgb, double *lobes);
 
 /* A direction item's error, or MARSCHNER_SUCCESS, in eval.h's order (wi or wr, then
  * the frame), with the vectors scaled (frame.h) for frame_angles into a, b, t and
