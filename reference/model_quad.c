@@ -239,7 +239,7 @@ void quad_eval(const marschner_params_t *P, int exact, q theta_i, q phi_i, q the
     q a = P->eccentricity, eta = P->eta;
     q e1 = 2 * (eta - 1) * a * a - eta + 2, e2 = 2 * (eta - 1) / (a * a) - eta + 2;
     /* The paper's formula with its angle from the minor axis: phi_h - pi/2 from v,
-     * the major axis (MODEL.md), so cos(2 phi_h) enters with its sign turned. */
+     * the major axis (docs/model.md), so cos(2 phi_h) enters with its sign turned. */
     int eta_star_trt = a < 1 && !exact && (P->features & MARSCHNER_FEATURE_ECCENTRICITY);
     q eta_star = eta_star_trt ? (e1 + e2) / 2 - cosq(phi_i + phi_r) * (e1 - e2) / 2 : eta;
     for (int p = 0; p < 3; ++p) {

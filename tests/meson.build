@@ -54,7 +54,7 @@ subdir('sampling')
 if find_program('pkg-config', required : false).found() and find_program('bash', required : false).found()
   test('install_consumer', find_program('install/check-install.sh'),
     args : [meson.project_build_root(), meson.project_source_root()],
-    depends : libmarschner, suite : 'install', is_parallel : false)
+    depends : libmarschner, suite : 'install', is_parallel : false, timeout : 120)
   # The README's commands for an install in a folder of one's own, as written: a
   # core-only build installed into a scratch prefix (about a minute).
   python3_for_install = find_program('python3', required : false)

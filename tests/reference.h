@@ -44,7 +44,7 @@ static inline long double ref_eta_prime(long double eta, long double theta_d)
     return sqrtl(eta * eta - s * s) / cosl(theta_d);
 }
 
-/* A(p, h) of MODEL.md for p >= 1, one channel, from the 3D quantities: the
+/* A(p, h) of docs/model.md for p >= 1, one channel, from the 3D quantities: the
  * surface factors are the 3D Fresnel at the true incidence angle (the 2D form
  * equals it), each of the p chords 2 cos gamma_t long in the normal plane and
  * 1/cos theta_t longer in 3D (sin theta_t = sin theta_d / eta). */

@@ -159,7 +159,7 @@ static void theta_nodes(nodes *out, const marschner_params_t *p, double ti, int 
     panels(out, cuts, n, -PI / 2, PI / 2, &g);
 }
 
-/* |phi| of the TRT caustic at theta_d, exact Snell and the paper's cubic (MODEL.md);
+/* |phi| of the TRT caustic at theta_d, exact Snell and the paper's cubic (docs/model.md);
  * returns how many exist (eta' < 2). */
 static int caustics(double eta, double td, double out[2])
 {

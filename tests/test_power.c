@@ -35,7 +35,7 @@ static long double ref_wrap(long double x)
     return x;
 }
 
-/* phi_c and the fade t of MODEL.md's glint pseudo-code. */
+/* phi_c and the fade t of docs/model.md's glint pseudo-code. */
 static void ref_caustic(const setting *s, long double ep, long double *phi_c, long double *t)
 {
     *t = 1.0L;

@@ -98,7 +98,7 @@ static double lobe_power(int32_t mode, int lobe, int residual, double sigma, dou
     return got;
 }
 
-/* The stiff places of MODEL.md with both options on: finite, non-negative values
+/* The stiff places of docs/model.md with both options on: finite, non-negative values
  * (a grading scale that underflows once looped for ever). */
 static void check_stiff(void)
 {

@@ -1,4 +1,4 @@
-/* Virtual indices, 2D Fresnel and absorption (MODEL.md). */
+/* Virtual indices, 2D Fresnel and absorption (docs/model.md). */
 #include <math.h>
 
 #include "attenuation.h"

@@ -1,5 +1,5 @@
 /* Refraction through the fiber: Bravais' virtual indices, the 2D Fresnel factor
- * and absorption along the internal chords (MODEL.md, "The azimuthal function").
+ * and absorption along the internal chords (docs/model.md, "Virtual indices", "Fresnel", "Attenuation").
  * Internal. */
 #ifndef MARSCHNER_ATTENUATION_H
 #define MARSCHNER_ATTENUATION_H
@@ -72,7 +72,7 @@ static inline double refraction_cos_gamma_t(const refraction *r, double cos_gi)
     return sqrt(r->one_minus_x2 + x * x * cos_gi * cos_gi);
 }
 
-/* The attenuation A(p, h) of MODEL.md for p >= 1, per channel:
+/* The attenuation A(p, h) of docs/model.md for p >= 1, per channel:
  * (1 - F)^2 F^(p-1) T^p with T = exp(-2 sigma_a cos gamma_t / cos theta_t). */
 void attenuation_internal(const refraction *r, int p, double cos_gi, double cos_gt,
                           const double sigma_a[3], double out[3]);

@@ -38,7 +38,7 @@ marschner_result_t marschner_model_create(const marschner_params_t *params,
     m->kajiya_kay = p->kind == MARSCHNER_KIND_KAJIYA_KAY;
     m->exact = p->azimuthal == MARSCHNER_AZIMUTHAL_EXACT;
     /* eta*_1 = 2(eta-1)a^2 - eta + 2 = 1 + (eta-1)(2a^2 - 1) and
-     * eta*_2 = 1 + (eta-1)(2/a^2 - 1) (MODEL.md), so
+     * eta*_2 = 1 + (eta-1)(2/a^2 - 1) (docs/model.md), so
      * eta*(phi_h) = 1 + (eta-1)((2a^2 - 1) + (1 - cos 2 phi_h)(a^-2 - a^2)): written
      * so, eta* - 1 is a sum of non-negative terms that no rounding takes to 0 or
      * below, even for a a few ulp above 1/sqrt(2) or eta near 1. */

@@ -222,7 +222,7 @@ void print_list(const char *name, const std::vector<double> &v)
     std::printf("\n");
 }
 
-// The stiff places of MODEL.md on the exact ellipse (along the fiber, phi at 0 and
+// The stiff places of docs/model.md on the exact ellipse (along the fiber, phi at 0 and
 // +-pi, huge azimuths, eta near 1 and large, a near its limit 1/sqrt 2), with and
 // without glints: finite and non-negative everywhere. With glints and k_G = 0 the
 // TRT is the suppressed lobe, never above the bare one.

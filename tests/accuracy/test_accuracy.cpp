@@ -224,7 +224,7 @@ void elliptical(const Settings &s)
         print_results(c, "cubic bare", m.cubic_bare);
         print_results(c, "cubic glints", m.cubic_glints);
         print_caustics(c, "cubic bare", m.cubic_caustics);
-        // eta*(phi_h) is right at 0 and 90 deg only (MODEL.md): there its caustics
+        // eta*(phi_h) is right at 0 and 90 deg only (docs/model.md): there its caustics
         // must sit where the ellipse's are. Measured: 0.3 deg off at 0 (eta*_2, the
         // caustics nearly merged at phi = 0), 5.4 deg at 90 (eta*_1 = 1.245: the
         // cubic's 43.9 deg against the trace's 38.5), hence 4 and 6 deg.

@@ -51,7 +51,10 @@ foreach name, target : fuzz_targets
   replay = executable('fuzz-replay-' + name, target['sources'], 'replay_main.c',
     dependencies : target['dependencies'],
     override_options : ['cpp_std=c++17'])
-  test('fuzz-corpus-' + name, replay, args : [fuzz_corpus_dir / name], suite : 'fuzz')
+  # The gradient's corpus makes elliptical models, each with its traced power tables
+  # (about 0.1 s a model, ten a gradient call): 20 s on one core.
+  test('fuzz-corpus-' + name, replay, args : [fuzz_corpus_dir / name], suite : 'fuzz',
+    timeout : 180)
   if fuzz_with_libfuzzer
     executable('fuzz-' + name, target['sources'],
       dependencies : target['dependencies'],

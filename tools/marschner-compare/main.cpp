@@ -1,6 +1,6 @@
 // marschner-compare: the model against the traced fiber. For smooth fibers on
 // a grid of theta_i, sigma_a and axis ratio a, compares the model's N_p(phi)
-// with the tracer's, lobe by lobe and in total, and quantifies MODEL.md's
+// with the tracer's, lobe by lobe and in total, and quantifies docs/model.md's
 // corrections from their formulas against the trace (docs/tracer.md).
 #include "cli.h"
 #include "output_files.h"
@@ -164,7 +164,7 @@ double fresnel(double n1, double n2, double c)
     return 0.5 * (rs * rs + rp * rp);
 }
 
-// The paper's 2D Fresnel with eta'' put into Snell's law as well (MODEL.md's
+// The paper's 2D Fresnel with eta'' put into Snell's law as well (docs/model.md's
 // warning): the s part with eta', the p part with eta'' in both places.
 double fresnel_eta_pp_snell(double eta_p, double eta_pp, double c)
 {
@@ -276,7 +276,7 @@ const char *const usage =
     "usage: marschner-compare [--rays N] [--bins N] [--curves DIR] [--seed N]\n"
     "Prints the model's error against the traced smooth fiber, per lobe and in\n"
     "total, on a grid of theta_i, sigma_a (one per channel) and axis ratio a,\n"
-    "and what MODEL.md's corrections change. --curves writes N(phi) of trace\n"
+    "and what docs/model.md's corrections change. --curves writes N(phi) of trace\n"
     "and model as tables for plotting (scripts/plot-compare.py).\n";
 
 int run(int argc, char **argv)
@@ -410,7 +410,7 @@ int run(int argc, char **argv)
     // What the corrections change, against the trace's lobe powers (circular).
     std::printf("\n## Corrections: lobe power from the formulas against the trace (a = 1)\n\n");
     std::printf("Absorption per chord: the chord 2 cos(gamma_t) against the paper's 2 (1 + cos 2 gamma_t);\n"
-                "Fresnel: the 3D form (= MODEL.md's 2D form) against eta'' in Snell's law too.\n"
+                "Fresnel: the 3D form (= docs/model.md's 2D form) against eta'' in Snell's law too.\n"
                 "Relative error of each lobe power against the trace's.\n\n");
     std::printf("| theta_i | lobe | sigma_a | trace | chord | paper's | Fresnel 3D | eta'' in Snell |\n");
     std::printf("|---|---|---|---|---|---|---|---|\n");

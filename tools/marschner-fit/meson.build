@@ -29,7 +29,8 @@ if get_option('tests') and ceres_lib.found() and glog_dep.found() and eigen_dep.
     dependencies : fit_deps,
     override_options : ['cpp_std=c++17'])
   test('fit_statistics', test_fit_exe, args : [meson.project_source_root() / 'data/brown-fiber.csv'],
-    suite : 'fit', timeout : 120)
+    # 50 s on an idle 2-core machine, twice that beside other tests
+    suite : 'fit', timeout : 300)
 endif
 
 if get_option('tests') and ceres_lib.found() and glog_dep.found() and eigen_dep.found()

@@ -138,7 +138,7 @@ void test_r_lobe()
         std::snprintf(what, sizeof what, "R lobe, theta %g deg: power through an opaque interior", theta_deg);
         check(inner == 0.0, what, inner, 0.0);
     }
-    // The 2D Fresnel with eta'' put into Snell's law as well (MODEL.md) differs
+    // The 2D Fresnel with eta'' put into Snell's law as well (docs/model.md) differs
     // from the trace at theta = 60 deg by far more than the trace's error: the
     // test would see a wrong Fresnel.
     double theta = 60.0 * deg;

@@ -22,7 +22,7 @@ inline Vec3 cross(Vec3 a, Vec3 b)
 inline Vec3 normalized(Vec3 a) { return (1.0 / std::sqrt(dot(a, a))) * a; }
 
 // The direction of (theta, phi): theta from the normal plane towards u, phi
-// from v towards w (MODEL.md).
+// from v towards w (docs/model.md).
 inline Vec3 direction(double theta, double phi)
 {
     return {std::cos(theta) * std::cos(phi), std::cos(theta) * std::sin(phi), std::sin(theta)};

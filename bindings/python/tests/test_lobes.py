@@ -1,8 +1,8 @@
 """N_p and M_p as the pictures module extracts them through the public API.
 
 References: N_R in closed form (the exact 3D Fresnel factor at the true
-incidence angle, over |2 dphi/dh| = 4 / cos(gamma_i); MODEL.md, "The azimuthal
-function" and "F(eta', eta'', gamma)") and the normalised Gaussian M_p with the
+incidence angle, over |2 dphi/dh| = 4 / cos(gamma_i); docs/model.md, "Fresnel"
+and "Exit angles and their roots") and the normalised Gaussian M_p with the
 parameters' alpha_p and beta_p."""
 
 import math

@@ -19,7 +19,8 @@ if os.environ.get("MARSCHNER_REQUIRE_MYPY") == "1":
 else:
     mypy_api = pytest.importorskip("mypy.api", reason="mypy is not installed (PyPI: mypy)")
 
-# marschner.mitsuba is being rewritten; check it here once it is annotated.
+# marschner.mitsuba (the Mitsuba 3 plugin, subclassing Mitsuba's BSDF) is not annotated
+# yet: left out of the strict check.
 NOT_YET_CHECKED = {"marschner.mitsuba"}
 
 CONFIG = """\

@@ -21,8 +21,8 @@ MARSCHNER_EXTERN_C_BEGIN
  * and, when `lobes` is not NULL, each lobe's share: lobes[9 * i + 3 * p + c] for
  * item i, lobe p (enum marschner_lobe) and channel c. S is in 1/sr, radiance out
  * per irradiance on the fiber's projected width. With MARSCHNER_LONGITUDINAL_DEON
- * S = 2 sum_p M_p N_p / cos(theta_r) (params.h); MARSCHNER_FEATURE_RESIDUAL's lobe
- * is added into TRT's share.
+ * S = 2 sum_p M_p N_p / cos(theta_i), normalised at the eye (since 1.4; params.h);
+ * MARSCHNER_FEATURE_RESIDUAL's lobe is added into TRT's share.
  *
  * Angles are in the fiber frame (u along the fiber root to tip, v and w across):
  * theta in [-pi/2, pi/2] from the normal plane towards u, phi any finite value,

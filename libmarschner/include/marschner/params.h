@@ -64,19 +64,25 @@ enum marschner_feature {
 enum marschner_longitudinal {
     /* The paper's Gaussian g(beta_p; theta_h - alpha_p), S = sum M_p N_p / cos^2 theta_d. */
     MARSCHNER_LONGITUDINAL_GAUSSIAN = 0,
-    /* d'Eon et al. 2011's energy-conserving lobe M_p(theta_i, theta_r) (pbrt-v3's
-     * csch(1/v)/(2v) e^{-sin ti' sin tr / v} I0(cos ti' cos tr / v)) with variance
-     * v = (2 beta_p)^2 in theta_r and ti' = theta_i - 2 alpha_p, normalised so that
-     * the integral of M_p cos theta_r dtheta_r is 1 at every theta_i;
-     * S = 2 sum M_p N_p / cos theta_r with N_p refracted at theta_i (Bravais'
-     * eta' of theta_i in place of theta_d, as pbrt-v3 takes its A_p from the fixed
-     * direction): each lobe then carries P_p(theta_i) across its whole spread, and
-     * the white furnace (the integral of S/2 cos theta_r over omega_r) is the sum of
-     * the lobes' powers, 1 at sigma_a = 0 with CONSERVE glints and the RESIDUAL
-     * lobe. On the specular cone (theta_r = -theta_i) of a narrow lobe it equals the
-     * Gaussian's S. Reciprocity is traded for that, as d'Eon and pbrt do: S is not
-     * symmetric in theta_i and theta_r. marschner_eval_gradient_batch and
-     * marschner_plan_model_create refuse it (MARSCHNER_ERROR_UNSUPPORTED_OPTION). */
+    /* d'Eon et al. 2011's energy-conserving lobe (pbrt-v3's csch(1/v)/(2v)
+     * e^{-sin a' sin b / v} I0(cos a' cos b / v), variance v = (2 beta_p)^2), with
+     * the model normalised at the eye, the end a path tracer holds fixed (since 1.4;
+     * 1.3 normalised it at the light): S(omega_i, omega_r) is the light-normalised
+     * form with the two directions exchanged. So every term that depends on one end
+     * takes omega_r: the lobe's shift (a' = theta_r - 2 alpha_p, b = theta_i) and its
+     * 1/cos theta_i, S = 2 sum M_p N_p / cos theta_i, N_p refracted at theta_r (Bravais'
+     * eta' of theta_r, as pbrt-v3/v4 take A_p from the fixed omega_o), and an elliptical
+     * fiber traced from the eye's side and normalised per power it intercepts there.
+     * Why: at a fixed eye each lobe then integrates over omega_i to its power
+     * P_p(theta_r) (M_p cos theta_i integrates to 1 over theta_i, N_p to P_p over phi),
+     * so the furnace a renderer sees, the integral of S/2 cos theta_i over omega_i (the
+     * sampler's mean weight), is the sum of the lobes' powers: 1 at sigma_a = 0 with
+     * CONSERVE glints and the RESIDUAL lobe (docs/model.md, "Energy"). On the specular
+     * cone (theta_r = -theta_i) of a narrow lobe it equals the Gaussian's S.
+     * Reciprocity is traded for that, as d'Eon and pbrt do: S is not symmetric in
+     * theta_i and theta_r, and the light-fixed integral is not normalised.
+     * marschner_eval_gradient_batch and marschner_plan_model_create refuse it
+     * (MARSCHNER_ERROR_UNSUPPORTED_OPTION). */
     MARSCHNER_LONGITUDINAL_DEON = 1
 };
 

@@ -18,12 +18,17 @@ MARSCHNER_EXTERN_C_BEGIN
  *     BCSDF (eval.h): the estimate of L_r per unit L_i, finite everywhere.
  * The draw follows the model (docs/sampling.md): a lobe (or the residual) chosen
  * with probability from its power at theta_r, theta_i from a Gaussian in theta_h
- * cut to [-pi/2, pi/2], and the azimuth from an offset h uniform across the
- * fiber through the lobe's own exit-angle map (cubic or exact), so a circular
- * fiber's azimuth is drawn from the lobe's own shape; TRT adds its glints as a
- * component. Elliptical fibers draw from the circular proposal with a tenth
- * spread uniformly over the sphere, so that pdf > 0 wherever S > 0. The
- * Kajiya-Kay kind draws cosine-weighted: pdf = cos(theta_i) / pi^2.
+ * cut to [-pi/2, pi/2] (d'Eon's lobe: his vMF lobe about theta_r - 2 alpha), and
+ * the azimuth from an offset h uniform across the fiber through the lobe's own
+ * exit-angle map (cubic or exact), so a circular fiber's azimuth is drawn from the
+ * lobe's own shape; TRT adds its glints as a component. Elliptical fibers draw
+ * from the circular proposal with a tenth spread uniformly over the sphere, every
+ * other fiber with 2^-12 of it (since 1.4), so that pdf > 0 and the weight finite
+ * wherever S > 0, a lobe whose peak lies outside [-pi/2, pi/2] included (at most
+ * 4 pi S' cos(theta_i) / 2^-12). Since 1.4 u[1] and u[2] enter turned by a half
+ * (u + 1/2 modulo 1, which keeps the density): u = 0, a low-discrepancy sequence's
+ * first point, draws each lobe's median, not its far edge. The Kajiya-Kay kind
+ * draws cosine-weighted: pdf = cos(theta_i) / pi^2.
  * The pdf calls return the density the sample calls draw from: bit for bit the
  * pdf a sample call wrote, given the angles or the wi it wrote, and the weight is
  * S' cos(theta_i) / pdf with the S the eval calls give for them (the vector calls

@@ -107,6 +107,37 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
                      u[4 * i], u[4 * i + 1], u[4 * i + 2], u[4 * i + 3]);
     }
 
+    /* No hole: at a pair of any accepted angles (theta_i from the input, or the drawn
+     * one moved by a few ulp, the sampler's edges), S' cos theta_i > 0 implies a
+     * finite pdf > 0 and a weight within the defensive share's bound
+     * 4 pi S' cos theta_i / 2^-12 (proposal.c). */
+    for (size_t i = 0; i < n; ++i) {
+        double ti_pair = fuzz_u8(&in) % 2 ? fuzz_angle(&in, FUZZ_HALF_PI)
+                                          : nextafter(ti[i], fuzz_u8(&in) % 2 ? 2.0 : -2.0);
+        double pi_pair = fuzz_angle(&in, 7.0);
+        if (!(fabs(ti_pair) <= FUZZ_HALF_PI && isfinite(pi_pair))) continue;
+        double rgb[3], pair_pdf;
+        FUZZ_REQUIRE(marschner_eval_angles(model, ti_pair, pi_pair, tr[i], pr[i], rgb, NULL) ==
+                             MARSCHNER_SUCCESS &&
+                         marschner_pdf_angles(model, ti_pair, pi_pair, tr[i], pr[i], &pair_pdf) ==
+                             MARSCHNER_SUCCESS,
+                     "eval or pdf refused an accepted pair");
+        FUZZ_REQUIRE(isfinite(pair_pdf) && pair_pdf >= 0.0, "pdf %g", pair_pdf);
+        for (int c = 0; c < 3; ++c) {
+            double f = 0.5 * rgb[c] * cos(ti_pair);
+            if (!(f > 0.0)) continue;
+            /* Kajiya-Kay draws cos theta_i / pi^2: its weight is pi^2 S' */
+            double w = f / pair_pdf,
+                   bound = (p.kind == MARSCHNER_KIND_KAJIYA_KAY
+                                ? FUZZ_PI * FUZZ_PI * 0.5 * rgb[c]
+                                : 4.0 * FUZZ_PI * f / 0x1p-12) * (1.0 + 1e-12) + 1e-300;
+            FUZZ_REQUIRE(pair_pdf > 0.0 && isfinite(w) && w <= bound,
+                         "a hole: S' cos theta_i %g but pdf %g (weight %g) at theta_i %.17g "
+                         "phi_i %.17g theta_r %.17g phi_r %.17g", f, pair_pdf, w, ti_pair,
+                         pi_pair, tr[i], pr[i]);
+        }
+    }
+
     /* The same from vectors in a fixed frame: wr at (theta_r, phi_r). */
     static const double tangent[3] = {0.0, 0.0, 1.0}, v[3] = {1.0, 0.0, 0.0};
     for (size_t i = 0; i < n; ++i) {

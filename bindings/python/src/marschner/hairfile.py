@@ -29,8 +29,12 @@ colour is refused with HairFileError naming what was wrong.
 import dataclasses
 import os
 import struct
+from typing import Any, List, Optional, Sequence, Tuple
 
 import numpy as np
+import numpy.typing as npt
+
+from ._outputs import PathLike, write_outputs
 
 HEADER_SIZE = 128
 SIGNATURE = b"HAIR"
@@ -52,26 +56,26 @@ class Hair:
     colour, each the file's array or its default repeated; `info` the header's
     text; `arrays` the file's flags (which arrays it had)."""
 
-    segments: np.ndarray      # (strands,) int64
-    points: np.ndarray        # (points, 3) float32
-    thickness: np.ndarray     # (points,) float32
-    transparency: np.ndarray  # (points,) float32
-    color: np.ndarray         # (points, 3) float32
+    segments: "npt.NDArray[np.int64]"       # (strands,)
+    points: "npt.NDArray[np.float32]"       # (points, 3)
+    thickness: "npt.NDArray[np.float32]"    # (points,)
+    transparency: "npt.NDArray[np.float32]"  # (points,)
+    color: "npt.NDArray[np.float32]"        # (points, 3)
     info: str = ""
     arrays: int = SEGMENTS | POINTS | THICKNESS
 
     @property
-    def offsets(self) -> np.ndarray:
+    def offsets(self) -> "npt.NDArray[np.int64]":
         """(strands + 1,): where each strand's points start, and the total."""
         return np.concatenate(([0], np.cumsum(self.segments + 1)))
 
-    def strands(self):
+    def strands(self) -> "List[npt.NDArray[np.float32]]":
         """Each strand's points, (segments + 1, 3) arrays, root first."""
         offsets = self.offsets
         return [self.points[a:b] for a, b in zip(offsets[:-1], offsets[1:])]
 
-    def write_mitsuba_curves(self, path, scale: float = 1.0, radius_scale: float = 1.0,
-                             kind: str = "bsplinecurve") -> int:
+    def write_mitsuba_curves(self, path: PathLike, scale: float = 1.0,
+                             radius_scale: float = 1.0, kind: str = "bsplinecurve") -> int:
         """Writes Mitsuba 3's curve file (x y z radius a control point, a blank line
         between curves) for a `kind` shape ("bsplinecurve" or "linearcurve"):
         points times `scale`, radius thickness / 2 times `scale * radius_scale`.
@@ -110,29 +114,24 @@ class Hair:
         return curves
 
 
-def _write_whole(path, data: bytes):
-    """Writes data to path through a temporary file beside it, so a failure leaves
-    no half-written file."""
-    path = os.fspath(path)
-    tmp = f"{path}.tmp{os.getpid()}"
-    try:
+def _write_whole(path: PathLike, data: bytes, inputs: Sequence[PathLike] = ()) -> None:
+    """Writes data to path as every writer of the package does (_outputs): through a
+    temporary file beside it, never over one of `inputs`, so a failure leaves no
+    half-written file."""
+    def write(tmp: str) -> None:
         with open(tmp, "wb") as f:
             f.write(data)
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
+    write_outputs([(path, write)], inputs=inputs)
 
 
-def _finite(name, array, per_point):
+def _finite(name: str, array: "npt.NDArray[Any]", per_point: str) -> None:
     bad = ~np.isfinite(array)
     if bad.any():
         k = int(np.flatnonzero(bad.reshape(len(array), -1).any(axis=1))[0])
         raise HairFileError(f"{name} of point {k} is not finite ({array[k]}){per_point}")
 
 
-def read(path) -> Hair:
+def read(path: PathLike) -> Hair:
     """Reads a .hair file (module docstring), checking every count first."""
     with open(path, "rb") as f:
         data = f.read()
@@ -169,7 +168,7 @@ def parse(data: bytes, name: str = "the data") -> Hair:
                             f"file is {what}")
     offset = HEADER_SIZE
 
-    def take(dtype, count, width=1):
+    def take(dtype: str, count: int, width: int = 1) -> "npt.NDArray[Any]":
         nonlocal offset
         array = np.frombuffer(data, dtype=dtype, count=count * width, offset=offset)
         offset += array.nbytes
@@ -213,9 +212,12 @@ def parse(data: bytes, name: str = "the data") -> Hair:
     return Hair(segments, xyz, thickness, transparency, color, text, arrays)
 
 
-def write(path, strands, thickness=None, transparency=None, color=None, info: str = "",
+def write(path: PathLike, strands: "Sequence[npt.ArrayLike]",
+          thickness: "Optional[npt.ArrayLike]" = None,
+          transparency: "Optional[npt.ArrayLike]" = None,
+          color: "Optional[npt.ArrayLike]" = None, info: str = "",
           default_thickness: float = 1.0, default_transparency: float = 0.0,
-          default_color=(1.0, 1.0, 1.0)) -> None:
+          default_color: Tuple[float, float, float] = (1.0, 1.0, 1.0)) -> None:
     """Writes a .hair file: `strands` a list of (n_k, 3) point arrays (n_k >= 1,
     at most 65536 points a strand), `thickness` and `transparency` None or one value
     a point (all strands' points in order), `color` None or (points, 3); the arrays
