@@ -92,9 +92,10 @@ Table read_csv(const std::string &path)
             if (!metadata_key_ok(key))
                 fail("metadata key '" + key + "' is not made of letters, digits and . _ - + :");
             if (table.find(key)) fail("metadata key '" + key + "' appears twice");
-            // A bare CR inside a line: the writer refuses such a value, so must the reader.
-            if (value.find('\r') != std::string::npos)
-                fail("metadata value of '" + key + "' contains a carriage return");
+            // The rule the writer and the EXR reader apply (a bare CR inside a line,
+            // say, is refused here as there).
+            std::string problem = metadata_value_problem(value);
+            if (!problem.empty()) fail("metadata value of '" + key + "' " + problem);
             table.metadata.emplace_back(key, value);
             continue;
         }

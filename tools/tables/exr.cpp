@@ -233,6 +233,11 @@ Table read_exr(const std::string &path)
             if (!s) throw TableError(path + ": metadata attribute '" + n + "' is not a string");
             if (!metadata_key_ok(key))
                 throw TableError(path + ": metadata key '" + key + "' is malformed");
+            // A string attribute may hold any bytes (a NUL, a line break): the rule
+            // the CSV reader and the writer apply.
+            std::string problem = metadata_value_problem(s->value());
+            if (!problem.empty())
+                throw TableError(path + ": metadata value of '" + key + "' " + problem);
             table.metadata.emplace_back(key, s->value());
         }
 

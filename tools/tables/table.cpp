@@ -40,6 +40,24 @@ bool metadata_key_ok(const std::string &key)
     return true;
 }
 
+std::string metadata_value_problem(const std::string &value)
+{
+    for (size_t i = 0; i < value.size(); ++i) {
+        unsigned char c = static_cast<unsigned char>(value[i]);
+        if ((c >= 0x20 && c != 0x7f) || c == '\t') continue;
+        const char *what = c == 0 ? "a NUL" : c == '\n' ? "a line feed"
+                         : c == '\r' ? "a carriage return" : "a control character";
+        char where[64];
+        std::snprintf(where, sizeof where, " (byte 0x%02x) at offset %zu", c, i);
+        return std::string("contains ") + what + where +
+               "; a value is one line of text without control characters";
+    }
+    if (!value.empty() && (value.front() == ' ' || value.front() == '\t' ||
+                           value.back() == ' ' || value.back() == '\t'))
+        return "starts or ends with a space or tab, which a CSV file does not keep";
+    return "";
+}
+
 static std::string lower_extension(const std::string &path)
 {
     auto slash = path.find_last_of('/');
@@ -83,9 +101,9 @@ void validate(const Table &table, const std::string &where)
                              "' is not made of letters, digits and . _ - + :");
         if (!keys.insert(kv.first).second)
             throw TableError(where + ": metadata key '" + kv.first + "' appears twice");
-        if (kv.second.find_first_of("\r\n") != std::string::npos)
-            throw TableError(where + ": metadata value of '" + kv.first +
-                             "' contains a line break");
+        std::string problem = metadata_value_problem(kv.second);
+        if (!problem.empty())
+            throw TableError(where + ": metadata value of '" + kv.first + "' " + problem);
     }
     for (size_t i = 0; i < table.samples.size(); ++i) {
         const Sample &s = table.samples[i];

@@ -74,6 +74,14 @@ void write_exr_file(const std::string &path, const Table &table);
 // Whether a metadata key is well formed: letters, digits and . _ - + :.
 bool metadata_key_ok(const std::string &key);
 
+// The one rule for metadata values, which the CSV and EXR readers and validate
+// all apply: a value is one line of text that a CSV file holds unchanged, so no
+// control character (a byte below 0x20 other than tab, or 0x7f: NUL, CR, LF
+// among them) and no space or tab at either end (the CSV reader trims them).
+// Returns "" for a good value, else what is wrong with it ("contains a line
+// feed (byte 0x0a) at offset 3"), for a message that names the key.
+std::string metadata_value_problem(const std::string &value);
+
 } // namespace marschner_tables
 
 #endif

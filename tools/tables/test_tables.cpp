@@ -21,6 +21,7 @@
 #include <ImfHeader.h>
 #include <ImfIntAttribute.h>
 #include <ImfOutputFile.h>
+#include <ImfStringAttribute.h>
 #endif
 
 using namespace marschner_tables;
@@ -239,7 +240,8 @@ static void test_write_checks()
     expect_error("write-key", [&] { write_table("keep.csv", bad_key); }, {"'white space'"});
     Table bad_value = good;
     bad_value.set("note", "two\nlines");
-    expect_error("write-newline", [&] { write_table("keep.csv", bad_value); }, {"line break"});
+    expect_error("write-newline", [&] { write_table("keep.csv", bad_value); },
+                 {"'note'", "line feed"});
     expect_error("write-no-dir", [&] { write_table("no/such/dir/x.csv", good); },
                  {"no/such/dir/x.csv", "temporary file"});
     // A refused write leaves the old file untouched and no temporary behind.
@@ -385,8 +387,98 @@ static void test_exr()
 }
 #endif
 
+// The one rule for metadata values (table.h): each of these is refused by the
+// writer, by the CSV reader where a CSV line can carry it, and by the EXR
+// reader from a string attribute written directly through OpenEXR, each time
+// with a message naming the key and what is wrong. A value with a tab inside,
+// or any other printable text, passes all three.
+struct BadValue {
+    const char *label;
+    std::string value;
+    const char *says;
+    bool csv_line; // whether a "# key = value" line can hold it
+};
+
+static const std::vector<BadValue> &bad_values()
+{
+    static const std::vector<BadValue> v = {
+        {"nul", std::string("1.5\0" "5", 5), "NUL", false},
+        {"line-feed", "1.55\n", "line feed", false},
+        {"line-feed-inside", "\n.55", "line feed", false},
+        {"carriage-return", "1.5\r5", "carriage return", true},
+        {"escape", "1.5\x1b[2J", "control character", true},
+        {"delete", "1.5\x7f", "control character", true},
+        {"leading-space", " 1.55", "space or tab", false},
+        {"trailing-tab", "1.55\t", "space or tab", false},
+    };
+    return v;
+}
+
+static void test_metadata_values()
+{
+    Table good = grid_table(false);
+    good.set("note", "a\ttab, commas = and # inside");
+    write_table("values.csv", good);
+    CHECK(read_table("values.csv").metadata == good.metadata);
+    for (const BadValue &b : bad_values()) {
+        CHECK(!metadata_value_problem(b.value).empty());
+        Table t = grid_table(false);
+        t.set("eta", b.value);
+        std::string label = std::string("write-value-") + b.label;
+        expect_error(label.c_str(), [&] { write_table("keep.csv", t); },
+                     {"keep.csv", "metadata value of 'eta'", b.says});
+        if (b.csv_line) {
+            std::string name = std::string("value-") + b.label;
+            expect_csv_error(name.c_str(),
+                             "# eta = " + b.value + "\ntheta_i,phi_i,theta_r,phi_r,R,G,B\n0,0,0,0,1,1,1\n",
+                             {":1:", "metadata value of 'eta'", b.says});
+        }
+    }
+    CHECK(metadata_value_problem("").empty() && metadata_value_problem("1.55").empty() &&
+          metadata_value_problem("a\tb").empty() && metadata_value_problem("\xc3\xa9").empty());
+}
+
+#if MARSCHNER_TABLES_HAVE_OPENEXR
+// The EXR reader applies the same rule to what a string attribute holds.
+static void test_exr_metadata_values()
+{
+    for (const BadValue &b : bad_values()) {
+        std::string path = std::string("value-") + b.label + ".exr";
+        {
+            Imf::Header header(4, 3);
+            for (auto c : {"R", "G", "B"}) header.channels().insert(c, Imf::Channel(Imf::FLOAT));
+            header.insert("marschner.table", Imf::IntAttribute(1));
+            const char *names[4] = {"phi_r", "theta_r", "phi_i", "theta_i"};
+            int counts[4] = {4, 3, 1, 1};
+            for (int a = 0; a < 4; ++a) {
+                std::string n = names[a];
+                header.insert(n + ".min", Imf::DoubleAttribute(0.0));
+                header.insert(n + ".max", Imf::DoubleAttribute(counts[a] > 1 ? 10.0 : 0.0));
+                header.insert(n + ".count", Imf::IntAttribute(counts[a]));
+            }
+            header.insert("meta:eta", Imf::StringAttribute(b.value));
+            std::vector<float> plane(12, 1.0f);
+            Imf::FrameBuffer fb;
+            for (auto c : {"R", "G", "B"})
+                fb.insert(c, Imf::Slice(Imf::FLOAT, reinterpret_cast<char *>(plane.data()),
+                                        sizeof(float), 4 * sizeof(float)));
+            Imf::OutputFile out(path.c_str(), header);
+            out.setFrameBuffer(fb);
+            out.writePixels(3);
+        }
+        std::string label = std::string("exr-value-") + b.label;
+        expect_error(label.c_str(), [&] { read_table(path); },
+                     {path, "metadata value of 'eta'", b.says});
+    }
+}
+#endif
+
 int main()
 {
+    test_metadata_values();
+#if MARSCHNER_TABLES_HAVE_OPENEXR
+    test_exr_metadata_values();
+#endif
     test_csv_round_trip();
     test_csv_malformed();
     test_write_checks();

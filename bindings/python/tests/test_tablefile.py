@@ -91,6 +91,42 @@ def test_csv_refusals(tmp_path, text, needle):
         marschner.read_table(path)
 
 
+# The one rule for metadata values, as tools/tables applies it (test_tables.cpp has
+# the same list): refused by the writer, by the CSV reader where a line can hold
+# the value, each time naming the key.
+BAD_VALUES = [
+    ("1.5\x005", "NUL", False),
+    ("1.55\n", "line feed", False),
+    ("1.5\r5", "carriage return", True),
+    ("1.5\x1b[2J", "control character", True),
+    ("1.5\x7f", "control character", True),
+    (" 1.55", "space or tab", False),
+    ("1.55\t", "space or tab", False),
+]
+
+
+@pytest.mark.parametrize("value, says, csv_line", BAD_VALUES)
+def test_metadata_value_rule(tmp_path, value, says, csv_line):
+    table = small_table()
+    table.metadata["eta"] = value
+    with pytest.raises(marschner.TableFileError, match=f"metadata value of 'eta' {'.*'}{says}"):
+        marschner.write_table(tmp_path / "t.csv", table)
+    assert not list(tmp_path.iterdir())
+    if csv_line:
+        path = tmp_path / "bad.csv"
+        path.write_bytes(("# eta = " + value + "\ntheta_i,phi_i,theta_r,phi_r,R,G,B\n"
+                          "0,0,0,0,1,1,1\n").encode())
+        with pytest.raises(marschner.TableFileError, match=f":1: metadata value of 'eta'.*{says}"):
+            marschner.read_table(path)
+
+
+def test_metadata_value_with_a_tab_inside_round_trips(tmp_path):
+    table = small_table()
+    table.metadata["note"] = "a\ttab, commas = and # inside"
+    marschner.write_table(tmp_path / "t.csv", table)
+    assert marschner.read_table(tmp_path / "t.csv").metadata == table.metadata
+
+
 def test_csv_accepts_spaces_cr_and_subnormals(tmp_path):
     path = tmp_path / "ok.csv"
     path.write_bytes(b"# k = v \r\n\r\n R, G ,B,theta_i,phi_i,theta_r,phi_r\r\n"

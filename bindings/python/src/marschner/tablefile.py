@@ -101,6 +101,24 @@ def _quoted(field):
     return f"'{field[:40]}...' ({len(field)} characters)"
 
 
+
+def _value_problem(value):
+    """The one rule for metadata values (tools/tables/table.h's
+    metadata_value_problem, which the C++ readers and writer apply): one line of
+    text that a CSV file holds unchanged, so no control character (below U+0020
+    other than tab, or U+007F: NUL, CR, LF among them) and no space or tab at
+    either end. "" for a good value, else what is wrong with it."""
+    for i, c in enumerate(value):
+        if (c >= " " and c != "\x7f") or c == "\t":
+            continue
+        what = {"\0": "a NUL", "\n": "a line feed", "\r": "a carriage return"}.get(
+            c, "a control character")
+        return (f"contains {what} (byte 0x{ord(c):02x}) at offset {i}; a value is one line "
+                "of text without control characters")
+    if value[:1] in (" ", "\t") or value[-1:] in (" ", "\t"):
+        return "starts or ends with a space or tab, which a CSV file does not keep"
+    return ""
+
 def _validate(table, where):
     if not isinstance(table, SampleTable):
         raise TypeError(f"write_table takes a SampleTable, got {type(table).__name__}")
@@ -119,8 +137,11 @@ def _validate(table, where):
         if not isinstance(key, str) or not _KEY.match(key):
             raise TableFileError(f"{where}: metadata key {key!r} is not made of letters, "
                                  "digits and . _ - + :")
-        if not isinstance(value, str) or "\r" in value or "\n" in value:
-            raise TableFileError(f"{where}: metadata value of {key!r} is not one line of text")
+        if not isinstance(value, str):
+            raise TableFileError(f"{where}: metadata value of {key!r} is not a string")
+        problem = _value_problem(value)
+        if problem:
+            raise TableFileError(f"{where}: metadata value of '{key}' {problem}")
     for i in range(n):
         thetas = (table.theta_i[i], table.theta_r[i])
         phis = (table.phi_i[i], table.phi_r[i])
@@ -187,8 +208,9 @@ def _read_csv(path):
                 fail(f"metadata key '{key}' is not made of letters, digits and . _ - + :")
             if key in metadata:
                 fail(f"metadata key '{key}' appears twice")
-            if "\r" in value:
-                fail(f"metadata value of '{key}' contains a carriage return")
+            problem = _value_problem(value)
+            if problem:
+                fail(f"metadata value of '{key}' {problem}")
             metadata[key] = value
             continue
         fields = [f.strip(" \t\r") for f in text.split(",")]
@@ -392,6 +414,9 @@ def _read_exr(path):
             raise TableFileError(f"{path}: metadata attribute '{key}' is not a string")
         if not _KEY.match(key[len(_EXR_META):]):
             raise TableFileError(f"{path}: metadata key '{key[len(_EXR_META):]}' is malformed")
+        problem = _value_problem(value)
+        if problem:
+            raise TableFileError(f"{path}: metadata value of '{key[len(_EXR_META):]}' {problem}")
         metadata[key[len(_EXR_META):]] = value
     y, x = np.divmod(np.arange(width * height), width)
 
