@@ -49,6 +49,12 @@ simd_isas = [
 # ISAs measured up to 5e-12 from the scalar path on values near 1e-143 (the
 # exponents of M_p and A round differently), 2e-13 unfused, as on SSE2.
 simd_common = ['-fopenmp-simd', '-fno-math-errno', '-fno-trapping-math', '-ffp-contract=off']
+# clang cannot vectorise an `omp simd` loop that UBSan instruments (each check
+# branches to its handler) and warns "loop not vectorized" for every one: such a
+# build (the fuzzers') checks the kernels' values, not their speed.
+if cc.get_id() == 'clang' and get_option('b_sanitize').contains('undefined')
+  simd_common += ['-Wno-pass-failed']
+endif
 if get_option('simd') == 'auto' and host_machine.cpu_family() == 'x86_64' and \
    cc.get_argument_syntax() == 'gcc' and cc.has_multi_arguments(simd_common + simd_isas[2][1])
   foreach isa : simd_isas

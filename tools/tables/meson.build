@@ -1,5 +1,8 @@
 # The table reader and writer every tool links (docs/tables.md).
-openexr_dep = dependency('OpenEXR', version : '>= 3.1', required : get_option('openexr'))
+# A system include: clang warns inside OpenEXR's own headers (unused parameters),
+# which are not this project's to fix.
+openexr_dep = dependency('OpenEXR', version : '>= 3.1', required : get_option('openexr'),
+  include_type : 'system')
 
 tables_sources = files('table.cpp', 'csv.cpp')
 tables_args = ['-DMARSCHNER_TABLES_HAVE_OPENEXR=' + (openexr_dep.found() ? '1' : '0')]

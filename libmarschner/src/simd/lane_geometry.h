@@ -14,7 +14,7 @@ VM_INLINE void lane_azimuth(double phi_i, double phi_r, double *phi, double *gap
                             double *scalar)
 {
     const double pi_hi = 3.141592653589793, pi_lo = 1.2246467991473532e-16;
-    *scalar = (fabs(phi_i) > MARSCHNER_TWO_PI) | (fabs(phi_r) > MARSCHNER_TWO_PI) ? 1.0 : 0.0;
+    *scalar = ((fabs(phi_i) > MARSCHNER_TWO_PI) | (fabs(phi_r) > MARSCHNER_TWO_PI)) ? 1.0 : 0.0;
     double hi = phi_r - phi_i;
     double bv = hi - phi_r, lo = (phi_r - (hi - bv)) + (-phi_i - bv);
     /* Twice each way, unrolled: |hi| <= 4 pi. */
