@@ -3,14 +3,27 @@
 #   1. valgrind memcheck over every compiled test of the normal build (build-test),
 #   2. AddressSanitizer + UndefinedBehaviorSanitizer (gcc) over the same tests,
 #   3. ThreadSanitizer (gcc) over the threads suite,
-#   4. every libFuzzer target (clang, with ASan + UBSan) for FUZZ_SECONDS each,
-#      starting from its committed corpus.
-# Expects scripts/install-deps.sh to have run (scripts/run-tests.sh runs it first).
-# FUZZ_SECONDS (default 45) bounds each fuzzer's run; 0 skips fuzzing.
+#   4. every libFuzzer target (clang, with ASan + UBSan) from its committed corpus,
+#      with a fixed seed for a fixed number of inputs, so that the verdict is the
+#      same for the same commit (scripts/fuzz-explore.sh fuzzes with random seeds
+#      for longer, to find what these runs cannot).
+# Installs what it needs (scripts/install-deps.sh main tests hardening).
+# FUZZ_RUNS (default below) is the number of inputs each fuzzer runs, 0 skips
+# fuzzing; FUZZ_SEED (default 1) is libFuzzer's -seed.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-fuzz_seconds=${FUZZ_SECONDS:-45}
+bash scripts/install-deps.sh main tests hardening
+# Inputs a target: about 10 to 20 s each on one core of this machine under ASan +
+# UBSan (measured: params 250 000 inputs/s, eval-dirs 180 000, check-batch
+# 100 000, table-eval 69 000, eval-gradient 55 000, sample 52 000, eval-angles
+# 43 000, plan 12 000, table-csv 8 800, table-exr 8 400). FUZZ_RUNS sets one count
+# for every target (0 skips fuzzing).
+declare -A fuzz_runs_of=([params]=2000000 [eval-dirs]=1500000 [check-batch]=1000000
+  [table-eval]=600000 [eval-gradient]=500000 [sample]=500000 [eval-angles]=400000
+  [plan]=150000 [table-csv]=150000 [table-exr]=150000)
+fuzz_runs=${FUZZ_RUNS:-}
+fuzz_seed=${FUZZ_SEED:-1}
 jobs=(-j 2)
 # Sanitizers stop at the first report, and UB is an error, not a warning.
 sanitize_args=(-Dconsumer_rust=disabled -Dabi_check=disabled)
@@ -66,29 +79,13 @@ finish() {
   exit 0
 }
 
-if [ "$fuzz_seconds" = 0 ]; then
-  step "fuzzing skipped (FUZZ_SECONDS=0)"
+if [ "$fuzz_runs" = 0 ]; then
+  step "fuzzing skipped (FUZZ_RUNS=0)"
   finish
 fi
 
-step "libFuzzer, clang with ASan + UBSan (build-fuzz), ${fuzz_seconds} s a target"
-# clang links its sanitizer runtimes into executables only: the shared library is
-# left with undefined sanitizer symbols, hence -Db_lundef=false. No -Dwerror here:
-# clang warns inside OpenEXR's headers, which are not the project's to fix.
-[ -d build-fuzz ] || CC=clang CXX=clang++ meson setup build-fuzz "${sanitize_args[@]}" \
-    -Db_sanitize=address,undefined -Db_lundef=false "-Dc_args=$no_recover" \
-    "-Dcpp_args=$no_recover" -Dfuzzing=enabled
-# Every fuzz-NAME executable of tests/fuzz/meson.build, as "NAME PATH" lines.
-fuzzers=$(meson introspect build-fuzz --targets | python3 -c '
-import json, sys
-for t in json.load(sys.stdin):
-    name = t["name"]
-    if t["type"] == "executable" and name.startswith("fuzz-") \
-            and not name.startswith("fuzz-replay-"):
-        print(name[len("fuzz-"):], t["filename"][0])')
-[ -n "$fuzzers" ] || { echo "no fuzz target built"; exit 1; }
-# shellcheck disable=SC2046
-meson compile -C build-fuzz "${jobs[@]}" $(echo "$fuzzers" | sed 's/^\([^ ]*\) .*/fuzz-\1/')
+step "libFuzzer, clang with ASan + UBSan (build-fuzz), a fixed number of inputs a target from seed ${fuzz_seed}"
+fuzzers=$(bash scripts/fuzz-build.sh) || { failed+=(fuzz-build); finish; }
 
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
@@ -98,17 +95,22 @@ while read -r name exe; do
   corpus=tests/fuzz/corpus/$name
   [ -d "$corpus" ] || { echo "$fuzzer: no corpus folder $corpus"; failed+=("$fuzzer"); continue; }
   mkdir -p "$work/$name/new" "$work/$name/artifacts"
-  # New inputs go to a scratch folder; the committed corpus is only read. The
-  # memory limit leaves room for OpenEXR, which allocates what a header's
-  # attribute sizes claim (up to 2 GiB) before finding the file too short.
-  if "$exe" -max_total_time="$fuzz_seconds" -timeout=10 -rss_limit_mb=4096 \
+  # A fixed seed and a fixed number of inputs: the same commit fuzzes the same
+  # inputs on every run and machine, whatever the load (a wall-clock budget would
+  # not). New inputs go to a scratch folder; the committed corpus is only read.
+  # The memory limit leaves room for OpenEXR, which allocates what a header's
+  # attribute sizes claim (up to 2 GiB) before finding the file too short; the
+  # time limit is for one input, far above any input's time here.
+  runs=${fuzz_runs:-${fuzz_runs_of[$name]:-100000}}
+  start=$SECONDS
+  if "$exe" -seed="$fuzz_seed" -runs="$runs" -timeout=60 -rss_limit_mb=4096 \
       -print_final_stats=1 -artifact_prefix="$work/$name/artifacts/" \
       "$work/$name/new" "$corpus" < /dev/null > "$work/$name/log" 2>&1; then
-    runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$work/$name/log")
-    echo "$fuzzer: ${runs:-?} inputs in ${fuzz_seconds} s, no finding"
+    ran=$(sed -n 's/^stat::number_of_executed_units: *//p' "$work/$name/log")
+    echo "$fuzzer: ${ran:-?} inputs from seed $fuzz_seed in $((SECONDS - start)) s, no finding"
   else
     failed+=("$fuzzer")
-    echo "$fuzzer: FINDING"
+    echo "$fuzzer: FINDING (seed $fuzz_seed; bash scripts/fuzz-explore.sh explains how to keep it)"
     grep -v '^#[0-9]' "$work/$name/log" | head -n 40
     for artifact in "$work/$name/artifacts"/*; do
       [ -f "$artifact" ] || continue
