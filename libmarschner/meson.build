@@ -39,6 +39,7 @@ version_script = meson.current_source_dir() / 'src/libmarschner.map'
 # neither changes a value. Never -ffast-math, which would reorder the
 # cancellation-free formulas and break NaN and inf.
 simd_objects = []
+simd_kernels_built = false # tests/meson.build builds per-ISA tests where true
 core_args = ['-DMARSCHNER_BUILDING_LIBRARY']
 simd_isas = [
   ['sse2', ['-msse2']],
@@ -70,6 +71,7 @@ if get_option('simd') == 'auto' and host_machine.cpu_family() == 'x86_64' and \
     simd_objects += kernel_lib.extract_all_objects(recursive : false)
   endforeach
   core_args += ['-DMARSCHNER_SIMD']
+  simd_kernels_built = true
 endif
 
 # Objects built once, hidden by default; the shared library takes them whole and

@@ -9,7 +9,9 @@ cd "$(dirname "$0")/.."
 build=build-core
 [ -d "$build" ] || meson setup "$build" -Dauto_features=disabled -Dwerror=true
 meson compile -C "$build" -j 2
-meson test -C "$build" --num-processes 2 --print-errorlogs
+# Each test once, on the dispatched path: the per-ISA reruns of the same code are
+# the full build's (scripts/run-tests.sh).
+meson test -C "$build" --num-processes 2 --print-errorlogs --no-suite isa-rerun
 
 root=$(mktemp -d)
 trap 'rm -rf "$root"' EXIT

@@ -29,7 +29,11 @@
  * p sums to 1). The paper's model must reproduce the
  * figures reported for 1.2 (1.476 at -89 deg, 0.60 at -73 deg). The table of W is
  * printed (docs/model.md, "Energy: the white furnace"). A configuration is one
- * line of `configs`. */
+ * line of `configs`.
+ *
+ * The full form (`--full`, .ci/run) takes every theta_i of the list; the default
+ * half of them (the grazing ends, -73 deg where the paper's W is lowest, 0 and 60
+ * deg), each checked as in the full form: the same quadrature, the same bounds. */
 #include <string.h>
 
 #include <marschner/marschner.h>
@@ -78,6 +82,8 @@ static const config configs[] = {
 
 static const double theta_i_deg[] = {-89.9, -89, -80, -73, -60, -30, 0, 30, 60, 80, 89, 89.9};
 #define ANGLES (sizeof theta_i_deg / sizeof *theta_i_deg)
+/* The default form's angles, those 1.2's figures name (-89, -73) among them. */
+static const int in_fast_form[ANGLES] = {1, 1, 0, 1, 0, 0, 1, 0, 1, 0, 0, 1};
 
 /* The bare lobes' quadrature error, mostly the TRT's 1/sqrt peaks (measured
  * 1.5e-4 against the reference). */
@@ -250,7 +256,13 @@ static double reference(const marschner_params_t *p, double ti, double *pmin, do
 
 int main(int argc, char **argv)
 {
-    int refine = argc > 1 && strcmp(argv[1], "--refine") == 0;
+    int refine = 0, full = 0;
+    for (int k = 1; k < argc; ++k) {
+        refine |= strcmp(argv[k], "--refine") == 0;
+        full |= strcmp(argv[k], "--full") == 0;
+    }
+    printf("%s form (--full: every theta_i; - marks an angle left out)\n\n",
+           full ? "full" : "fast");
     printf("| configuration | azimuthal |");
     for (size_t t = 0; t < ANGLES; ++t) printf(" %g |", theta_i_deg[t]);
     double worst_ref = 0, p_lo = 1, p_hi = 0;
@@ -274,6 +286,11 @@ int main(int argc, char **argv)
             printf("| %s | %s |", cf->name, exact ? "exact" : "cubic");
             double w_at[ANGLES];
             for (size_t t = 0; t < ANGLES; ++t) {
+                if (!full && !in_fast_form[t]) {
+                    w_at[t] = NAN;
+                    printf(" - |");
+                    continue;
+                }
                 double ti = theta_i_deg[t] * DEG;
                 double w = furnace(m, &p, ti, refine);
                 w_at[t] = w;
@@ -293,7 +310,8 @@ int main(int argc, char **argv)
             }
             printf("\n");
             double lo = 1e300, hi = -1e300;
-            for (size_t t = 0; t < ANGLES; ++t) lo = fmin(lo, w_at[t]), hi = fmax(hi, w_at[t]);
+            for (size_t t = 0; t < ANGLES; ++t)
+                if (!isnan(w_at[t])) lo = fmin(lo, w_at[t]), hi = fmax(hi, w_at[t]);
             printf("  (%s, %s: W from %.7f to %.7f)\n", cf->name, exact ? "exact" : "cubic", lo, hi);
             if (cf->longitudinal == MARSCHNER_LONGITUDINAL_GAUSSIAN &&
                 cf->glint_mode == MARSCHNER_GLINT_SCALE && cf->features == MARSCHNER_FEATURE_ALL) {

@@ -15,6 +15,8 @@
 #include "check.h"
 #include "eval_internal.h"
 #include "exit_angle.h"
+#include "isa.h"
+#include "simd/kernels.h"
 #include "model_internal.h"
 #include "rng.h"
 
@@ -357,5 +359,23 @@ int main(void)
     printf("  dispatched path without MARSCHNER_ISA: %s\n", m->isa);
     marschner_model_destroy(m);
     printf("  %d (configuration, ISA) pairs run\n", isas_run);
+    /* tests/isa.h's copy of dispatch.c's rule, by which the per-ISA reruns skip,
+     * says yes to an ISA exactly where MARSCHNER_ISA gets its kernel table, and its
+     * widest is the path without the variable. */
+    const char *all[] = {"scalar", "sse2", "avx2", "avx512"};
+    for (int k = 0; k < 4; ++k) {
+        setenv("MARSCHNER_ISA", all[k], 1);
+        const simd_kernels *kt = simd_kernels_for_cpu();
+        unsetenv("MARSCHNER_ISA");
+        const char *got = kt ? kt->isa : "scalar";
+        CHECK((strcmp(got, all[k]) == 0) == (isa_unavailable(all[k]) == NULL),
+              "MARSCHNER_ISA=%s gives %s, tests/isa.h says %s", all[k], got,
+              isa_unavailable(all[k]) ? isa_unavailable(all[k]) : "available");
+    }
+    const simd_kernels *widest = simd_kernels_for_cpu();
+    CHECK(!strcmp(widest ? widest->isa : "scalar", isa_widest()),
+          "the dispatched kernels are %s, tests/isa.h's widest %s",
+          widest ? widest->isa : "scalar", isa_widest());
+    printf("  tests/isa.h agrees with dispatch.c: widest %s\n", isa_widest());
     return check_finish("test_simd");
 }

@@ -12,14 +12,21 @@
  * at the axis) the error is bounded by the condition number instead, as no double
  * evaluation from rounded intermediates can do better.
  *
+ * Every point is evaluated on each instruction set this CPU and build run (a model
+ * made under MARSCHNER_ISA = scalar, sse2, avx2, avx512; tests/isa.h), each
+ * against the one quad-precision reference, which takes nearly all the time.
+ *
  * `test_stability --markdown FILE` also writes the table of places, bounds and the
- * worst errors seen (docs/stability.md is made so). */
+ * worst errors seen over every ISA (docs/stability.md is made so). */
+#define _POSIX_C_SOURCE 200112L /* setenv */
 #include <float.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include <marschner/marschner.h>
 
 #include "check.h"
+#include "isa.h"
 #include "model_quad.h"
 #include "rng.h"
 
@@ -73,6 +80,11 @@ typedef struct result {
     int points, failures;
 } result;
 
+static const char *const isas[] = {"scalar", "sse2", "avx2", "avx512"};
+#define ISAS 4
+static int isa_runs[ISAS]; /* whether this CPU and build run each */
+static double isa_worst_ratio[ISAS];
+
 static result run_place(int exact)
 {
     result res = {0, 0, 0, 0, 0};
@@ -82,50 +94,64 @@ static result run_place(int exact)
      * traces the ellipse itself (tests/accuracy/elliptical.cpp checks it against
      * the traced fiber), so here exact mode runs these fibers circular. */
     if (exact) p.eccentricity = 1.0;
-    marschner_model_t *m = NULL;
-    if (marschner_model_create(&p, &m) != MARSCHNER_SUCCESS) {
-        CHECK(0, "%s: model rejected", pl.name);
-        return res;
+    marschner_model_t *m[ISAS] = {NULL, NULL, NULL, NULL};
+    for (int i = 0; i < ISAS; ++i) {
+        if (!isa_runs[i]) continue;
+        setenv("MARSCHNER_ISA", isas[i], 1);
+        marschner_result_t rc = marschner_model_create(&p, &m[i]);
+        unsetenv("MARSCHNER_ISA");
+        if (rc != MARSCHNER_SUCCESS) {
+            CHECK(0, "%s: model rejected", pl.name);
+            for (int j = 0; j < i; ++j) marschner_model_destroy(m[j]);
+            return res;
+        }
     }
-    static double tot[MAX_POINTS];
+    static double tot[ISAS][MAX_POINTS];
     for (int k = 0; k < pl.n; ++k) {
         const point *q = &pl.pts[k];
-        double rgb[3], lobes[9];
-        marschner_result_t rc = marschner_eval_angles(m, q->ti, q->pi_, q->tr, q->pr, rgb, lobes);
-        CHECK(rc == MARSCHNER_SUCCESS, "%s: eval %s", pl.name, marschner_result_name(rc));
-        int ok = 1;
-        for (int j = 0; j < 9; ++j) ok &= isfinite(lobes[j]) && lobes[j] >= 0;
-        CHECK(ok, "%s (%s): not finite or negative at %.17g %.17g %.17g %.17g", pl.name,
-              exact ? "exact" : "cubic", q->ti, q->pi_, q->tr, q->pr);
-        tot[k] = rgb[0];
         __float128 ref[9];
         quad_eval(&p, exact, q->ti, q->pi_, q->tr, q->pr, ref);
         double kappa = quad_condition(&p, exact, q->ti, q->pi_, q->tr, q->pr);
         double bound = 1e-13 + 64 * DBL_EPSILON * kappa;
-        for (int c = 0; c < 3; ++c) {
-            double want = (double)(ref[c] + ref[3 + c] + ref[6 + c]);
-            double err = want > 0 ? fabs(rgb[c] - want) / want : fabs(rgb[c]);
-            CHECK(err <= bound, "%s (%s): rel error %.3g > bound %.3g (kappa %.3g) at %.17g %.17g %.17g %.17g: %.17g vs %.17g",
-                  pl.name, exact ? "exact" : "cubic", err, bound, kappa, q->ti, q->pi_, q->tr, q->pr,
-                  rgb[c], want);
-            if (err > bound) ++res.failures;
-            if (err > res.worst_err) res.worst_err = err, res.worst_kappa = kappa;
-            if (err / bound > res.worst_ratio) res.worst_ratio = err / bound;
+        for (int i = 0; i < ISAS; ++i) {
+            if (!m[i]) continue;
+            double rgb[3], lobes[9];
+            marschner_result_t rc =
+                marschner_eval_angles(m[i], q->ti, q->pi_, q->tr, q->pr, rgb, lobes);
+            CHECK(rc == MARSCHNER_SUCCESS, "%s: eval %s", pl.name, marschner_result_name(rc));
+            int ok = 1;
+            for (int j = 0; j < 9; ++j) ok &= isfinite(lobes[j]) && lobes[j] >= 0;
+            CHECK(ok, "%s (%s, %s): not finite or negative at %.17g %.17g %.17g %.17g", pl.name,
+                  exact ? "exact" : "cubic", isas[i], q->ti, q->pi_, q->tr, q->pr);
+            tot[i][k] = rgb[0];
+            for (int c = 0; c < 3; ++c) {
+                double want = (double)(ref[c] + ref[3 + c] + ref[6 + c]);
+                double err = want > 0 ? fabs(rgb[c] - want) / want : fabs(rgb[c]);
+                CHECK(err <= bound, "%s (%s, %s): rel error %.3g > bound %.3g (kappa %.3g) at %.17g %.17g %.17g %.17g: %.17g vs %.17g",
+                      pl.name, exact ? "exact" : "cubic", isas[i], err, bound, kappa, q->ti,
+                      q->pi_, q->tr, q->pr, rgb[c], want);
+                if (err > bound) ++res.failures;
+                if (err > res.worst_err) res.worst_err = err, res.worst_kappa = kappa;
+                if (err / bound > res.worst_ratio) res.worst_ratio = err / bound;
+                if (err / bound > isa_worst_ratio[i]) isa_worst_ratio[i] = err / bound;
+            }
         }
         ++res.points;
     }
     if (pl.sweep)
-        for (int k = 2; k + 2 < pl.n; ++k) {
-            /* A step between k and k+1 no larger than 3 times its neighbours'
-             * (sweeps are spaced so that neighbours are comparable), or within the
-             * error bound. */
-            double jump = fabs(tot[k + 1] - tot[k]);
-            double near = fmax(fabs(tot[k] - tot[k - 1]), fabs(tot[k + 2] - tot[k + 1]));
-            double scale = fmax(tot[k], tot[k + 1]);
-            CHECK(jump <= 3 * near + 1e-9 * scale, "%s (%s): jump %.3g between points %d and %d (neighbours %.3g)",
-                  pl.name, exact ? "exact" : "cubic", jump, k, k + 1, near);
-        }
-    marschner_model_destroy(m);
+        for (int i = 0; i < ISAS; ++i)
+            for (int k = 2; m[i] && k + 2 < pl.n; ++k) {
+                /* A step between k and k+1 no larger than 3 times its neighbours'
+                 * (sweeps are spaced so that neighbours are comparable), or within the
+                 * error bound. */
+                const double *t = tot[i];
+                double jump = fabs(t[k + 1] - t[k]);
+                double near = fmax(fabs(t[k] - t[k - 1]), fabs(t[k + 2] - t[k + 1]));
+                double scale = fmax(t[k], t[k + 1]);
+                CHECK(jump <= 3 * near + 1e-9 * scale, "%s (%s, %s): jump %.3g between points %d and %d (neighbours %.3g)",
+                      pl.name, exact ? "exact" : "cubic", isas[i], jump, k, k + 1, near);
+            }
+    for (int i = 0; i < ISAS; ++i) marschner_model_destroy(m[i]);
     return res;
 }
 
@@ -437,6 +463,11 @@ int main(int argc, char **argv)
                        "| place | mode | points | worst relative error | kappa there | worst error / bound |\n"
                        "|---|---|---|---|---|---|\n");
     }
+    for (int i = 0; i < ISAS; ++i) {
+        const char *why = isa_unavailable(isas[i]);
+        isa_runs[i] = why == NULL;
+        printf("%s: %s\n", isas[i], why ? why : "every point is evaluated on it");
+    }
     place_axis_apart();
     place_axis_together();
     place_merging_roots(0);
@@ -453,5 +484,7 @@ int main(int argc, char **argv)
     place_found_by_fuzzing();
     place_random();
     if (table) fclose(table);
+    for (int i = 0; i < ISAS; ++i)
+        if (isa_runs[i]) printf("%s: worst error / bound %.3g\n", isas[i], isa_worst_ratio[i]);
     return check_finish("test_stability");
 }

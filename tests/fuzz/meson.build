@@ -48,10 +48,19 @@ endif
 
 fuzz_corpus_dir = meson.current_source_dir() / 'corpus'
 foreach name, target : fuzz_targets
+  rerun = 'fuzz-corpus-' + name in isa_rerun_tests
   replay = executable('fuzz-replay-' + name, target['sources'], 'replay_main.c',
     dependencies : target['dependencies'],
+    link_whole : rerun ? [isa_guard] : [],
     override_options : ['cpp_std=c++17'])
-  test('fuzz-corpus-' + name, replay, args : [fuzz_corpus_dir / name], suite : 'fuzz')
+  test('fuzz-corpus-' + name, replay, args : [fuzz_corpus_dir / name],
+    suite : rerun ? ['fuzz', 'isa'] : 'fuzz')
+  if rerun
+    foreach isa : isa_names
+      test('fuzz-corpus-' + name + '@' + isa, replay, args : [fuzz_corpus_dir / name],
+        env : {'MARSCHNER_ISA' : isa}, suite : ['isa', 'isa-' + isa, 'isa-rerun'])
+    endforeach
+  endif
   if fuzz_with_libfuzzer
     executable('fuzz-' + name, target['sources'],
       dependencies : target['dependencies'],

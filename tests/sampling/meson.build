@@ -1,8 +1,13 @@
 # Importance sampling: goodness of fit, normalisation, bias, weights, consistency.
-test_sample_chi2_exe = executable('test_sample_chi2', 'test_sample_chi2.c',
-  dependencies : [marschner_dep, m_dep])
-test('test_sample_chi2', test_sample_chi2_exe, suite : 'sampling', timeout : 600)
-test_sample_exe = executable('test_sample', 'test_sample.c', dependencies : [marschner_dep, m_dep])
-test('test_sample', test_sample_exe, suite : 'sampling', timeout : 600)
+# test_sample_chi2 and test_sample run per ISA and have full forms (tests/meson.build).
+foreach t : ['test_sample_chi2', 'test_sample']
+  exe = executable(t, t + '.c', dependencies : [marschner_dep, m_dep], link_whole : isa_guard)
+  test(t, exe, suite : ['sampling', 'isa'], timeout : 600, priority : 10)
+  foreach isa : isa_names
+    test(t + '@' + isa, exe, env : {'MARSCHNER_ISA' : isa}, timeout : 600, priority : 10,
+      suite : ['isa', 'isa-' + isa, 'isa-rerun'])
+  endforeach
+  test(t + '-full', exe, args : ['--full'], suite : 'full', timeout : 900, priority : 10)
+endforeach
 test_normal_exe = executable('test_normal', 'test_normal.c', dependencies : [marschner_internal_dep])
 test('test_normal', test_normal_exe, suite : 'sampling')

@@ -8,7 +8,14 @@
  *   - vectors agree with angles; batch and single calls agree bit for bit;
  *   - bad input is refused with its code and nothing written.
  * It also prints the weight's coefficient of variation against uniform sphere
- * sampling (docs/sampling.md) and checks importance sampling is the better. */
+ * sampling (docs/sampling.md) and checks importance sampling is the better.
+ *
+ * The full form (`--full`, .ci/run) draws 200 000 a setup for the mean weight and
+ * 400 at each theta_r for the consistency checks; the default 50 000 and 100 (16,
+ * every pair of edge values, for the exact ellipse, which has 40 in full). The
+ * mean weight's bound is 3 of its own standard errors, which grow as 1/sqrt(draws),
+ * so the test keeps its false-alarm rate and only sees a bias twice as large; the
+ * consistency checks are exact (bits, 1e-15) on every item either way. */
 #include <float.h>
 #include <math.h>
 #include <stdio.h>
@@ -22,6 +29,8 @@
 #define PI 3.14159265358979323846
 #define HALF_PI 1.5707963267948966
 #define SENTINEL -12345.0
+
+static int full_form = 0; /* --full */
 
 typedef struct pair_context {
     const marschner_model_t *m;
@@ -160,8 +169,9 @@ static void check_unbiased_and_efficiency(void)
         marschner_model_t *m = sampling_model(s);
         double theta_r = s->theta_r_deg * DEG, phi_r = 0.3;
         estimate imp, uni;
-        estimate_importance(m, theta_r, phi_r, 200000, &r, &imp);
-        estimate_uniform(m, theta_r, phi_r, 200000, &r, &uni);
+        int draws = full_form ? 200000 : 50000;
+        estimate_importance(m, theta_r, phi_r, draws, &r, &imp);
+        estimate_uniform(m, theta_r, phi_r, draws, &r, &uni);
         double zmax = 0.0;
         for (int c = 0; c < 3; ++c) {
             pair_context ctx = {m, theta_r, phi_r, c};
@@ -195,7 +205,7 @@ static void check_finite_and_consistent(void)
     for (int i = 0; i < SAMPLING_SETUP_COUNT; ++i) {
         const sampling_setup *s = &sampling_setups[i];
         marschner_model_t *m = sampling_model(s);
-        int per = s->slow ? 40 : 400;
+        int per = s->slow ? (full_form ? 40 : 16) : (full_form ? 400 : 100); /* >= the 16 edges */
         for (size_t t = 0; t < sizeof thetas / sizeof thetas[0]; ++t) {
             for (int k = 0; k < per; ++k) {
                 double u[4];
@@ -372,8 +382,10 @@ static void check_bad_input(void)
     marschner_model_destroy(ellipse);
 }
 
-int main(void)
+int main(int argc, char **argv)
 {
+    full_form = argc > 1 && strcmp(argv[1], "--full") == 0;
+    printf("%s form\n", full_form ? "full" : "fast (--full for 4 times the draws)");
     check_bad_input();
     check_zero_outside();
     check_batch_equals_single();

@@ -1,11 +1,20 @@
 /* Chi-square goodness of fit of the sampler, as pbrt-v4's and Mitsuba's BSDF tests
- * do it: a histogram over (sin theta_i, phi_i) of 1e6 draws against the integral of
+ * do it: a histogram over (sin theta_i, phi_i) of draws against the integral of
  * marschner_pdf_angles over each cell (sphere_quadrature.h), cells of expected
  * count below 5 pooled. The p-values must all exceed 0.01 after Sidak's correction
- * for the number of setups. */
+ * for the number of setups.
+ *
+ * The full form (`--full`, .ci/run) draws 1e6 a setup over every setup; the
+ * default draws 2.5e5 and leaves out the exact ellipse (22 us an evaluation). The
+ * test is the same: the chi-square statistic's distribution, and so the p-value's
+ * threshold, does not depend on the number of draws once cells hold 5 expected
+ * counts (pooled below); fewer draws only make it less sensitive (a density off by
+ * a relative e in a cell of expected count E moves chi2 by e^2 E, a quarter as
+ * much). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "../check.h"
 #include "../rng.h"
@@ -14,11 +23,11 @@
 
 #define CELLS_S 24
 #define CELLS_PHI 48
-#define DRAWS 1000000
 #define CHUNK 4096
 #define PI 3.14159265358979323846
 #define PHI_R 0.7
 
+static int draws = 250000; /* 1000000 with --full */
 static const marschner_model_t *g_model;
 static double g_theta_r;
 
@@ -78,8 +87,8 @@ static double run_setup(const sampling_setup *s, double *total_mass)
     static double tr[CHUNK], pr[CHUNK], u[4 * CHUNK], ti[CHUNK], pi_[CHUNK], pdf[CHUNK],
         w[3 * CHUNK];
     for (int k = 0; k < CHUNK; ++k) tr[k] = g_theta_r, pr[k] = PHI_R;
-    for (int done = 0; done < DRAWS; done += CHUNK) {
-        int n = DRAWS - done < CHUNK ? DRAWS - done : CHUNK;
+    for (int done = 0; done < draws; done += CHUNK) {
+        int n = draws - done < CHUNK ? draws - done : CHUNK;
         for (int k = 0; k < 4 * n; ++k) u[k] = rng_uniform(&r);
         marschner_result_t res =
             marschner_sample_angles_batch(m, (size_t)n, tr, pr, u, ti, pi_, pdf, w);
@@ -110,7 +119,7 @@ static double run_setup(const sampling_setup *s, double *total_mass)
                 double p0 = -PI + 2.0 * PI * ip / CELLS_PHI;
                 double e = wgt * cos(g.theta) *
                            sphere_integrate_phi(&g, p0, p0 + 2.0 * PI / CELLS_PHI, 1e-7);
-                expected[is * CELLS_PHI + ip] += e * DRAWS;
+                expected[is * CELLS_PHI + ip] += e * draws;
                 mass += e;
             }
         }
@@ -146,8 +155,11 @@ static double run_setup(const sampling_setup *s, double *total_mass)
 
 int main(int argc, char **argv)
 {
-    /* `--fast` leaves out the exact ellipse, whose evaluations take 22 us each. */
-    int fast = argc > 1 && argv[1][0] == '-';
+    /* The default leaves out the exact ellipse, whose evaluations take 22 us each. */
+    int full = argc > 1 && strcmp(argv[1], "--full") == 0, fast = !full;
+    if (full) draws = 1000000;
+    printf("%s form: %d draws a setup%s\n", full ? "full" : "fast (--full for all)", draws,
+           full ? "" : ", the exact ellipse left out");
     int count = 0;
     for (int i = 0; i < SAMPLING_SETUP_COUNT; ++i) count += !(fast && sampling_setups[i].slow);
     /* Sidak: each p must exceed 1 - (1 - 0.01)^(1/count). */

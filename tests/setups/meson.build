@@ -6,6 +6,14 @@
 # an interpreter checks the interpreter, not the library.
 hardening_script_suites = ['abi', 'headers', 'scripts', 'consumer', 'python', 'install',
                            'tools']
+# Each configuration below runs every test once, on the dispatched path: the
+# per-ISA reruns ('isa-rerun') and the slowest tests' full forms ('full') are
+# the normal build's (scripts/run-tests.sh, .ci/run).
+once_suites = ['isa-rerun', 'full']
+
+# `meson test` without --setup: everything but the full forms, which
+# `meson test --suite full` runs.
+add_test_setup('default', exclude_suites : ['full'], is_default : true)
 
 # Under memcheck a program runs 30 to 50 times slower: the tracer's Monte Carlo
 # tests, the stability suite, the model-against-tracer accuracy suite and the
@@ -22,16 +30,16 @@ if valgrind.found()
                    '--errors-for-leak-kinds=definite,indirect', '--show-leak-kinds=definite,indirect',
                    '--track-fds=no', '--quiet'],
     timeout_multiplier : 20,
-    exclude_suites : valgrind_excluded_suites)
+    exclude_suites : valgrind_excluded_suites + once_suites)
 endif
 
 add_test_setup('asan',
   env : {'ASAN_OPTIONS' : 'detect_leaks=1:abort_on_error=1:halt_on_error=1:strict_string_checks=1',
          'UBSAN_OPTIONS' : 'print_stacktrace=1:halt_on_error=1'},
   timeout_multiplier : 5,
-  exclude_suites : hardening_script_suites)
+  exclude_suites : hardening_script_suites + once_suites)
 
 add_test_setup('tsan',
   env : {'TSAN_OPTIONS' : 'halt_on_error=1:second_deadlock_stack=1'},
   timeout_multiplier : 10,
-  exclude_suites : hardening_script_suites)
+  exclude_suites : hardening_script_suites + once_suites)
