@@ -32,6 +32,11 @@ endif
 
 if get_option('tools').allowed()
   subdir('tools')
+  # What the tools' help names, under the prefix's share/marschner (tools/meson.build).
+  install_data('README.md', install_dir : share_dir)
+  install_subdir('docs', install_dir : share_dir)
+  install_subdir('examples', install_dir : share_dir)
+  install_subdir('data', install_dir : share_dir)
 endif
 
 if get_option('tests')

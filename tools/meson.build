@@ -4,6 +4,14 @@
 # prefix is: bindir/../libdir.
 tools_rpath = '$ORIGIN/../' + get_option('libdir')
 
+# What the tools' help names is installed under the prefix's share/marschner: the
+# documents, the example scenes and the bundled tables (top-level meson.build);
+# each tool's help ends by saying where (common/share_dir.h).
+share_dir = get_option('datadir') / 'marschner'
+share_dir_dep = declare_dependency(
+  compile_args : ['-DMARSCHNER_SHARE_DIR="@0@"'.format(get_option('prefix') / share_dir)],
+  include_directories : include_directories('common'))
+
 # The parameter file of docs/fit.md (C).
 params_json_lib = static_library('marschner_params_json', 'common/params_json.c',
   dependencies : [marschner_dep, m_dep], install : false)

@@ -40,4 +40,20 @@ env -u LD_LIBRARY_PATH "$bindir/marschner-eval" --sweep 0 | grep -q '^S     =' \
 if [ -f "$build/tools/marschner-bench/marschner-bench" ]; then
   [ -x "$bindir/marschner-bench" ] || { echo "marschner-bench was not installed" >&2; exit 1; }
 fi
-echo "installed tools: $(ls "$bindir" | tr '\n' ' ')"
+# Every tool's help ends by naming the share folder of the install, and every
+# docs/, examples/ and data/ path a help names is there.
+share=$(env -u LD_LIBRARY_PATH "$bindir/marschner-eval" --help | sed -n 's/.* are installed in //p')
+[ -n "$share" ] || { echo "marschner-eval --help names no share folder" >&2; exit 1; }
+for f in README.md docs/fit.md docs/plan.md docs/tables.md docs/model.md data/brown-fiber.csv \
+         data/README.md examples/scenes/blond-backlit.scene; do
+  [ -f "$root$share/$f" ] || { echo "$share/$f was not installed" >&2; exit 1; }
+done
+for tool in "$bindir"/marschner-*; do
+  help=$(env -u LD_LIBRARY_PATH "$tool" --help 2>&1 || true)
+  grep -qF "are installed in $share" <<<"$help" \
+    || { echo "$(basename "$tool") --help does not name $share" >&2; exit 1; }
+  for f in $(grep -oE '(docs|data|examples)/[A-Za-z0-9_./-]*[A-Za-z0-9_]' <<<"$help" | sort -u); do
+    [ -e "$root$share/$f" ] || { echo "$(basename "$tool") --help names $f, not in $share" >&2; exit 1; }
+  done
+done
+echo "installed tools: $(ls "$bindir" | tr '\n' ' '); their help points to $share"

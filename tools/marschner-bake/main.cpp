@@ -10,6 +10,7 @@
 #include "bake.h"
 #include "params_json.h"
 #include "scene_file.h"
+#include "share_dir.h"
 
 namespace {
 
@@ -36,7 +37,8 @@ void usage()
         "  --scene FILE        a scene file (docs/plan.md): its theta_i and theta_r ranges\n"
         "                      give the |theta_d| range, its tolerance and floor the table's;\n"
         "                      options after it change them\n"
-        "Every baked file records the fiber's whole parameter set in meta: attributes.\n");
+        "Every baked file records the fiber's whole parameter set in meta: attributes.\n"
+        MARSCHNER_SHARE_NOTE);
 }
 
 bool parse_number(const char *text, double &out)

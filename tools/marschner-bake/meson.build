@@ -11,7 +11,7 @@ if openexr_dep.found()
     install : false)
   marschner_bake_exe = executable('marschner-bake', 'main.cpp',
     link_with : [bake_lib, bake_sampler_lib],
-    dependencies : [marschner_dep, openexr_dep, output_files_dep, params_json_dep, scene_file_dep],
+    dependencies : [marschner_dep, openexr_dep, output_files_dep, params_json_dep, scene_file_dep, share_dir_dep],
     override_options : ['cpp_std=c++17'],
     install_rpath : tools_rpath,
     install : true)

@@ -33,6 +33,7 @@
 #include "bench.h"
 #include "model_quad.h"
 #include "scene_file.h"
+#include "share_dir.h"
 
 #define PI 3.14159265358979323846
 #define DEG (PI / 180.0)
@@ -885,7 +886,8 @@ int main(int argc, char **argv)
                             "  --worst     also print where each row's largest implementation error was seen\n"
                             "  --features  only ns per evaluation for every combination of params.features\n"
                             "  --dirs      only ns per evaluation of eval_dirs_batch against eval_angles_batch\n"
-                            "  --sampling  only ns per sample and pdf beside ns per evaluation\n");
+                            "  --sampling  only ns per sample and pdf beside ns per evaluation\n"
+                            MARSCHNER_SHARE_NOTE);
             return 2;
         }
     }

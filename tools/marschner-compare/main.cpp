@@ -4,6 +4,7 @@
 // corrections from their formulas against the trace (docs/tracer.md).
 #include "table.h"
 #include "tracer.h"
+#include "share_dir.h"
 
 #include <marschner/marschner.h>
 
@@ -266,7 +267,9 @@ const char *const usage =
     "Prints the model's error against the traced smooth fiber, per lobe and in\n"
     "total, on a grid of theta_i, sigma_a (one per channel) and axis ratio a,\n"
     "and what MODEL.md's corrections change. --curves writes N(phi) of trace\n"
-    "and model as tables for plotting (scripts/plot-compare.py).\n";
+    "and model as tables for plotting (scripts/plot-compare.py).\n"
+    "docs/model.md states the model and its accuracy against the traced fiber\n"
+    MARSCHNER_SHARE_NOTE;
 
 } // namespace
 

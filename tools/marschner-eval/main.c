@@ -9,6 +9,7 @@
 #include <marschner/marschner.h>
 
 #include "params_json.h"
+#include "share_dir.h"
 
 #define DEG (3.14159265358979323846 / 180.0)
 
@@ -32,7 +33,8 @@ static void usage(FILE *out)
             "  --residual off|on            the p >= 3 residual lobe (default off)\n"
             "  --melanin EU,PHEO            sigma_a from eumelanin and pheomelanin\n"
             "  --params FILE.json           parameters from marschner-fit's file (docs/fit.md);\n"
-            "                               flags after it change them\n");
+            "                               flags after it change them\n"
+            MARSCHNER_SHARE_NOTE);
 }
 
 static int parse_number(const char *flag, const char *text, double *out)

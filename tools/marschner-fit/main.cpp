@@ -17,6 +17,7 @@
 #include "report.h"
 #include "synthetic.h"
 #include "table.h"
+#include "share_dir.h"
 
 using namespace marschner_fit;
 
@@ -51,7 +52,8 @@ beta_TRT = 2 beta_R) and the rest fixed at the library's defaults.
   --curves FILE.csv         the curves of data against fit as CSV
   --bench N,N,...           no tables: time fits of N synthetic samples with six free
                             parameters (eta, sigma_a, alpha_R, beta_R); --repeats R (default 3)
-)";
+Example: marschner-fit data/brown-fiber.csv --output fit.json
+)" MARSCHNER_SHARE_NOTE;
 
 std::vector<std::string> split(const std::string &text, char sep)
 {

@@ -17,7 +17,7 @@ if ceres_lib.found() and glog_dep.found() and eigen_dep.found()
     install : false)
   marschner_fit_exe = executable('marschner-fit', 'main.cpp',
     link_with : fit_lib,
-    dependencies : fit_deps,
+    dependencies : [fit_deps, share_dir_dep],
     override_options : ['cpp_std=c++17'],
     install_rpath : tools_rpath,
     install : true)

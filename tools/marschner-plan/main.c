@@ -11,6 +11,7 @@
 
 #include "params_json.h"
 #include "scene_file.h"
+#include "share_dir.h"
 #include "verify.h"
 
 #define PI 3.14159265358979323846
@@ -113,7 +114,9 @@ int main(int argc, char **argv)
                         "  --verify N  also measures the plan's error and speed-up on N direction pairs per\n"
                         "              material, and fails if an error exceeds the stated bound\n"
                         "  --params F  the fiber of marschner-fit's parameter file (docs/fit.md) in place\n"
-                        "              of each scene's fiber ranges; the scene keeps its directions\n");
+                        "              of each scene's fiber ranges; the scene keeps its directions\n"
+                        "  examples/scenes/ holds three scenes\n"
+                        MARSCHNER_SHARE_NOTE);
         return 2;
     }
     marschner_params_t fitted;

@@ -1,6 +1,6 @@
 marschner_plan_exe = executable('marschner-plan', 'main.c', 'verify.c',
   include_directories : include_directories('../common'),
-  dependencies : [scene_file_dep, params_json_dep, marschner_dep, m_dep],
+  dependencies : [scene_file_dep, params_json_dep, marschner_dep, m_dep, share_dir_dep],
   install_rpath : tools_rpath,
   install : true)
 

@@ -3,6 +3,7 @@
 #include "output_files.h"
 #include "table.h"
 #include "tracer.h"
+#include "share_dir.h"
 
 #include <cerrno>
 #include <cmath>
@@ -46,7 +47,9 @@ const char *const usage =
     "  --threads N         worker threads, 0 for all cores; results do not depend on it (0)\n"
     "  --lobes             also write OUTPUT-R, -TT, -TRT, -P3 (p >= 3) beside OUTPUT\n"
     "  --digits N          significant digits of CSV values (9)\n"
-    "  --quiet             no energy summary on stdout\n";
+    "  --quiet             no energy summary on stdout\n"
+    "data/README.md gives the command that made the bundled table data/brown-fiber.csv\n"
+    MARSCHNER_SHARE_NOTE;
 
 [[noreturn]] void fail(const std::string &msg)
 {

@@ -13,7 +13,7 @@ trace_dep = declare_dependency(
   dependencies : threads_dep)
 
 marschner_trace_exe = executable('marschner-trace', 'main.cpp',
-  dependencies : [trace_dep, tables_dep, output_files_dep],
+  dependencies : [trace_dep, tables_dep, output_files_dep, share_dir_dep],
   override_options : ['cpp_std=c++17'],
   install_rpath : tools_rpath,
   install : true)
