@@ -38,11 +38,11 @@ step "valgrind memcheck (build-test)"
 [ -d build-test ] || meson setup build-test -Dwerror=true -Dabi_check=enabled -Dconsumer_rust=enabled
 meson compile -C build-test "${jobs[@]}"
 # Every test of the valgrind setup but these: test_exit_roots, test_frame,
-# test_longitudinal and test_vmath check against long double, which valgrind computes in double only; test_energy_integral,
+# test_longitudinal and test_vmath_* check against long double, which valgrind computes in double only; test_energy_integral,
 # fit_statistics, fit_traced, the furnace and the power integrals' tests need
 # minutes each under memcheck (the furnace 28 s, the power test 16 s natively).
 # All run under ASan + UBSan below.
-valgrind_skip=" test_exit_roots test_frame test_longitudinal test_vmath test_energy_integral fit_statistics fit_traced test_furnace test_power test_power_energy tables_hostile "
+valgrind_skip=" test_exit_roots test_frame test_longitudinal test_vmath test_vmath_sse2 test_vmath_avx2 test_vmath_avx512 test_energy_integral fit_statistics fit_traced test_furnace test_power test_power_energy tables_hostile "
 valgrind_tests=()
 while read -r name; do
   [[ "$valgrind_skip" == *" $name "* ]] || valgrind_tests+=("$name")
@@ -79,13 +79,18 @@ finish() {
   exit 0
 }
 
+# One line a fuzzer, PASS or FAIL, for the totals of .ci/run (scripts/test-totals.py).
+fuzz_results=build-results/fuzz.txt
+mkdir -p build-results
+rm -f "$fuzz_results"
 if [ "$fuzz_runs" = 0 ]; then
   step "fuzzing skipped (FUZZ_RUNS=0)"
+  echo "SKIP fuzzing (FUZZ_RUNS=0)" > "$fuzz_results"
   finish
 fi
 
 step "libFuzzer, clang with ASan + UBSan (build-fuzz), a fixed number of inputs a target from seed ${fuzz_seed}"
-fuzzers=$(bash scripts/fuzz-build.sh) || { failed+=(fuzz-build); finish; }
+fuzzers=$(bash scripts/fuzz-build.sh) || { failed+=(fuzz-build); echo "FAIL fuzz-build" > "$fuzz_results"; finish; }
 
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
@@ -93,7 +98,8 @@ export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktra
 while read -r name exe; do
   fuzzer=fuzz-$name
   corpus=tests/fuzz/corpus/$name
-  [ -d "$corpus" ] || { echo "$fuzzer: no corpus folder $corpus"; failed+=("$fuzzer"); continue; }
+  [ -d "$corpus" ] || { echo "$fuzzer: no corpus folder $corpus"; failed+=("$fuzzer");
+                        echo "FAIL $fuzzer" >> "$fuzz_results"; continue; }
   mkdir -p "$work/$name/new" "$work/$name/artifacts"
   # A fixed seed and a fixed number of inputs: the same commit fuzzes the same
   # inputs on every run and machine, whatever the load (a wall-clock budget would
@@ -108,8 +114,10 @@ while read -r name exe; do
       "$work/$name/new" "$corpus" < /dev/null > "$work/$name/log" 2>&1; then
     ran=$(sed -n 's/^stat::number_of_executed_units: *//p' "$work/$name/log")
     echo "$fuzzer: ${ran:-?} inputs from seed $fuzz_seed in $((SECONDS - start)) s, no finding"
+    echo "PASS $fuzzer" >> "$fuzz_results"
   else
     failed+=("$fuzzer")
+    echo "FAIL $fuzzer" >> "$fuzz_results"
     echo "$fuzzer: FINDING (seed $fuzz_seed; bash scripts/fuzz-explore.sh explains how to keep it)"
     grep -v '^#[0-9]' "$work/$name/log" | head -n 40
     for artifact in "$work/$name/artifacts"/*; do

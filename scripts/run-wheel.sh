@@ -6,6 +6,7 @@
 # against the installed wheel, __version__ checked against the loaded library's,
 # and `auditwheel show` asked for the wheel's platform tag.
 # Usage: scripts/run-wheel.sh   (needs python3-venv and the package index)
+# WHEEL_JUNIT_XML=FILE also writes the suite's results there (scripts/run-tests.sh).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 work=$(mktemp -d "${TMPDIR:-/tmp}/marschner-wheel.XXXXXX")
@@ -68,7 +69,9 @@ PY
 done
 start=$(date +%s%N)
 rc=0
-"$work/test/bin/python" -m pytest -q -p no:cacheprovider tests || rc=$?
+junit=()
+[ -z "${WHEEL_JUNIT_XML:-}" ] || junit=(--junitxml="$WHEEL_JUNIT_XML")
+"$work/test/bin/python" -m pytest -q -p no:cacheprovider "${junit[@]}" tests || rc=$?
 tests_ms=$(( ($(date +%s%N) - start) / 1000000 ))
 size=$(stat -c %s "$wheel")
 echo "run-wheel.sh: $(basename "$wheel"): $size bytes, auditwheel: $tag;" \
