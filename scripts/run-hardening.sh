@@ -9,21 +9,22 @@
 #      for longer, to find what these runs cannot).
 # Installs what it needs (scripts/install-deps.sh main tests hardening).
 # FUZZ_RUNS (default below) is the number of inputs each fuzzer runs, 0 skips
-# fuzzing; FUZZ_SEED (default 1) is libFuzzer's -seed.
+# fuzzing; FUZZ_SEED (default 2) is libFuzzer's -seed.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 bash scripts/install-deps.sh main tests hardening
-# Inputs a target: about 10 to 20 s each on one core of this machine under ASan +
-# UBSan (measured: params 250 000 inputs/s, eval-dirs 180 000, check-batch
-# 100 000, table-eval 69 000, eval-gradient 55 000, sample 52 000, eval-angles
-# 43 000, plan 12 000, table-csv 8 800, table-exr 8 400). FUZZ_RUNS sets one count
+# Inputs a target: about 5 to 20 s each on one core of this machine under ASan +
+# UBSan, measured from the committed corpora (inputs a second: params 180 000,
+# eval-dirs 150 000, check-batch 80 000, table-eval 75 000, eval-gradient 50 000,
+# sample 45 000, eval-angles 36 000, plan 50 000, table-csv 2 500, table-exr 800 to
+# 2 600 by seed, where OpenEXR reads the grown inputs). FUZZ_RUNS sets one count
 # for every target (0 skips fuzzing).
 declare -A fuzz_runs_of=([params]=2000000 [eval-dirs]=1500000 [check-batch]=1000000
   [table-eval]=600000 [eval-gradient]=500000 [sample]=500000 [eval-angles]=400000
-  [plan]=150000 [table-csv]=150000 [table-exr]=150000)
+  [plan]=500000 [table-csv]=50000 [table-exr]=50000)
 fuzz_runs=${FUZZ_RUNS:-}
-fuzz_seed=${FUZZ_SEED:-1}
+fuzz_seed=${FUZZ_SEED:-2}
 jobs=(-j 2)
 # Sanitizers stop at the first report, and UB is an error, not a warning.
 sanitize_args=(-Dconsumer_rust=disabled -Dabi_check=disabled)
