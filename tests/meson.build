@@ -114,8 +114,12 @@ if simd_kernels_built
       suite : ['core', 'isa', 'isa-' + isa[0]], timeout : 120)
   endforeach
 else
+  # Its lane loops are `omp simd` ones: -fopenmp-simd where the compiler has it, else
+  # they are plain loops (the pragma ignored, not warned about).
   test('test_vmath', executable('test_vmath', 'test_vmath.c',
-    dependencies : [marschner_internal_dep]), suite : 'core', timeout : 120)
+    dependencies : [marschner_internal_dep],
+    c_args : cc.has_argument('-fopenmp-simd') ? ['-fopenmp-simd'] : ['-Wno-unknown-pragmas']),
+    suite : 'core', timeout : 120)
 endif
 
 subdir('sampling')
