@@ -29,7 +29,13 @@
  * p sums to 1). The paper's model must reproduce the
  * figures reported for 1.2 (1.476 at -89 deg, 0.60 at -73 deg). The table of W is
  * printed (docs/model.md, "Energy: the white furnace"). A configuration is one
- * line of `configs`. */
+ * line of `configs`.
+ *
+ * The full form (`--full`, .ci/run) takes every angle of the list at both ends; the
+ * default half of them (the grazing ends, -73 deg where the paper's W is lowest, 0
+ * and 60 deg), each checked as in the full form: the same quadrature, the same
+ * bounds, the reciprocal models' two furnaces compared at each; the reciprocity
+ * grid is the same in both forms. */
 #include <string.h>
 
 #include <marschner/marschner.h>
@@ -93,6 +99,8 @@ static const config configs[] = {
 
 static const double theta_deg[] = {-89.9, -89, -80, -73, -60, -30, 0, 30, 60, 80, 89, 89.9};
 #define ANGLES (sizeof theta_deg / sizeof *theta_deg)
+/* The default form's angles, those 1.2's figures name (-89, -73) among them. */
+static const int in_fast_form[ANGLES] = {1, 1, 0, 1, 0, 0, 1, 0, 1, 0, 0, 1};
 
 /* The bare lobes' quadrature error, mostly the TRT's 1/sqrt peaks (measured
  * 1.5e-4 against the reference). */
@@ -312,7 +320,13 @@ static void reciprocity(const marschner_model_t *m, double *lo, double *hi, doub
 
 int main(int argc, char **argv)
 {
-    int refine = argc > 1 && strcmp(argv[1], "--refine") == 0;
+    int refine = 0, full = 0;
+    for (int k = 1; k < argc; ++k) {
+        refine |= strcmp(argv[k], "--refine") == 0;
+        full |= strcmp(argv[k], "--full") == 0;
+    }
+    printf("%s form (--full: every angle; - marks an angle left out)\n\n",
+           full ? "full" : "fast");
     printf("| configuration | azimuthal | fixed |");
     for (size_t t = 0; t < ANGLES; ++t) printf(" %g |", theta_deg[t]);
     printf(" S(40, -20) / S(-20, 40) |");
@@ -343,6 +357,11 @@ int main(int argc, char **argv)
                 const char *fixed = end == EYE_FIXED ? "eye" : "light";
                 printf("| %s | %s | %s |", cf->name, mode, fixed);
                 for (size_t t = 0; t < ANGLES; ++t) {
+                    if (!full && !in_fast_form[t]) {
+                        w_at[end][t] = NAN;
+                        printf(" - |");
+                        continue;
+                    }
                     double th = theta_deg[t] * DEG;
                     double w = furnace(m, &p, th, (enum end)end, refine);
                     w_at[end][t] = w;
@@ -371,7 +390,8 @@ int main(int argc, char **argv)
                     printf(" |\n");
                 double lo = 1e300, hi = -1e300;
                 for (size_t t = 0; t < ANGLES; ++t)
-                    lo = fmin(lo, w_at[end][t]), hi = fmax(hi, w_at[end][t]);
+                    if (!isnan(w_at[end][t]))
+                        lo = fmin(lo, w_at[end][t]), hi = fmax(hi, w_at[end][t]);
                 printf("  (%s, %s, %s fixed: from %.7f to %.7f)\n", cf->name, mode, fixed, lo, hi);
             }
             printf("  (%s, %s: S(i,r)/S(r,i) over the grid from %.4g to %.4g)\n", cf->name, mode,
@@ -381,7 +401,8 @@ int main(int argc, char **argv)
                 CHECK(q_lo > 1 - 1e-9 && q_hi < 1 + 1e-9, "%s (%s): S(i,r)/S(r,i) in [%g, %g]",
                       cf->name, mode, q_lo, q_hi);
                 for (size_t t = 0; t < ANGLES; ++t)
-                    CHECK(fabs(w_at[EYE_FIXED][t] - w_at[LIGHT_FIXED][t]) <= TOL,
+                    CHECK(isnan(w_at[EYE_FIXED][t]) ||
+                              fabs(w_at[EYE_FIXED][t] - w_at[LIGHT_FIXED][t]) <= TOL,
                           "%s (%s) at %g deg: eye-fixed %.6g, light-fixed %.6g", cf->name, mode,
                           theta_deg[t], w_at[EYE_FIXED][t], w_at[LIGHT_FIXED][t]);
             }

@@ -8,6 +8,14 @@ tools_rpath = '$ORIGIN/../' + get_option('libdir')
 cli_lib = static_library('marschner_cli', 'common/cli.c', dependencies : m_dep, install : false)
 cli_dep = declare_dependency(link_with : cli_lib, include_directories : include_directories('common'))
 
+# What the tools' help names is installed under the prefix's share/marschner: the
+# documents, the example scenes and the bundled tables (top-level meson.build);
+# each tool's help ends by saying where (common/share_dir.h).
+share_dir = get_option('datadir') / 'marschner'
+share_dir_dep = declare_dependency(
+  compile_args : ['-DMARSCHNER_SHARE_DIR="@0@"'.format(get_option('prefix') / share_dir)],
+  include_directories : include_directories('common'))
+
 # The parameter file of docs/fit.md (C).
 params_json_lib = static_library('marschner_params_json', 'common/params_json.c',
   link_with : cli_lib, dependencies : [marschner_dep, m_dep], install : false)

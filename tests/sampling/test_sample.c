@@ -11,7 +11,15 @@
  *     their mean weight the quadrature's, and with no glints their draw is the
  *     four-uniform draw's bit for bit (test_sample_chi2 fits their histogram).
  * It also prints the weight's coefficient of variation against uniform sphere
- * sampling (docs/sampling.md) and checks importance sampling is the better. */
+ * sampling (docs/sampling.md) and checks importance sampling is the better.
+ *
+ * The full form (`--full`, .ci/run) draws 200 000 a setup for each mean weight
+ * (four and three uniforms) and 400 at each theta_r for the consistency checks;
+ * the default 50 000 and 100 (16, every pair of edge values, for the exact
+ * ellipse, which has 40 in full). The mean weight's bound is 3 of its own standard
+ * errors, which grow as 1/sqrt(draws), so the test keeps its false-alarm rate and
+ * only sees a bias twice as large; the consistency checks are exact (bits, 1e-15)
+ * on every item either way. */
 #include <float.h>
 #include <math.h>
 #include <stdio.h>
@@ -25,6 +33,8 @@
 #define PI 3.14159265358979323846
 #define HALF_PI 1.5707963267948966
 #define SENTINEL -12345.0
+
+static int full_form = 0; /* --full */
 
 typedef struct pair_context {
     const marschner_model_t *m;
@@ -165,8 +175,9 @@ static void check_unbiased_and_efficiency(void)
         marschner_model_t *m = sampling_model(s);
         double theta_r = s->theta_r_deg * DEG, phi_r = 0.3;
         estimate imp, uni;
-        estimate_importance(m, theta_r, phi_r, 200000, &r, &imp);
-        estimate_uniform(m, theta_r, phi_r, 200000, &r, &uni);
+        int draws = full_form ? 200000 : 50000;
+        estimate_importance(m, theta_r, phi_r, draws, &r, &imp);
+        estimate_uniform(m, theta_r, phi_r, draws, &r, &uni);
         double zmax = 0.0;
         for (int c = 0; c < 3; ++c) {
             pair_context ctx = {m, theta_r, phi_r, c};
@@ -200,7 +211,7 @@ static void check_finite_and_consistent(void)
     for (int i = 0; i < SAMPLING_SETUP_COUNT; ++i) {
         const sampling_setup *s = &sampling_setups[i];
         marschner_model_t *m = sampling_model(s);
-        int per = s->slow ? 40 : 400;
+        int per = s->slow ? (full_form ? 40 : 16) : (full_form ? 400 : 100); /* >= the 16 edges */
         for (size_t t = 0; t < sizeof thetas / sizeof thetas[0]; ++t) {
             for (int k = 0; k < per; ++k) {
                 double u[4];
@@ -380,7 +391,8 @@ static void check_bad_input(void)
 /* The three-uniform calls, against the pdf and eval calls and the quadrature. */
 static void check_three_uniforms(void)
 {
-    enum { N = 2000, DRAWS = 200000, CHUNK = 2000 };
+    enum { N = 2000, CHUNK = 2000 };
+    const int draws = full_form ? 200000 : 50000; /* as check_unbiased_and_efficiency */
     rng r = {3};
     double tangent[3] = {0.3, -0.5, 0.8}, v[3] = {0.9, 0.1, -0.3};
     int items = 0, same_as_four = 0;
@@ -443,13 +455,13 @@ static void check_three_uniforms(void)
             double theta_r = s->theta_r_deg * DEG, phi_r = 0.3;
             double sum[3] = {0, 0, 0}, sum2[3] = {0, 0, 0};
             for (int k = 0; k < CHUNK; ++k) tr[k] = theta_r, pr[k] = phi_r;
-            for (int done = 0; done < DRAWS; done += CHUNK) {
+            for (int done = 0; done < draws; done += CHUNK) {
                 for (int k = 0; k < 3 * CHUNK; ++k) u3[k] = rng_uniform(&r);
                 marschner_sample_angles3_batch(m, CHUNK, tr, pr, u3, ti, pi_, pdf, w);
                 for (int k = 0; k < 3 * CHUNK; ++k) sum[k % 3] += w[k], sum2[k % 3] += w[k] * w[k];
             }
             estimate e;
-            finish(&e, sum, sum2, DRAWS);
+            finish(&e, sum, sum2, draws);
             double zmax = 0.0;
             for (int c = 0; c < 3; ++c) {
                 pair_context ctx = {m, theta_r, phi_r, c};
@@ -497,8 +509,10 @@ static void check_three_uniforms(void)
     marschner_model_destroy(m);
 }
 
-int main(void)
+int main(int argc, char **argv)
 {
+    full_form = argc > 1 && strcmp(argv[1], "--full") == 0;
+    printf("%s form\n", full_form ? "full" : "fast (--full for 4 times the draws)");
     check_bad_input();
     check_zero_outside();
     check_batch_equals_single();

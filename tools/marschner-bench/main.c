@@ -35,6 +35,7 @@
 #include "model_quad.h"
 #include "output_files_c.h"
 #include "scene_file.h"
+#include "share_dir.h"
 
 #define PI 3.14159265358979323846
 #define DEG (PI / 180.0)
@@ -847,7 +848,8 @@ static void usage(FILE *out)
                  "  --worst     also print where each row's largest implementation error was seen\n"
                  "  --features  only ns per evaluation for every combination of params.features\n"
                  "  --dirs      only ns per evaluation of eval_dirs_batch against eval_angles_batch\n"
-                 "  --sampling  only ns per sample and pdf beside ns per evaluation\n");
+                 "  --sampling  only ns per sample and pdf beside ns per evaluation\n"
+                 MARSCHNER_SHARE_NOTE);
 }
 
 static int usage_error(const cli_error *e)

@@ -4,7 +4,7 @@ marschner_bench_exe = executable('marschner-bench', 'main.c', 'features.c', 'dir
   'traced_table.cpp',
   include_directories : include_directories('../common'),
   dependencies : [marschner_dep, model_quad_dep, scene_file_dep, tables_dep, output_files_dep,
-                  cli_dep, m_dep],
+                  cli_dep, m_dep, share_dir_dep],
   override_options : ['cpp_std=c++17'],
   install_rpath : tools_rpath,
   install : true)

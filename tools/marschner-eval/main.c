@@ -10,6 +10,7 @@
 
 #include "cli.h"
 #include "params_json.h"
+#include "share_dir.h"
 
 #define DEG (3.14159265358979323846 / 180.0)
 
@@ -33,7 +34,8 @@ static void usage(FILE *out)
             "  --residual off|on            the p >= 3 residual lobe (default off)\n"
             "  --melanin EU,PHEO            sigma_a from eumelanin and pheomelanin\n"
             "  --params FILE.json           parameters from marschner-fit's file (docs/fit.md);\n"
-            "                               flags after it change them\n");
+            "                               flags after it change them\n"
+            MARSCHNER_SHARE_NOTE);
 }
 
 static int usage_error(const cli_error *e)

@@ -12,6 +12,7 @@
 #include "cli.h"
 #include "params_json.h"
 #include "scene_file.h"
+#include "share_dir.h"
 #include "verify.h"
 
 #define PI 3.14159265358979323846
@@ -96,7 +97,9 @@ static void usage(FILE *out)
                  "  --verify N  also measures the plan's error and speed-up on N direction pairs per\n"
                  "              material (1 to 10000000), and fails if an error exceeds the stated bound\n"
                  "  --params F  the fiber of marschner-fit's parameter file (docs/fit.md) in place\n"
-                 "              of each scene's fiber ranges; the scene keeps its directions\n");
+                 "              of each scene's fiber ranges; the scene keeps its directions\n"
+                 "  examples/scenes/ holds three scenes\n"
+                 MARSCHNER_SHARE_NOTE);
 }
 
 static int usage_error(const cli_error *e)

@@ -217,15 +217,19 @@ void hostile_exr()
         many += offsets(many.size(), 3, 4 * 12);
         for (int y = 0; y < 3; ++y) many += le(static_cast<uint64_t>(y), 4) + le(48, 4) + std::string(48, '\0');
         write_bytes("hostile-attributes.exr", many);
+        // The child's peak starts from the parent's resident set, which the reads
+        // above have grown (under AddressSanitizer its quarantine keeps what they
+        // freed): the honest read is measured again here, beside the hostile one.
         std::string m;
+        long honest_now = read_in_child("honest.exr", m);
         long peak = read_in_child("hostile-attributes.exr", m);
-        long allowed = kib + 4 * static_cast<long>(many.size() / 1024) + 1024;
+        long allowed = honest_now + 4 * static_cast<long>(many.size() / 1024) + 1024;
         check(peak > 0 && peak < allowed && m.find("hostile-attributes.exr") != std::string::npos &&
                   m.find("more than " + std::to_string(kExrMaxAttributes) + " attributes") !=
                       std::string::npos,
               "hostile-attributes.exr (100000 attributes, " + std::to_string(many.size() / 1024) +
                   " KiB): peak " + std::to_string(peak / 1024) + " MiB, at most " +
-                  std::to_string(allowed / 1024) + " (an honest read's " + std::to_string(kib / 1024) +
+                  std::to_string(allowed / 1024) + " (an honest read's " + std::to_string(honest_now / 1024) +
                   " MiB plus 4 times the file), '" + m.substr(0, 160) + "'");
         // A table with as many metadata keys as the limit allows still reads.
         Table wide = t;
