@@ -80,12 +80,35 @@ static int read_number(reader *r, const char *key, double *out)
     return 1;
 }
 
+/* An absorption coefficient: a finite number, or a positive one past the double
+ * range (1e999, as the Python binding's to_json writes an opaque channel), +inf. */
+static int read_sigma(reader *r, const char *key, double *out)
+{
+    skip_space(r);
+    size_t n = strspn(r->p, "0123456789+-.eE");
+    char token[64];
+    if (n > 0 && n < sizeof token && *r->p != '-' && *r->p != '+') {
+        memcpy(token, r->p, n);
+        token[n] = '\0';
+        char *end;
+        errno = 0;
+        double x = strtod(token, &end);
+        if (*end == '\0' && errno == ERANGE && x == HUGE_VAL) {
+            *out = INFINITY;
+            r->p += n;
+            return 1;
+        }
+    }
+    return read_number(r, key, out);
+}
+
 static int read_triple(reader *r, const char *key, double out[3])
 {
+    int sigma = !strcmp(key, "sigma_a");
     if (!expect(r, '[')) return 0;
     for (int c = 0; c < 3; ++c) {
         if (c > 0 && !expect(r, ',')) return 0;
-        if (!read_number(r, key, &out[c])) return 0;
+        if (!(sigma ? read_sigma(r, key, &out[c]) : read_number(r, key, &out[c]))) return 0;
     }
     skip_space(r);
     if (*r->p != ']') return fail(r, "%s: expected three numbers", key);
@@ -190,6 +213,19 @@ static int read_value(reader *r, const char *key, marschner_params_t *p, int *se
         *seen_sigma_a = 1;
         return read_triple(r, key, p->sigma_a);
     }
+    if (!strcmp(key, "kind")) {
+        /* The Python binding's to_json writes kajiya_kay; the tools' --kind spells it
+         * kajiya-kay. */
+        if (!read_string(r, text, sizeof text)) return 0;
+        if (!strcmp(text, "marschner")) p->kind = MARSCHNER_KIND_MARSCHNER;
+        else if (!strcmp(text, "kajiya_kay") || !strcmp(text, "kajiya-kay"))
+            p->kind = MARSCHNER_KIND_KAJIYA_KAY;
+        else return fail(r, "kind is marschner or kajiya_kay, not '%s'", text);
+        return 1;
+    }
+    if (!strcmp(key, "kk_diffuse")) return read_triple(r, key, p->kk_diffuse);
+    if (!strcmp(key, "kk_specular")) return read_triple(r, key, p->kk_specular);
+    if (!strcmp(key, "kk_exponent")) return read_number(r, key, &p->kk_exponent);
     if (!strcmp(key, "alpha")) return read_triple(r, key, p->alpha);
     if (!strcmp(key, "beta")) return read_triple(r, key, p->beta);
     static const struct { const char *name; size_t offset; } scalars[] = {

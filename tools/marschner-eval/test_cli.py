@@ -67,6 +67,42 @@ with tempfile.TemporaryDirectory() as work:
     check(flag.returncode == 0 and s_line(flag.stdout) == s_line(file_.stdout),
           "--residual on is features 63")
 
+    # What the Python binding's to_json writes (bindings/python, Params.to_json): an
+    # opaque channel's sigma_a as 1e999, a number past the double range, and the
+    # Kajiya-Kay kind with its coefficients. 1.3's reader refused both.
+    def lobe(out, name):
+        line = next(l for l in out.splitlines() if l.startswith(f"S_{name:<3} ="))
+        return [float(x) for x in line.split("(")[1].split(")")[0].split(",")]
+
+    def raw_file(text):
+        path = os.path.join(work, "raw.json")
+        with open(path, "w") as f:
+            f.write('{"format": "marschner-params", "format_version": 1, ' + text + '}')
+        return path
+
+    opaque = run("--params", raw_file('"sigma_a": [1e999, 0.5, 1e999]'))
+    # e^{-inf L} = 0: the opaque channels keep R alone, the finite one its TRT.
+    check(opaque.returncode == 0 and lobe(opaque.stdout, "TT")[0] == 0 and
+          lobe(opaque.stdout, "TRT")[2] == 0 and lobe(opaque.stdout, "TRT")[1] > 0 and
+          lobe(opaque.stdout, "R")[0] > 0, f"sigma_a 1e999 is an opaque channel: {opaque.stderr.strip()}")
+    for bad in ('"sigma_a": [-1e999, 0.5, 0.5]', '"alpha": [1e999, 0, 0]', '"sigma_a": [1e99e9, 0, 0]'):
+        r = run("--params", raw_file(bad))
+        check(r.returncode == 1 and ("sigma_a" in r.stderr or "alpha" in r.stderr),
+              f"{bad} refused: {r.stderr.strip()}")
+    kk_flag = run("--kind", "kajiya-kay")
+    kk_file = run("--params", raw_file('"kind": "kajiya_kay"'))
+    check(kk_flag.returncode == 0 and kk_file.returncode == 0 and
+          s_line(kk_flag.stdout) == s_line(kk_file.stdout), "kind kajiya_kay is --kind kajiya-kay")
+    # Kajiya-Kay is linear in K_d and K_s: twice the defaults (0.1, 0.07, 0.05; 0.3) is twice S.
+    doubled = run("--params", raw_file('"kind": "kajiya_kay", "kk_diffuse": [0.2, 0.14, 0.1], '
+                                       '"kk_specular": [0.6, 0.6, 0.6], "kk_exponent": 40'))
+    s1 = [float(x) for x in s_line(kk_flag.stdout).split("(")[1].split(")")[0].split(",")]
+    s2 = [float(x) for x in s_line(doubled.stdout).split("(")[1].split(")")[0].split(",")]
+    check(doubled.returncode == 0 and all(abs(b - 2 * a) <= 1e-8 * abs(b) for a, b in zip(s1, s2)),
+          f"kk_diffuse and kk_specular read: S {s1} doubled to {s2}")
+    r = run("--params", raw_file('"kind": "phong"'))
+    check(r.returncode == 1 and "kind" in r.stderr, f"kind phong refused: {r.stderr.strip()}")
+
 for flag, value in (("--melanin", "1"), ("--melanin", "nan,0"), ("--longitudinal", "x"),
                     ("--glint-mode", "x"), ("--residual", "yes")):
     r = run(flag, value)
