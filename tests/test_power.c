@@ -4,7 +4,9 @@
  * 40000 intervals of gamma in [-pi/2, pi/2] (the integrands are smooth), from
  * reference.h's Fresnel and attenuation and the exit maps written from their
  * definitions. Prints the error of each Gauss-Legendre rule; the model's
- * (POWER_NODES, POWER_RESIDUAL_NODES) must be within 1e-6 relative everywhere here. */
+ * (POWER_NODES, POWER_RESIDUAL_NODES) must be within 1e-6 relative everywhere here,
+ * and the tables a model builds of them (power.h, what evaluations read since 1.4)
+ * within 1e-9. */
 #include "attenuation.h"
 #include "exit_angle.h"
 #include "numeric.h"
@@ -89,6 +91,7 @@ static long double ref_power(const setting *s, int residual)
 }
 
 static double worst[2][5]; /* removed, residual */
+static double worst_table[2];  /* the model's tables (power.h) */
 static const int node_counts[5] = {6, 8, 12, 16, 24};
 
 static void check_setting(const setting *s, int residual)
@@ -121,6 +124,20 @@ static void check_setting(const setting *s, int residual)
         if (node_counts[k] == (residual ? POWER_RESIDUAL_NODES : POWER_NODES))
             CHECK(err < 1e-6, "%d nodes: %.15g against %.15Lg", node_counts[k], got[0], want);
     }
+    /* The table the model builds (power.h) at this theta: within 1e-9 of the
+     * reference (where the power is not negligible beside the reference's own
+     * Simpson error, 1e-13 of a clear fiber's). */
+    power_table table;
+    if (residual)
+        power_table_residual_init(&table, eta, sigma);
+    else
+        power_table_removed_init(&table, eta, s->exact, &g, sigma);
+    double v[6];
+    power_table_eval(&table, fabs(td), cos(td), v);
+    double err = want > 1e-13L ? fabs(v[0] - (double)want) / (double)want : 0.0;
+    if (err > worst_table[residual]) worst_table[residual] = err;
+    printf("  table: %.1e", err);
+    CHECK(err < 1e-9, "table: %.15g against %.15Lg", v[0], want);
     printf("\n");
 }
 
@@ -149,7 +166,7 @@ int main(void)
     for (int kind = 0; kind < 2; ++kind) {
         printf("worst relative error, %s:", kind ? "residual" : "removed ");
         for (int k = 0; k < 5; ++k) printf("  %d nodes %.1e", node_counts[k], worst[kind][k]);
-        printf("\n");
+        printf("  the model's table %.1e\n", worst_table[kind]);
     }
     return check_finish("test_power");
 }

@@ -155,14 +155,19 @@ static double trt_weight(const exit_map *m, const glint_params *g, double t, dou
 
 /* The conserving glint: removed_c (g(w_c; phi - phi_c) + g(w_c; phi + phi_c)) /
  * (2 erf(pi / (sqrt 2 w_c))), which integrates over (-pi, pi] to removed_c, the
- * power the suppression took from the bare lobe; k_G does not enter. */
+ * power the suppression took from the bare lobe; k_G does not enter. `table` holds
+ * removed_c and its d/dsigma_a (power_table_eval), or is NULL: then integrated. */
 static void conserved_glint(const exit_map *m, const refraction *r, double phi,
                             const double sigma_a[3], const glint_params *g, double t,
-                            double out[3], azimuthal_derivatives *d)
+                            const double *table, double out[3], azimuthal_derivatives *d)
 {
     double removed[3], d_removed[3];
-    power_trt_removed(power_rule(POWER_NODES), m, r, g, t, sigma_a, removed,
-                      d ? d_removed : NULL);
+    if (table) {
+        for (int c = 0; c < 3; ++c) removed[c] = table[c], d_removed[c] = table[3 + c];
+    } else {
+        power_trt_removed(power_rule(POWER_NODES), m, r, g, t, sigma_a, removed,
+                          d ? d_removed : NULL);
+    }
     double dp = wrap_angle(phi - m->phi_c), dm = wrap_angle(phi + m->phi_c);
     double lobe = g->norm * g->inv_two_erf *
                   (exp(-dp * dp * g->inv_two_var) + exp(-dm * dm * g->inv_two_var));
@@ -173,8 +178,8 @@ static void conserved_glint(const exit_map *m, const refraction *r, double phi,
 }
 
 void azimuthal_trt(const exit_map *m, const refraction *r, double phi, const double sigma_a[3],
-                   const glint_params *g, double out[3], azimuthal_derivatives *d,
-                   double *bare)
+                   const glint_params *g, const double *removed, double out[3],
+                   azimuthal_derivatives *d, double *bare)
 {
     double roots[EXIT_MAX_ROOTS], cos_roots[EXIT_MAX_ROOTS];
     int n = exit_map_roots(m, phi, roots, cos_roots);
@@ -193,7 +198,7 @@ void azimuthal_trt(const exit_map *m, const refraction *r, double phi, const dou
     }
 
     if (t > 0.0 && g->conserve) {
-        conserved_glint(m, r, phi, sigma_a, g, t, out, d);
+        conserved_glint(m, r, phi, sigma_a, g, t, removed, out, d);
         return;
     }
     /* The glint is linear in k_G: with derivatives wanted it is formed at k_G = 0 too. */

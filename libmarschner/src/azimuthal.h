@@ -62,11 +62,12 @@ void azimuthal_tt(const exit_map *m, const refraction *r, double phi, const doub
 
 /* N_TRT(phi) per channel with the caustic replaced by glints (or, with g->on = 0,
  * the bare lobe), from the TRT map; d (or NULL) receives its derivatives, bare (or
- * NULL) the sum of pushforward_term over the paths to phi. With
- * g->conserve the glint's height is the power the suppression removes (power.h). */
+ * NULL) the sum of pushforward_term over the paths to phi. With g->conserve the
+ * glint's height is the power the suppression removes: `removed`, its value and
+ * d/dsigma_a per channel from the model's table (power.h), or NULL to integrate it. */
 void azimuthal_trt(const exit_map *m, const refraction *r, double phi, const double sigma_a[3],
-                   const glint_params *g, double out[3], azimuthal_derivatives *d,
-                   double *bare);
+                   const glint_params *g, const double *removed, double out[3],
+                   azimuthal_derivatives *d, double *bare);
 
 /* The same for an elliptical fiber traced exactly (exit_ellipse.h), per
  * intercepted power: N_TT and N_TRT from their maps, the TRT's glints around each

@@ -63,7 +63,13 @@ static void trt_lobe(const marschner_model_t *m, const refraction *r, const glin
         r_map = &r_star;
     }
     exit_map_init(map, r_map, 2, m->exact);
-    azimuthal_trt(map, r, phi, m->sigma_a, g, out, dn, bare);
+    /* CONSERVE's removed power from the model's table at the refraction angle */
+    double removed[6], *table = NULL;
+    if (g->on && g->conserve && m->removed_table) {
+        power_table_eval(m->removed_table, vm_atan_abs(sin_n, cos_n), cos_n, removed);
+        table = removed;
+    }
+    azimuthal_trt(map, r, phi, m->sigma_a, g, table, out, dn, bare);
 }
 
 /* The conserving glint's shape of a map, (g(w_c; phi - phi_c) + g(w_c; phi + phi_c)) /
@@ -398,12 +404,15 @@ static void add_residual(const marschner_model_t *m, const refraction *r, double
                          double *rgb, double *lobes, eval_derivatives *d)
 {
     double power[3], d_power[3];
-    if (m->elliptical)
+    if (m->elliptical) {
         ellipse_residual_lookup(&m->residual_ellipse, sin_n, cos_n, pi_r, power,
                                 d ? d_power : NULL);
-    else
-        power_residual(power_rule(POWER_RESIDUAL_NODES), r, m->sigma_a, power,
-                       d ? d_power : NULL);
+    } else {
+        double v[6];
+        power_table_eval(m->residual_table, vm_atan_abs(sin_n, cos_n), cos_n, v);
+        for (int c = 0; c < 3; ++c) power[c] = v[c], d_power[c] = v[3 + c];
+        (void)r;
+    }
     double mp = longitudinal_factor(&m->residual_lobe, lg) / MARSCHNER_TWO_PI;
     for (int c = 0; c < 3; ++c) {
         double s = mp * power[c];

@@ -60,6 +60,27 @@ marschner_result_t marschner_model_create(const marschner_params_t *params,
                                     m->sigma_a);
         if (!m->exact && m->lobe_on[MARSCHNER_LOBE_TRT]) eval_trt_power_init(m);
     }
+    /* A circular fiber's CONSERVE and RESIDUAL powers, tabulated once (power.h): no
+     * evaluation integrates. */
+    m->removed_table = m->residual_table = NULL;
+    int need_removed = !m->kajiya_kay && !m->elliptical && m->glint.on && m->glint.conserve &&
+                       m->lobe_on[MARSCHNER_LOBE_TRT];
+    int need_residual = !m->kajiya_kay && !m->elliptical && m->residual;
+    if (need_removed || need_residual) {
+        power_table *block = malloc((size_t)(need_removed + need_residual) * sizeof *block);
+        if (!block) {
+            free(m);
+            return MARSCHNER_ERROR_OUT_OF_MEMORY;
+        }
+        if (need_removed) {
+            m->removed_table = block++;
+            power_table_removed_init(m->removed_table, p->eta, m->exact, &m->glint, m->sigma_a);
+        }
+        if (need_residual) {
+            m->residual_table = block;
+            power_table_residual_init(m->residual_table, p->eta, m->sigma_a);
+        }
+    }
     if (!m->kajiya_kay) proposal_table_init(&m->proposal, m);
     /* Last: the kernel's choice reads the configuration above. */
     m->block_kernel = simd_select(m, &m->isa);
@@ -69,7 +90,37 @@ marschner_result_t marschner_model_create(const marschner_params_t *params,
     return MARSCHNER_SUCCESS;
 }
 
-void marschner_model_destroy(marschner_model_t *model) { free(model); }
+/* The block's start: the first table the model has. */
+static power_table *tables_block(const marschner_model_t *m)
+{
+    return m->removed_table ? m->removed_table : m->residual_table;
+}
+
+void model_free_tables(marschner_model_t *m)
+{
+    free(tables_block(m));
+    m->removed_table = m->residual_table = NULL;
+}
+
+int model_copy_tables(marschner_model_t *to, const marschner_model_t *from)
+{
+    int count = (from->removed_table != NULL) + (from->residual_table != NULL);
+    to->removed_table = to->residual_table = NULL;
+    if (count == 0) return 1;
+    power_table *block = malloc((size_t)count * sizeof *block);
+    if (!block) return 0;
+    memcpy(block, tables_block(from), (size_t)count * sizeof *block);
+    if (from->removed_table) to->removed_table = block++;
+    if (from->residual_table) to->residual_table = block;
+    return 1;
+}
+
+void marschner_model_destroy(marschner_model_t *model)
+{
+    if (!model) return;
+    model_free_tables(model);
+    free(model);
+}
 
 marschner_result_t marschner_model_get_params(const marschner_model_t *model,
                                               marschner_params_t *out)

@@ -10,6 +10,13 @@
 #include "proposal.h"
 #include "simd/kernels.h"
 
+/* The model's own copies of its tables into `to` (from `from`'s), for a copy of the
+ * model that must outlive it (table.c); 0 where memory runs out. */
+int model_copy_tables(marschner_model_t *to, const marschner_model_t *from);
+
+/* What model_copy_tables or the model's creation allocated. */
+void model_free_tables(marschner_model_t *m);
+
 struct marschner_model {
     marschner_params_t params;           /* as validated, at this library's size */
     longitudinal_lobe lobe[MARSCHNER_LOBE_COUNT];
@@ -27,6 +34,10 @@ struct marschner_model {
     int lobe_on[MARSCHNER_LOBE_COUNT];   /* params.features' lobe bits: a lobe off is skipped */
     int residual;                        /* MARSCHNER_FEATURE_RESIDUAL: the p >= 3 lobe, in TRT's share */
     longitudinal_lobe residual_lobe;     /* its M: alpha 0, beta_TRT */
+    /* A circular fiber's powers as functions of the refraction angle (power.h), made
+     * with the model where it needs them (NULL otherwise), one block it owns:
+     * CONSERVE's removed power and the residual's power. */
+    power_table *removed_table, *residual_table;
     ellipse_residual_table residual_ellipse; /* its power on an elliptical fiber (power.h),
                                                 set where elliptical and residual are */
     proposal_table proposal;             /* the sampler's lobe powers (proposal.h) */

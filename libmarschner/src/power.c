@@ -278,3 +278,168 @@ void ellipse_trt_removed(const ellipse_residual_table *t, double sin_n, double c
                                      : 0.0;
     }
 }
+
+/* ---- The circular fiber's powers, tabulated ------------------------------- */
+
+/* Where the last segment, in log cos theta, begins: 85 deg. */
+#define TABLE_GRAZING 1.4835298641951802
+
+/* theta with eta'(theta) = e, eta' = sqrt(eta^2 - sin^2) / cos: sin^2 = (e^2 - eta^2) /
+ * (e^2 - 1), clamped to [0, pi/2]. */
+static double theta_of_eta_prime(double eta, double e)
+{
+    double s2 = (e * e - eta * eta) / (e * e - 1.0);
+    if (!(s2 > 0.0)) return 0.0;
+    if (s2 >= 1.0) return MARSCHNER_HALF_PI;
+    return asin(sqrt(s2));
+}
+
+/* f at a point of the table: theta, with its cosine given (the last segment's nodes
+ * lie in log cos theta, down to 6.1e-17). */
+typedef void (*power_fn)(const void *ctx, double theta, double cos_theta, double out[6]);
+
+/* theta and cos theta at position `along` in [0, 1] of segment seg. */
+static void segment_point(const power_table *t, int seg, double along, double *theta,
+                          double *cos_theta)
+{
+    if (seg < 3) {
+        *theta = t->edge[seg] + (t->edge[seg + 1] - t->edge[seg]) * along;
+        *cos_theta = cos(*theta);
+        return;
+    }
+    *cos_theta = exp(t->w_start + (POWER_TABLE_W_END - t->w_start) * along);
+    *theta = acos(*cos_theta);
+}
+
+/* Chebyshev coefficients c[j][v] of the n values at the Chebyshev-Gauss nodes
+ * (exact for polynomials of the degree). */
+static void chebyshev_fit(double values[][6], double c[][POWER_TABLE_VALUES])
+{
+    const int n = POWER_TABLE_DEGREE + 1;
+    for (int j = 0; j < n; ++j)
+        for (int v = 0; v < 6; ++v) {
+            double sum = 0.0;
+            for (int i = 0; i < n; ++i) sum += values[i][v] * cos(MARSCHNER_PI * j * (i + 0.5) / n);
+            c[j][v] = (j == 0 ? 1.0 : 2.0) * sum / n;
+        }
+}
+
+static double chebyshev_at(double c[][POWER_TABLE_VALUES], int v, double y)
+{
+    double b1 = 0.0, b2 = 0.0;
+    for (int j = POWER_TABLE_DEGREE; j >= 1; --j) {
+        double b0 = 2.0 * y * b1 - b2 + c[j][v];
+        b2 = b1;
+        b1 = b0;
+    }
+    return y * b1 - b2 + c[0][v];
+}
+
+/* Each piece fitted twice per channel, to P (and P') and to log P (and P' / P) where
+ * P > 0 at every node, each held against f midway between the nodes: the closer fit
+ * relative to P is kept. */
+static void table_fill(power_table *t, power_fn f, const void *ctx)
+{
+    const int n = POWER_TABLE_DEGREE + 1;
+    t->w_start = log(cos(t->edge[3]));
+    for (int seg = 0; seg < 4; ++seg)
+        for (int k = 0; k < POWER_TABLE_PIECES; ++k) {
+            double lo = t->edge[seg], hi = t->edge[seg + 1];
+            double a = (double)k / POWER_TABLE_PIECES, b = (double)(k + 1) / POWER_TABLE_PIECES;
+            if (!(hi > lo)) b = a; /* an empty segment: zeros */
+            double raw[POWER_TABLE_DEGREE + 1][6], logv[POWER_TABLE_DEGREE + 1][6];
+            int positive[3] = {1, 1, 1};
+            for (int i = 0; i < n; ++i) {
+                double y = cos(MARSCHNER_PI * (i + 0.5) / n), th, ct;
+                segment_point(t, seg, 0.5 * (a + b) + 0.5 * (b - a) * y, &th, &ct);
+                if (b > a)
+                    f(ctx, th, ct, raw[i]);
+                else
+                    for (int v = 0; v < 6; ++v) raw[i][v] = 0.0;
+                for (int ch = 0; ch < 3; ++ch) positive[ch] &= raw[i][ch] > 0.0;
+            }
+            for (int i = 0; i < n; ++i)
+                for (int ch = 0; ch < 3; ++ch) {
+                    logv[i][ch] = positive[ch] ? log(raw[i][ch]) : 0.0;
+                    logv[i][3 + ch] = positive[ch] ? raw[i][3 + ch] / raw[i][ch] : 0.0;
+                }
+            double c_raw[POWER_TABLE_DEGREE + 1][POWER_TABLE_VALUES],
+                c_log[POWER_TABLE_DEGREE + 1][POWER_TABLE_VALUES];
+            chebyshev_fit(raw, c_raw);
+            chebyshev_fit(logv, c_log);
+            double err_raw[3] = {0.0, 0.0, 0.0}, err_log[3] = {0.0, 0.0, 0.0};
+            for (int i = 0; i + 1 < n && b > a; ++i) {
+                /* midway between nodes i and i + 1 */
+                double y = cos(MARSCHNER_PI * (i + 1.0) / n), want[6], th, ct;
+                segment_point(t, seg, 0.5 * (a + b) + 0.5 * (b - a) * y, &th, &ct);
+                f(ctx, th, ct, want);
+                for (int ch = 0; ch < 3; ++ch) {
+                    double scale = fabs(want[ch]) > 0.0 ? fabs(want[ch]) : 1.0;
+                    err_raw[ch] = fmax(err_raw[ch], fabs(chebyshev_at(c_raw, ch, y) - want[ch]) / scale);
+                    if (positive[ch])
+                        err_log[ch] = fmax(err_log[ch], fabs(vm_exp(chebyshev_at(c_log, ch, y)) - want[ch]) / scale);
+                }
+            }
+            for (int ch = 0; ch < 3; ++ch) {
+                int use_log = positive[ch] && err_log[ch] < err_raw[ch];
+                t->logs[seg][k][ch] = use_log;
+                for (int j = 0; j < n; ++j) {
+                    t->coef[seg][k][j][ch] = use_log ? c_log[j][ch] : c_raw[j][ch];
+                    t->coef[seg][k][j][3 + ch] = use_log ? c_log[j][3 + ch] : c_raw[j][3 + ch];
+                }
+            }
+        }
+}
+
+typedef struct removed_table_ctx {
+    double eta;
+    int exact;
+    const glint_params *g;
+    const double *sigma_a;
+} removed_table_ctx;
+
+static void removed_at(const void *ctx, double theta, double cos_theta, double out[6])
+{
+    const removed_table_ctx *q = ctx;
+    refraction r;
+    refraction_init(&r, q->eta, q->eta - 1.0, sin(theta), cos_theta);
+    exit_map m;
+    exit_map_init(&m, &r, 2, q->exact);
+    double one_minus_t, t = glint_strength(&m, q->g, &one_minus_t);
+    power_trt_removed(power_rule(24), &m, &r, q->g, t, q->sigma_a, out, out + 3);
+}
+
+void power_table_removed_init(power_table *t, double eta, int exact, const glint_params *g,
+                              const double sigma_a[3])
+{
+    t->edge[0] = 0.0;
+    t->edge[1] = theta_of_eta_prime(eta, 2.0);
+    t->edge[2] = fmax(t->edge[1], theta_of_eta_prime(eta, 2.0 + g->fade));
+    t->edge[3] = fmax(t->edge[2], TABLE_GRAZING);
+    t->edge[4] = MARSCHNER_HALF_PI;
+    removed_table_ctx q = {eta, exact, g, sigma_a};
+    table_fill(t, removed_at, &q);
+}
+
+typedef struct residual_table_ctx {
+    double eta;
+    const double *sigma_a;
+} residual_table_ctx;
+
+static void residual_at(const void *ctx, double theta, double cos_theta, double out[6])
+{
+    const residual_table_ctx *q = ctx;
+    refraction r;
+    refraction_init(&r, q->eta, q->eta - 1.0, sin(theta), cos_theta);
+    power_residual(power_rule(24), &r, q->sigma_a, out, out + 3);
+}
+
+void power_table_residual_init(power_table *t, double eta, const double sigma_a[3])
+{
+    /* smooth in theta: 30, 60 and 85 deg split it */
+    for (int k = 0; k < 3; ++k) t->edge[k] = MARSCHNER_HALF_PI * k / 3.0;
+    t->edge[3] = TABLE_GRAZING;
+    t->edge[4] = MARSCHNER_HALF_PI;
+    residual_table_ctx q = {eta, sigma_a};
+    table_fill(t, residual_at, &q);
+}

@@ -6,6 +6,7 @@
 #define MARSCHNER_POWER_H
 
 #include "azimuthal.h"
+#include "simd/vmath.h"
 
 /* A symmetric Gauss-Legendre rule on [-1, 1]: the nodes x > 0 and their weights. */
 typedef struct gauss_rule {
@@ -33,6 +34,82 @@ void power_trt_removed(const gauss_rule *rule, const exit_map *m, const refracti
  * one chord's transmission. d_power (or NULL) receives d power_c / d sigma_a,c. */
 void power_residual(const gauss_rule *rule, const refraction *r, const double sigma_a[3],
                     double power[3], double d_power[3]);
+
+/* A power of a circular fiber as a function of the angle N_p refracts at, theta in
+ * [0, pi/2], tabulated when the model is made (CONSERVE's removed power, the
+ * residual's power) so that no evaluation integrates: Chebyshev polynomials of
+ * degree POWER_TABLE_DEGREE on POWER_TABLE_PIECES equal pieces of each of four
+ * segments, split where the function may have a kink: eta' = 2 (the caustics merge),
+ * eta' = 2 + d_eta' (the glint's fade ends) and 85 deg (for the residual: 30, 60 and
+ * 85 deg), per channel, with d/dsigma_a beside (docs/model.md, "Conserved glints").
+ * The last segment runs in w = log cos theta, down to cos(fl(pi/2)) = 6.1e-17, where
+ * the powers fall to 0 as a power of cos theta at grazing (smooth in w, not in
+ * theta). */
+#define POWER_TABLE_PIECES 24
+#define POWER_TABLE_DEGREE 11
+#define POWER_TABLE_VALUES 6 /* the power per channel, then its d/dsigma_a */
+typedef struct power_table {
+    double edge[5]; /* the segments' ends: 0, eta' = 2, eta' = 2 + d_eta', 85 deg, pi/2 */
+    /* per piece and channel: log P and (dP/dsigma_a) / P where that is the closer
+     * fit (P spans e^{-sigma L}: relative accuracy however small it gets), else P
+     * and dP/dsigma_a (where P falls to 0 at a piece's end: the fade's, grazing) */
+    double coef[4][POWER_TABLE_PIECES][POWER_TABLE_DEGREE + 1][POWER_TABLE_VALUES];
+    double logs[4][POWER_TABLE_PIECES][3]; /* 1 where the piece holds logs */
+    double w_start; /* log cos edge[3], where the last segment begins */
+} power_table;
+
+/* The removed power of the glints g (conserve set) on the TRT map of eta (exact or
+ * the cubic), and the residual's, each tabulated at sigma_a. */
+void power_table_removed_init(power_table *t, double eta, int exact, const glint_params *g,
+                              const double sigma_a[3]);
+void power_table_residual_init(power_table *t, double eta, const double sigma_a[3]);
+
+/* log cos(fl(pi/2)), the end of the last segment in w. */
+#define POWER_TABLE_W_END -37.33197320089372
+
+/* Where theta falls: the segment, and its position in [0, 1] along it. */
+static inline int power_table_locate(const power_table *t, double theta, double cos_theta,
+                                     double *along)
+{
+    int seg = theta < t->edge[1] ? 0 : (theta < t->edge[2] ? 1 : (theta < t->edge[3] ? 2 : 3));
+    double lo = t->edge[seg], hi = t->edge[seg + 1];
+    double w_lo = t->w_start, w = vm_log(cos_theta);
+    double x = seg < 3 ? (hi > lo ? (theta - lo) / (hi - lo) : 0.0)
+                       : (w_lo > POWER_TABLE_W_END ? (w - w_lo) / (POWER_TABLE_W_END - w_lo) : 0.0);
+    *along = x;
+    return seg;
+}
+
+/* The table at theta in [0, pi/2] (cos_theta its cosine): out[0..2] the power per
+ * channel, out[3..5] its d/dsigma_a. */
+static inline void power_table_eval(const power_table *t, double theta, double cos_theta,
+                                    double out[6])
+{
+    double along;
+    int seg = power_table_locate(t, theta, cos_theta, &along);
+    double x = along * POWER_TABLE_PIECES;
+    int k = (int)x;
+    k = k < 0 ? 0 : (k > POWER_TABLE_PIECES - 1 ? POWER_TABLE_PIECES - 1 : k);
+    double y = 2.0 * (x - k) - 1.0; /* in [-1, 1] on the piece */
+    const double(*c)[POWER_TABLE_VALUES] = t->coef[seg][k];
+    double f[POWER_TABLE_VALUES];
+    for (int v = 0; v < POWER_TABLE_VALUES; ++v) {
+        /* Clenshaw's recurrence for sum c_j T_j(y) */
+        double b1 = 0.0, b2 = 0.0;
+        for (int j = POWER_TABLE_DEGREE; j >= 1; --j) {
+            double b0 = 2.0 * y * b1 - b2 + c[j][v];
+            b2 = b1;
+            b1 = b0;
+        }
+        f[v] = y * b1 - b2 + c[0][v];
+    }
+    for (int ch = 0; ch < 3; ++ch) {
+        double logs = t->logs[seg][k][ch];
+        double p = logs != 0.0 ? vm_exp(f[ch]) : f[ch];
+        out[ch] = p;
+        out[3 + ch] = logs != 0.0 ? p * f[3 + ch] : f[3 + ch];
+    }
+}
 
 /* An elliptical fiber's traced powers (ellipse_residual), tabulated when the model is
  * made over the angle N_p refracts at, |theta| in [0, pi/2], and the azimuth of the

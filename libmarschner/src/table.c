@@ -99,8 +99,8 @@ static int desc_ok(const marschner_table_desc_t *d)
 }
 
 /* The exact N_p per channel of the model's lobe p at one refraction. */
-static void exact_lobe(const marschner_model_t *m, const refraction *r, int p, double phi,
-                       double gap, double out[3])
+static void exact_lobe(const marschner_model_t *m, const refraction *r, double theta, int p,
+                       double phi, double gap, double out[3])
 {
     if (p == MARSCHNER_LOBE_R) {
         out[0] = out[1] = out[2] = azimuthal_r(r, gap);
@@ -108,10 +108,17 @@ static void exact_lobe(const marschner_model_t *m, const refraction *r, int p, d
     }
     exit_map map;
     exit_map_init(&map, r, p, m->exact);
-    if (p == MARSCHNER_LOBE_TT)
+    if (p == MARSCHNER_LOBE_TT) {
         azimuthal_tt(&map, r, phi, m->sigma_a, out, NULL, NULL);
-    else
-        azimuthal_trt(&map, r, phi, m->sigma_a, &m->glint, out, NULL, NULL);
+    } else {
+        /* CONSERVE's removed power from the model's table at the refraction angle */
+        double removed[6], *table = NULL;
+        if (m->glint.on && m->glint.conserve && m->removed_table) {
+            power_table_eval(m->removed_table, theta, cos(theta), removed);
+            table = removed;
+        }
+        azimuthal_trt(&map, r, phi, m->sigma_a, &m->glint, table, out, NULL, NULL);
+    }
 }
 
 static void refraction_at(const marschner_model_t *m, double abs_theta_d, refraction *r)
@@ -166,10 +173,11 @@ static int build_plane(marschner_table_t *t, int p)
     t->plane[p][values] = 0.0f;
     for (uint32_t i = 0; i < nt; ++i) {
         refraction r;
-        refraction_at(&t->model, axis_point(in->theta_d_min, in->theta_d_max, i, nt), &r);
+        double theta = axis_point(in->theta_d_min, in->theta_d_max, i, nt);
+        refraction_at(&t->model, theta, &r);
         for (uint32_t j = 0; j < np; ++j) {
             double n[3];
-            exact_lobe(&t->model, &r, p, axis_point(0.0, MARSCHNER_PI, j, np),
+            exact_lobe(&t->model, &r, theta, p, axis_point(0.0, MARSCHNER_PI, j, np),
                        axis_point(MARSCHNER_PI, 0.0, j, np), n);
             float *dst = t->plane[p] + ((size_t)i * np + j) * (size_t)channels;
             for (int c = 0; c < channels; ++c) dst[c] = (float)n[c];
@@ -199,13 +207,14 @@ static void probe_errors(marschner_table_t *t, int p, double floor, double err[3
     for (uint32_t i2 = 0; i2 <= 2 * (nt - 1); ++i2) {
         double u = 0.5 * i2;
         refraction r;
-        refraction_at(&t->model, axis_point(in->theta_d_min, in->theta_d_max, u, nt), &r);
+        double theta = axis_point(in->theta_d_min, in->theta_d_max, u, nt);
+        refraction_at(&t->model, theta, &r);
         for (uint32_t j2 = 0; j2 <= 2 * (np - 1); ++j2) {
             int odd_u = i2 & 1, odd_v = j2 & 1;
             if (!odd_u && !odd_v) continue;
             int kind = odd_u && odd_v ? 2 : (odd_u ? 0 : 1);
             double v = 0.5 * j2, n[3];
-            exact_lobe(&t->model, &r, p, axis_point(0.0, MARSCHNER_PI, v, np),
+            exact_lobe(&t->model, &r, theta, p, axis_point(0.0, MARSCHNER_PI, v, np),
                        axis_point(MARSCHNER_PI, 0.0, v, np), n);
             for (int c = 0; c < channels; ++c) {
                 double got = interpolate(t->plane[p], np, channels, u, v, nt, c);
@@ -311,6 +320,10 @@ marschner_result_t marschner_table_create(const marschner_model_t *model,
     marschner_table_t *t = calloc(1, sizeof *t);
     if (!t) return MARSCHNER_ERROR_OUT_OF_MEMORY;
     t->model = *model;
+    if (!model_copy_tables(&t->model, model)) { /* the table outlives the model */
+        free(t);
+        return MARSCHNER_ERROR_OUT_OF_MEMORY;
+    }
     marschner_table_info_t *in = &t->info;
     in->size = sizeof *in;
     in->lobes = desc->lobes;
@@ -337,6 +350,7 @@ void marschner_table_destroy(marschner_table_t *table)
 {
     if (!table) return;
     free_planes(table);
+    model_free_tables(&table->model);
     free(table);
 }
 
@@ -410,7 +424,7 @@ static void table_item(const marschner_table_t *t, double theta_i, double phi_i,
                                    t->info.theta_d_count[p], c);
             if (lobe_channels[p] == 1) n[1] = n[2] = n[0];
         } else {
-            exact_lobe(m, &r, p, az.phi, az.gap, n);
+            exact_lobe(m, &r, abs_td, p, az.phi, az.gap, n);
         }
         double mp = longitudinal_factor(&m->lobe[p], &lg);
         for (int c = 0; c < 3; ++c) {
