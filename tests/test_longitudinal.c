@@ -2,7 +2,7 @@
  * - longitudinal_i0e(x) = e^{-x} I0(x) against reference.h's long-double ref_i0e
  *   (the integral (1/pi) int_0^pi e^{x (cos t - 1)} dt by the trapezoid rule up to
  *   x = 2000, the asymptotic series beyond); its worst relative error is printed and bounded
- *   by 1e-15 (4.5 ulp; measured 3.4 ulp, near the switch at x = 20);
+ *   by 1e-15 (4.5 ulp; measured 2.13 ulp at x = 19.94, below the switch at x = 20);
  * - the normalisation: int M_p cos theta_r dtheta_r over [-pi/2, pi/2] = 1 within
  *   1e-10 for many theta_i, alpha and beta (beta from 1e-5 to pi; 1e-8 for beta =
  *   1e-8, whose width double theta_r resolves only so far), by Gauss-Legendre panels

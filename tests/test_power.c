@@ -132,12 +132,12 @@ static void check_setting(const setting *s, int residual)
         power_table_residual_init(&table, eta, sigma);
     else
         power_table_removed_init(&table, eta, s->exact, &g, sigma);
-    double v[6];
-    power_table_eval(&table, fabs(td), cos(td), v);
-    double err = want > 1e-13L ? fabs(v[0] - (double)want) / (double)want : 0.0;
+    power_view view = power_table_view(&table);
+    double v0 = power_table_eval(&view, fabs(td), cos(td), 1).p[0];
+    double err = want > 1e-13L ? fabs(v0 - (double)want) / (double)want : 0.0;
     if (err > worst_table[residual]) worst_table[residual] = err;
     printf("  table: %.1e", err);
-    CHECK(err < 1e-9, "table: %.15g against %.15Lg", v[0], want);
+    CHECK(err < 1e-9, "table: %.15g against %.15Lg", v0, want);
     printf("\n");
 }
 

@@ -260,9 +260,9 @@ int main(void)
     }
     /* The cubic circular fiber: default, glints off, lobe subsets, eta near its bound
      * and large, sigma_a 0 and huge, narrow lobes. */
-    static config cubic[13];
+    static config cubic[17];
     int nc = 0;
-    for (int k = 0; k < 13; ++k) {
+    for (int k = 0; k < 17; ++k) {
         config *c = &cubic[nc++];
         marschner_params_t *p = &c->params;
         MARSCHNER_PARAMS_INIT(p);
@@ -298,13 +298,27 @@ int main(void)
             p->features &= ~(uint32_t)MARSCHNER_FEATURE_GLINTS;
             c->caustic_bound = 1e-2; /* the bare lobe, as "glints off" */
             break;
+        case 13: c->name = "cubic d'Eon"; p->longitudinal = MARSCHNER_LONGITUDINAL_DEON; break;
+        case 14: c->name = "cubic CONSERVE"; p->glint_mode = MARSCHNER_GLINT_CONSERVE; break;
+        case 15:
+            c->name = "cubic d'Eon+CONSERVE+RESIDUAL";
+            p->longitudinal = MARSCHNER_LONGITUDINAL_DEON;
+            p->glint_mode = MARSCHNER_GLINT_CONSERVE;
+            p->features |= MARSCHNER_FEATURE_RESIDUAL;
+            break;
+        case 16:
+            c->name = "cubic d'Eon, beta 1e-3";
+            p->longitudinal = MARSCHNER_LONGITUDINAL_DEON;
+            p->beta[0] = 1e-3;
+            marschner_params_tie_lobes(p);
+            break;
         }
         run_config(c);
     }
     /* The exact map on the circular fiber: the same configurations, and the places
      * where its roots are stiff (the caustic, the grazing edges: aim_at_edges). */
-    static config exact[11];
-    for (int k = 0; k < 11; ++k) {
+    static config exact[14];
+    for (int k = 0; k < 14; ++k) {
         config *c = &exact[k];
         marschner_params_t *p = &c->params;
         MARSCHNER_PARAMS_INIT(p);
@@ -333,22 +347,27 @@ int main(void)
         case 8: c->name = "exact sigma_a 1e6, inf"; p->sigma_a[0] = 1e6; p->sigma_a[1] = INFINITY; break;
         case 9: c->name = "exact beta 1e-3, k_G 5"; p->beta[0] = 1e-3; marschner_params_tie_lobes(p); p->glint_scale = 5; break;
         case 10: c->name = "exact residual"; p->features |= MARSCHNER_FEATURE_RESIDUAL; break;
+        case 11: c->name = "exact d'Eon"; p->longitudinal = MARSCHNER_LONGITUDINAL_DEON; break;
+        case 12: c->name = "exact CONSERVE"; p->glint_mode = MARSCHNER_GLINT_CONSERVE; break;
+        case 13:
+            c->name = "exact d'Eon+CONSERVE+RESIDUAL";
+            p->longitudinal = MARSCHNER_LONGITUDINAL_DEON;
+            p->glint_mode = MARSCHNER_GLINT_CONSERVE;
+            p->features |= MARSCHNER_FEATURE_RESIDUAL;
+            break;
         }
         run_config(c);
     }
-    /* What the kernels do not cover stays on the scalar loop, whatever the ISA. */
-    for (int k = 0; k < 4; ++k) {
+    /* What the kernels do not cover stays on the scalar loop, whatever the ISA: the
+     * traced ellipse of exact mode. */
+    {
         marschner_params_t p;
         MARSCHNER_PARAMS_INIT(&p);
-        if (k == 0) p.azimuthal = MARSCHNER_AZIMUTHAL_EXACT, p.eccentricity = 0.8; /* traced */
-        if (k == 1) p.longitudinal = MARSCHNER_LONGITUDINAL_DEON;
-        if (k == 2) p.glint_mode = MARSCHNER_GLINT_CONSERVE;
-        if (k == 3) p.azimuthal = MARSCHNER_AZIMUTHAL_EXACT, p.eccentricity = 1.0,
-                    p.longitudinal = MARSCHNER_LONGITUDINAL_DEON;
+        p.azimuthal = MARSCHNER_AZIMUTHAL_EXACT, p.eccentricity = 0.8;
         marschner_model_t *m = NULL;
         marschner_model_create(&p, &m);
         CHECK(m && m->block_kernel == NULL && !strcmp(m->isa, "scalar"),
-              "configuration %d (exact elliptical, d'Eon, CONSERVE, exact d'Eon) has no kernel", k);
+              "the exact ellipse has no kernel");
         marschner_model_destroy(m);
     }
     /* Without the variable the widest path: the same as the widest that ran above. */

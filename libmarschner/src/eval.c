@@ -66,7 +66,9 @@ static void trt_lobe(const marschner_model_t *m, const refraction *r, const glin
     /* CONSERVE's removed power from the model's table at the refraction angle */
     double removed[6], *table = NULL;
     if (g->on && g->conserve && m->removed_table) {
-        power_table_eval(m->removed_table, vm_atan_abs(sin_n, cos_n), cos_n, removed);
+        power_view view = power_table_view(m->removed_table);
+        power_values v = power_table_eval(&view, vm_atan_abs(sin_n, cos_n), cos_n, 1);
+        for (int c = 0; c < 3; ++c) removed[c] = v.p[c], removed[3 + c] = v.d[c];
         table = removed;
     }
     azimuthal_trt(map, r, phi, m->sigma_a, g, table, out, dn, bare);
@@ -408,9 +410,9 @@ static void add_residual(const marschner_model_t *m, const refraction *r, double
         ellipse_residual_lookup(&m->residual_ellipse, sin_n, cos_n, pi_r, power,
                                 d ? d_power : NULL);
     } else {
-        double v[6];
-        power_table_eval(m->residual_table, vm_atan_abs(sin_n, cos_n), cos_n, v);
-        for (int c = 0; c < 3; ++c) power[c] = v[c], d_power[c] = v[3 + c];
+        power_view view = power_table_view(m->residual_table);
+        power_values v = power_table_eval(&view, vm_atan_abs(sin_n, cos_n), cos_n, 1);
+        for (int c = 0; c < 3; ++c) power[c] = v.p[c], d_power[c] = v.d[c];
         (void)r;
     }
     double mp = longitudinal_factor(&m->residual_lobe, lg) / MARSCHNER_TWO_PI;

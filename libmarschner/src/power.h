@@ -67,12 +67,32 @@ void power_table_residual_init(power_table *t, double eta, const double sigma_a[
 /* log cos(fl(pi/2)), the end of the last segment in w. */
 #define POWER_TABLE_W_END -37.33197320089372
 
-/* Where theta falls: the segment, and its position in [0, 1] along it. */
-static inline int power_table_locate(const power_table *t, double theta, double cos_theta,
-                                     double *along)
+/* A table as a lane loop reads it: the edges as values, the coefficients through flat
+ * pointers (gcc 12 gathers from a pointer formed outside the loop, not from a struct's
+ * array indexed inside it). Formed once, before the loop. */
+typedef struct power_view {
+    const double *coef, *logs;
+    double edge[5], w_start;
+} power_view;
+
+VM_INLINE power_view power_table_view(const power_table *t)
 {
-    int seg = theta < t->edge[1] ? 0 : (theta < t->edge[2] ? 1 : (theta < t->edge[3] ? 2 : 3));
-    double lo = t->edge[seg], hi = t->edge[seg + 1];
+    power_view v;
+    v.coef = &t->coef[0][0][0][0];
+    v.logs = &t->logs[0][0][0];
+    for (int e = 0; e < 5; ++e) v.edge[e] = t->edge[e];
+    v.w_start = t->w_start;
+    return v;
+}
+
+/* Where theta falls: the segment, and its position in [0, 1] along it. */
+VM_INLINE int power_table_locate(const power_view *t, double theta, double cos_theta,
+                                 double *along)
+{
+    const double e0 = t->edge[0], e1 = t->edge[1], e2 = t->edge[2], e3 = t->edge[3];
+    int seg = theta < e1 ? 0 : (theta < e2 ? 1 : (theta < e3 ? 2 : 3));
+    double lo = seg == 0 ? e0 : (seg == 1 ? e1 : e2);
+    double hi = seg == 0 ? e1 : (seg == 1 ? e2 : e3);
     double w_lo = t->w_start, w = vm_log(cos_theta);
     double x = seg < 3 ? (hi > lo ? (theta - lo) / (hi - lo) : 0.0)
                        : (w_lo > POWER_TABLE_W_END ? (w - w_lo) / (POWER_TABLE_W_END - w_lo) : 0.0);
@@ -80,10 +100,18 @@ static inline int power_table_locate(const power_table *t, double theta, double 
     return seg;
 }
 
-/* The table at theta in [0, pi/2] (cos_theta its cosine): out[0..2] the power per
- * channel, out[3..5] its d/dsigma_a. */
-static inline void power_table_eval(const power_table *t, double theta, double cos_theta,
-                                    double out[6])
+/* The table's values at one angle: the power per channel and its d/dsigma_a. Returned
+ * by value: an array a lane loop passes by address becomes a per-lane array that the
+ * vectoriser must scatter to. */
+typedef struct power_values {
+    double p[3], d[3];
+} power_values;
+
+/* The table at theta in [0, pi/2] (cos_theta its cosine); with_d 0 (a constant at
+ * the call: what an evaluation without derivatives needs) leaves d at 0 and skips
+ * half the work. */
+VM_INLINE power_values power_table_eval(const power_view *t, double theta, double cos_theta,
+                                        int with_d)
 {
     double along;
     int seg = power_table_locate(t, theta, cos_theta, &along);
@@ -91,24 +119,28 @@ static inline void power_table_eval(const power_table *t, double theta, double c
     int k = (int)x;
     k = k < 0 ? 0 : (k > POWER_TABLE_PIECES - 1 ? POWER_TABLE_PIECES - 1 : k);
     double y = 2.0 * (x - k) - 1.0; /* in [-1, 1] on the piece */
-    const double(*c)[POWER_TABLE_VALUES] = t->coef[seg][k];
-    double f[POWER_TABLE_VALUES];
-    for (int v = 0; v < POWER_TABLE_VALUES; ++v) {
+    int piece = seg * POWER_TABLE_PIECES + k;
+    int c0 = piece * ((POWER_TABLE_DEGREE + 1) * POWER_TABLE_VALUES); /* its coefficients */
+    double f[POWER_TABLE_VALUES] = {0.0};
+    power_values out;
+    const int values = with_d ? POWER_TABLE_VALUES : 3;
+    _Pragma("GCC unroll 8") for (int v = 0; v < values; ++v) {
         /* Clenshaw's recurrence for sum c_j T_j(y) */
         double b1 = 0.0, b2 = 0.0;
-        for (int j = POWER_TABLE_DEGREE; j >= 1; --j) {
-            double b0 = 2.0 * y * b1 - b2 + c[j][v];
+        _Pragma("GCC unroll 16") for (int j = POWER_TABLE_DEGREE; j >= 1; --j) {
+            double b0 = 2.0 * y * b1 - b2 + t->coef[c0 + j * POWER_TABLE_VALUES + v];
             b2 = b1;
             b1 = b0;
         }
-        f[v] = y * b1 - b2 + c[0][v];
+        f[v] = y * b1 - b2 + t->coef[c0 + v];
     }
-    for (int ch = 0; ch < 3; ++ch) {
-        double logs = t->logs[seg][k][ch];
-        double p = logs != 0.0 ? vm_exp(f[ch]) : f[ch];
-        out[ch] = p;
-        out[3 + ch] = logs != 0.0 ? p * f[3 + ch] : f[3 + ch];
+    _Pragma("GCC unroll 4") for (int ch = 0; ch < 3; ++ch) {
+        double in_logs = t->logs[piece * 3 + ch];
+        double p = in_logs != 0.0 ? vm_exp(f[ch]) : f[ch];
+        out.p[ch] = p;
+        out.d[ch] = !with_d ? 0.0 : in_logs != 0.0 ? p * f[3 + ch] : f[3 + ch];
     }
+    return out;
 }
 
 /* An elliptical fiber's traced powers (ellipse_residual), tabulated when the model is

@@ -46,7 +46,8 @@ static const longitudinal_lobe *component_lobe(const marschner_model_t *m, int c
 static double deon_proposal(const marschner_model_t *m, int c, double theta_i, double theta_r)
 {
     longitudinal_lobe unshifted = *component_lobe(m, c);
-    unshifted.alpha = unshifted.two_alpha = 0.0;
+    unshifted.alpha = unshifted.two_alpha = unshifted.sin_alpha = unshifted.sin_two_alpha = 0.0;
+    unshifted.cos_alpha = unshifted.cos_two_alpha = 1.0;
     return longitudinal_deon(&unshifted, theta_r - 2.0 * component_alpha(m, c), theta_i,
                              cos(theta_i));
 }

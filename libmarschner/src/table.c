@@ -114,7 +114,9 @@ static void exact_lobe(const marschner_model_t *m, const refraction *r, double t
         /* CONSERVE's removed power from the model's table at the refraction angle */
         double removed[6], *table = NULL;
         if (m->glint.on && m->glint.conserve && m->removed_table) {
-            power_table_eval(m->removed_table, theta, cos(theta), removed);
+            power_view view = power_table_view(m->removed_table);
+            power_values v = power_table_eval(&view, theta, cos(theta), 0);
+            for (int c = 0; c < 3; ++c) removed[c] = v.p[c], removed[3 + c] = v.d[c];
             table = removed;
         }
         azimuthal_trt(&map, r, phi, m->sigma_a, &m->glint, table, out, NULL, NULL);

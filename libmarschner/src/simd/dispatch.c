@@ -32,26 +32,21 @@ static int isa_supported(void)
     return ISA_SSE2; /* the x86-64 baseline */
 }
 
-/* The cubic kernel's configuration: the cubic map (circular fiber, or elliptical
- * with the paper's eta* in TRT), the paper's Gaussian M_p, glints scaled by k_G or
- * off (CONSERVE with glints off is the bare lobe too); the residual lobe is added
- * by the scalar code after the kernel's lobes. */
+/* The cubic kernel's configuration: the cubic map on a circular fiber, either M_p,
+ * glints scaled by k_G, conserved (their removed power from the model's table) or
+ * off, the residual lobe from its table. */
 static int cubic_kernel_fits(const marschner_model_t *m)
 {
     /* An elliptical cubic's TRT takes its power from the traced ellipse (power.h):
      * the scalar path. */
-    return !m->kajiya_kay && !m->exact && !m->elliptical &&
-           m->params.longitudinal == MARSCHNER_LONGITUDINAL_GAUSSIAN &&
-           !(m->glint.conserve && m->glint.on);
+    return !m->kajiya_kay && !m->exact && !m->elliptical;
 }
 
-/* The exact kernel's: the same with the exact Snell map on a circular fiber (an
- * elliptical one in exact mode is traced, eval_ellipse). */
+/* The exact kernel's: the same with the exact Snell map (an elliptical fiber in exact
+ * mode is traced, eval_ellipse). */
 static int exact_kernel_fits(const marschner_model_t *m)
 {
-    return !m->kajiya_kay && m->exact && !m->elliptical &&
-           m->params.longitudinal == MARSCHNER_LONGITUDINAL_GAUSSIAN &&
-           !(m->glint.conserve && m->glint.on);
+    return !m->kajiya_kay && m->exact && !m->elliptical;
 }
 #endif
 

@@ -166,13 +166,24 @@ static void solve_slot(int p, const double *x, const double *omx2, root_slot *r,
 
 /* One block's intermediates, structure of arrays. */
 typedef struct exact_block {
-    double phi[BLOCK], gap[BLOCK], mp[MARSCHNER_LOBE_COUNT][BLOCK];
-    double n[MARSCHNER_LOBE_COUNT][3][BLOCK];
+    block_geometry geo;
+    double n[MARSCHNER_LOBE_COUNT][3][BLOCK], res[3][BLOCK];
+    double cons[BLOCK]; /* the conserving glint's lobe, times 1 where t > 0 */
     double x[BLOCK], eta_pp[BLOCK], cos_theta_t[BLOCK], one_minus_x2[BLOCK];
     /* TRT's map per lane, between its stages */
     double caustic[BLOCK], phi_c[BLOCK], curvature[BLOCK], cos_gc[BLOCK];
     root_slot tt, trt[3];
+    /* TRT's suppressions and glint, between its passes */
+    double s_past[BLOCK], sp[BLOCK], sm[BLOCK], glint[3][BLOCK];
 } exact_block;
+
+/* Whether any lane of the block uses slot r. */
+static int slot_used(const root_slot *r, int lanes)
+{
+    double used = 0.0;
+    _Pragma("omp simd reduction(+ : used)") for (int l = 0; l < lanes; ++l) used += r->use[l];
+    return used != 0.0;
+}
 
 /* One TRT root's share cos gamma / (2 |dphi/dgamma|) times its suppression
  * (trt_weight, azimuthal.c, exact map), times A(2, h), added where use. */
@@ -210,28 +221,22 @@ void ISA_NAME(exact_block_eval)(const marschner_model_t *m, size_t n, const doub
     const double *sigma_a = m->sigma_a;
     const int on_r = m->lobe_on[MARSCHNER_LOBE_R], on_tt = m->lobe_on[MARSCHNER_LOBE_TT],
               on_trt = m->lobe_on[MARSCHNER_LOBE_TRT];
-    double alpha[MARSCHNER_LOBE_COUNT], norm[MARSCHNER_LOBE_COUNT],
-        neg_half_inv_var[MARSCHNER_LOBE_COUNT];
-    load_gaussian_lobes(m, alpha, norm, neg_half_inv_var);
+    const int conserve = glints_on && g->conserve;
+    const double scale = conserve ? 0.0 : g->scale; /* the SCALE glint's k_G */
+    const int deon = m->params.longitudinal == MARSCHNER_LONGITUDINAL_DEON;
     block_in b;
     exact_block eb;
+    /* The azimuths through flat pointers, as power_view's tables (gcc 12 vectorises
+     * these loads, not those of the nested struct's arrays). */
+    double *phi_arr = eb.geo.phi, *gap_arr = eb.geo.gap;
     for (size_t first = 0; first < n; first += BLOCK) {
         size_t nb = n - first < BLOCK ? n - first : BLOCK;
         const int lanes = LANES_OF(nb);
-        load_block(&b, nb, theta_i + first, phi_i + first, theta_r + first, phi_r + first);
-        /* Geometry: azimuth, M_p / cos^2 theta_d, the refraction at theta_d
-         * (cubic_block_eval's, without the cubic's c). */
+        load_block(&b, nb, theta_i + first, phi_i + first, theta_r + first, phi_r + first, deon);
+        /* Geometry (lanes.h), then the refraction at the angle N_p refracts at. */
+        geometry_block(m, &b, lanes, &eb.geo);
         LANES {
-            lane_azimuth(b.pi[l], b.pr[l], &eb.phi[l], &eb.gap[l], &b.scalar[l]);
-            double ti = b.ti[l], tr = b.tr[l];
-            double cos_td = lane_cos_theta_d(ti, tr);
-            double inv_cos2 = 1.0 / (cos_td * cos_td);
-            double theta_h = 0.5 * (ti + tr);
-            UNROLL for (int p = 0; p < MARSCHNER_LOBE_COUNT; ++p) {
-                double xh = theta_h - alpha[p];
-                eb.mp[p][l] = norm[p] * vm_exp(neg_half_inv_var[p] * xh * xh) * inv_cos2;
-            }
-            double sin_td = fabs(vm_sin(0.5 * (tr - ti)));
+            double sin_td = eb.geo.sin_n[l], cos_td = eb.geo.cos_n[l];
             /* refraction_init (attenuation.c) */
             double eta_minus_s = eta_minus_1 + cos_td * cos_td / (1.0 + sin_td);
             double root = sqrt(eta_minus_s * (eta + sin_td));
@@ -244,7 +249,7 @@ void ISA_NAME(exact_block_eval)(const marschner_model_t *m, size_t n, const doub
         if (on_r) LANES {
             /* azimuthal_r: F cos(phi/2) / 4, cos(phi/2) = sin(gap/2). */
             double x = eb.x[l], eta_pp = eb.eta_pp[l], omx2 = eb.one_minus_x2[l];
-            double cos_gi = vm_sin(0.5 * eb.gap[l]);
+            double cos_gi = vm_sin(0.5 * gap_arr[l]);
             double f, tf;
             fresnel_terms(x, eta_pp, omx2, eta2_minus_1, cos_gi, lane_cos_gamma_t(x, omx2, cos_gi),
                           &f, &tf);
@@ -258,7 +263,7 @@ void ISA_NAME(exact_block_eval)(const marschner_model_t *m, size_t n, const doub
             LANES {
                 double slope0;
                 double o_end = lane_odd(1, eb.x[l], eb.one_minus_x2[l], 0.0, &slope0);
-                double target = -fabs(wrap_once(eb.phi[l] - MARSCHNER_PI));
+                double target = -fabs(wrap_once(phi_arr[l] - MARSCHNER_PI));
                 double use = target >= (o_end < 0.0 ? o_end : 0.0) ? 1.0 : 0.0;
                 /* dO/du = 2 at the edge and 2 (1 - x) = 2 (1 - x^2) / (1 + x) at gamma = 0 */
                 double guess = lane_inverse_hermite(0.0, MARSCHNER_HALF_PI, o_end, 0.0, -slope0,
@@ -307,7 +312,7 @@ void ISA_NAME(exact_block_eval)(const marschner_model_t *m, size_t n, const doub
                               (omx2 * sqrt(omx2));
             double curvature = caustic != 0.0 ? curv_any : 0.0;
             double cos_gc = caustic != 0.0 ? cgc : 1.0;
-            double phi = eb.phi[l];
+            double phi = phi_arr[l];
             double base = wrap_once(phi - 2.0 * MARSCHNER_PI);
             double abase = fabs(base);
             /* The targets base -+ 2 pi (O beyond a half turn, eta' near 1) are left
@@ -352,9 +357,8 @@ void ISA_NAME(exact_block_eval)(const marschner_model_t *m, size_t n, const doub
             double x = eb.x[l], eta_pp = eb.eta_pp[l], omx2 = eb.one_minus_x2[l],
                    cos_tt = eb.cos_theta_t[l];
             double caustic = eb.caustic[l], phi_c = eb.phi_c[l], curvature = eb.curvature[l],
-                   cos_gc = eb.cos_gc[l], phi = eb.phi[l];
+                   cos_gc = eb.cos_gc[l], phi = phi_arr[l];
             double use_a = eb.trt[0].use[l], use_b = eb.trt[1].use[l], use_c = eb.trt[2].use[l];
-            double ua = eb.trt[0].u[l], ub = eb.trt[1].u[l], uc = eb.trt[2].u[l];
             double unconverged = use_a * (1.0 - eb.trt[0].done[l]) +
                                  use_b * (1.0 - eb.trt[1].done[l]) +
                                  use_c * (1.0 - eb.trt[2].done[l]);
@@ -372,24 +376,55 @@ void ISA_NAME(exact_block_eval)(const marschner_model_t *m, size_t n, const doub
             double s_past = one_minus_t + t * -vm_expm1(-phi * phi * g->inv_two_var);
             double dp = wrap_once(phi - phi_c), dm = wrap_once(phi + phi_c);
             double sp = -vm_expm1(-dp * dp * g->inv_two_var), sm = -vm_expm1(-dm * dm * g->inv_two_var);
-            double acc0 = 0.0, acc1 = 0.0, acc2 = 0.0;
-            lane_trt_root(g, ub, use_b, caustic, s_past, sp, sm, x, eta_pp, omx2, eta2_minus_1,
-                          cos_tt, sigma_a, &acc0, &acc1, &acc2);
-            lane_trt_root(g, ua, use_a, caustic, s_past, sp, sm, x, eta_pp, omx2, eta2_minus_1,
-                          cos_tt, sigma_a, &acc0, &acc1, &acc2);
-            lane_trt_root(g, uc, use_c, caustic, s_past, sp, sm, x, eta_pp, omx2, eta2_minus_1,
-                          cos_tt, sigma_a, &acc0, &acc1, &acc2);
+            eb.s_past[l] = s_past;
+            eb.sp[l] = sp;
+            eb.sm[l] = sm;
             /* The glint: t k_G A(2, h_c) dh (g(phi - phi_c) + g(phi + phi_c)). */
             double dh_curved = 2.0 * sqrt(2.0 * g->width / curvature);
             double dh = curvature * g->limit * g->limit > 8.0 * g->width ? dh_curved : g->limit;
-            double lobe = g->norm * (vm_exp(-dp * dp * g->inv_two_var) + vm_exp(-dm * dm * g->inv_two_var));
+            double e_p = vm_exp(-dp * dp * g->inv_two_var), e_m = vm_exp(-dm * dm * g->inv_two_var);
+            double lobe = g->norm * (e_p + e_m);
             double g0, g1, g2;
             lane_attenuation(x, eta_pp, omx2, eta2_minus_1, cos_tt, 2, cos_gc, sigma_a, &g0, &g1, &g2);
-            double weight = t * g->scale * dh * lobe;
-            eb.n[MARSCHNER_LOBE_TRT][0][l] = acc0 + weight * g0;
-            eb.n[MARSCHNER_LOBE_TRT][1][l] = acc1 + weight * g1;
-            eb.n[MARSCHNER_LOBE_TRT][2][l] = acc2 + weight * g2;
+            /* CONSERVE adds its glint below (scale 0 here) */
+            double weight = t * scale * dh * lobe;
+            eb.glint[0][l] = weight * g0;
+            eb.glint[1][l] = weight * g1;
+            eb.glint[2][l] = weight * g2;
+            UNROLL for (int c = 0; c < 3; ++c) eb.n[MARSCHNER_LOBE_TRT][c][l] = 0.0;
+            /* conserved_glint's wrapped Gaussians normalised by erf, where t > 0 */
+            eb.cons[l] = (t > 0.0 ? 1.0 : 0.0) * g->norm * g->inv_two_erf * (e_p + e_m);
         }
-        write_block(m, &b, nb, first, eb.mp, eb.n, rgb, lobes);
+        /* The roots in slots B, A, C (eval_item's order), each slot only where some
+         * lane of the block uses it (a lone item uses one or two): a lane's S does not
+         * depend on its block. */
+        static const int slot_order[3] = {1, 0, 2};
+        for (int k = 0; on_trt && k < 3; ++k) {
+            const root_slot *r = &eb.trt[slot_order[k]];
+            if (!slot_used(r, lanes)) continue;
+            LANES {
+                double acc0 = eb.n[MARSCHNER_LOBE_TRT][0][l], acc1 = eb.n[MARSCHNER_LOBE_TRT][1][l],
+                       acc2 = eb.n[MARSCHNER_LOBE_TRT][2][l];
+                lane_trt_root(g, r->u[l], r->use[l], eb.caustic[l], eb.s_past[l], eb.sp[l],
+                              eb.sm[l], eb.x[l], eb.eta_pp[l], eb.one_minus_x2[l], eta2_minus_1,
+                              eb.cos_theta_t[l], sigma_a, &acc0, &acc1, &acc2);
+                eb.n[MARSCHNER_LOBE_TRT][0][l] = acc0;
+                eb.n[MARSCHNER_LOBE_TRT][1][l] = acc1;
+                eb.n[MARSCHNER_LOBE_TRT][2][l] = acc2;
+            }
+        }
+        if (on_trt) LANES {
+            UNROLL for (int c = 0; c < 3; ++c) eb.n[MARSCHNER_LOBE_TRT][c][l] += eb.glint[c][l];
+        }
+        if (on_trt && conserve) {
+            /* conserved_glint (azimuthal.c): the removed power from the model's table */
+            const power_view removed = power_table_view(m->removed_table);
+            LANES {
+                power_values v = power_table_eval(&removed, eb.geo.theta_n[l], eb.geo.cos_n[l], 0);
+                UNROLL for (int c = 0; c < 3; ++c) eb.n[MARSCHNER_LOBE_TRT][c][l] += v.p[c] * eb.cons[l];
+            }
+        }
+        residual_block(m, &eb.geo, lanes, eb.res);
+        write_block(m, &b, nb, first, eb.geo.mp, eb.n, eb.res, rgb, lobes);
     }
 }

@@ -34,7 +34,7 @@ static void kajiya_kay_block(const marschner_model_t *m, size_t n, const double 
     for (size_t first = 0; first < n; first += BLOCK) {
         size_t nb = n - first < BLOCK ? n - first : BLOCK;
         const int lanes = LANES_OF(nb);
-        load_block(&b, nb, theta_i + first, phi_i + first, theta_r + first, phi_r + first);
+        load_block(&b, nb, theta_i + first, phi_i + first, theta_r + first, phi_r + first, 0);
         LANES {
             double phi, gap;
             lane_azimuth(b.pi[l], b.pr[l], &phi, &gap, &b.scalar[l]);
@@ -218,15 +218,16 @@ VM_INLINE void lane_refraction_init(double eta, double eta_minus_1, double eta2_
 
 /* One block's intermediates, structure of arrays. */
 typedef struct cubic_block {
-    double phi[BLOCK], gap[BLOCK], mp[MARSCHNER_LOBE_COUNT][BLOCK];
-    double n[MARSCHNER_LOBE_COUNT][3][BLOCK];
+    block_geometry geo;
+    double n[MARSCHNER_LOBE_COUNT][3][BLOCK], res[3][BLOCK];
+    double cons[BLOCK]; /* the conserving glint's lobe, times 1 where t > 0 */
     /* refraction's fields, one array each */
     double x[BLOCK], eta_pp[BLOCK], cos_theta_t[BLOCK], one_minus_x2[BLOCK], c[BLOCK],
         c_minus_pi6[BLOCK], cos_c[BLOCK];
     double sin_td[BLOCK], cos_td[BLOCK];
-    /* TRT's (eta* on an elliptical fiber) */
-    double t_x[BLOCK], t_eta_pp[BLOCK], t_cos_theta_t[BLOCK], t_one_minus_x2[BLOCK],
-        t_c[BLOCK], t_c_minus_pi6[BLOCK], t_cos_c[BLOCK], t_eta2_minus_1[BLOCK];
+    /* TRT's roots past the first, and its glint, between the passes */
+    double trt_a1[BLOCK], trt_a3[BLOCK], trt_gc[BLOCK], trt_sup[BLOCK];
+    double root1[BLOCK], root2[BLOCK], use1[BLOCK], use2[BLOCK], glint[3][BLOCK];
 } cubic_block;
 
 /* eval_item (eval.c) for the configurations simd_select gives this kernel. */
@@ -236,67 +237,37 @@ static void cubic_block_eval(const marschner_model_t *m, size_t n, const double 
 {
     const double eta = m->params.eta, eta_minus_1 = m->params.eta - 1.0;
     const double eta2_minus_1 = eta_minus_1 * (eta + 1.0);
-    const int elliptical = m->elliptical;
-    const double b_min = m->eta_star_b_min, b_span = m->eta_star_b_span;
     const glint_params *g = &m->glint;
     const int glints_on = g->on != 0;
     const double *sigma_a = m->sigma_a;
     const int on_r = m->lobe_on[MARSCHNER_LOBE_R], on_tt = m->lobe_on[MARSCHNER_LOBE_TT],
               on_trt = m->lobe_on[MARSCHNER_LOBE_TRT];
-    double alpha[MARSCHNER_LOBE_COUNT], norm[MARSCHNER_LOBE_COUNT],
-        neg_half_inv_var[MARSCHNER_LOBE_COUNT];
-    load_gaussian_lobes(m, alpha, norm, neg_half_inv_var);
+    const int conserve = glints_on && g->conserve;
+    const double scale = conserve ? 0.0 : g->scale; /* the SCALE glint's k_G */
+    const int deon = m->params.longitudinal == MARSCHNER_LONGITUDINAL_DEON;
     block_in b;
     cubic_block cb;
+    /* The azimuths through flat pointers, as power_view's tables (gcc 12 vectorises
+     * these loads, not those of the nested struct's arrays). */
+    double *phi_arr = cb.geo.phi, *gap_arr = cb.geo.gap;
     for (size_t first = 0; first < n; first += BLOCK) {
         size_t nb = n - first < BLOCK ? n - first : BLOCK;
         const int lanes = LANES_OF(nb);
-        load_block(&b, nb, theta_i + first, phi_i + first, theta_r + first, phi_r + first);
-        /* Geometry: azimuth, M_p / cos^2 theta_d, the refraction at theta_d. */
+        load_block(&b, nb, theta_i + first, phi_i + first, theta_r + first, phi_r + first, deon);
+        /* Geometry (lanes.h), then the refraction at the angle N_p refracts at. */
+        geometry_block(m, &b, lanes, &cb.geo);
         LANES {
-            lane_azimuth(b.pi[l], b.pr[l], &cb.phi[l], &cb.gap[l], &b.scalar[l]);
-            double ti = b.ti[l], tr = b.tr[l];
-            double cos_td = lane_cos_theta_d(ti, tr);
-            double inv_cos2 = 1.0 / (cos_td * cos_td);
-            double theta_h = 0.5 * (ti + tr);
-            UNROLL for (int p = 0; p < MARSCHNER_LOBE_COUNT; ++p) {
-                double x = theta_h - alpha[p];
-                cb.mp[p][l] = norm[p] * vm_exp(neg_half_inv_var[p] * x * x) * inv_cos2;
-            }
-            double sin_td = fabs(vm_sin(0.5 * (tr - ti)));
+            double sin_td = cb.geo.sin_n[l], cos_td = cb.geo.cos_n[l];
             cb.sin_td[l] = sin_td;
             cb.cos_td[l] = cos_td;
             lane_refraction_init(eta, eta_minus_1, eta2_minus_1, sin_td, cos_td, &cb.x[l],
                                  &cb.eta_pp[l], &cb.cos_theta_t[l], &cb.one_minus_x2[l],
                                  &cb.cos_c[l], &cb.c_minus_pi6[l], &cb.c[l]);
         }
-        /* TRT's refraction: the same, or an elliptical fiber's eta*(phi_h) (eval.c's
-         * eval_circle_or_eta_star). */
-        if (on_trt && elliptical) {
-            LANES {
-                double ch = vm_cos(0.5 * (b.pi[l] + b.pr[l]));
-                double star_minus_1 = eta_minus_1 * (b_min + 2.0 * ch * ch * b_span);
-                double eta_s = 1.0 + star_minus_1, eta2m1 = star_minus_1 * (eta_s + 1.0);
-                cb.t_eta2_minus_1[l] = eta2m1;
-                lane_refraction_init(eta_s, star_minus_1, eta2m1, cb.sin_td[l], cb.cos_td[l],
-                                     &cb.t_x[l], &cb.t_eta_pp[l], &cb.t_cos_theta_t[l],
-                                     &cb.t_one_minus_x2[l], &cb.t_cos_c[l],
-                                     &cb.t_c_minus_pi6[l], &cb.t_c[l]);
-            }
-        } else if (on_trt) {
-            memcpy(cb.t_x, cb.x, sizeof cb.x);
-            memcpy(cb.t_eta_pp, cb.eta_pp, sizeof cb.x);
-            memcpy(cb.t_cos_theta_t, cb.cos_theta_t, sizeof cb.x);
-            memcpy(cb.t_one_minus_x2, cb.one_minus_x2, sizeof cb.x);
-            memcpy(cb.t_cos_c, cb.cos_c, sizeof cb.x);
-            memcpy(cb.t_c_minus_pi6, cb.c_minus_pi6, sizeof cb.x);
-            memcpy(cb.t_c, cb.c, sizeof cb.x);
-            for (int l = 0; l < BLOCK; ++l) cb.t_eta2_minus_1[l] = eta2_minus_1;
-        }
         if (on_r) LANES {
             /* azimuthal_r: F cos(phi/2) / 4, cos(phi/2) = sin(gap/2). */
             double x = cb.x[l], eta_pp = cb.eta_pp[l], omx2 = cb.one_minus_x2[l];
-            double cos_gi = vm_sin(0.5 * cb.gap[l]);
+            double cos_gi = vm_sin(0.5 * gap_arr[l]);
             double f, tf;
             fresnel_terms(x, eta_pp, omx2, eta2_minus_1, cos_gi, lane_cos_gamma_t(x, omx2, cos_gi),
                           &f, &tf);
@@ -314,7 +285,7 @@ static void cubic_block_eval(const marschner_model_t *m, size_t n, const double 
             double a3 = -8.0 * 1 * cb.c[l] / (MARSCHNER_PI * MARSCHNER_PI * MARSCHNER_PI);
             double o_max = fabs(2.0 * 1 * cb.c[l] - MARSCHNER_PI);
             b.scalar[l] = a1 >= 0.0 ? 1.0 : b.scalar[l];
-            double target = wrap_once(cb.phi[l] - MARSCHNER_PI);
+            double target = wrap_once(phi_arr[l] - MARSCHNER_PI);
             double gamma, x1, x2;
             int three;
             lane_cubic(a3, a1, -target, 1, &gamma, &x1, &x2, &three);
@@ -327,13 +298,18 @@ static void cubic_block_eval(const marschner_model_t *m, size_t n, const double 
             cb.n[MARSCHNER_LOBE_TT][1][l] = use ? 0.0 + w * t1 : 0.0;
             cb.n[MARSCHNER_LOBE_TT][2][l] = use ? 0.0 + w * t2 : 0.0;
         }
+        /* TRT in two passes: the first root and the glint in every lane, then the
+         * other two roots only in a block where some lane has three (a lone item
+         * rarely does), added in eval_item's order, so that a lane's S does not
+         * depend on its block. */
+        int any_three = 0;
         if (on_trt) LANES {
-            /* azimuthal_trt on the cubic map p = 2, glints scaled by k_G or off. */
-            double x = cb.t_x[l], eta_pp = cb.t_eta_pp[l], omx2 = cb.t_one_minus_x2[l],
-                   cos_tt = cb.t_cos_theta_t[l], eta2_minus_1 = cb.t_eta2_minus_1[l];
-            double a1 = 6.0 * 2 / MARSCHNER_PI * cb.t_c_minus_pi6[l];
-            double a3 = -8.0 * 2 * cb.t_c[l] / (MARSCHNER_PI * MARSCHNER_PI * MARSCHNER_PI);
-            double o_end = 2.0 * 2 * cb.t_c[l] - MARSCHNER_PI;
+            /* azimuthal_trt on the cubic map p = 2 (a circular fiber: simd_select). */
+            double x = cb.x[l], eta_pp = cb.eta_pp[l], omx2 = cb.one_minus_x2[l],
+                   cos_tt = cb.cos_theta_t[l];
+            double a1 = 6.0 * 2 / MARSCHNER_PI * cb.c_minus_pi6[l];
+            double a3 = -8.0 * 2 * cb.c[l] / (MARSCHNER_PI * MARSCHNER_PI * MARSCHNER_PI);
+            double o_end = 2.0 * 2 * cb.c[l] - MARSCHNER_PI;
             int caustic = a1 >= 0.0;
             double gc_any = sqrt(-a1 / (3.0 * a3));
             double gc = caustic ? gc_any : 0.0;
@@ -342,7 +318,7 @@ static void cubic_block_eval(const marschner_model_t *m, size_t n, const double 
             double cos_gc = vm_cos(gc);
             double curvature = 6.0 * fabs(a3) * gc / (cos_gc * cos_gc);
             double o_max = fabs(o_end) > o_turn ? fabs(o_end) : o_turn;
-            double phi = cb.phi[l];
+            double phi = phi_arr[l];
             double target = wrap_once(phi - 2.0 * MARSCHNER_PI);
             /* The targets target -+ 2 pi (O beyond a half turn, eta' near 1) and a1 = 0
              * in rounding are left to the scalar path. */
@@ -365,27 +341,65 @@ static void cubic_block_eval(const marschner_model_t *m, size_t n, const double 
             lane_trt_root(g, x0, in_range & (fabs(x0) <= MARSCHNER_HALF_PI), a1, a3, gc,
                           sup, x, eta_pp, omx2, eta2_minus_1, cos_tt, sigma_a,
                           &acc0, &acc1, &acc2);
-            lane_trt_root(g, x1, in_range & three & (fabs(x1) <= MARSCHNER_HALF_PI), a1, a3, gc,
-                          sup, x, eta_pp, omx2, eta2_minus_1, cos_tt,
-                          sigma_a, &acc0, &acc1, &acc2);
-            lane_trt_root(g, x2, in_range & three & (fabs(x2) <= MARSCHNER_HALF_PI), a1, a3, gc,
-                          sup, x, eta_pp, omx2, eta2_minus_1, cos_tt,
-                          sigma_a, &acc0, &acc1, &acc2);
+            cb.n[MARSCHNER_LOBE_TRT][0][l] = acc0;
+            cb.n[MARSCHNER_LOBE_TRT][1][l] = acc1;
+            cb.n[MARSCHNER_LOBE_TRT][2][l] = acc2;
+            int u1 = in_range & three & (fabs(x1) <= MARSCHNER_HALF_PI);
+            int u2 = in_range & three & (fabs(x2) <= MARSCHNER_HALF_PI);
+            cb.use1[l] = u1 ? 1.0 : 0.0;
+            cb.use2[l] = u2 ? 1.0 : 0.0;
+            any_three |= u1 | u2;
+            cb.root1[l] = x1;
+            cb.root2[l] = x2;
+            cb.trt_a1[l] = a1;
+            cb.trt_a3[l] = a3;
+            cb.trt_gc[l] = gc;
+            cb.trt_sup[l] = sup;
             /* The glint: t k_G A(2, h_c) dh (g(phi - phi_c) + g(phi + phi_c)). */
             double dh_curved = 2.0 * sqrt(2.0 * g->width / curvature);
             double dh = curvature * g->limit * g->limit > 8.0 * g->width ? dh_curved : g->limit;
             double dp = wrap_once(phi - phi_c), dm = wrap_once(phi + phi_c);
-            double lobe = g->norm * (vm_exp(-dp * dp * g->inv_two_var) + vm_exp(-dm * dm * g->inv_two_var));
+            double e_p = vm_exp(-dp * dp * g->inv_two_var), e_m = vm_exp(-dm * dm * g->inv_two_var);
+            double lobe = g->norm * (e_p + e_m);
             double g0, g1, g2;
             lane_attenuation(x, eta_pp, omx2, eta2_minus_1, cos_tt, 2, cos_gc, sigma_a, &g0, &g1, &g2);
             /* Where the scalar path adds no glint (t = 0 or k_G = 0) the weight is 0 and
-             * the finite A(2, h_c) adds an exact 0 to the non-negative sum. */
-            double weight = t * g->scale * dh * lobe;
-            cb.n[MARSCHNER_LOBE_TRT][0][l] = acc0 + weight * g0;
-            cb.n[MARSCHNER_LOBE_TRT][1][l] = acc1 + weight * g1;
-            cb.n[MARSCHNER_LOBE_TRT][2][l] = acc2 + weight * g2;
+             * the finite A(2, h_c) adds an exact 0 to the non-negative sum; CONSERVE
+             * adds its glint below (scale 0 here). */
+            double weight = t * scale * dh * lobe;
+            cb.glint[0][l] = weight * g0;
+            cb.glint[1][l] = weight * g1;
+            cb.glint[2][l] = weight * g2;
+            /* conserved_glint's wrapped Gaussians normalised by erf, where t > 0 */
+            cb.cons[l] = (t > 0.0 ? 1.0 : 0.0) * g->norm * g->inv_two_erf * (e_p + e_m);
         }
-        write_block(m, &b, nb, first, cb.mp, cb.n, rgb, lobes);
+        if (on_trt && any_three) LANES {
+            double acc0 = cb.n[MARSCHNER_LOBE_TRT][0][l], acc1 = cb.n[MARSCHNER_LOBE_TRT][1][l],
+                   acc2 = cb.n[MARSCHNER_LOBE_TRT][2][l];
+            double x = cb.x[l], eta_pp = cb.eta_pp[l], omx2 = cb.one_minus_x2[l],
+                   cos_tt = cb.cos_theta_t[l];
+            double a1 = cb.trt_a1[l], a3 = cb.trt_a3[l], gc = cb.trt_gc[l], sup = cb.trt_sup[l];
+            lane_trt_root(g, cb.root1[l], cb.use1[l] > 0.0, a1, a3, gc, sup, x, eta_pp, omx2,
+                          eta2_minus_1, cos_tt, sigma_a, &acc0, &acc1, &acc2);
+            lane_trt_root(g, cb.root2[l], cb.use2[l] > 0.0, a1, a3, gc, sup, x, eta_pp, omx2,
+                          eta2_minus_1, cos_tt, sigma_a, &acc0, &acc1, &acc2);
+            cb.n[MARSCHNER_LOBE_TRT][0][l] = acc0 + cb.glint[0][l];
+            cb.n[MARSCHNER_LOBE_TRT][1][l] = acc1 + cb.glint[1][l];
+            cb.n[MARSCHNER_LOBE_TRT][2][l] = acc2 + cb.glint[2][l];
+        }
+        else if (on_trt) LANES {
+            UNROLL for (int c = 0; c < 3; ++c) cb.n[MARSCHNER_LOBE_TRT][c][l] += cb.glint[c][l];
+        }
+        if (on_trt && conserve) {
+            /* conserved_glint (azimuthal.c): the removed power from the model's table */
+            const power_view removed = power_table_view(m->removed_table);
+            LANES {
+                power_values v = power_table_eval(&removed, cb.geo.theta_n[l], cb.geo.cos_n[l], 0);
+                UNROLL for (int c = 0; c < 3; ++c) cb.n[MARSCHNER_LOBE_TRT][c][l] += v.p[c] * cb.cons[l];
+            }
+        }
+        residual_block(m, &cb.geo, lanes, cb.res);
+        write_block(m, &b, nb, first, cb.geo.mp, cb.n, cb.res, rgb, lobes);
     }
 }
 

@@ -13,6 +13,7 @@
 #include "lane_geometry.h"
 #include "model_internal.h"
 #include "numeric.h"
+#include "power.h"
 #include "vmath.h"
 
 #define CAT2(a, b) a##_##b
@@ -22,23 +23,27 @@
 #define STR(x) STR2(x)
 
 #define BLOCK 32
-/* The lanes of a block that carry items: a batch of one pays for one lane. The
- * loop's vector body and its scalar remainder do the same IEEE operations (no
- * contraction, no fast math), so a lane's S does not depend on where it falls. */
+/* The lanes of a block that carry items: a batch of one pays for one lane (rounding
+ * up to a whole vector measured slower: 978 ns for one item on AVX-512, against 700
+ * in the loop's scalar remainder). The loop's vector body and its scalar remainder do the same IEEE operations
+ * (no contraction, no fast math), so a lane's S does not depend on where it falls. */
 #define LANES_OF(nb) ((int)(nb))
 #define LANES _Pragma("omp simd") for (int l = 0; l < lanes; ++l)
 /* Inner loops of a lane (channels, roots, lobes) unrolled completely, so that the
  * lane loop has no loop inside it left to stop its vectorisation. */
 #define UNROLL _Pragma("GCC unroll 8")
 
-/* One block's inputs, the tail padded with a harmless direction. */
+/* One block's inputs, the tail padded with a harmless direction, and the two
+ * directions in the order the model's formulas take them: (omega_i, omega_r), or
+ * with d'Eon's lobe, normalised at the eye, (omega_r, omega_i) (eval.c). */
 typedef struct block_in {
     double ti[BLOCK], pi[BLOCK], tr[BLOCK], pr[BLOCK];
+    double at[BLOCK], ap[BLOCK], bt[BLOCK], bp[BLOCK]; /* first and second, swapped or not */
     double scalar[BLOCK]; /* 1: evaluate this lane with eval_item afterwards */
 } block_in;
 
 static void load_block(block_in *b, size_t nb, const double *ti, const double *pi,
-                       const double *tr, const double *pr)
+                       const double *tr, const double *pr, int swap)
 {
     for (size_t l = 0; l < BLOCK; ++l) {
         int in = l < nb;
@@ -46,18 +51,68 @@ static void load_block(block_in *b, size_t nb, const double *ti, const double *p
         b->pi[l] = in ? pi[l] : 0.0;
         b->tr[l] = in ? tr[l] : 0.0;
         b->pr[l] = in ? pr[l] : 1.0;
+        b->at[l] = swap ? b->tr[l] : b->ti[l];
+        b->ap[l] = swap ? b->pr[l] : b->pi[l];
+        b->bt[l] = swap ? b->ti[l] : b->tr[l];
+        b->bp[l] = swap ? b->pi[l] : b->pr[l];
     }
 }
 
-/* The Gaussian M_p's constants per lobe, as arrays the lane loops index. */
-static inline void load_gaussian_lobes(const marschner_model_t *m, double alpha[MARSCHNER_LOBE_COUNT],
-                                       double norm[MARSCHNER_LOBE_COUNT],
-                                       double neg_half_inv_var[MARSCHNER_LOBE_COUNT])
+/* What every Marschner kernel forms first, per lane: the relative azimuth and its
+ * gap to pi (lane_azimuth), each lobe's factor of N_p (M_p / cos^2 theta_d, or d'Eon's
+ * 2 M_p / cos theta_b), the residual lobe's over 2 pi, and the angle N_p refracts at
+ * as its |sin|, cos and itself (theta_d; d'Eon's: the first angle, the eye's). */
+typedef struct block_geometry {
+    double phi[BLOCK], gap[BLOCK];
+    double mp[MARSCHNER_LOBE_COUNT][BLOCK], res_mp[BLOCK];
+    double sin_n[BLOCK], cos_n[BLOCK], theta_n[BLOCK];
+} block_geometry;
+
+static void geometry_block(const marschner_model_t *m, block_in *b, int lanes,
+                           block_geometry *g)
 {
-    for (int p = 0; p < MARSCHNER_LOBE_COUNT; ++p) {
-        alpha[p] = m->lobe[p].alpha;
-        norm[p] = m->lobe[p].norm;
-        neg_half_inv_var[p] = m->lobe[p].neg_half_inv_var;
+    /* The two forms of M_p in loops of their own: a select would form both. */
+    if (m->params.longitudinal == MARSCHNER_LONGITUDINAL_DEON) {
+        LANES {
+            lane_azimuth(b->ap[l], b->bp[l], &g->phi[l], &g->gap[l], &b->scalar[l]);
+            longitudinal_geometry lg;
+            longitudinal_geometry_init(&lg, 1, b->at[l], b->bt[l], 1.0);
+            UNROLL for (int p = 0; p < MARSCHNER_LOBE_COUNT; ++p)
+                g->mp[p][l] = longitudinal_deon_factor(&m->lobe[p], &lg);
+            g->res_mp[l] = longitudinal_deon_factor(&m->residual_lobe, &lg) / MARSCHNER_TWO_PI;
+            double sin_n = fabs(lg.sin_a), cos_n = lg.cos_a; /* N_p refracts at theta_a */
+            g->sin_n[l] = sin_n;
+            g->cos_n[l] = cos_n;
+            g->theta_n[l] = vm_atan_abs(sin_n, cos_n);
+        }
+        return;
+    }
+    LANES {
+        lane_azimuth(b->ap[l], b->bp[l], &g->phi[l], &g->gap[l], &b->scalar[l]);
+        double sin_n, cos_n; /* N_p refracts at theta_d: cos_n = cos theta_d */
+        refraction_angle(0, b->at[l], b->bt[l], &sin_n, &cos_n);
+        longitudinal_geometry lg;
+        longitudinal_geometry_init(&lg, 0, b->at[l], b->bt[l], cos_n);
+        UNROLL for (int p = 0; p < MARSCHNER_LOBE_COUNT; ++p)
+            g->mp[p][l] = longitudinal_gaussian_factor(&m->lobe[p], &lg);
+        g->res_mp[l] = longitudinal_gaussian_factor(&m->residual_lobe, &lg) / MARSCHNER_TWO_PI;
+        g->sin_n[l] = sin_n;
+        g->cos_n[l] = cos_n;
+        g->theta_n[l] = vm_atan_abs(sin_n, cos_n);
+    }
+}
+
+/* The residual lobe's share per channel (the model's table at the refraction
+ * angle, power.h); left unset where the model has none (write_block reads it only
+ * for a model with the residual). */
+static void residual_block(const marschner_model_t *m, const block_geometry *g, int lanes,
+                           double res[3][BLOCK])
+{
+    if (!m->residual) return;
+    const power_view t = power_table_view(m->residual_table);
+    LANES {
+        power_values v = power_table_eval(&t, g->theta_n[l], g->cos_n[l], 0);
+        UNROLL for (int c = 0; c < 3; ++c) res[c][l] = g->res_mp[l] * v.p[c];
     }
 }
 
@@ -72,12 +127,12 @@ static void fix_scalar_lanes(const marschner_model_t *m, const block_in *b, size
 }
 
 /* A Marschner kernel's block written out: S = sum_p M_p N_p over the lobes on, in
- * eval_item's order, the residual lobe added by the scalar code, then the lanes
- * marked scalar evaluated again. */
+ * eval_item's order, then the residual lobe's share res, then the lanes marked
+ * scalar evaluated again. */
 static void write_block(const marschner_model_t *m, const block_in *b, size_t nb, size_t first,
                         double mp[MARSCHNER_LOBE_COUNT][BLOCK],
-                        double n[MARSCHNER_LOBE_COUNT][3][BLOCK], double *rgb,
-                        double *lobes)
+                        double n[MARSCHNER_LOBE_COUNT][3][BLOCK], double res[3][BLOCK],
+                        double *rgb, double *lobes)
 {
     for (size_t l = 0; l < nb; ++l) {
         double *out = rgb + 3 * (first + l);
@@ -93,12 +148,12 @@ static void write_block(const marschner_model_t *m, const block_in *b, size_t nb
                 if (lo) lo[3 * p + c] = v;
             }
             out[c] = sum;
+            if (m->residual) { /* added last, as eval_item adds it */
+                out[c] += res[c][l];
+                if (lo) lo[3 * MARSCHNER_LOBE_TRT + c] += res[c][l];
+            }
         }
     }
-    if (m->residual)
-        for (size_t l = 0; l < nb; ++l)
-            eval_add_residual(m, b->ti[l], b->pi[l], b->tr[l], rgb + 3 * (first + l),
-                              lobes ? lobes + 9 * (first + l) : NULL);
     fix_scalar_lanes(m, b, nb, first, rgb, lobes);
 }
 

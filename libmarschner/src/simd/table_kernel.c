@@ -166,7 +166,7 @@ static void table_eval(const table_layout *t, size_t n, const double *theta_i,
             double phi, gap, beyond_turn;
             lane_azimuth(b.pi[l], b.pr[l], &phi, &gap, &beyond_turn);
             double abs_phi = fabs(phi);
-            double cos_td = lane_cos_theta_d(ti, tr);
+            double cos_td = cos_theta_d(ti, tr);
             double inv_cos2 = 1.0 / (cos_td * cos_td);
             double theta_h = 0.5 * (ti + tr);
             double dt = fabs(0.5 * (tr - ti)) - td_min;
