@@ -10,3 +10,9 @@ test('vectors-c', check_vectors_exe, args : vector_files, suite : 'vectors')
 test('vectors-reproducible', python3,
   args : [files('make_vectors.py'), '--check', meson.current_source_dir()],
   suite : 'scripts')
+
+# The i0e coefficients committed in libmarschner/src are what their script writes.
+test('i0e-coefficients-reproducible', python3,
+  args : [files('../../scripts/i0e-coefficients.py'), '--check',
+          files('../../libmarschner/src/i0e_coefficients.h')],
+  suite : 'scripts')
