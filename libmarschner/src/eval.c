@@ -63,7 +63,15 @@ static void trt_lobe(const marschner_model_t *m, const refraction *r, const glin
         r_map = &r_star;
     }
     exit_map_init(map, r_map, 2, m->exact);
-    azimuthal_trt(map, r, phi, m->sigma_a, g, out, dn, bare);
+    /* CONSERVE's removed power from the model's table at the refraction angle */
+    double removed[6], *table = NULL;
+    if (g->on && g->conserve && m->removed_table) {
+        power_view view = power_table_view(m->removed_table);
+        power_values v = power_table_eval(&view, vm_atan_abs(sin_n, cos_n), cos_n, 1);
+        for (int c = 0; c < 3; ++c) removed[c] = v.p[c], removed[3 + c] = v.d[c];
+        table = removed;
+    }
+    azimuthal_trt(map, r, phi, m->sigma_a, g, table, out, dn, bare);
 }
 
 /* The conserving glint's shape of a map, (g(w_c; phi - phi_c) + g(w_c; phi + phi_c)) /
@@ -398,12 +406,15 @@ static void add_residual(const marschner_model_t *m, const refraction *r, double
                          double *rgb, double *lobes, eval_derivatives *d)
 {
     double power[3], d_power[3];
-    if (m->elliptical)
+    if (m->elliptical) {
         ellipse_residual_lookup(&m->residual_ellipse, sin_n, cos_n, pi_r, power,
                                 d ? d_power : NULL);
-    else
-        power_residual(power_rule(POWER_RESIDUAL_NODES), r, m->sigma_a, power,
-                       d ? d_power : NULL);
+    } else {
+        power_view view = power_table_view(m->residual_table);
+        power_values v = power_table_eval(&view, vm_atan_abs(sin_n, cos_n), cos_n, 1);
+        for (int c = 0; c < 3; ++c) power[c] = v.p[c], d_power[c] = v.d[c];
+        (void)r;
+    }
     double mp = longitudinal_factor(&m->residual_lobe, lg) / MARSCHNER_TWO_PI;
     for (int c = 0; c < 3; ++c) {
         double s = mp * power[c];
