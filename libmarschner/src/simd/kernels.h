@@ -31,7 +31,7 @@ struct table_kernel; /* table_kernel.h */
 typedef struct simd_kernels {
     const char *isa;          /* "sse2", "avx2", "avx512": MARSCHNER_ISA's names */
     eval_block_fn kajiya_kay; /* the Kajiya-Kay kind */
-    eval_block_fn cubic;      /* the cubic circular fiber (1.3: elliptical too), Gaussian M_p, SCALE glints */
+    eval_block_fn cubic;      /* the cubic map, a circular fiber (1.3: elliptical too), every option (dispatch.c) */
     eval_block_fn exact;      /* the same with the exact Snell map (exact_kernel.c) */
     dirs_angles_fn dirs_angles; /* every configuration (frame_kernels.c) */
     const struct table_kernel *table; /* a table's evaluation (table_kernel.c) */
