@@ -39,7 +39,9 @@ const Fiber kFibers[6] = {
     {"brown", {0.5, 0.8, 1.4}, -3.0, 5.0, 0.9},
     {"dark", {1.5, 2.2, 3.2}, -7.0, 10.0, 1.0},
     {"red", {0.4, 1.0, 1.8}, -6.0, 7.0, 1.0},
-    {"oval", {0.3, 0.5, 0.9}, -4.0, 9.0, 0.8},
+    // 0.85, above the cubic TRT map's fold at a = 0.83: below it each model the fit
+    // makes tabulates its power over phi, 1.3 s a model (docs/fit.md, "Cost").
+    {"oval", {0.3, 0.5, 0.9}, -4.0, 9.0, 0.85},
     {"auburn", {0.3, 0.6, 1.1}, -8.0, 6.0, 0.9},
 };
 // A very light fiber, where the fit is biased beyond the jackknife's reach
