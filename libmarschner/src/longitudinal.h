@@ -30,13 +30,6 @@ void longitudinal_lobe_init(longitudinal_lobe *lobe, double alpha, double beta, 
 #define I0E_SERIES_TERMS 36     /* q^k / (k!)^2 < 1e-17 I0 for every x < 20 past it */
 #define I0E_ASYMPTOTIC_TERMS 40 /* up to the asymptotic series' smallest term at x = 20 */
 
-/* exp(-x) I0(x) for x >= 0, I0 the modified Bessel function of order 0: below the
- * switch the power series, above it the asymptotic one, each formed by Horner's rule
- * on its coefficients (i0e_coefficients.h); within 2.2 ulp of a long-double reference
- * (tests/test_longitudinal.c). The rounding d of each series' variable (q = x^2/4,
- * u = 1/x) enters term k as (1 + d)^k: d sum k c_k q^k, formed beside, is added back.
- * Written as a branch: the scalar path forms one series, a lane loop (gcc's
- * if-conversion) both and a select, each lane's value the same. */
 /* a b + c: one rounding where the objects are built with FMA (the kernels), two in
  * the generic objects, where fma() would be a libm call. */
 #ifdef __FMA__
@@ -84,6 +77,13 @@ VM_INLINE double i0e_asymptotic_series(double x)
     return (a + du * da) / sqrt(MARSCHNER_TWO_PI * x);
 }
 
+/* exp(-x) I0(x) for x >= 0, I0 the modified Bessel function of order 0: below the
+ * switch the power series, above it the asymptotic one, each formed by Horner's rule
+ * on its coefficients (i0e_coefficients.h); within 2.2 ulp of a long-double reference
+ * (tests/test_longitudinal.c). The rounding d of each series' variable (q = x^2/4,
+ * u = 1/x) enters term k as (1 + d)^k: d sum k c_k q^k, formed beside, is added back.
+ * Written as a branch: the scalar path forms one series, a lane loop (gcc's
+ * if-conversion) both and a select, each lane's value the same. */
 VM_INLINE double longitudinal_i0e(double x)
 {
     double r;
