@@ -416,14 +416,8 @@ void ISA_NAME(exact_block_eval)(const marschner_model_t *m, size_t n, const doub
         if (on_trt) LANES {
             UNROLL for (int c = 0; c < 3; ++c) eb.n[MARSCHNER_LOBE_TRT][c][l] += eb.glint[c][l];
         }
-        if (on_trt && conserve) {
-            /* conserved_glint (azimuthal.c): the removed power from the model's table */
-            const power_view removed = power_table_view(m->removed_table);
-            LANES {
-                power_values v = power_table_eval(&removed, eb.geo.theta_n[l], eb.geo.cos_n[l], 0);
-                UNROLL for (int c = 0; c < 3; ++c) eb.n[MARSCHNER_LOBE_TRT][c][l] += v.p[c] * eb.cons[l];
-            }
-        }
+        if (on_trt && conserve)
+            conserved_glint_block(m, &eb.geo, eb.cons, lanes, eb.n[MARSCHNER_LOBE_TRT]);
         residual_block(m, &eb.geo, lanes, eb.res);
         write_block(m, &b, nb, first, eb.geo.mp, eb.n, eb.res, rgb, lobes);
     }

@@ -390,14 +390,8 @@ static void cubic_block_eval(const marschner_model_t *m, size_t n, const double 
         else if (on_trt) LANES {
             UNROLL for (int c = 0; c < 3; ++c) cb.n[MARSCHNER_LOBE_TRT][c][l] += cb.glint[c][l];
         }
-        if (on_trt && conserve) {
-            /* conserved_glint (azimuthal.c): the removed power from the model's table */
-            const power_view removed = power_table_view(m->removed_table);
-            LANES {
-                power_values v = power_table_eval(&removed, cb.geo.theta_n[l], cb.geo.cos_n[l], 0);
-                UNROLL for (int c = 0; c < 3; ++c) cb.n[MARSCHNER_LOBE_TRT][c][l] += v.p[c] * cb.cons[l];
-            }
-        }
+        if (on_trt && conserve)
+            conserved_glint_block(m, &cb.geo, cb.cons, lanes, cb.n[MARSCHNER_LOBE_TRT]);
         residual_block(m, &cb.geo, lanes, cb.res);
         write_block(m, &b, nb, first, cb.geo.mp, cb.n, cb.res, rgb, lobes);
     }

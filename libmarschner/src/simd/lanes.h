@@ -117,6 +117,19 @@ static void residual_block(const marschner_model_t *m, const block_geometry *g, 
 }
 
 /* The lanes marked scalar, again through eval_item. */
+/* CONSERVE's glint (conserved_glint, azimuthal.c) added to TRT's n per channel: the
+ * removed power from the model's table at the refraction angle, times the lobe's shape
+ * cons (0 where t = 0). */
+static void conserved_glint_block(const marschner_model_t *m, const block_geometry *g,
+                                  const double *cons, int lanes, double n_trt[3][BLOCK])
+{
+    const power_view removed = power_table_view(m->removed_table);
+    LANES {
+        power_values v = power_table_eval(&removed, g->theta_n[l], g->cos_n[l], 0);
+        UNROLL for (int c = 0; c < 3; ++c) n_trt[c][l] += v.p[c] * cons[l];
+    }
+}
+
 static void fix_scalar_lanes(const marschner_model_t *m, const block_in *b, size_t nb,
                              size_t first, double *rgb, double *lobes)
 {
