@@ -221,6 +221,11 @@ static void run_config(const config *cfg)
         marschner_model_t *m = model_on(&cfg->params, isas[i], 1);
         if (!m) {
             printf("  %-28s %-7s no kernel on this CPU, ISA or build: skipped\n", cfg->name, isas[i]);
+            /* Every configuration listed here has AVX2 and AVX-512 kernels (dispatch.c):
+             * where the CPU runs the ISA, a scalar fallback would compare the scalar
+             * path with itself. */
+            CHECK(strcmp(isas[i], "sse2") == 0 || isa_unavailable(isas[i]) != NULL,
+                  "%s: no %s kernel on a CPU that runs %s", cfg->name, isas[i], isas[i]);
             continue;
         }
         ++isas_run;
