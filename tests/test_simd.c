@@ -297,7 +297,14 @@ int main(void)
         case 7: c->name = "cubic sigma_a 0"; p->sigma_a[0] = p->sigma_a[1] = p->sigma_a[2] = 0.0; break;
         case 8: c->name = "cubic sigma_a 1e6, inf"; p->sigma_a[0] = 1e6; p->sigma_a[1] = INFINITY; break;
         case 9: c->name = "cubic beta 1e-3, k_G 5"; p->beta[0] = 1e-3; marschner_params_tie_lobes(p); p->glint_scale = 5; break;
-        case 10: c->name = "cubic elliptical a 0.8"; p->eccentricity = 0.8; break;
+        case 10: /* the power tables at absorptions that empty a channel */
+            c->name = "cubic CONSERVE+RESIDUAL, sigma_a inf, 1e6, 3";
+            p->glint_mode = MARSCHNER_GLINT_CONSERVE;
+            p->features |= MARSCHNER_FEATURE_RESIDUAL;
+            p->sigma_a[0] = INFINITY;
+            p->sigma_a[1] = 1e6;
+            p->sigma_a[2] = 3.0;
+            break;
         case 11: c->name = "cubic residual"; p->features |= MARSCHNER_FEATURE_RESIDUAL; break;
         case 12:
             c->name = "cubic CONSERVE, glints off";
@@ -366,15 +373,17 @@ int main(void)
         run_config(c);
     }
     /* What the kernels do not cover stays on the scalar loop, whatever the ISA: the
-     * traced ellipse of exact mode. */
-    {
+     * traced ellipse of exact mode, and the cubic ellipse (its TRT power the traced
+     * ellipse's, power.h). */
+    for (int k = 0; k < 2; ++k) {
         marschner_params_t p;
         MARSCHNER_PARAMS_INIT(&p);
-        p.azimuthal = MARSCHNER_AZIMUTHAL_EXACT, p.eccentricity = 0.8;
+        p.azimuthal = k == 0 ? MARSCHNER_AZIMUTHAL_EXACT : MARSCHNER_AZIMUTHAL_CUBIC;
+        p.eccentricity = 0.8;
         marschner_model_t *m = NULL;
         marschner_model_create(&p, &m);
         CHECK(m && m->block_kernel == NULL && !strcmp(m->isa, "scalar"),
-              "the exact ellipse has no kernel");
+              "the %s ellipse has no kernel", k == 0 ? "exact" : "cubic");
         marschner_model_destroy(m);
     }
     /* Without the variable the widest path: the same as the widest that ran above. */
