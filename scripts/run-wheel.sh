@@ -36,12 +36,13 @@ if [ -z "$tag" ]; then
   exit 1
 fi
 
-# The wheel holds the library, the extension and every Python file of the package.
+# The wheel holds the library, the extension and every Python file of the package
+# (its modules, the extension's stub _native.pyi, py.typed).
 python3 - "$wheel" "$work/clone/bindings/python/src" <<'PY'
 import pathlib, sys, zipfile
 names = set(zipfile.ZipFile(sys.argv[1]).namelist())
 src = pathlib.Path(sys.argv[2])
-want = {str(p.relative_to(src)) for p in src.rglob("*") if p.suffix in (".py", ".typed")}
+want = {str(p.relative_to(src)) for p in src.rglob("*") if p.suffix in (".py", ".pyi", ".typed")}
 missing = sorted(want - names)
 extra = sorted(n for n in names if not n.startswith("marschner-") and n not in want
                and n != "marschner/_version.py" and not n.endswith(".so")
