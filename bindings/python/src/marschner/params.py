@@ -473,8 +473,8 @@ def sigma_a_from_melanin(eumelanin: "float | npt.ArrayLike",
                 check(code, "marschner_sigma_a_from_melanin")
             except InvalidMelaninError as e:
                 raise InvalidMelaninError(
-                    f"sigma_a_from_melanin: eumelanin {eu_flat[k]!r}, pheomelanin "
-                    f"{pheo_flat[k]!r}{where}: {e}", code=e.code, name=e.name) from None
+                    f"sigma_a_from_melanin: eumelanin {float(eu_flat[k])!r}, pheomelanin "
+                    f"{float(pheo_flat[k])!r}{where}: {e}", code=e.code, name=e.name) from None
         flat[k] = (buffer[0], buffer[1], buffer[2])
     if scalar:
         return (float(flat[0, 0]), float(flat[0, 1]), float(flat[0, 2]))
