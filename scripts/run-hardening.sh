@@ -40,10 +40,12 @@ step "valgrind memcheck (build-test)"
 meson compile -C build-test "${jobs[@]}"
 # Every test of the valgrind setup but these: test_exit_roots, test_frame,
 # test_longitudinal and test_vmath_* check against long double, which valgrind computes in double only; test_energy_integral,
-# fit_statistics, fit_traced, the furnace and the power integrals' tests need
-# minutes each under memcheck (the furnace 28 s, the power test 16 s natively).
-# All run under ASan + UBSan below.
-valgrind_skip=" test_exit_roots test_frame test_longitudinal test_vmath test_vmath_sse2 test_vmath_avx2 test_vmath_avx512 test_energy_integral fit_statistics fit_traced test_furnace test_power test_power_energy tables_hostile "
+# fit_statistics, fit_traced, the furnaces, the power integrals' and the gradient's
+# tests need minutes each under memcheck (natively: the furnace 28 s, the ellipse's
+# 39 s, the power test 20 s, the gradient test 72 s and its fuzz corpus 25 s, both
+# making elliptical models whose TRT power is tabulated at creation; under memcheck
+# the gradient test ran past 6 minutes). All run under ASan + UBSan below.
+valgrind_skip=" test_exit_roots test_frame test_longitudinal test_vmath test_vmath_sse2 test_vmath_avx2 test_vmath_avx512 test_energy_integral fit_statistics fit_traced test_furnace test_furnace_ellipse test_power test_power_energy test_gradient fuzz-corpus-eval-gradient tables_hostile "
 valgrind_tests=()
 while read -r name; do
   [[ "$valgrind_skip" == *" $name "* ]] || valgrind_tests+=("$name")
