@@ -44,11 +44,13 @@ meson compile -C build-test "${jobs[@]}"
 # tests need minutes each under memcheck (natively: the furnace 28 s, the ellipse's
 # 39 s, the power test 20 s, the gradient test 72 s and its fuzz corpus 25 s, both
 # making elliptical models whose TRT power is tabulated at creation; under memcheck
-# the gradient test ran past 6 minutes). All run under ASan + UBSan below.
-valgrind_skip=" test_exit_roots test_frame test_longitudinal test_vmath test_vmath_sse2 test_vmath_avx2 test_vmath_avx512 test_energy_integral fit_statistics fit_traced test_furnace test_furnace_ellipse test_power test_power_energy test_gradient fuzz-corpus-eval-gradient tables_hostile "
+# the gradient test ran past 6 minutes). For CI's time, test_plan and test_features
+# (241 and 203 s under memcheck) and the fuzz corpora's replays (minutes each) too:
+# the fuzzers' findings are ASan's and UBSan's. All run under ASan + UBSan below.
+valgrind_skip=" test_exit_roots test_frame test_longitudinal test_vmath test_vmath_sse2 test_vmath_avx2 test_vmath_avx512 test_energy_integral fit_statistics fit_traced test_furnace test_furnace_ellipse test_power test_power_energy test_gradient test_plan test_features tables_hostile "
 valgrind_tests=()
 while read -r name; do
-  [[ "$valgrind_skip" == *" $name "* ]] || valgrind_tests+=("$name")
+  [[ "$valgrind_skip" == *" $name "* || "$name" == fuzz-corpus-* ]] || valgrind_tests+=("$name")
 done < <(meson test -C build-test --setup valgrind --list 2>/dev/null | sed -n 's|^[^ ]* / ||p')
 meson test -C build-test --setup valgrind --print-errorlogs "${valgrind_tests[@]}" ||
   failed+=(valgrind)
