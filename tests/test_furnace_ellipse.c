@@ -46,7 +46,8 @@ static int cmp_double(const void *a, const void *b)
     return (x > y) - (x < y);
 }
 
-/* Gauss-Legendre of order `order` on the panels between the sorted cuts in [lo, hi]. */
+/* Gauss-Legendre of order `order` on the panels between the sorted cuts in [lo, hi];
+ * cuts has room for n_cuts + 2 (lo and hi join them). */
 static void panels(nodes *out, double *cuts, int n_cuts, double lo, double hi, int order)
 {
     gauss_legendre g;
@@ -94,7 +95,7 @@ static void theta_nodes(nodes *out, const marschner_params_t *p, double tr)
 
 static void phi_nodes(nodes *out)
 {
-    double cuts[PHI_PANELS];
+    double cuts[PHI_PANELS + 1]; /* the PHI_PANELS - 1 inner cuts, then panels' two ends */
     for (int k = 1; k < PHI_PANELS; ++k) cuts[k - 1] = -PI + k * 2 * PI / PHI_PANELS;
     panels(out, cuts, PHI_PANELS - 1, -PI, PI, 8);
 }
