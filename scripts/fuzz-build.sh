@@ -11,9 +11,12 @@ no_recover=-fno-sanitize-recover=all
 # left with undefined sanitizer symbols, hence -Db_lundef=false. Warnings are
 # errors: OpenEXR's headers are system includes (tools/tables/meson.build) and the
 # kernels' "loop not vectorized" under UBSan is silenced where it arises
-# (libmarschner/meson.build), so any warning left is the project's.
+# (libmarschner/meson.build), so any warning left is the project's. Optimised
+# (-O2, with debug info for the reports) as the library ships: the targets that
+# make elliptical models are compute-bound.
 [ -d build-fuzz ] || CC=clang CXX=clang++ meson setup build-fuzz -Dconsumer_rust=disabled \
     -Dabi_check=disabled -Dwerror=true -Db_sanitize=address,undefined -Db_lundef=false \
+    -Dbuildtype=debugoptimized \
     "-Dc_args=$no_recover" "-Dcpp_args=$no_recover" -Dfuzzing=enabled >&2
 # Every fuzz-NAME executable of tests/fuzz/meson.build, as "NAME PATH" lines.
 fuzzers=$(meson introspect build-fuzz --targets | python3 -c '

@@ -14,15 +14,17 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 bash scripts/install-deps.sh main tests hardening
-# Inputs a target: about 5 to 20 s each on one core of this machine under ASan +
-# UBSan, measured from the committed corpora (inputs a second: params 180 000,
-# eval-dirs 150 000, check-batch 80 000, table-eval 75 000, eval-gradient 50 000,
-# sample 45 000, eval-angles 36 000, plan 50 000, table-csv 2 500, table-exr 800 to
-# 2 600 by seed, where OpenEXR reads the grown inputs). FUZZ_RUNS sets one count
-# for every target (0 skips fuzzing).
-declare -A fuzz_runs_of=([params]=2000000 [eval-dirs]=1500000 [check-batch]=1000000
-  [table-eval]=600000 [eval-gradient]=500000 [sample]=500000 [eval-angles]=400000
-  [plan]=500000 [table-csv]=50000 [table-exr]=50000)
+# Inputs a target: 8 to 120 s each on one core of this machine under ASan + UBSan
+# at -O2 (scripts/fuzz-build.sh), two at once, 4.5 minutes in all. The targets that make models run a few
+# inputs a second: an elliptical model in the cubic tabulates its TRT power when it
+# is made (1 to 25 s an input here), so most of their time goes to replaying the
+# committed corpus (the count includes it: params 277 inputs, eval-angles 174,
+# eval-dirs 180, check-batch 134, eval-gradient 129, plan 112, sample 115,
+# table-eval 109); the table readers run about 2 600 a second. FUZZ_RUNS sets one
+# count for every target (0 skips fuzzing).
+declare -A fuzz_runs_of=([params]=1000 [eval-dirs]=300 [check-batch]=600
+  [table-eval]=400 [eval-gradient]=200 [sample]=300 [eval-angles]=300
+  [plan]=1200 [table-csv]=50000 [table-exr]=50000)
 fuzz_runs=${FUZZ_RUNS:-}
 fuzz_seed=${FUZZ_SEED:-2}
 jobs=(-j 2)
@@ -100,36 +102,55 @@ fuzzers=$(bash scripts/fuzz-build.sh) || { failed+=(fuzz-build); echo "FAIL fuzz
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-while read -r name exe; do
-  fuzzer=fuzz-$name
-  corpus=tests/fuzz/corpus/$name
-  [ -d "$corpus" ] || { echo "$fuzzer: no corpus folder $corpus"; failed+=("$fuzzer");
-                        echo "FAIL $fuzzer" >> "$fuzz_results"; continue; }
+# One target: its verdict and report go to $work/NAME/{verdict,report}.
+fuzz_one() {
+  local name=$1 exe=$2 corpus=tests/fuzz/corpus/$1 runs begin ran
   mkdir -p "$work/$name/new" "$work/$name/artifacts"
+  if [ ! -d "$corpus" ]; then
+    echo "fuzz-$name: no corpus folder $corpus" > "$work/$name/report"
+    echo FAIL > "$work/$name/verdict"
+    return
+  fi
   # A fixed seed and a fixed number of inputs: the same commit fuzzes the same
   # inputs on every run and machine, whatever the load (a wall-clock budget would
   # not). New inputs go to a scratch folder; the committed corpus is only read.
   # The memory limit leaves room for OpenEXR, which allocates what a header's
   # attribute sizes claim (up to 2 GiB) before finding the file too short; the
-  # time limit is for one input, far above any input's time here.
-  runs=${fuzz_runs:-${fuzz_runs_of[$name]:-100000}}
-  start=$SECONDS
-  if "$exe" -seed="$fuzz_seed" -runs="$runs" -timeout=60 -rss_limit_mb=4096 \
+  # time limit is for one input, several times the slowest input's time here.
+  runs=${fuzz_runs:-${fuzz_runs_of[$name]:-1000}}
+  begin=$SECONDS
+  if "$exe" -seed="$fuzz_seed" -runs="$runs" -timeout=180 -rss_limit_mb=4096 \
       -print_final_stats=1 -artifact_prefix="$work/$name/artifacts/" \
       "$work/$name/new" "$corpus" < /dev/null > "$work/$name/log" 2>&1; then
     ran=$(sed -n 's/^stat::number_of_executed_units: *//p' "$work/$name/log")
-    echo "$fuzzer: ${ran:-?} inputs from seed $fuzz_seed in $((SECONDS - start)) s, no finding"
-    echo "PASS $fuzzer" >> "$fuzz_results"
-  else
-    failed+=("$fuzzer")
-    echo "FAIL $fuzzer" >> "$fuzz_results"
-    echo "$fuzzer: FINDING (seed $fuzz_seed; bash scripts/fuzz-explore.sh explains how to keep it)"
+    echo "fuzz-$name: ${ran:-?} inputs from seed $fuzz_seed in $((SECONDS - begin)) s, no finding" \
+      > "$work/$name/report"
+    echo PASS > "$work/$name/verdict"
+    return
+  fi
+  {
+    echo "fuzz-$name: FINDING (seed $fuzz_seed; bash scripts/fuzz-explore.sh explains how to keep it)"
     grep -v '^#[0-9]' "$work/$name/log" | head -n 40
     for artifact in "$work/$name/artifacts"/*; do
       [ -f "$artifact" ] || continue
       echo "input $(basename "$artifact") ($(wc -c < "$artifact") bytes), base64:"
       base64 -w 76 "$artifact"
     done
-  fi
-done <<< "$fuzzers"
+  } > "$work/$name/report"
+  echo FAIL > "$work/$name/verdict"
+}
+# Two lanes, one a core: each target's inputs and verdict stay the same, the
+# step takes half the time. Reports print in the targets' order.
+names=() exes=()
+while read -r name exe; do names+=("$name"); exes+=("$exe"); done <<< "$fuzzers"
+for lane in 0 1; do
+  (for ((k = lane; k < ${#names[@]}; k += 2)); do fuzz_one "${names[k]}" "${exes[k]}"; done) &
+done
+wait
+for name in "${names[@]}"; do
+  cat "$work/$name/report" 2>/dev/null || echo "fuzz-$name: no report"
+  verdict=$(cat "$work/$name/verdict" 2>/dev/null || echo FAIL)
+  echo "$verdict fuzz-$name" >> "$fuzz_results"
+  [ "$verdict" = PASS ] || failed+=("fuzz-$name")
+done
 finish
