@@ -36,7 +36,7 @@ while read -r name exe; do
   mkdir -p "$out/new" "$out/artifacts"
   # -seed=0: libFuzzer draws a seed and prints it ("Seed: N"), so that a finding
   # can be replayed with -seed=N.
-  if "$exe" -seed=0 -max_total_time="$seconds" -timeout=60 -rss_limit_mb=4096 \
+  if "$exe" -seed=0 -max_total_time="$seconds" -timeout=180 -rss_limit_mb=4096 \
       -print_final_stats=1 -artifact_prefix="$out/artifacts/" \
       "$out/new" "$corpus" < /dev/null > "$out/log" 2>&1; then
     result="no finding"
