@@ -14,15 +14,15 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 bash scripts/install-deps.sh main tests hardening
-# Inputs a target: 8 to 120 s each on one core of this machine under ASan + UBSan
-# at -O2 (scripts/fuzz-build.sh), two targets at once, 4.5 minutes in all. The
-# targets that make models run a few inputs a second: an elliptical model in the
-# cubic tabulates its TRT power when it is made (up to 26 s for one input here), so
-# most of their time goes to replaying the committed corpus (the count includes
-# it: params 277 inputs, eval-angles 174, eval-dirs 180, check-batch 134,
-# eval-gradient 129, plan 112, sample 115, table-eval 109); the table readers run
-# about 2 600 inputs a second. FUZZ_RUNS sets one count for every target (0 skips
-# fuzzing).
+# Inputs a target: 7 to 120 s each on one core of this machine under ASan + UBSan
+# at -O2 (scripts/fuzz-build.sh), two targets at once, 3.5 minutes with the
+# build. The targets that make models run a few inputs a second: an elliptical
+# model in the cubic tabulates its TRT power when it is made (up to 26 s for one
+# input here), so most of their time goes to replaying the committed corpus (the
+# count includes it: params 277 inputs, eval-angles 174, eval-dirs 180,
+# check-batch 134, eval-gradient 129, plan 112, sample 115, table-eval 109); the
+# table readers run about 2 600 inputs a second. FUZZ_RUNS sets one count for
+# every target (0 skips fuzzing).
 declare -A fuzz_runs_of=([params]=1000 [eval-dirs]=300 [check-batch]=600
   [table-eval]=400 [eval-gradient]=200 [sample]=300 [eval-angles]=300
   [plan]=1200 [table-csv]=50000 [table-exr]=50000)
