@@ -177,23 +177,45 @@ static void conserved_glint(const exit_map *m, const refraction *r, double phi,
     }
 }
 
+void trt_paths_find(const exit_map *m, const refraction *r, double phi,
+                    const double sigma_a[3], trt_paths *p)
+{
+    p->n = exit_map_roots(m, phi, p->roots, p->cos_roots);
+    for (int j = 0; j < p->n; ++j) {
+        double cos_gt = refraction_cos_gamma_t(r, p->cos_roots[j]);
+        attenuation_internal(r, 2, p->cos_roots[j], cos_gt, sigma_a, p->a[j]);
+        p->length[j] = 2.0 * 2.0 * cos_gt / r->cos_theta_t; /* add_path's, p = 2 */
+    }
+}
+
 void azimuthal_trt(const exit_map *m, const refraction *r, double phi, const double sigma_a[3],
                    const glint_params *g, const double *removed, double out[3],
                    azimuthal_derivatives *d, double *bare)
 {
-    double roots[EXIT_MAX_ROOTS], cos_roots[EXIT_MAX_ROOTS];
-    int n = exit_map_roots(m, phi, roots, cos_roots);
+    trt_paths paths;
+    trt_paths_find(m, r, phi, sigma_a, &paths);
+    azimuthal_trt_paths(m, r, phi, sigma_a, &paths, g, removed, out, d, bare);
+}
+
+void azimuthal_trt_paths(const exit_map *m, const refraction *r, double phi,
+                         const double sigma_a[3], const trt_paths *p, const glint_params *g,
+                         const double *removed, double out[3], azimuthal_derivatives *d,
+                         double *bare)
+{
     out[0] = out[1] = out[2] = 0.0;
     derivatives_clear(d);
     double one_minus_t, t = glint_strength(m, g, &one_minus_t);
-    for (int j = 0; j < n; ++j)
-        add_path(r, 2, cos_roots[j],
-                 trt_weight(m, g, t, one_minus_t, phi, roots[j], cos_roots[j]), sigma_a, out,
-                 d ? d->sigma_a : NULL);
+    for (int j = 0; j < p->n; ++j) {
+        double w = trt_weight(m, g, t, one_minus_t, phi, p->roots[j], p->cos_roots[j]);
+        for (int c = 0; c < 3; ++c) out[c] += w * p->a[j][c];
+        if (d)
+            for (int c = 0; c < 3; ++c) d->sigma_a[c] -= p->length[j] * w * p->a[j][c];
+    }
     if (bare) {
         double sum = 0.0;
-        for (int j = 0; j < n; ++j)
-            sum += pushforward_term(cos_roots[j], exit_map_slope(m, roots[j], cos_roots[j]));
+        for (int j = 0; j < p->n; ++j)
+            sum += pushforward_term(p->cos_roots[j],
+                                    exit_map_slope(m, p->roots[j], p->cos_roots[j]));
         *bare = sum;
     }
 

@@ -69,6 +69,24 @@ void azimuthal_trt(const exit_map *m, const refraction *r, double phi, const dou
                    const glint_params *g, const double *removed, double out[3],
                    azimuthal_derivatives *d, double *bare);
 
+/* TRT's paths to one phi on a map: its roots, A(2, h) per channel and chord length
+ * of each, found once so that several glint variants can weigh one root solve
+ * (the cubic ellipse's power tables weigh the bare and the suppressed lobe). */
+typedef struct trt_paths {
+    int n;
+    double roots[EXIT_MAX_ROOTS], cos_roots[EXIT_MAX_ROOTS];
+    double a[EXIT_MAX_ROOTS][3], length[EXIT_MAX_ROOTS];
+} trt_paths;
+
+void trt_paths_find(const exit_map *m, const refraction *r, double phi,
+                    const double sigma_a[3], trt_paths *p);
+
+/* azimuthal_trt on paths trt_paths_find found for the same map, phi and sigma_a. */
+void azimuthal_trt_paths(const exit_map *m, const refraction *r, double phi,
+                         const double sigma_a[3], const trt_paths *p, const glint_params *g,
+                         const double *removed, double out[3], azimuthal_derivatives *d,
+                         double *bare);
+
 /* The same for an elliptical fiber traced exactly (exit_ellipse.h), per
  * intercepted power: N_TT and N_TRT from their maps, the TRT's glints around each
  * caustic the map has (docs/model.md, "Elliptical fibers"). */

@@ -47,11 +47,9 @@ static void eval_kajiya_kay(const marschner_model_t *m, double theta_i, double t
  * axis, so it takes phi_h - pi/2: 1 - cos(2 phi_h - pi) = 2 cos^2 phi_h, and light
  * along the major axis meets the tight end of the ellipse, eta*_2. Its Fresnel factors
  * and chords stay eta's (r): eta* places the caustics, it is not the fiber's index.
- * g: the model's glints, or a variant of them (eval_trt_power_init). Unscaled: for an
- * ellipse eval_circle_or_eta_star gives it the traced ellipse's power. */
-static void trt_lobe(const marschner_model_t *m, const refraction *r, const glint_params *g,
-                     double pi_r, double sin_n, double cos_n, double phi, double out[3],
-                     azimuthal_derivatives *dn, exit_map *map, double *bare)
+ * trt_lobe_map makes the map at phi; trt_lobe evaluates the lobe on it. */
+static void trt_lobe_map(const marschner_model_t *m, const refraction *r, double pi_r,
+                         double sin_n, double cos_n, double phi, exit_map *map)
 {
     const refraction *r_map = r;
     refraction r_star;
@@ -63,6 +61,15 @@ static void trt_lobe(const marschner_model_t *m, const refraction *r, const glin
         r_map = &r_star;
     }
     exit_map_init(map, r_map, 2, m->exact);
+}
+
+/* g: the model's glints, or a variant of them (eval_trt_power_init). Unscaled: for an
+ * ellipse eval_circle_or_eta_star gives it the traced ellipse's power. */
+static void trt_lobe(const marschner_model_t *m, const refraction *r, const glint_params *g,
+                     double pi_r, double sin_n, double cos_n, double phi, double out[3],
+                     azimuthal_derivatives *dn, exit_map *map, double *bare)
+{
+    trt_lobe_map(m, r, pi_r, sin_n, cos_n, phi, map);
     /* CONSERVE's removed power from the model's table at the refraction angle */
     double removed[6], *table = NULL;
     if (g->on && g->conserve && m->removed_table) {
@@ -201,14 +208,19 @@ typedef struct trt_integrand {
 
 enum { TRT_VALUES = 13 }; /* bare, d bare, suppressed, d suppressed (3 each), shape */
 
+/* The bare and the suppressed lobe at phi on one map and one root solve (neither
+ * variant reads CONSERVE's table: trt_phi_powers turns it off in both). */
 static void trt_at(const trt_integrand *f, double phi, double out[TRT_VALUES])
 {
     exit_map map;
+    trt_paths paths;
     azimuthal_derivatives dn;
-    trt_lobe(f->m, f->r, &f->bare, f->pi_r, f->sin_n, f->cos_n, phi, out, &dn, &map, NULL);
+    trt_lobe_map(f->m, f->r, f->pi_r, f->sin_n, f->cos_n, phi, &map);
+    trt_paths_find(&map, f->r, phi, f->m->sigma_a, &paths);
+    azimuthal_trt_paths(&map, f->r, phi, f->m->sigma_a, &paths, &f->bare, NULL, out, &dn, NULL);
     for (int c = 0; c < 3; ++c) out[3 + c] = dn.sigma_a[c];
-    trt_lobe(f->m, f->r, &f->suppressed, f->pi_r, f->sin_n, f->cos_n, phi, out + 6, &dn, &map,
-             NULL);
+    azimuthal_trt_paths(&map, f->r, phi, f->m->sigma_a, &paths, &f->suppressed, NULL, out + 6,
+                        &dn, NULL);
     for (int c = 0; c < 3; ++c) out[9 + c] = dn.sigma_a[c];
     out[12] = glint_shape(&map, &f->m->glint, phi);
 }
