@@ -64,8 +64,8 @@ static void check_grid(int p, const double *eta_primes, int n_eta, int *compared
         long double a1 = q.a1, a3 = q.a3; /* the roots' own equation */
         for (int j = 0; j < n_phi; ++j) {
             double phi = -3.14159265358979323846 + (j + 0.5) * 2 * 3.14159265358979323846 / n_phi;
-            double roots[EXIT_MAX_ROOTS];
-            int n = exit_cubic_roots(&q, phi, roots);
+            double roots[EXIT_MAX_ROOTS], cos_roots[EXIT_MAX_ROOTS];
+            int n = exit_cubic_roots(&q, phi, roots, cos_roots);
             for (int k = 0; k < n; ++k) {
                 CHECK(fabs(roots[k]) <= 1.5707963267948966, "root %.17g out of range", roots[k]);
                 long double best = 1e300L;
@@ -132,8 +132,8 @@ static void check_against_snell(void)
         for (int j = 0; j < 199; ++j) {
             /* phi over the inside of TT's range [2c, 2 pi - 2c]. */
             double phi = wrap(2 * c + (j + 0.5) / 199.0 * (2 * 3.14159265358979323846 - 4 * c));
-            double roots[EXIT_MAX_ROOTS];
-            int n = exit_cubic_roots(&q, phi, roots);
+            double roots[EXIT_MAX_ROOTS], cos_roots[EXIT_MAX_ROOTS];
+            int n = exit_cubic_roots(&q, phi, roots, cos_roots);
             CHECK(n == 1, "TT has one path at eta' %g phi %g, found %d", eps[e], phi, n);
             if (n != 1) continue;
             double exact = exact_tt_root(eps[e], phi);

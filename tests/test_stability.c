@@ -254,6 +254,104 @@ static void place_range_edges(void)
     report();
 }
 
+/* TT's and TRT's range ends next to their grazing edges, in the cubic: phi at a
+ * distance D = 1e-2 ... 1e-12 inside |phi| = 2c (TT) and pi - 4c (TRT), c =
+ * asin(1/eta'), where N_p is of order D^2. eta 644.25... is a fuzzer's finding: TT
+ * there erred by 2.1e-8 on the scalar path and 6.8e-8 in the kernels (cos of the
+ * rounded root, eps pi/2 against u = pi/2 - |gamma|); exit_cubic_edge.h takes u from
+ * the edge's own equation. What is left is the rounding of c itself, a shift of
+ * about 2 ulp of 2pc in the edge's azimuth: the bound per lobe is
+ *     1e-13 + 32 eps 2pc / D
+ * (S ~ D^2 doubles D's relative error; 8 eps 2pc / D measured, times 4). Each lobe
+ * against the quad-precision model, on every ISA. Returns the failures. */
+static void place_grazing_edges(void)
+{
+    const double etas[] = {1.55, 644.2514593140164, 1e3, 1e6};
+    const double thetas[][2] = {{0.0, 0.0}, {-0.37424600738734548, 0.50008593277211411},
+                                {-1.2, 1.2}};
+    double worst = 0.0, worst_ratio = 0.0, worst_isa = 0.0;
+    int points = 0;
+    for (int e = 0; e < 4; ++e) {
+        marschner_params_t p;
+        MARSCHNER_PARAMS_INIT(&p);
+        p.eta = etas[e];
+        p.eccentricity = 1.0;
+        marschner_model_t *m[ISAS] = {NULL, NULL, NULL, NULL};
+        for (int i = 0; i < ISAS; ++i) {
+            if (!isa_runs[i]) continue;
+            setenv("MARSCHNER_ISA", isas[i], 1);
+            CHECK(marschner_model_create(&p, &m[i]) == MARSCHNER_SUCCESS, "eta %g: model", p.eta);
+            unsetenv("MARSCHNER_ISA");
+        }
+        for (int t = 0; t < 3; ++t)
+            for (int lobe = 1; lobe <= 2; ++lobe)
+                for (int k = 2; k <= 12; ++k)
+                    for (int sign = -1; sign <= 1; sign += 2) {
+                        double ti = thetas[t][0], tr = thetas[t][1], td = 0.5 * (tr - ti);
+                        double ep = sqrt(p.eta * p.eta - sin(td) * sin(td)) / cos(td);
+                        double c = asin(1.0 / ep), d = pow(10.0, -k);
+                        double edge = lobe == 1 ? 2.0 * c + d : PI - 4.0 * c - d;
+                        double phi = sign * edge;
+                        __float128 ref[9];
+                        quad_eval(&p, 0, ti, 0.0, tr, phi, ref);
+                        double bound = 1e-13 + 32.0 * DBL_EPSILON * 2.0 * lobe * c / d;
+                        double scalar[9];
+                        for (int i = 0; i < ISAS; ++i) {
+                            if (!m[i]) continue;
+                            double rgb[3], lobes[9];
+                            marschner_eval_angles(m[i], ti, 0.0, tr, phi, rgb, lobes);
+                            if (i == 0) memcpy(scalar, lobes, sizeof scalar);
+                            for (int ch = 0; ch < 3; ++ch) {
+                                double v = lobes[3 * lobe + ch], s0 = scalar[3 * lobe + ch];
+                                worst_isa = fmax(worst_isa, fabs(v - s0) / s0);
+                                double want = (double)ref[3 * lobe + ch];
+                                double err = fabs(lobes[3 * lobe + ch] - want) / want;
+                                CHECK(want > 0 && err <= bound,
+                                      "grazing edge (%s, %s): eta %.17g, phi %.17g (D %g): rel error %.3g > bound %.3g: %.17g vs %.17g",
+                                      lobe == 1 ? "TT" : "TRT", isas[i], p.eta, phi, d, err, bound,
+                                      lobes[3 * lobe + ch], want);
+                                worst = fmax(worst, err);
+                                worst_ratio = fmax(worst_ratio, err / bound);
+                            }
+                        }
+                        ++points;
+                    }
+        for (int i = 0; i < ISAS; ++i) marschner_model_destroy(m[i]);
+    }
+    printf("%-44s %-5s %5d points  worst rel error %.2e  worst error/bound %.3f\n",
+           "TT and TRT next to their grazing edges", "cubic", points, worst, worst_ratio);
+    /* The finding itself: features TT | GLINTS, the item in a batch of 4. */
+    marschner_params_t p;
+    MARSCHNER_PARAMS_INIT(&p);
+    p.eta = 644.2514593140164;
+    p.features = MARSCHNER_FEATURE_TT | MARSCHNER_FEATURE_GLINTS;
+    double ti[4], pi_[4], tr[4], pr[4], s0[12];
+    for (int k = 0; k < 4; ++k)
+        ti[k] = -0.37424600738734548, pi_[k] = 1.2896964537976334, tr[k] = 0.50008593277211411,
+        pr[k] = 1.2868839952936373;
+    for (int i = 0; i < ISAS; ++i) {
+        if (!isa_runs[i]) continue;
+        marschner_model_t *m = NULL;
+        double rgb[12];
+        setenv("MARSCHNER_ISA", isas[i], 1);
+        CHECK(marschner_model_create(&p, &m) == MARSCHNER_SUCCESS, "eta 644: model");
+        unsetenv("MARSCHNER_ISA");
+        CHECK(marschner_eval_angles_batch(m, 4, ti, pi_, tr, pr, rgb, NULL) == MARSCHNER_SUCCESS,
+              "eta 644: batch");
+        if (i == 0) memcpy(s0, rgb, sizeof s0);
+        for (int c = 0; c < 12; ++c) worst_isa = fmax(worst_isa, fabs(rgb[c] - s0[c]) / s0[c]);
+        marschner_model_destroy(m);
+    }
+    printf("  every ISA against the scalar path there: %.2e relative at most\n", worst_isa);
+    /* eval.h's bound between the kernels and the scalar path (1.3 exceeded it here:
+     * 8.9e-8 at the finding) */
+    CHECK(worst_isa <= 2e-13, "grazing edges: ISAs differ by %.3g relative (bound 2e-13)",
+          worst_isa);
+    if (table)
+        fprintf(table, "| TT and TRT next to their grazing edges (bound 1e-13 + 32 eps 2pc / D) | cubic | %d | %.2e | | %.3f |\n",
+                points, worst, worst_ratio);
+}
+
 static void place_phi_special(void)
 {
     begin("phi at 0, +-pi and across the wrap");
@@ -474,6 +572,7 @@ int main(int argc, char **argv)
     place_merging_roots(1);
     place_eta_prime_two();
     place_range_edges();
+    place_grazing_edges();
     place_phi_special();
     place_beta();
     place_deon();

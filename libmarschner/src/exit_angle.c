@@ -15,7 +15,5 @@ int exit_map_roots(const exit_map *m, double phi, double roots[EXIT_MAX_ROOTS],
                    double cos_roots[EXIT_MAX_ROOTS])
 {
     if (m->exact) return exit_exact_roots(m, phi, roots, cos_roots);
-    int n = exit_cubic_roots(m, phi, roots);
-    for (int k = 0; k < n; ++k) cos_roots[k] = cos(roots[k]);
-    return n;
+    return exit_cubic_roots(m, phi, roots, cos_roots);
 }

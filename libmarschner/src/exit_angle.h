@@ -46,7 +46,8 @@ double exit_map_odd(const exit_map *m, double gamma);
 
 /* The cubic's pieces, shared with the exact map as its coefficients. */
 void exit_cubic_init(exit_map *m, const refraction *r, int p);
-int exit_cubic_roots(const exit_map *m, double phi, double roots[EXIT_MAX_ROOTS]);
+int exit_cubic_roots(const exit_map *m, double phi, double roots[EXIT_MAX_ROOTS],
+                     double cos_roots[EXIT_MAX_ROOTS]);
 void exit_exact_init(exit_map *m, const refraction *r, int p);
 int exit_exact_roots(const exit_map *m, double phi, double roots[EXIT_MAX_ROOTS],
                      double cos_roots[EXIT_MAX_ROOTS]);

@@ -4,6 +4,7 @@
 
 #include "cubic.h"
 #include "exit_angle.h"
+#include "exit_cubic_edge.h"
 #include "numeric.h"
 
 void exit_cubic_init(exit_map *m, const refraction *r, int p)
@@ -36,7 +37,8 @@ void exit_cubic_init(exit_map *m, const refraction *r, int p)
     m->curvature = 6.0 * fabs(m->a3) * m->gamma_c / (cg * cg);
 }
 
-int exit_cubic_roots(const exit_map *m, double phi, double roots[EXIT_MAX_ROOTS])
+int exit_cubic_roots(const exit_map *m, double phi, double roots[EXIT_MAX_ROOTS],
+                     double cos_roots[EXIT_MAX_ROOTS])
 {
     /* O spans [-O_max, O_max] on [-pi/2, pi/2]: O_max is |O(pi/2)| or the
      * turning value O(gamma_c), whichever is larger. */
@@ -49,7 +51,10 @@ int exit_cubic_roots(const exit_map *m, double phi, double roots[EXIT_MAX_ROOTS]
         double x[3];
         int count = cubic_solve_depressed(m->a3, m->a1, -target, x);
         for (int j = 0; j < count; ++j)
-            if (fabs(x[j]) <= MARSCHNER_HALF_PI && n < EXIT_MAX_ROOTS) roots[n++] = x[j];
+            if (fabs(x[j]) <= MARSCHNER_HALF_PI && n < EXIT_MAX_ROOTS) {
+                cos_roots[n] = exit_cubic_root_cos(m->p, m->c, m->a1, m->a3, phi, target, x[j]);
+                roots[n++] = x[j];
+            }
     }
     return n;
 }

@@ -12,6 +12,7 @@
 
 #include "angles.h"
 #include "eval_internal.h"
+#include "exit_cubic_edge.h"
 #include "kernels.h"
 #include "model_internal.h"
 #include "numeric.h"
@@ -171,12 +172,12 @@ VM_INLINE double lane_suppressed(const glint_params *g, double a3, double dist, 
 /* One TRT root's share, added to acc0..2 where use: trt_weight (azimuthal.c) for
  * the bare lobe, past the caustic and at it, times A(2, h). */
 VM_INLINE void lane_trt_root(const glint_params *g, double gamma, int use, double a1, double a3,
-                             double gc, double sup,
+                             double gc, double sup, double c, double phi, double target,
                              double x, double eta_pp, double omx2, double eta2_minus_1,
                              double cos_tt, const double sigma_a[3], double *acc0, double *acc1,
                              double *acc2)
 {
-    double cos_g = vm_cos(gamma);
+    double cos_g = exit_cubic_root_cos(2, c, a1, a3, phi, target, gamma);
     double slope = fabs(a1 + 3.0 * a3 * gamma * gamma);
     double bare = cos_g / (2.0 * (slope > BARE_SLOPE_FLOOR ? slope : BARE_SLOPE_FLOOR));
     double past = cos_g * sup * sup / (2.0 * slope);
@@ -290,7 +291,7 @@ static void cubic_block_eval(const marschner_model_t *m, size_t n, const double 
             int three;
             lane_cubic(a3, a1, -target, 1, &gamma, &x1, &x2, &three);
             int use = (fabs(target) <= o_max) & (fabs(gamma) <= MARSCHNER_HALF_PI);
-            double cos_g = vm_cos(gamma);
+            double cos_g = exit_cubic_root_cos(1, cb.c[l], a1, a3, phi_arr[l], target, gamma);
             double w = cos_g / (2.0 * fabs(a1 + 3.0 * a3 * gamma * gamma));
             double t0, t1, t2;
             lane_attenuation(x, eta_pp, omx2, eta2_minus_1, cos_tt, 1, cos_g, sigma_a, &t0, &t1, &t2);
@@ -339,8 +340,8 @@ static void cubic_block_eval(const marschner_model_t *m, size_t n, const double 
             double sup = one_minus_t + t * -vm_expm1(-phi * phi * g->inv_two_var);
             double acc0 = 0.0, acc1 = 0.0, acc2 = 0.0;
             lane_trt_root(g, x0, in_range & (fabs(x0) <= MARSCHNER_HALF_PI), a1, a3, gc,
-                          sup, x, eta_pp, omx2, eta2_minus_1, cos_tt, sigma_a,
-                          &acc0, &acc1, &acc2);
+                          sup, cb.c[l], phi, target, x, eta_pp, omx2, eta2_minus_1, cos_tt,
+                          sigma_a, &acc0, &acc1, &acc2);
             cb.n[MARSCHNER_LOBE_TRT][0][l] = acc0;
             cb.n[MARSCHNER_LOBE_TRT][1][l] = acc1;
             cb.n[MARSCHNER_LOBE_TRT][2][l] = acc2;
@@ -379,10 +380,11 @@ static void cubic_block_eval(const marschner_model_t *m, size_t n, const double 
             double x = cb.x[l], eta_pp = cb.eta_pp[l], omx2 = cb.one_minus_x2[l],
                    cos_tt = cb.cos_theta_t[l];
             double a1 = cb.trt_a1[l], a3 = cb.trt_a3[l], gc = cb.trt_gc[l], sup = cb.trt_sup[l];
-            lane_trt_root(g, cb.root1[l], cb.use1[l] > 0.0, a1, a3, gc, sup, x, eta_pp, omx2,
-                          eta2_minus_1, cos_tt, sigma_a, &acc0, &acc1, &acc2);
-            lane_trt_root(g, cb.root2[l], cb.use2[l] > 0.0, a1, a3, gc, sup, x, eta_pp, omx2,
-                          eta2_minus_1, cos_tt, sigma_a, &acc0, &acc1, &acc2);
+            double phi = phi_arr[l], target = wrap_once(phi - 2.0 * MARSCHNER_PI), c = cb.c[l];
+            lane_trt_root(g, cb.root1[l], cb.use1[l] > 0.0, a1, a3, gc, sup, c, phi, target, x,
+                          eta_pp, omx2, eta2_minus_1, cos_tt, sigma_a, &acc0, &acc1, &acc2);
+            lane_trt_root(g, cb.root2[l], cb.use2[l] > 0.0, a1, a3, gc, sup, c, phi, target, x,
+                          eta_pp, omx2, eta2_minus_1, cos_tt, sigma_a, &acc0, &acc1, &acc2);
             cb.n[MARSCHNER_LOBE_TRT][0][l] = acc0 + cb.glint[0][l];
             cb.n[MARSCHNER_LOBE_TRT][1][l] = acc1 + cb.glint[1][l];
             cb.n[MARSCHNER_LOBE_TRT][2][l] = acc2 + cb.glint[2][l];
