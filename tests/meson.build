@@ -11,7 +11,8 @@
 # where it is the widest (NAME ran it). The tracer-bound suites (trace, accuracy),
 # tables, fit, ABI, headers and the Rust consumer evaluate no kernel of their own
 # and run once; neither do elliptical models (test_furnace_ellipse,
-# test_ellipse_energy: the scalar path on every ISA, simd/dispatch.c) nor tests of
+# test_ellipse_energy: the scalar path on every ISA, simd/dispatch.c; test_gradient
+# checks its elliptical fibers in its run without MARSCHNER_ISA alone) nor tests of
 # internal pieces that make no model (test_power, test_normal, test_longitudinal,
 # test_exit_roots). test_simd, test_frame, test_table_simd compare every ISA with the
 # scalar path inside one run, test_stability every ISA with the quad-precision

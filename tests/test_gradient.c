@@ -4,6 +4,8 @@
  * circular and elliptical fibers, and at the edges of the accepted ranges (a = 1,
  * dh_M = 2, sigma_a = 0, k_G = 0), where only one-sided differences exist. */
 #include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include <marschner/marschner.h>
@@ -113,6 +115,16 @@ static void check_fiber(const char *name, const marschner_params_t *p, rng *r)
         tr[i] = rng_range(r, -70, 70) * DEG;
         pi_[i] = rng_range(r, -180, 180) * DEG;
         pr[i] = rng_range(r, -180, 180) * DEG;
+    }
+    /* An elliptical fiber runs the scalar path whatever MARSCHNER_ISA says
+     * (simd/dispatch.c; test_simd checks it): a rerun under it would repeat this
+     * run's arithmetic exactly, so it is checked once, in the run without it, after
+     * the same draws (the later fibers see the same angles in every run). */
+    if (getenv("MARSCHNER_ISA") && p->eccentricity < 1.0 &&
+        (p->features & MARSCHNER_FEATURE_ECCENTRICITY)) {
+        printf("%s: elliptical, no kernel on any ISA: checked in the run without "
+               "MARSCHNER_ISA\n", name);
+        return;
     }
     marschner_model_t *m;
     CHECK(marschner_model_create(p, &m) == MARSCHNER_SUCCESS, "%s: model", name);
