@@ -171,7 +171,9 @@ static void residual_path(const ellipse_map *m, double s, double weight,
     const refraction *r = m->r;
     double x = r->inv_eta_prime, t = m->t0 + s;
     double qx = m->A * cos(t), qy = m->B * sin(t);
-    double nx = qx / (m->A * m->A), ny = qy / (m->B * m->B), nn = 1.0 / hypot(nx, ny);
+    /* The normal's length by sqrt, not hypot: nx, ny are of order 1/B <= 2^(1/4)
+     * here, nothing to overflow (hypot's care was 15 % of making a cubic ellipse). */
+    double nx = qx / (m->A * m->A), ny = qy / (m->B * m->B), nn = 1.0 / sqrt(nx * nx + ny * ny);
     nx *= nn, ny *= nn;
     double dx = -m->wx, dy = -m->wy;
     double c = -(dx * nx + dy * ny), tx = dx + c * nx, ty = dy + c * ny;
@@ -187,7 +189,7 @@ static void residual_path(const ellipse_map *m, double s, double weight,
         double len = fmax(0.0, -2.0 * (xs * ex + ys * ey) / (ex * ex + ey * ey));
         length += len;
         qx += len * dx, qy += len * dy;
-        nx = qx / (m->A * m->A), ny = qy / (m->B * m->B), nn = 1.0 / hypot(nx, ny);
+        nx = qx / (m->A * m->A), ny = qy / (m->B * m->B), nn = 1.0 / sqrt(nx * nx + ny * ny);
         nx *= nn, ny *= nn;
         c = dx * nx + dy * ny;
         tx = dx - c * nx, ty = dy - c * ny;
