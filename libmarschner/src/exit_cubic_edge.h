@@ -1,6 +1,6 @@
-/* cos gamma_i of a root of the paper's cubic map next to the grazing edge, one form
- * for the scalar path (exit_cubic.c) and the lanes (simd/kernels.c), written with
- * the vector math so that both round alike. Internal. */
+/* cos gamma_i of a root of the paper's cubic map, accurate up to the grazing edge:
+ * one form for the scalar path (exit_cubic.c) and the lanes (simd/kernels.c),
+ * written with the vector math so that both round alike. Internal. */
 #ifndef MARSCHNER_EXIT_CUBIC_EDGE_H
 #define MARSCHNER_EXIT_CUBIC_EDGE_H
 

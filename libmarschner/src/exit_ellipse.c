@@ -164,7 +164,7 @@ void ellipse_trace(const ellipse_map *m, double s, ellipse_path *out) { trace(m,
  * inside after ELLIPSE_RESIDUAL_CHORDS chords (a whispering-gallery orbit of total
  * internal reflection) leaves sooner or later where nothing absorbs, and is
  * absorbed otherwise. */
-static void residual_path(const ellipse_map *m, double s, double weight,
+static void residual_path(const ellipse_map *m, double s, double weight, int residual,
                           const double sigma_a[3], double acc[3], double d_acc[3],
                           double trt[3], double d_trt[3])
 {
@@ -208,6 +208,7 @@ static void residual_path(const ellipse_map *m, double s, double weight,
             }
             strongest = fmax(strongest, kept * f);
         }
+        if (k == 2 && !residual) return; /* the TRT power alone is wanted */
         inside *= f;
         leave_sum += tf;
         if (strongest < 1e-17) return; /* below any channel's rounding */
@@ -230,7 +231,7 @@ static void residual_path(const ellipse_map *m, double s, double weight,
     }
 }
 
-void ellipse_residual(const refraction *r, double A, double B, double phi_i,
+void ellipse_residual(const refraction *r, double A, double B, double phi_i, int residual,
                       const double sigma_a[3], double out[3], double d_out[3], double trt[3],
                       double d_trt[3])
 {
@@ -261,7 +262,8 @@ void ellipse_residual(const refraction *r, double A, double B, double phi_i,
             for (int sign = -1; sign <= 1; sign += 2) {
                 double s = mid + sign * half * x8[j];
                 /* per intercepted power: (1/2) cos s ds, the circle's (1/2) dh */
-                residual_path(&m, s, 0.5 * cos(s) * half * w8[j], sigma_a, out, d_out, trt, d_trt);
+                residual_path(&m, s, 0.5 * cos(s) * half * w8[j], residual, sigma_a, out, d_out,
+                              trt, d_trt);
             }
     }
 }

@@ -91,8 +91,10 @@ int ellipse_map_roots(const ellipse_map *m, double phi, ellipse_path paths[ELLIP
  * for light from azimuth phi_i (from v): (1/2) int cos s sum_{p>=3} A_p(s) ds over the
  * lit side, each path traced chord by chord (docs/model.md, "The residual lobe"),
  * in d_out its derivative in sigma_a per channel, and in trt (d_trt) the bare TRT
- * lobe's power (1/2) int cos s A_2(s) ds from the same paths (and its derivative). */
-void ellipse_residual(const refraction *r, double A, double B, double phi_i,
+ * lobe's power (1/2) int cos s A_2(s) ds from the same paths (and its derivative).
+ * With residual 0 only the TRT power is wanted: each path stops after its second
+ * chord (a sixth of the work at the default absorption) and out, d_out stay 0. */
+void ellipse_residual(const refraction *r, double A, double B, double phi_i, int residual,
                       const double sigma_a[3], double out[3], double d_out[3], double trt[3],
                       double d_trt[3]);
 

@@ -51,13 +51,13 @@ marschner_result_t marschner_model_create(const marschner_params_t *params,
     /* Exact mode traces the ellipse itself; the cubic keeps the paper's eta*. */
     m->ellipse_exact = m->elliptical && m->exact;
     ellipse_axes(a, &m->axis_major, &m->axis_minor);
-    /* The traced ellipse's p >= 3 and TRT powers: the residual in both modes, the
-     * cubic's TRT power (about 70 ms: only these models). */
+    /* The traced ellipse's p >= 3 and TRT powers: the residual in both modes (its
+     * paths followed to the end only with RESIDUAL), the cubic's TRT power. */
     if (m->elliptical && (m->residual || (!m->exact && m->lobe_on[MARSCHNER_LOBE_TRT])) &&
         !m->kajiya_kay)
     {
         ellipse_residual_table_init(&m->residual_ellipse, p->eta, m->axis_major, m->axis_minor,
-                                    m->sigma_a);
+                                    m->residual, m->sigma_a);
         if (!m->exact && m->lobe_on[MARSCHNER_LOBE_TRT]) eval_trt_power_init(m);
     }
     /* A circular fiber's CONSERVE and RESIDUAL powers, tabulated once (power.h): no

@@ -198,7 +198,7 @@ void power_residual(const gauss_rule *rule, const refraction *r, const double si
 /* ---- The residual of an elliptical fiber, tabulated ----------------------- */
 
 void ellipse_residual_table_init(ellipse_residual_table *t, double eta, double A, double B,
-                                 const double sigma_a[3])
+                                 int residual, const double sigma_a[3])
 {
     for (int i = 0; i < ELLIPSE_RESIDUAL_THETA_NODES; ++i) {
         double theta = MARSCHNER_HALF_PI * i / (ELLIPSE_RESIDUAL_THETA_NODES - 1);
@@ -206,7 +206,7 @@ void ellipse_residual_table_init(ellipse_residual_table *t, double eta, double A
         refraction_init(&r, eta, eta - 1.0, sin(theta), cos(theta));
         for (int j = 0; j < ELLIPSE_RESIDUAL_PHI_NODES; ++j) {
             double phi = MARSCHNER_HALF_PI * j / (ELLIPSE_RESIDUAL_PHI_NODES - 1);
-            ellipse_residual(&r, A, B, phi, sigma_a, t->power[i][j], t->d_power[i][j],
+            ellipse_residual(&r, A, B, phi, residual, sigma_a, t->power[i][j], t->d_power[i][j],
                              t->trt[i][j], t->d_trt[i][j]);
         }
     }

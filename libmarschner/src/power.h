@@ -166,8 +166,9 @@ typedef struct ellipse_residual_table {
     double glint_area[ELLIPSE_RESIDUAL_THETA_NODES][ELLIPSE_RESIDUAL_PHI_NODES];
 } ellipse_residual_table;
 
+/* residual 0: the TRT planes alone (a model without RESIDUAL); power, d_power stay 0. */
 void ellipse_residual_table_init(ellipse_residual_table *t, double eta, double A, double B,
-                                 const double sigma_a[3]);
+                                 int residual, const double sigma_a[3]);
 
 /* The residual's power (and d power / d sigma_a, or NULL) at refraction angle theta
  * (|sin| and cos given) for a beam from azimuth phi (from v). */
