@@ -262,8 +262,9 @@ static void place_range_edges(void)
  * the edge's own equation. What is left is the rounding of c itself, a shift of
  * about 2 ulp of 2pc in the edge's azimuth: the bound per lobe is
  *     1e-13 + 32 eps 2pc / D
- * (S ~ D^2 doubles D's relative error; 8 eps 2pc / D measured, times 4). Each lobe
- * against the quad-precision model, on every ISA. Returns the failures. */
+ * (S ~ D^2 doubles D's relative error; measured up to a tenth of it). Each lobe
+ * against the quad-precision model, on every ISA, and the ISAs against the scalar
+ * path within eval.h's 2e-13. */
 static void place_grazing_edges(void)
 {
     const double etas[] = {1.55, 644.2514593140164, 1e3, 1e6};
