@@ -41,7 +41,8 @@ VM_INLINE double exit_cubic_root_cos(int p, double c, double a1, double a3, doub
     double g = u0 * (a1 + a3 * (q0 - 1.5 * MARSCHNER_PI * u0 + u0 * u0)) - d;
     double dg = a1 + a3 * (q0 - 3.0 * MARSCHNER_PI * u0 + 3.0 * u0 * u0);
     double u = u0 - g / dg;
-    return vm_sin((u0 < EXIT_CUBIC_EDGE) & (u > 0.0) ? u : u0);
+    int from_edge = (u0 < EXIT_CUBIC_EDGE) & (u > 0.0);
+    return vm_sin(from_edge ? u : u0);
 }
 
 #endif /* MARSCHNER_EXIT_CUBIC_EDGE_H */
