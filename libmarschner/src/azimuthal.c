@@ -57,19 +57,32 @@ double azimuthal_r(const refraction *r, double gap)
     return 0.25 * f * cos_gi;
 }
 
-/* Adds weight * A(p, h) per channel for the path at gamma_i (cos_gi its cosine),
- * and to d_sigma (or NULL) its derivative: A = surface exp(-sigma_a L) with L the
- * path's total chord length p 2 cos gamma_t / cos theta_t, so dA/dsigma_a = -L A. */
+/* A(p, h) per channel for the path at gamma_i (cos_gi its cosine) into a, and its
+ * total chord length L = p 2 cos gamma_t / cos theta_t returned: A = surface
+ * exp(-sigma_a L), so dA/dsigma_a = -L A. */
+static double path_attenuation(const refraction *r, int p, double cos_gi,
+                               const double sigma_a[3], double a[3])
+{
+    double cos_gt = refraction_cos_gamma_t(r, cos_gi);
+    attenuation_internal(r, p, cos_gi, cos_gt, sigma_a, a);
+    return (double)p * 2.0 * cos_gt / r->cos_theta_t;
+}
+
+/* Adds weight * A per channel to out, and to d_sigma (or NULL) its derivative. */
+static void add_weighted(double weight, const double a[3], double length, double out[3],
+                         double d_sigma[3])
+{
+    for (int c = 0; c < 3; ++c) out[c] += weight * a[c];
+    if (d_sigma)
+        for (int c = 0; c < 3; ++c) d_sigma[c] -= length * weight * a[c];
+}
+
+/* Adds weight * A(p, h) for the path at gamma_i, and its derivative to d_sigma. */
 static void add_path(const refraction *r, int p, double cos_gi, double weight,
                      const double sigma_a[3], double out[3], double d_sigma[3])
 {
-    double a[3], cos_gt = refraction_cos_gamma_t(r, cos_gi);
-    attenuation_internal(r, p, cos_gi, cos_gt, sigma_a, a);
-    for (int c = 0; c < 3; ++c) out[c] += weight * a[c];
-    if (d_sigma) {
-        double length = (double)p * 2.0 * cos_gt / r->cos_theta_t;
-        for (int c = 0; c < 3; ++c) d_sigma[c] -= length * weight * a[c];
-    }
+    double a[3], length = path_attenuation(r, p, cos_gi, sigma_a, a);
+    add_weighted(weight, a, length, out, d_sigma);
 }
 
 static void derivatives_clear(azimuthal_derivatives *d)
@@ -181,11 +194,8 @@ void trt_paths_find(const exit_map *m, const refraction *r, double phi,
                     const double sigma_a[3], trt_paths *p)
 {
     p->n = exit_map_roots(m, phi, p->roots, p->cos_roots);
-    for (int j = 0; j < p->n; ++j) {
-        double cos_gt = refraction_cos_gamma_t(r, p->cos_roots[j]);
-        attenuation_internal(r, 2, p->cos_roots[j], cos_gt, sigma_a, p->a[j]);
-        p->length[j] = 2.0 * 2.0 * cos_gt / r->cos_theta_t; /* add_path's, p = 2 */
-    }
+    for (int j = 0; j < p->n; ++j)
+        p->length[j] = path_attenuation(r, 2, p->cos_roots[j], sigma_a, p->a[j]);
 }
 
 void azimuthal_trt(const exit_map *m, const refraction *r, double phi, const double sigma_a[3],
@@ -207,9 +217,7 @@ void azimuthal_trt_paths(const exit_map *m, const refraction *r, double phi,
     double one_minus_t, t = glint_strength(m, g, &one_minus_t);
     for (int j = 0; j < p->n; ++j) {
         double w = trt_weight(m, g, t, one_minus_t, phi, p->roots[j], p->cos_roots[j]);
-        for (int c = 0; c < 3; ++c) out[c] += w * p->a[j][c];
-        if (d)
-            for (int c = 0; c < 3; ++c) d->sigma_a[c] -= p->length[j] * w * p->a[j][c];
+        add_weighted(w, p->a[j], p->length[j], out, d ? d->sigma_a : NULL);
     }
     if (bare) {
         double sum = 0.0;
