@@ -2,7 +2,6 @@
 core_inc = include_directories('include')
 
 core_sources = files(
-  'src/attenuation.c',
   'src/azimuthal.c',
   'src/azimuthal_ellipse.c',
   'src/cubic.c',
@@ -40,7 +39,10 @@ version_script = meson.current_source_dir() / 'src/libmarschner.map'
 # cancellation-free formulas and break NaN and inf.
 simd_objects = []
 simd_kernels_built = false # tests/meson.build builds per-ISA tests where true
-core_args = ['-DMARSCHNER_BUILDING_LIBRARY']
+# The scalar path unfused too (gcc's c99 default; clang fuses within a statement
+# where the target has FMA): the kernels that give its bits (docs/simd.md) must
+# round as it does, whatever -march a build adds.
+core_args = ['-DMARSCHNER_BUILDING_LIBRARY'] + cc.get_supported_arguments('-ffp-contract=off')
 simd_isas = [
   ['sse2', ['-msse2']],
   ['avx2', ['-mavx2', '-mfma']],

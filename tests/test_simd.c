@@ -138,12 +138,19 @@ static double root_allowance(const marschner_model_t *m, size_t k, int p)
 
 /* Max over items of |kernel - scalar| / max(|scalar|, floor), rgb and lobes, each
  * divided by its condition (kk_condition). */
+/* Items of the last compare whose S or lobes differ from eval_item's in any bit. */
+static size_t bits_differ;
+
 static double compare(const marschner_model_t *m, size_t n, double floor, double *worst_caustic)
 {
     for (size_t k = 0; k < n; ++k)
         eval_item(m, ti[k], pi_[k], tr[k], pr[k], ref + 3 * k, ref_lob + 9 * k, NULL);
     eval_block(m, n, ti, pi_, tr, pr, rgb, lob);
     eval_block(m, n, ti, pi_, tr, pr, rgb_nolobes, NULL);
+    bits_differ = 0;
+    for (size_t k = 0; k < n; ++k)
+        bits_differ += memcmp(rgb + 3 * k, ref + 3 * k, 3 * sizeof(double)) != 0 ||
+                       memcmp(lob + 9 * k, ref_lob + 9 * k, 9 * sizeof(double)) != 0;
     double worst = 0.0;
     size_t at = 0;
     for (size_t k = 0; k < n; ++k) {
@@ -200,6 +207,9 @@ typedef struct config {
     double caustic_bound; /* > 0: the bound for the items aimed at the caustic */
     double floor; /* S below it is compared at this scale */
     int exact;    /* the exact map: its caustics and grazing edges aimed at */
+    /* Every formula the kernel runs is the scalar path's own (docs/model.md): the
+     * same bits, item by item, on every ISA. */
+    int same_bits;
 } config;
 
 static int isas_run = 0;
@@ -229,11 +239,25 @@ static void run_config(const config *cfg)
             continue;
         }
         ++isas_run;
+        /* A kernel that gives the scalar path's bits leaves batches narrower than a
+         * vector to it (dispatch.c); any other runs every batch. */
+        size_t width = !strcmp(isas[i], "avx512") ? 8 : !strcmp(isas[i], "avx2") ? 4 : 2;
+        CHECK(m->scalar_below == (cfg->same_bits ? width : 0),
+              "%s on %s: batches below %zu take the scalar loop", cfg->name, isas[i],
+              m->scalar_below);
         static const size_t sizes[] = {1, 2, 31, 32, 33, 100, N};
         double worst = 0.0, worst_caustic = 0.0;
+        size_t differ = 0;
         for (size_t s = 0; s < sizeof sizes / sizeof sizes[0]; ++s) {
             double e = compare(m, sizes[s], cfg->floor, cfg->caustic_bound > 0 ? &worst_caustic : NULL);
             worst = fmax(worst, e);
+            differ += bits_differ;
+        }
+        if (cfg->same_bits) {
+            printf("  %-28s %-7s items not bit-identical to scalar: %zu\n", cfg->name, isas[i],
+                   differ);
+            CHECK(differ == 0, "%s on %s: %zu items differ from the scalar path in their bits",
+                  cfg->name, isas[i], differ);
         }
         printf("  %-28s %-7s max relative difference to scalar %.3g (bound %.3g)\n", cfg->name,
                isas[i], worst, cfg->bound);
@@ -263,6 +287,7 @@ int main(void)
         c->bound = 1e-15 * (4.0 + 0.5 * exponents[k]);
         c->caustic_bound = 0.0;
         c->floor = 1e-300;
+        c->same_bits = 1; /* kajiya_kay.h */
         run_config(c);
     }
     /* The cubic circular fiber: default, glints off, lobe subsets, eta near its bound
@@ -327,6 +352,10 @@ int main(void)
             marschner_params_tie_lobes(p);
             break;
         }
+        /* With the Gaussian M_p the cubic kernel is the scalar path's formulas
+         * throughout; d'Eon's i0e rounds once per product with FMA in the kernels
+         * (longitudinal.h), twice on the scalar path. */
+        c->same_bits = p->longitudinal == MARSCHNER_LONGITUDINAL_GAUSSIAN;
         run_config(c);
     }
     /* The exact map on the circular fiber: the same configurations, and the places

@@ -6,6 +6,8 @@
 
 #include <math.h>
 
+#include "simd/vmath.h"
+
 /* What the projection into the normal plane needs, for one eta and theta_d. */
 typedef struct refraction {
     double inv_eta_prime; /* 1/eta' = cos theta_d / sqrt(eta^2 - sin^2 theta_d): stays
@@ -22,11 +24,48 @@ typedef struct refraction {
     double cos_c;         /* cos c = sqrt(1 - 1/eta'^2) */
 } refraction;
 
-/* eta > 1 with eta_minus_1 = eta - 1 given apart, so that everything which
- * vanishes as eta -> 1 keeps its relative accuracy; sin_td = |sin theta_d|,
- * cos_td = cos theta_d >= 0. */
-void refraction_init(refraction *r, double eta, double eta_minus_1, double sin_td,
-                     double cos_td);
+/* The refraction at eta > 1, with eta_minus_1 = eta - 1 given apart so that
+ * everything which vanishes as eta -> 1 keeps its relative accuracy; sin_td =
+ * |sin theta_d|, cos_td = cos theta_d >= 0: refraction's fields but eta^2 - 1. One
+ * form for the scalar path (refraction_init) and the lanes (simd/), with the vector
+ * math; fields apart, since gcc 12 does not vectorise a lane loop that keeps a
+ * struct, and a lane loop that reads only some of them computes only those. */
+VM_INLINE void refraction_terms(double eta, double eta_minus_1, double sin_td, double cos_td,
+                                double *inv_eta_prime, double *eta_pp, double *cos_theta_t,
+                                double *one_minus_x2, double *cos_c, double *c_minus_pi6,
+                                double *c)
+{
+    /* eta^2 - sin^2 = (eta - sin)(eta + sin), with eta - sin written as
+     * (eta - 1) + (1 - sin) and 1 - sin = cos^2 / (1 + sin): all terms >= 0, so
+     * nothing cancels as eta -> 1 or theta_d -> 90 deg. One sqrt of the product:
+     * eta' = 2 exactly stays exact. */
+    double eta_minus_s = eta_minus_1 + cos_td * cos_td / (1.0 + sin_td);
+    double root = sqrt(eta_minus_s * (eta + sin_td)); /* sqrt(eta^2 - sin^2) */
+    double x = cos_td / root;
+    *inv_eta_prime = x;
+    *eta_pp = eta * eta * x;
+    *cos_theta_t = root / eta;
+    /* 1 - x^2 = (eta^2 - 1) / (eta^2 - sin^2 theta_d). */
+    double omx2 = eta_minus_1 * (eta + 1.0) / (root * root);
+    *one_minus_x2 = omx2;
+    double cc = sqrt(omx2);
+    *cos_c = cc;
+    /* c - pi/6 as asin(sin(c - pi/6)) = asin((x^2 - 1/4) / (x sqrt(3)/2 + cos(c)/2)),
+     * accurate where TRT's a1 = (12/pi)(c - pi/6) vanishes (eta' = 2). For x >= 1/2
+     * it also gives c = pi/6 + (c - pi/6) without cancellation, and accurate as
+     * x -> 1 where asin(x) is not; below, asin(x) itself is well conditioned. */
+    double d = vm_asin((x - 0.5) * (x + 0.5) / (0.86602540378443864676 * x + 0.5 * cc));
+    *c_minus_pi6 = d;
+    *c = x >= 0.5 ? 0.52359877559829887308 + d : vm_asin(x); /* a select in the lanes */
+}
+
+static inline void refraction_init(refraction *r, double eta, double eta_minus_1,
+                                   double sin_td, double cos_td)
+{
+    refraction_terms(eta, eta_minus_1, sin_td, cos_td, &r->inv_eta_prime, &r->eta_pp,
+                     &r->cos_theta_t, &r->one_minus_x2, &r->cos_c, &r->c_minus_pi6, &r->c);
+    r->eta2_minus_1 = eta_minus_1 * (eta + 1.0);
+}
 
 /* The 2D Fresnel factor at external angle gamma_i (cos_gi) with the projected
  * refraction angle gamma_t (cos_gt): F = (r_s^2 + r_p^2) / 2 and its complement
@@ -66,15 +105,44 @@ static inline void fresnel(const refraction *r, double cos_gi, double cos_gt, do
 
 /* cos gamma_t from cos gamma_i (sin gamma_t = sin gamma_i / eta'):
  * cos^2 gamma_t = (1 - x^2) + x^2 cos^2 gamma_i, x = 1/eta', both terms >= 0. */
-static inline double refraction_cos_gamma_t(const refraction *r, double cos_gi)
+VM_INLINE double cos_gamma_t_terms(double x, double one_minus_x2, double cos_gi)
 {
-    double x = r->inv_eta_prime;
-    return sqrt(r->one_minus_x2 + x * x * cos_gi * cos_gi);
+    return sqrt(one_minus_x2 + x * x * cos_gi * cos_gi);
 }
 
-/* The attenuation A(p, h) of docs/model.md for p >= 1, per channel:
- * (1 - F)^2 F^(p-1) T^p with T = exp(-2 sigma_a cos gamma_t / cos theta_t). */
-void attenuation_internal(const refraction *r, int p, double cos_gi, double cos_gt,
-                          const double sigma_a[3], double out[3]);
+static inline double refraction_cos_gamma_t(const refraction *r, double cos_gi)
+{
+    return cos_gamma_t_terms(r->inv_eta_prime, r->one_minus_x2, cos_gi);
+}
+
+/* The attenuation A(p, h) of docs/model.md for p >= 1 at gamma_i (cos_gi), per
+ * channel into a0..a2: (1 - F)^2 F^(p-1) T^p with T = exp(-2 sigma_a cos gamma_t /
+ * cos theta_t), from refraction's fields (x = 1/eta'). Returns the total chord
+ * length L = 2p cos gamma_t / cos theta_t: A = surface exp(-sigma_a L), so
+ * dA/dsigma_a = -L A. One form for the scalar path (path_attenuation) and the lanes
+ * (simd/). */
+VM_INLINE double attenuation_terms(double x, double eta_pp, double one_minus_x2,
+                                   double eta2_minus_1, double cos_theta_t, int p, double cos_gi,
+                                   const double sigma_a[3], double *a0, double *a1, double *a2)
+{
+    double f, tf, cos_gt = cos_gamma_t_terms(x, one_minus_x2, cos_gi);
+    fresnel_terms(x, eta_pp, one_minus_x2, eta2_minus_1, cos_gi, cos_gt, &f, &tf);
+    double surface = tf * tf; /* enter and leave */
+    for (int k = 1; k < p; ++k) surface *= f; /* p - 1 internal reflections */
+    /* p chords of length 2 cos gamma_t in the normal plane, 1/cos theta_t in 3D. */
+    double path = (double)p * 2.0 * cos_gt / cos_theta_t;
+    /* sigma_a = +inf (opaque) gives exp(-inf) = 0; path > 0 always. */
+    *a0 = surface * vm_exp(-sigma_a[0] * path);
+    *a1 = surface * vm_exp(-sigma_a[1] * path);
+    *a2 = surface * vm_exp(-sigma_a[2] * path);
+    return path;
+}
+
+static inline double path_attenuation(const refraction *r, int p, double cos_gi,
+                                      const double sigma_a[3], double a[3])
+{
+    return attenuation_terms(r->inv_eta_prime, r->eta_pp, r->one_minus_x2, r->eta2_minus_1,
+                             r->cos_theta_t, p, cos_gi, sigma_a, &a[0], &a[1], &a[2]);
+}
 
 #endif /* MARSCHNER_ATTENUATION_H */

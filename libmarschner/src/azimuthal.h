@@ -8,6 +8,8 @@
 #include "attenuation.h"
 #include "exit_angle.h"
 #include "exit_ellipse.h"
+#include "numeric.h"
+#include "simd/vmath.h"
 
 /* sqrt(eps): a double root's rounding, in dphi/dgamma of order 1; the bare TRT
  * lobe's slope floor. */
@@ -29,16 +31,162 @@ typedef struct glint_params {
 void glint_params_init(glint_params *g, int on, double scale, double width, double fade,
                        double limit, int conserve);
 
-/* The glint's strength t of the TRT map m (1 with a caustic, fading to 0 past
- * eta' = 2; 0 with glints off) and, in *one_minus_t, 1 - t formed exactly. */
-double glint_strength(const exit_map *m, const glint_params *g, double *one_minus_t);
+/* The glint's strength t for a TRT map with (caustic 1) or without (0) a caustic
+ * at x = 1/eta', and in *one_minus_t 1 - t formed exactly: 0 with glints off, 1
+ * with a caustic, and past eta' = 2 fading out, t = 1 - smoothstep(2, 2 + d_eta',
+ * eta'). eta' = 2 itself, the common limit, takes the caustic's branch (gamma_c =
+ * 0). One form for the scalar path and the lanes (simd/), as selects. */
+VM_INLINE double glint_fade(const glint_params *g, double caustic, double x,
+                            double *one_minus_t)
+{
+    double s = (1.0 / x - 2.0) / g->fade;
+    s = s < 0.0 ? 0.0 : (s > 1.0 ? 1.0 : s);
+    double faded = s * s * (3.0 - 2.0 * s);
+    double omt_on = caustic != 0.0 ? 0.0 : faded, t_on = caustic != 0.0 ? 1.0 : 1.0 - faded;
+    *one_minus_t = g->on ? omt_on : 1.0;
+    return g->on ? t_on : 0.0;
+}
 
-/* The glint's extent dh in h: min(dh_M, 2 sqrt(2 w_c / |d2phi/dh2(h_c)|)). */
-double glint_extent(const exit_map *m, const glint_params *g);
+static inline double glint_strength(const exit_map *m, const glint_params *g,
+                                    double *one_minus_t)
+{
+    return glint_fade(g, m->caustic ? 1.0 : 0.0, m->x, one_minus_t);
+}
+
+/* The glint's extent dh in h at the caustic's d2phi/dh2 (curvature, >= 0):
+ * min(dh_M, 2 sqrt(2 w_c / |d2phi/dh2(h_c)|)). One form for the scalar path and the
+ * lanes, as a select. */
+VM_INLINE double glint_extent_at(const glint_params *g, double curvature)
+{
+    double dh_curved = 2.0 * sqrt(2.0 * g->width / curvature);
+    return curvature * g->limit * g->limit > 8.0 * g->width ? dh_curved : g->limit;
+}
+
+static inline double glint_extent(const exit_map *m, const glint_params *g)
+{
+    return glint_extent_at(g, m->curvature);
+}
+
+/* S / |gamma - gamma_0| for one suppression factor S = 1 - g(w_c; d)/g(w_c; 0) of
+ * the cubic's caustic at gamma_0, where d = O(gamma) - O(gamma_0) =
+ * a3 (gamma - gamma_0)^2 (gamma + 2 gamma_0), dist = |gamma - gamma_0| and
+ * far = gamma + 2 gamma_0. Near the caustic S ~ d^2, so S / dist ~ dist^3: formed
+ * without dividing by the vanishing dist. Where d wraps the root is far from this
+ * caustic (dist > 0.9), and the quotient is direct. Both forms from one expm1; one
+ * form for the scalar path and the lanes. */
+VM_INLINE double cubic_suppressed_over_distance(const glint_params *g, double a3, double dist,
+                                                double far)
+{
+    double d = a3 * dist * dist * far;
+    double x = d * d * g->inv_two_var;
+    /* |d| <= |a3| (pi/2 + gamma_c)^2 (pi/2 + 2 gamma_c) < 28: five turns suffice. */
+    double dw = wrap_five(d);
+    int near = fabs(d) <= MARSCHNER_PI;
+    double e = vm_expm1(near ? -x : -dw * dw * g->inv_two_var);
+    double omx = x > 1e-300 ? -e / x : 1.0; /* (1 - exp(-x)) / x */
+    double near_v = omx * a3 * a3 * dist * dist * dist * far * far * g->inv_two_var;
+    return near ? near_v : -e / dist;
+}
+
+/* Past the caustics' merge (eta' > 2) the suppression of every root, S = (1 - t) +
+ * t (1 - g(w_c; phi)/g(w_c; 0)), the first term passed in exactly so that S does
+ * not round to 0 as t -> 1. */
+VM_INLINE double glint_suppression_past(const glint_params *g, double t, double one_minus_t,
+                                        double phi)
+{
+    return one_minus_t + t * -vm_expm1(-phi * phi * g->inv_two_var);
+}
+
+/* The caustics' Gaussians at phi relative to their peak, e+- = g(w_c; phi -+ phi_c) /
+ * g(w_c; 0), each offset wrapped to (-pi, pi] (|phi -+ phi_c| <= 3 pi). */
+VM_INLINE void glint_gaussians(const glint_params *g, double phi, double phi_c, double *e_p,
+                               double *e_m)
+{
+    double dp = wrap_once(phi - phi_c), dm = wrap_once(phi + phi_c);
+    *e_p = vm_exp(-dp * dp * g->inv_two_var);
+    *e_m = vm_exp(-dm * dm * g->inv_two_var);
+}
+
+/* The glint's lobe over phi, g(w_c; phi - phi_c) + g(w_c; phi + phi_c), from e+-;
+ * conserving, divided by 2 erf(pi / (sqrt 2 w_c)), so that over (-pi, pi] it
+ * integrates to 1. */
+VM_INLINE double glint_lobe(const glint_params *g, double e_p, double e_m)
+{
+    return g->norm * (e_p + e_m);
+}
+
+VM_INLINE double glint_conserved_lobe(const glint_params *g, double e_p, double e_m)
+{
+    return g->norm * g->inv_two_erf * (e_p + e_m);
+}
+
+/* The two suppressions 1 - g(w_c; phi -+ phi_c)/g(w_c; 0) of the caustics at
+ * -+ phi_c, for the exact map's roots. */
+VM_INLINE void glint_suppressions(const glint_params *g, double phi, double phi_c, double *sp,
+                                  double *sm)
+{
+    double dp = wrap_once(phi - phi_c), dm = wrap_once(phi + phi_c);
+    *sp = -vm_expm1(-dp * dp * g->inv_two_var);
+    *sm = -vm_expm1(-dm * dm * g->inv_two_var);
+}
+
+/* A cubic TRT root's weight at a caustic, cos gamma S+ S- / (2 |dphi/dgamma|) with
+ * dphi/dgamma = 3 a3 (gamma - gamma_c)(gamma + gamma_c): each S over its distance,
+ * so that nothing divides by a vanishing slope. */
+VM_INLINE double cubic_caustic_weight(const glint_params *g, double a3, double gamma_c,
+                                      double gamma, double cos_g)
+{
+    double fp = cubic_suppressed_over_distance(g, a3, fabs(gamma - gamma_c), gamma + 2.0 * gamma_c);
+    double fm = cubic_suppressed_over_distance(g, a3, fabs(gamma + gamma_c), gamma - 2.0 * gamma_c);
+    return cos_g * fp * fm / (6.0 * fabs(a3));
+}
+
+/* The same on the exact map, from the slope: within rounding of a caustic the slope
+ * is noise, and there the suppressed path's weight, of order |gamma - gamma_c|^3,
+ * is 0 to double. */
+VM_INLINE double exact_caustic_weight(double slope, double cos_g, double sp, double sm)
+{
+    double at = cos_g * sp * sm / (2.0 * slope);
+    return slope <= 64.0 * 2.220446049250313e-16 ? 0.0 : at;
+}
+
+/* One TRT root's weight at gamma (cos_g its cosine), slope = |dphi/dgamma| there,
+ * as selects. Glints off, the bare lobe cos gamma / (2 |dphi/dgamma|), infinite at
+ * a caustic: a root there is double, found only to about sqrt(eps), so the slope is
+ * floored at that level and the peak stays finite, at the height double can
+ * resolve. Past the merge (caustic 0, eta' > 2: phi_c = 0), cos gamma S^2 /
+ * (2 |dphi/dgamma|) with S from glint_suppression_past and the slope bounded below
+ * by past_floor (0 for the cubic, whose |dphi/dgamma| >= |a1| > 0; 2 - 4x for the
+ * exact map), which guards it where rounding near eta' = 2 would take it to 0. At a
+ * caustic, at (cubic_caustic_weight, exact_caustic_weight). One form for the scalar
+ * path and the lanes. */
+VM_INLINE double trt_root_weight(const glint_params *g, double caustic, double slope,
+                                 double past_floor, double cos_g, double s_past, double at)
+{
+    double bare = cos_g / (2.0 * (slope > BARE_SLOPE_FLOOR ? slope : BARE_SLOPE_FLOOR));
+    double past = cos_g * s_past * s_past / (2.0 * (slope > past_floor ? slope : past_floor));
+    double w_on = caustic != 0.0 ? at : past;
+    return g->on ? w_on : bare;
+}
 
 /* N_R(phi): exact, gamma_i = -phi/2; given gap = pi - |phi|, which keeps its
- * accuracy where N_R vanishes. */
-double azimuthal_r(const refraction *r, double gap);
+ * accuracy where N_R vanishes. phi = -2 gamma_i, |dphi/dh| = 2 / cos gamma_i:
+ * N_R = F cos(phi/2) / 4, with cos(phi/2) = sin((pi - |phi|)/2). From refraction's
+ * fields (attenuation_terms), one form for the scalar path and the lanes. */
+VM_INLINE double azimuthal_r_terms(double x, double eta_pp, double one_minus_x2,
+                                   double eta2_minus_1, double gap)
+{
+    double cos_gi = vm_sin(0.5 * gap);
+    double f, tf;
+    fresnel_terms(x, eta_pp, one_minus_x2, eta2_minus_1, cos_gi,
+                  cos_gamma_t_terms(x, one_minus_x2, cos_gi), &f, &tf);
+    return 0.25 * f * cos_gi;
+}
+
+static inline double azimuthal_r(const refraction *r, double gap)
+{
+    return azimuthal_r_terms(r->inv_eta_prime, r->eta_pp, r->one_minus_x2, r->eta2_minus_1, gap);
+}
 
 /* Derivatives of N_p per channel beside its value, for the gradient (gradient.c). */
 typedef struct azimuthal_derivatives {

@@ -8,6 +8,7 @@
 #include "angles.h"
 #include "eval_internal.h"
 #include "frame.h"
+#include "kajiya_kay.h"
 #include "model_internal.h"
 #include "numeric.h"
 #include "power.h"
@@ -16,19 +17,7 @@
 static void eval_kajiya_kay(const marschner_model_t *m, double theta_i, double theta_r,
                             azimuth az, double *rgb, double *lobes)
 {
-    /* (L + V) across the fiber has squared length perp, along it `along`:
-     * perp = (cos ti - cos tr)^2 + 2 cos ti cos tr (1 + cos phi) and
-     * along = sin ti + sin tr, written in theta_h, theta_d and pi - |phi| so that
-     * nothing cancels where L -> -V. */
-    double sh = sin(0.5 * (theta_i + theta_r)), sd = sin(0.5 * (theta_r - theta_i));
-    double cd = cos(0.5 * (theta_r - theta_i)), sg = sin(0.5 * az.gap);
-    double ci = cos(theta_i), cr = cos(theta_r);
-    double perp = 4.0 * (sh * sh * sd * sd + ci * cr * sg * sg);
-    double along = 2.0 * sh * cd;
-    double total = perp + along * along;
-    /* L = -V leaves H undefined; its limit along the specular cone is sin = 1. */
-    double sin2 = total > 0.0 ? perp / total : 1.0;
-    double spec = pow(sin2, 0.5 * m->params.kk_exponent);
+    double spec = kajiya_kay_specular(theta_i, theta_r, az.gap, 0.5 * m->params.kk_exponent);
     for (int c = 0; c < 3; ++c) {
         double s = m->params.kk_specular[c] * spec, d = m->params.kk_diffuse[c];
         rgb[c] = s + d;
@@ -87,9 +76,9 @@ static double glint_shape(const exit_map *map, const glint_params *g, double phi
 {
     double one_minus_t, t = glint_strength(map, g, &one_minus_t);
     if (!(t > 0.0)) return 0.0;
-    double dp = wrap_angle(phi - map->phi_c), dm = wrap_angle(phi + map->phi_c);
-    return t * g->norm * g->inv_two_erf *
-           (exp(-dp * dp * g->inv_two_var) + exp(-dm * dm * g->inv_two_var));
+    double e_p, e_m;
+    glint_gaussians(g, phi, map->phi_c, &e_p, &e_m);
+    return t * glint_conserved_lobe(g, e_p, e_m);
 }
 
 /* A beam's cubic elliptical N_TRT over phi does not integrate to the power of its
@@ -171,13 +160,12 @@ static double trt_h_powers(const marschner_model_t *m, const refraction *r, doub
             jac = 1.0 - dphi_de * de_dphi;
             least = fmin(least, jac);
             jac = fabs(jac);
-            double cos_g = cos(gamma), cos_gt = refraction_cos_gamma_t(r, cos_g), a[3];
-            attenuation_internal(r, 2, cos_g, cos_gt, m->sigma_a, a);
-            double length = 4.0 * cos_gt / r->cos_theta_t; /* two chords */
+            double cos_g = cos(gamma), a[3];
+            double length = path_attenuation(r, 2, cos_g, m->sigma_a, a); /* two chords */
             double one_minus_t, t = glint_strength(&map, g, &one_minus_t);
-            double dp = wrap_angle(phi - map.phi_c), dm = wrap_angle(phi + map.phi_c);
-            double sp = 1.0 - t * exp(-dp * dp * g->inv_two_var);
-            double sn = 1.0 - t * exp(-dm * dm * g->inv_two_var);
+            double e_p, e_m;
+            glint_gaussians(g, phi, map.phi_c, &e_p, &e_m);
+            double sp = 1.0 - t * e_p, sn = 1.0 - t * e_m;
             double weight = 0.5 * half * w * cos_g / jac; /* (1/2) dh, dh = cos gamma dgamma */
             for (int c = 0; c < 3; ++c) {
                 bare[c] += weight * a[c];
@@ -538,12 +526,13 @@ void eval_item_azimuths(const marschner_model_t *m, double theta_i, double phi_i
 }
 
 /* Every batch size runs the kernel where the model has one, so that an item's S does
- * not depend on the batch it is in (test_batch, the threads test, the fuzz targets):
- * one cubic item costs 5 600 instructions there against the scalar path's 2 900
- * (MARSCHNER_ISA=scalar for callers of single items). */
+ * not depend on the batch it is in (test_batch, the threads test, the fuzz targets),
+ * except a batch narrower than a vector where the kernel gives eval_item's bits
+ * (scalar_below, simd_select): one such item costs the scalar path's 3 200
+ * instructions there, not the kernel's 4 100. */
 int eval_block_vectorised(const marschner_model_t *m, size_t n)
 {
-    return m->block_kernel && n > 0;
+    return m->block_kernel && n > 0 && n >= m->scalar_below;
 }
 
 void eval_block(const marschner_model_t *m, size_t n, const double *theta_i, const double *phi_i,

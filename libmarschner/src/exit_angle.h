@@ -41,6 +41,17 @@ int exit_map_roots(const exit_map *m, double phi, double roots[EXIT_MAX_ROOTS],
 /* dphi/dgamma_i at gamma (whose cosine is cos_gamma). */
 double exit_map_slope(const exit_map *m, double gamma, double cos_gamma);
 
+/* The exact map's dphi/dgamma = 2 - 2p d(gamma_t)/dgamma with d(gamma_t)/dgamma =
+ * x cos gamma / cos gamma_t (x = 1/eta', ct = cos gamma_t); for TT the difference
+ * 2 (x cos gamma - cos gamma_t) / cos gamma_t written exactly. One form for the
+ * scalar path and the lanes (simd/exact_kernel.c). */
+VM_INLINE double exit_exact_slope(int p, double x, double one_minus_x2, double cos_gamma,
+                                  double ct)
+{
+    if (p == 1) return -2.0 * one_minus_x2 / (ct * (x * cos_gamma + ct));
+    return 4.0 * x * cos_gamma / ct - 2.0;
+}
+
 /* The odd part O(gamma) = phi(p, gamma) - p pi. */
 double exit_map_odd(const exit_map *m, double gamma);
 

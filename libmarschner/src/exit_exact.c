@@ -10,7 +10,7 @@
 /* cos gamma_t = sqrt((1 - x^2) + x^2 cos^2 gamma), without cancellation. */
 static double cos_gamma_t(const exit_map *m, double cos_g)
 {
-    return sqrt(m->one_minus_x2 + m->x * m->x * cos_g * cos_g);
+    return cos_gamma_t_terms(m->x, m->one_minus_x2, cos_g);
 }
 
 /* O(gamma) for gamma = pi/2 - u >= 0, u in [0, pi/2]: the exact map works in the
@@ -58,11 +58,7 @@ double exit_map_odd(const exit_map *m, double gamma)
 double exit_map_slope(const exit_map *m, double gamma, double cos_gamma)
 {
     if (!m->exact) return m->a1 + 3.0 * m->a3 * gamma * gamma;
-    /* d/dgamma 2p gamma_t = 2p x cos gamma / cos gamma_t. */
-    double ct = cos_gamma_t(m, cos_gamma);
-    if (m->p == 1) /* 2 (x cos gamma - cos gamma_t) / cos gamma_t, the difference exact */
-        return -2.0 * m->one_minus_x2 / (ct * (m->x * cos_gamma + ct));
-    return 4.0 * m->x * cos_gamma / ct - 2.0;
+    return exit_exact_slope(m->p, m->x, m->one_minus_x2, cos_gamma, cos_gamma_t(m, cos_gamma));
 }
 
 void exit_exact_init(exit_map *m, const refraction *r, int p)

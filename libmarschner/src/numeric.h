@@ -20,10 +20,28 @@ static inline double wrap_angle(double x)
     return x;
 }
 
-/* (1 - exp(-x)) / x for x >= 0, 1 at x = 0, without cancellation. */
-static inline double one_minus_exp_over(double x)
+/* wrap_angle for |x| <= 3 pi as selects: its loops run at most once each there,
+ * the same subtractions in the same order. */
+static inline double wrap_once(double x)
 {
-    return x > 1e-300 ? -expm1(-x) / x : 1.0;
+    x = x > MARSCHNER_PI ? x - MARSCHNER_TWO_PI : x;
+    return x <= -MARSCHNER_PI ? x + MARSCHNER_TWO_PI : x;
+}
+
+/* wrap_angle for |x| <= 11 pi as selects: the same subtractions, five times each
+ * way at most. */
+static inline double wrap_five(double x)
+{
+    x = x > MARSCHNER_PI ? x - MARSCHNER_TWO_PI : x;
+    x = x > MARSCHNER_PI ? x - MARSCHNER_TWO_PI : x;
+    x = x > MARSCHNER_PI ? x - MARSCHNER_TWO_PI : x;
+    x = x > MARSCHNER_PI ? x - MARSCHNER_TWO_PI : x;
+    x = x > MARSCHNER_PI ? x - MARSCHNER_TWO_PI : x;
+    x = x <= -MARSCHNER_PI ? x + MARSCHNER_TWO_PI : x;
+    x = x <= -MARSCHNER_PI ? x + MARSCHNER_TWO_PI : x;
+    x = x <= -MARSCHNER_PI ? x + MARSCHNER_TWO_PI : x;
+    x = x <= -MARSCHNER_PI ? x + MARSCHNER_TWO_PI : x;
+    return x <= -MARSCHNER_PI ? x + MARSCHNER_TWO_PI : x;
 }
 
 #endif /* MARSCHNER_NUMERIC_H */

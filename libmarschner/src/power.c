@@ -79,14 +79,13 @@ typedef struct removed_ctx {
 static void removed_integrand(const void *ctx, double gamma, double weight, double acc[6])
 {
     const removed_ctx *q = ctx;
-    double cos_gi = cos(gamma), cos_gt = refraction_cos_gamma_t(q->r, cos_gi);
+    double cos_gi = cos(gamma);
     double o = exit_map_odd(q->m, gamma); /* phi = O + 2 pi: the same point of the circle */
-    double dp = wrap_angle(o - q->m->phi_c), dm = wrap_angle(o + q->m->phi_c);
-    double ep = q->t * exp(-dp * dp * q->g->inv_two_var);
-    double em = q->t * exp(-dm * dm * q->g->inv_two_var);
+    double e_p, e_m;
+    glint_gaussians(q->g, o, q->m->phi_c, &e_p, &e_m);
+    double ep = q->t * e_p, em = q->t * e_m;
     double w = weight * cos_gi * (ep + em - ep * em);
-    double a[3], length = 4.0 * cos_gt / q->r->cos_theta_t; /* two chords */
-    attenuation_internal(q->r, 2, cos_gi, cos_gt, q->sigma_a, a);
+    double a[3], length = path_attenuation(q->r, 2, cos_gi, q->sigma_a, a); /* two chords */
     for (int c = 0; c < 3; ++c) {
         acc[c] += w * a[c];
         acc[3 + c] -= length * w * a[c];

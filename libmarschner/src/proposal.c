@@ -89,16 +89,17 @@ static void refracted_powers(const marschner_model_t *m, double theta, double po
         double cos_gt = refraction_cos_gamma_t(&r, cos_gi), f, tf;
         fresnel(&r, cos_gi, cos_gt, &f, &tf);
         power[MARSCHNER_LOBE_R] += 0.5 * f;
+        double tt[3], trt[3], chord = path_attenuation(&r, 1, cos_gi, m->sigma_a, tt);
+        path_attenuation(&r, 2, cos_gi, m->sigma_a, trt);
         for (int ch = 0; ch < 3; ++ch) {
-            double x = -2.0 * m->sigma_a[ch] * cos_gt / r.cos_theta_t;
-            double tr = exp(x), tt = tf * tf * tr, trt = tt * f * tr;
-            power[MARSCHNER_LOBE_TT] += tt / 6.0;
-            power[MARSCHNER_LOBE_TRT] += trt / 6.0;
+            power[MARSCHNER_LOBE_TT] += tt[ch] / 6.0;
+            power[MARSCHNER_LOBE_TRT] += trt[ch] / 6.0;
             /* The series F T / (1 - F T), with 1 - F T = (1 - F) + F (1 - T) formed
              * exactly: where it vanishes (grazing, no absorption) so does 1 - F. */
             if (!m->residual) continue;
+            double x = -m->sigma_a[ch] * chord, tr = exp(x);
             double rest = tf + f * -expm1(x);
-            if (rest > 0.0) power[PROPOSAL_RESIDUAL] += trt * f * tr / rest / 6.0;
+            if (rest > 0.0) power[PROPOSAL_RESIDUAL] += trt[ch] * f * tr / rest / 6.0;
         }
     }
 }

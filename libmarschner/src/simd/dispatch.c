@@ -66,9 +66,10 @@ const simd_kernels *simd_kernels_for_cpu(void)
 #endif
 }
 
-eval_block_fn simd_select(const marschner_model_t *m, const char **isa)
+eval_block_fn simd_select(const marschner_model_t *m, const char **isa, size_t *scalar_below)
 {
     *isa = "scalar";
+    *scalar_below = 0;
 #if defined(MARSCHNER_SIMD)
     const simd_kernels *k = simd_kernels_for_cpu();
     if (!k) return NULL;
@@ -83,6 +84,14 @@ eval_block_fn simd_select(const marschner_model_t *m, const char **isa)
                        : exact_kernel_fits(m)  ? k->exact
                                                : NULL;
     if (fn) *isa = k->isa;
+    /* Kajiya-Kay and the cubic kernel with the Gaussian M_p are eval_item's formulas
+     * throughout, to the bit (test_simd), so a batch narrower than a vector, which
+     * would pay the kernel's fixed cost for a lane or two, takes the scalar loop:
+     * one cubic item measured 4 115 instructions in the AVX2 kernel against the
+     * scalar path's 3 206, and up to 3.7 times its time on AVX-512 (docs/simd.md). */
+    if (fn && (m->kajiya_kay ||
+               (fn == k->cubic && m->params.longitudinal == MARSCHNER_LONGITUDINAL_GAUSSIAN)))
+        *scalar_below = k->width;
     return fn;
 #else
     (void)m;

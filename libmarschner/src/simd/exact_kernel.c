@@ -40,7 +40,7 @@ VM_INLINE double lane_odd(int p, double x, double omx2, double u, double *slope)
 {
     double cg, s;
     vm_sincos(u, &cg, &s); /* cos gamma = sin u, sin gamma = cos u */
-    double ct = sqrt(omx2 + x * x * cg * cg);
+    double ct = cos_gamma_t_terms(x, omx2, cg);
     double xs = s * x;
     double low = xs <= 0.75 ? 1.0 : 0.0;
     double arg = low != 0.0 ? xs : ct;
@@ -193,17 +193,12 @@ VM_INLINE void lane_trt_root(const glint_params *g, double u, double use, double
                              double *acc0, double *acc1, double *acc2)
 {
     double cg = vm_sin(u);
-    double ct = sqrt(omx2 + x * x * cg * cg);
-    double slope = fabs(4.0 * x * cg / ct - 2.0); /* exit_map_slope, p = 2 */
-    double bare = cg / (2.0 * (slope > BARE_SLOPE_FLOOR ? slope : BARE_SLOPE_FLOOR));
-    double floor_past = 2.0 - 4.0 * x;
-    double past = cg * s_past * s_past / (2.0 * (slope > floor_past ? slope : floor_past));
-    double at_any = cg * sp * sm / (2.0 * slope);
-    double at = slope <= 64.0 * DBL_EPSILON ? 0.0 : at_any;
-    double w_on = caustic != 0.0 ? at : past;
-    double w = g->on ? w_on : bare;
+    double ct = cos_gamma_t_terms(x, omx2, cg);
+    double slope = fabs(exit_exact_slope(2, x, omx2, cg, ct));
+    double w = trt_root_weight(g, caustic, slope, 2.0 - 4.0 * x, cg, s_past,
+                               exact_caustic_weight(slope, cg, sp, sm));
     double a0, a1, a2;
-    lane_attenuation(x, eta_pp, omx2, eta2_minus_1, cos_tt, 2, cg, sigma_a, &a0, &a1, &a2);
+    attenuation_terms(x, eta_pp, omx2, eta2_minus_1, cos_tt, 2, cg, sigma_a, &a0, &a1, &a2);
     *acc0 = use != 0.0 ? *acc0 + w * a0 : *acc0;
     *acc1 = use != 0.0 ? *acc1 + w * a1 : *acc1;
     *acc2 = use != 0.0 ? *acc2 + w * a2 : *acc2;
@@ -237,23 +232,13 @@ void ISA_NAME(exact_block_eval)(const marschner_model_t *m, size_t n, const doub
         geometry_block(m, &b, lanes, &eb.geo);
         LANES {
             double sin_td = eb.geo.sin_n[l], cos_td = eb.geo.cos_n[l];
-            /* refraction_init (attenuation.c) */
-            double eta_minus_s = eta_minus_1 + cos_td * cos_td / (1.0 + sin_td);
-            double root = sqrt(eta_minus_s * (eta + sin_td));
-            double x = cos_td / root;
-            eb.x[l] = x;
-            eb.eta_pp[l] = eta * eta * x;
-            eb.cos_theta_t[l] = root / eta;
-            eb.one_minus_x2[l] = eta2_minus_1 / (root * root);
+            double cos_c, c_minus_pi6, c; /* the cubic map's, unused: computed not at all */
+            refraction_terms(eta, eta_minus_1, sin_td, cos_td, &eb.x[l], &eb.eta_pp[l],
+                             &eb.cos_theta_t[l], &eb.one_minus_x2[l], &cos_c, &c_minus_pi6, &c);
         }
         if (on_r) LANES {
-            /* azimuthal_r: F cos(phi/2) / 4, cos(phi/2) = sin(gap/2). */
-            double x = eb.x[l], eta_pp = eb.eta_pp[l], omx2 = eb.one_minus_x2[l];
-            double cos_gi = vm_sin(0.5 * gap_arr[l]);
-            double f, tf;
-            fresnel_terms(x, eta_pp, omx2, eta2_minus_1, cos_gi, lane_cos_gamma_t(x, omx2, cos_gi),
-                          &f, &tf);
-            double nr = 0.25 * f * cos_gi;
+            double nr = azimuthal_r_terms(eb.x[l], eb.eta_pp[l], eb.one_minus_x2[l], eta2_minus_1,
+                                          gap_arr[l]);
             UNROLL for (int c = 0; c < 3; ++c) eb.n[MARSCHNER_LOBE_R][c][l] = nr;
         }
         if (on_tt) {
@@ -278,12 +263,12 @@ void ISA_NAME(exact_block_eval)(const marschner_model_t *m, size_t n, const doub
                 double use = eb.tt.use[l], u = eb.tt.u[l];
                 b.scalar[l] = use * (1.0 - eb.tt.done[l]) != 0.0 ? 1.0 : b.scalar[l];
                 double cg = vm_sin(u);
-                double ct = sqrt(omx2 + x * x * cg * cg);
-                double slope = -2.0 * omx2 / (ct * (x * cg + ct)); /* exit_map_slope, p = 1 */
+                double ct = cos_gamma_t_terms(x, omx2, cg);
+                double slope = exit_exact_slope(1, x, omx2, cg, ct);
                 double w = cg / (2.0 * fabs(slope));
                 double t0, t1, t2;
-                lane_attenuation(x, eta_pp, omx2, eta2_minus_1, cos_tt, 1, cg, sigma_a, &t0, &t1,
-                                 &t2);
+                attenuation_terms(x, eta_pp, omx2, eta2_minus_1, cos_tt, 1, cg, sigma_a, &t0,
+                                  &t1, &t2);
                 eb.n[MARSCHNER_LOBE_TT][0][l] = use != 0.0 ? 0.0 + w * t0 : 0.0;
                 eb.n[MARSCHNER_LOBE_TT][1][l] = use != 0.0 ? 0.0 + w * t1 : 0.0;
                 eb.n[MARSCHNER_LOBE_TT][2][l] = use != 0.0 ? 0.0 + w * t2 : 0.0;
@@ -363,29 +348,23 @@ void ISA_NAME(exact_block_eval)(const marschner_model_t *m, size_t n, const doub
                                  use_b * (1.0 - eb.trt[1].done[l]) +
                                  use_c * (1.0 - eb.trt[2].done[l]);
             b.scalar[l] = unconverged != 0.0 ? 1.0 : b.scalar[l];
-            /* glint_strength: t and 1 - t */
-            double t = glints_on ? 1.0 : 0.0, one_minus_t = glints_on ? 0.0 : 1.0;
-            double s = (1.0 / x - 2.0) / g->fade;
-            s = s < 0.0 ? 0.0 : (s > 1.0 ? 1.0 : s);
-            double fade = s * s * (3.0 - 2.0 * s);
-            double fading = (glints_on ? 1.0 : 0.0) * (1.0 - caustic);
-            one_minus_t = fading != 0.0 ? fade : one_minus_t;
-            t = fading != 0.0 ? 1.0 - fade : t;
+            double one_minus_t, t = glint_fade(g, caustic, x, &one_minus_t);
             /* trt_weight's suppressions: past eta' = 2 (1 - t) + t (1 - g/g0); with
              * a caustic (1 - g(phi - phi_c)/g0)(1 - g(phi + phi_c)/g0). */
-            double s_past = one_minus_t + t * -vm_expm1(-phi * phi * g->inv_two_var);
-            double dp = wrap_once(phi - phi_c), dm = wrap_once(phi + phi_c);
-            double sp = -vm_expm1(-dp * dp * g->inv_two_var), sm = -vm_expm1(-dm * dm * g->inv_two_var);
+            double s_past = glint_suppression_past(g, t, one_minus_t, phi);
+            double sp, sm;
+            glint_suppressions(g, phi, phi_c, &sp, &sm);
             eb.s_past[l] = s_past;
             eb.sp[l] = sp;
             eb.sm[l] = sm;
             /* The glint: t k_G A(2, h_c) dh (g(phi - phi_c) + g(phi + phi_c)). */
-            double dh_curved = 2.0 * sqrt(2.0 * g->width / curvature);
-            double dh = curvature * g->limit * g->limit > 8.0 * g->width ? dh_curved : g->limit;
-            double e_p = vm_exp(-dp * dp * g->inv_two_var), e_m = vm_exp(-dm * dm * g->inv_two_var);
-            double lobe = g->norm * (e_p + e_m);
+            double dh = glint_extent_at(g, curvature);
+            double e_p, e_m;
+            glint_gaussians(g, phi, phi_c, &e_p, &e_m);
+            double lobe = glint_lobe(g, e_p, e_m);
             double g0, g1, g2;
-            lane_attenuation(x, eta_pp, omx2, eta2_minus_1, cos_tt, 2, cos_gc, sigma_a, &g0, &g1, &g2);
+            attenuation_terms(x, eta_pp, omx2, eta2_minus_1, cos_tt, 2, cos_gc, sigma_a, &g0,
+                              &g1, &g2);
             /* CONSERVE adds its glint below (scale 0 here) */
             double weight = t * scale * dh * lobe;
             eb.glint[0][l] = weight * g0;
@@ -393,7 +372,7 @@ void ISA_NAME(exact_block_eval)(const marschner_model_t *m, size_t n, const doub
             eb.glint[2][l] = weight * g2;
             UNROLL for (int c = 0; c < 3; ++c) eb.n[MARSCHNER_LOBE_TRT][c][l] = 0.0;
             /* conserved_glint's wrapped Gaussians normalised by erf, where t > 0 */
-            eb.cons[l] = (t > 0.0 ? 1.0 : 0.0) * g->norm * g->inv_two_erf * (e_p + e_m);
+            eb.cons[l] = (t > 0.0 ? 1.0 : 0.0) * glint_conserved_lobe(g, e_p, e_m);
         }
         /* The roots in slots B, A, C (eval_item's order), each slot only where some
          * lane of the block uses it (a lone item uses one or two): a lane's S does not

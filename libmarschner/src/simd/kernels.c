@@ -11,8 +11,11 @@
 #include <string.h>
 
 #include "angles.h"
+#include "cubic.h"
 #include "eval_internal.h"
 #include "exit_cubic_edge.h"
+#include "exit_cubic_map.h"
+#include "kajiya_kay.h"
 #include "kernels.h"
 #include "model_internal.h"
 #include "numeric.h"
@@ -23,7 +26,7 @@
 
 /* ---- Kajiya-Kay ---------------------------------------------------------- */
 
-/* eval_kajiya_kay (eval.c): S = K_d + K_s sin^p(T, H). */
+/* eval_kajiya_kay (eval.c): S = K_d + K_s sin^p(T, H) (kajiya_kay.h). */
 static void kajiya_kay_block(const marschner_model_t *m, size_t n, const double *theta_i,
                              const double *phi_i, const double *theta_r, const double *phi_r,
                              double *rgb, double *lobes)
@@ -39,20 +42,7 @@ static void kajiya_kay_block(const marschner_model_t *m, size_t n, const double 
         LANES {
             double phi, gap;
             lane_azimuth(b.pi[l], b.pr[l], &phi, &gap, &b.scalar[l]);
-            double ti = b.ti[l], tr = b.tr[l];
-            double sh, ch, sd, cd, sg, cg, si, ci, sr, cr;
-            vm_sincos(0.5 * (ti + tr), &sh, &ch);
-            vm_sincos(0.5 * (tr - ti), &sd, &cd);
-            vm_sincos(0.5 * gap, &sg, &cg);
-            vm_sincos(ti, &si, &ci);
-            vm_sincos(tr, &sr, &cr);
-            double perp = 4.0 * (sh * sh * sd * sd + ci * cr * sg * sg);
-            double along = 2.0 * sh * cd;
-            double total = perp + along * along;
-            double ratio = perp / total; /* unconditional: a select, not a branch */
-            double sin2 = total > 0.0 ? ratio : 1.0;
-            /* pow(sin2, p/2) as exp(p/2 log sin2); sin2 = 0 gives exp(-inf) = 0. */
-            spec[l] = vm_exp(half_p * vm_log(sin2));
+            spec[l] = kajiya_kay_specular(b.ti[l], b.tr[l], gap, half_p);
         }
         for (size_t l = 0; l < nb; ++l) {
             double *out = rgb + 3 * (first + l);
@@ -73,104 +63,8 @@ static void kajiya_kay_block(const marschner_model_t *m, size_t n, const double 
 
 /* ---- The cubic circular fiber ------------------------------------------- */
 
-#define TWO_THIRDS_PI (MARSCHNER_TWO_PI / 3.0)
-
-/* The same for |x| <= 11 pi: five times each way. */
-VM_INLINE double wrap_five(double x)
-{
-    x = x > MARSCHNER_PI ? x - MARSCHNER_TWO_PI : x;
-    x = x > MARSCHNER_PI ? x - MARSCHNER_TWO_PI : x;
-    x = x > MARSCHNER_PI ? x - MARSCHNER_TWO_PI : x;
-    x = x > MARSCHNER_PI ? x - MARSCHNER_TWO_PI : x;
-    x = x > MARSCHNER_PI ? x - MARSCHNER_TWO_PI : x;
-    x = x <= -MARSCHNER_PI ? x + MARSCHNER_TWO_PI : x;
-    x = x <= -MARSCHNER_PI ? x + MARSCHNER_TWO_PI : x;
-    x = x <= -MARSCHNER_PI ? x + MARSCHNER_TWO_PI : x;
-    x = x <= -MARSCHNER_PI ? x + MARSCHNER_TWO_PI : x;
-    return x <= -MARSCHNER_PI ? x + MARSCHNER_TWO_PI : x;
-}
-
-/* The one-root forms' w = asinh(|z|) / 3 (P > 0) or acosh(|z|) / 3 (P < 0, |z| > 1)
- * with one log1p: asinh(y) = log1p(y + y^2 / (1 + sqrt(1 + y^2))) and
- * acosh(y) = log1p(t + sqrt(2t + t^2)), t = y - 1; log(2y) = log1p(y) + ln 2 where
- * y^2 would overflow. */
-VM_INLINE double lane_hyperbolic_arg(double az, int asinh_form)
-{
-    double t = az - 1.0;
-    double as = az + az * az / (1.0 + sqrt(1.0 + az * az));
-    double ac = t + sqrt(2.0 * t + t * t);
-    int huge = az > 1e150;
-    double arg = huge ? az : (asinh_form ? as : ac);
-    double r = vm_log1p(arg);
-    return huge ? r + 6.93147180559945309417e-01 : r;
-}
-
-/* cubic.c's polish: one Newton step on a3 x^3 + a1 x + a0, kept where it lowers the
- * residual. */
-VM_INLINE double lane_polish(double a3, double a1, double a0, double x)
-{
-    double f = (a3 * x * x + a1) * x + a0;
-    double df = 3.0 * a3 * x * x + a1;
-    double y = x - f / df;
-    double g = (a3 * y * y + a1) * y + a0;
-    int keep = (df != 0.0) & (f != 0.0) & (fabs(g) < fabs(f));
-    return keep ? y : x;
-}
-
-/* cubic_solve_depressed (cubic.c) with a3 != 0 and a1 != 0, every form computed and
- * selected: the roots in x0, x1, x2, of which x1 and x2 exist where *three is 1.
- * With one_form the caller knows P > 0 (one root, the sinh form) in every lane it
- * keeps, and the other forms are not formed. */
-VM_INLINE void lane_cubic(double a3, double a1, double a0, int one_form, double *x0, double *x1,
-                          double *x2, int *three)
-{
-    double P = a1 / a3, Q = a0 / a3;
-    double m = 2.0 * sqrt(fabs(P) / 3.0);
-    double z = 3.0 * (Q / P) / m;
-    double az = fabs(z);
-    /* One real root: -m sinh(asinh(z) / 3) for P > 0; -sign(Q) m cosh(acosh(|z|) / 3)
-     * for P < 0 and |z| > 1. sinh w = (E + E / (E + 1)) / 2 and
-     * cosh w = ((E + 1) + 1 / (E + 1)) / 2 from one E = expm1(w), w >= 0. */
-    int positive = one_form | (P > 0.0);
-    double w = lane_hyperbolic_arg(az, positive) / 3.0;
-    double e = vm_expm1(w);
-    double sh = 0.5 * (e + e / (e + 1.0)), ch = 0.5 * ((e + 1.0) + 1.0 / (e + 1.0));
-    double hyper = z < 0.0 ? m * sh : -m * sh; /* -m sinh(asinh(z)/3), odd in z */
-    double cosh_root = Q > 0.0 ? -m * ch : m * ch;
-    double one = positive ? hyper : cosh_root;
-    if (one_form) {
-        *x0 = lane_polish(a3, a1, a0, one);
-        *x1 = *x2 = 0.0;
-        *three = 0;
-        return;
-    }
-    /* Three, P < 0 and |z| <= 1: m cos(acos(z)/3 - 2 pi k / 3). */
-    double zc = az > 1.0 ? 1.0 : z;
-    double t = vm_acos(zc) / 3.0;
-    double c0 = vm_cos(t), c1 = vm_cos(t - TWO_THIRDS_PI), c2 = vm_cos(t - 2.0 * TWO_THIRDS_PI);
-    int is_three = (P < 0.0) & (az <= 1.0);
-    *x0 = lane_polish(a3, a1, a0, is_three ? m * c0 : one);
-    *x1 = lane_polish(a3, a1, a0, m * c1);
-    *x2 = lane_polish(a3, a1, a0, m * c2);
-    *three = is_three;
-}
-
-/* suppressed_over_distance (azimuthal.c), both of its forms from one expm1. */
-VM_INLINE double lane_suppressed(const glint_params *g, double a3, double dist, double far)
-{
-    double d = a3 * dist * dist * far;
-    double x = d * d * g->inv_two_var;
-    /* |d| <= |a3| (pi/2 + gamma_c)^2 (pi/2 + 2 gamma_c) < 28: five turns suffice. */
-    double dw = wrap_five(d);
-    int near = fabs(d) <= MARSCHNER_PI;
-    double e = vm_expm1(near ? -x : -dw * dw * g->inv_two_var);
-    double omx = x > 1e-300 ? -e / x : 1.0;
-    double near_v = omx * a3 * a3 * dist * dist * dist * far * far * g->inv_two_var;
-    return near ? near_v : -e / dist;
-}
-
-/* One TRT root's share, added to acc0..2 where use: trt_weight (azimuthal.c) for
- * the bare lobe, past the caustic and at it, times A(2, h). */
+/* One TRT root's share, added to acc0..2 where use: trt_root_weight (azimuthal.h)
+ * times A(2, h). */
 VM_INLINE void lane_trt_root(const glint_params *g, double gamma, int use, double a1, double a3,
                              double gc, double sup, double c, double phi, double target,
                              double x, double eta_pp, double omx2, double eta2_minus_1,
@@ -179,42 +73,15 @@ VM_INLINE void lane_trt_root(const glint_params *g, double gamma, int use, doubl
 {
     double cos_g = exit_cubic_root_cos(2, c, a1, a3, phi, target, gamma);
     double slope = fabs(a1 + 3.0 * a3 * gamma * gamma);
-    double bare = cos_g / (2.0 * (slope > BARE_SLOPE_FLOOR ? slope : BARE_SLOPE_FLOOR));
-    double past = cos_g * sup * sup / (2.0 * slope);
-    double fp = lane_suppressed(g, a3, fabs(gamma - gc), gamma + 2.0 * gc);
-    double fm = lane_suppressed(g, a3, fabs(gamma + gc), gamma - 2.0 * gc);
-    double at = cos_g * fp * fm / (6.0 * fabs(a3));
-    /* The caustic's test as a comparison of doubles here: gcc 12 does not vectorise a
+    /* The caustic's test as a comparison of doubles: gcc 12 does not vectorise a
      * select on an int mask passed in. */
-    double w_on = a1 >= 0.0 ? at : past;
-    double w = g->on ? w_on : bare;
+    double w = trt_root_weight(g, a1 >= 0.0 ? 1.0 : 0.0, slope, 0.0, cos_g, sup,
+                               cubic_caustic_weight(g, a3, gc, gamma, cos_g));
     double a0, a1c, a2;
-    lane_attenuation(x, eta_pp, omx2, eta2_minus_1, cos_tt, 2, cos_g, sigma_a, &a0, &a1c, &a2);
+    attenuation_terms(x, eta_pp, omx2, eta2_minus_1, cos_tt, 2, cos_g, sigma_a, &a0, &a1c, &a2);
     *acc0 = use ? *acc0 + w * a0 : *acc0;
     *acc1 = use ? *acc1 + w * a1c : *acc1;
     *acc2 = use ? *acc2 + w * a2 : *acc2;
-}
-
-/* refraction_init (attenuation.c) for one lane, into its block's arrays. */
-VM_INLINE void lane_refraction_init(double eta, double eta_minus_1, double eta2_minus_1,
-                                    double sin_td, double cos_td, double *x_out,
-                                    double *eta_pp, double *cos_theta_t, double *one_minus_x2,
-                                    double *cos_c, double *c_minus_pi6, double *c)
-{
-    double eta_minus_s = eta_minus_1 + cos_td * cos_td / (1.0 + sin_td);
-    double root = sqrt(eta_minus_s * (eta + sin_td));
-    double x = cos_td / root;
-    *x_out = x;
-    *eta_pp = eta * eta * x;
-    *cos_theta_t = root / eta;
-    double omx2 = eta2_minus_1 / (root * root);
-    *one_minus_x2 = omx2;
-    double cc = sqrt(omx2);
-    *cos_c = cc;
-    double d = vm_asin((x - 0.5) * (x + 0.5) / (0.86602540378443864676 * x + 0.5 * cc));
-    *c_minus_pi6 = d;
-    double c_low = vm_asin(x);
-    *c = x >= 0.5 ? 0.52359877559829887308 + d : c_low;
 }
 
 /* One block's intermediates, structure of arrays. */
@@ -225,7 +92,6 @@ typedef struct cubic_block {
     /* refraction's fields, one array each */
     double x[BLOCK], eta_pp[BLOCK], cos_theta_t[BLOCK], one_minus_x2[BLOCK], c[BLOCK],
         c_minus_pi6[BLOCK], cos_c[BLOCK];
-    double sin_td[BLOCK], cos_td[BLOCK];
     /* TRT's roots past the first, and its glint, between the passes */
     double trt_a1[BLOCK], trt_a3[BLOCK], trt_gc[BLOCK], trt_sup[BLOCK];
     double root1[BLOCK], root2[BLOCK], use1[BLOCK], use2[BLOCK], glint[3][BLOCK];
@@ -259,20 +125,13 @@ static void cubic_block_eval(const marschner_model_t *m, size_t n, const double 
         geometry_block(m, &b, lanes, &cb.geo);
         LANES {
             double sin_td = cb.geo.sin_n[l], cos_td = cb.geo.cos_n[l];
-            cb.sin_td[l] = sin_td;
-            cb.cos_td[l] = cos_td;
-            lane_refraction_init(eta, eta_minus_1, eta2_minus_1, sin_td, cos_td, &cb.x[l],
-                                 &cb.eta_pp[l], &cb.cos_theta_t[l], &cb.one_minus_x2[l],
-                                 &cb.cos_c[l], &cb.c_minus_pi6[l], &cb.c[l]);
+            refraction_terms(eta, eta_minus_1, sin_td, cos_td, &cb.x[l], &cb.eta_pp[l],
+                             &cb.cos_theta_t[l], &cb.one_minus_x2[l], &cb.cos_c[l],
+                             &cb.c_minus_pi6[l], &cb.c[l]);
         }
         if (on_r) LANES {
-            /* azimuthal_r: F cos(phi/2) / 4, cos(phi/2) = sin(gap/2). */
-            double x = cb.x[l], eta_pp = cb.eta_pp[l], omx2 = cb.one_minus_x2[l];
-            double cos_gi = vm_sin(0.5 * gap_arr[l]);
-            double f, tf;
-            fresnel_terms(x, eta_pp, omx2, eta2_minus_1, cos_gi, lane_cos_gamma_t(x, omx2, cos_gi),
-                          &f, &tf);
-            double nr = 0.25 * f * cos_gi;
+            double nr = azimuthal_r_terms(cb.x[l], cb.eta_pp[l], cb.one_minus_x2[l], eta2_minus_1,
+                                          gap_arr[l]);
             UNROLL for (int c = 0; c < 3; ++c) cb.n[MARSCHNER_LOBE_R][c][l] = nr;
         }
         if (on_tt) LANES {
@@ -280,21 +139,20 @@ static void cubic_block_eval(const marschner_model_t *m, size_t n, const double 
              * eta' > 2/sqrt(3), so one root, of the target phi - pi alone. */
             double x = cb.x[l], eta_pp = cb.eta_pp[l], omx2 = cb.one_minus_x2[l],
                    cos_tt = cb.cos_theta_t[l];
-            double d = vm_asin((x - 0.86602540378443864676) * (x + 0.86602540378443864676) /
-                               (0.5 * x + 0.86602540378443864676 * cb.cos_c[l]));
-            double a1 = 6.0 * 1 / MARSCHNER_PI * d;
-            double a3 = -8.0 * 1 * cb.c[l] / (MARSCHNER_PI * MARSCHNER_PI * MARSCHNER_PI);
-            double o_max = fabs(2.0 * 1 * cb.c[l] - MARSCHNER_PI);
+            double a1, a3, o_end;
+            exit_cubic_terms(1, x, cb.cos_c[l], cb.c[l], 0.0, &a1, &a3, &o_end);
+            double o_max = fabs(o_end);
             b.scalar[l] = a1 >= 0.0 ? 1.0 : b.scalar[l];
             double target = wrap_once(phi_arr[l] - MARSCHNER_PI);
             double gamma, x1, x2;
             int three;
-            lane_cubic(a3, a1, -target, 1, &gamma, &x1, &x2, &three);
+            cubic_depressed_roots(a3, a1, -target, CUBIC_SINH_FORM, &gamma, &x1, &x2, &three);
             int use = (fabs(target) <= o_max) & (fabs(gamma) <= MARSCHNER_HALF_PI);
             double cos_g = exit_cubic_root_cos(1, cb.c[l], a1, a3, phi_arr[l], target, gamma);
             double w = cos_g / (2.0 * fabs(a1 + 3.0 * a3 * gamma * gamma));
             double t0, t1, t2;
-            lane_attenuation(x, eta_pp, omx2, eta2_minus_1, cos_tt, 1, cos_g, sigma_a, &t0, &t1, &t2);
+            attenuation_terms(x, eta_pp, omx2, eta2_minus_1, cos_tt, 1, cos_g, sigma_a, &t0,
+                              &t1, &t2);
             cb.n[MARSCHNER_LOBE_TT][0][l] = use ? 0.0 + w * t0 : 0.0;
             cb.n[MARSCHNER_LOBE_TT][1][l] = use ? 0.0 + w * t1 : 0.0;
             cb.n[MARSCHNER_LOBE_TT][2][l] = use ? 0.0 + w * t2 : 0.0;
@@ -308,16 +166,12 @@ static void cubic_block_eval(const marschner_model_t *m, size_t n, const double 
             /* azimuthal_trt on the cubic map p = 2 (a circular fiber: simd_select). */
             double x = cb.x[l], eta_pp = cb.eta_pp[l], omx2 = cb.one_minus_x2[l],
                    cos_tt = cb.cos_theta_t[l];
-            double a1 = 6.0 * 2 / MARSCHNER_PI * cb.c_minus_pi6[l];
-            double a3 = -8.0 * 2 * cb.c[l] / (MARSCHNER_PI * MARSCHNER_PI * MARSCHNER_PI);
-            double o_end = 2.0 * 2 * cb.c[l] - MARSCHNER_PI;
+            double a1, a3, o_end;
+            exit_cubic_terms(2, x, cb.cos_c[l], cb.c[l], cb.c_minus_pi6[l], &a1, &a3, &o_end);
             int caustic = a1 >= 0.0;
-            double gc_any = sqrt(-a1 / (3.0 * a3));
-            double gc = caustic ? gc_any : 0.0;
-            double o_turn = 2.0 / 3.0 * a1 * gc;
+            double gc, o_turn, cos_gc, curvature;
+            exit_cubic_caustic(a1, a3, caustic, &gc, &o_turn, &cos_gc, &curvature);
             double phi_c = wrap_once(o_turn);
-            double cos_gc = vm_cos(gc);
-            double curvature = 6.0 * fabs(a3) * gc / (cos_gc * cos_gc);
             double o_max = fabs(o_end) > o_turn ? fabs(o_end) : o_turn;
             double phi = phi_arr[l];
             double target = wrap_once(phi - 2.0 * MARSCHNER_PI);
@@ -325,19 +179,13 @@ static void cubic_block_eval(const marschner_model_t *m, size_t n, const double 
              * in rounding are left to the scalar path. */
             int other = o_max >= MARSCHNER_TWO_PI - fabs(target);
             b.scalar[l] = (other | (a1 == 0.0)) ? 1.0 : b.scalar[l];
-            double t = glints_on ? 1.0 : 0.0, one_minus_t = glints_on ? 0.0 : 1.0;
-            double s = (1.0 / x - 2.0) / g->fade;
-            s = s < 0.0 ? 0.0 : (s > 1.0 ? 1.0 : s);
-            double fade = s * s * (3.0 - 2.0 * s);
-            int fading = glints_on & (caustic == 0);
-            one_minus_t = fading ? fade : one_minus_t;
-            t = fading ? 1.0 - fade : t;
+            double one_minus_t, t = glint_fade(g, caustic ? 1.0 : 0.0, x, &one_minus_t);
             double x0, x1, x2;
             int three;
-            lane_cubic(a3, a1, -target, 0, &x0, &x1, &x2, &three);
+            cubic_depressed_roots(a3, a1, -target, CUBIC_EVERY_FORM, &x0, &x1, &x2, &three);
             int in_range = fabs(target) <= o_max;
             /* Past the caustic: S = (1 - t) + t (1 - g/g0), the same for every root. */
-            double sup = one_minus_t + t * -vm_expm1(-phi * phi * g->inv_two_var);
+            double sup = glint_suppression_past(g, t, one_minus_t, phi);
             double acc0 = 0.0, acc1 = 0.0, acc2 = 0.0;
             lane_trt_root(g, x0, in_range & (fabs(x0) <= MARSCHNER_HALF_PI), a1, a3, gc,
                           sup, cb.c[l], phi, target, x, eta_pp, omx2, eta2_minus_1, cos_tt,
@@ -357,13 +205,13 @@ static void cubic_block_eval(const marschner_model_t *m, size_t n, const double 
             cb.trt_gc[l] = gc;
             cb.trt_sup[l] = sup;
             /* The glint: t k_G A(2, h_c) dh (g(phi - phi_c) + g(phi + phi_c)). */
-            double dh_curved = 2.0 * sqrt(2.0 * g->width / curvature);
-            double dh = curvature * g->limit * g->limit > 8.0 * g->width ? dh_curved : g->limit;
-            double dp = wrap_once(phi - phi_c), dm = wrap_once(phi + phi_c);
-            double e_p = vm_exp(-dp * dp * g->inv_two_var), e_m = vm_exp(-dm * dm * g->inv_two_var);
-            double lobe = g->norm * (e_p + e_m);
+            double dh = glint_extent_at(g, curvature);
+            double e_p, e_m;
+            glint_gaussians(g, phi, phi_c, &e_p, &e_m);
+            double lobe = glint_lobe(g, e_p, e_m);
             double g0, g1, g2;
-            lane_attenuation(x, eta_pp, omx2, eta2_minus_1, cos_tt, 2, cos_gc, sigma_a, &g0, &g1, &g2);
+            attenuation_terms(x, eta_pp, omx2, eta2_minus_1, cos_tt, 2, cos_gc, sigma_a, &g0,
+                              &g1, &g2);
             /* Where the scalar path adds no glint (t = 0 or k_G = 0) the weight is 0 and
              * the finite A(2, h_c) adds an exact 0 to the non-negative sum; CONSERVE
              * adds its glint below (scale 0 here). */
@@ -372,7 +220,7 @@ static void cubic_block_eval(const marschner_model_t *m, size_t n, const double 
             cb.glint[1][l] = weight * g1;
             cb.glint[2][l] = weight * g2;
             /* conserved_glint's wrapped Gaussians normalised by erf, where t > 0 */
-            cb.cons[l] = (t > 0.0 ? 1.0 : 0.0) * g->norm * g->inv_two_erf * (e_p + e_m);
+            cb.cons[l] = (t > 0.0 ? 1.0 : 0.0) * glint_conserved_lobe(g, e_p, e_m);
         }
         if (on_trt && any_three) LANES {
             double acc0 = cb.n[MARSCHNER_LOBE_TRT][0][l], acc1 = cb.n[MARSCHNER_LOBE_TRT][1][l],
@@ -399,6 +247,14 @@ static void cubic_block_eval(const marschner_model_t *m, size_t n, const double 
     }
 }
 
-const simd_kernels ISA_NAME(simd_kernels) = {STR(SIMD_ISA), kajiya_kay_block, cubic_block_eval,
+#if defined(__AVX512F__)
+#define SIMD_WIDTH 8
+#elif defined(__AVX2__)
+#define SIMD_WIDTH 4
+#else
+#define SIMD_WIDTH 2
+#endif
+
+const simd_kernels ISA_NAME(simd_kernels) = {STR(SIMD_ISA), SIMD_WIDTH, kajiya_kay_block, cubic_block_eval,
                                              ISA_NAME(exact_block_eval), ISA_NAME(dirs_angles),
                                              &ISA_NAME(table_kernel)};

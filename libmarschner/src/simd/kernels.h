@@ -30,6 +30,7 @@ struct table_kernel; /* table_kernel.h */
 
 typedef struct simd_kernels {
     const char *isa;          /* "sse2", "avx2", "avx512": MARSCHNER_ISA's names */
+    size_t width;             /* doubles a vector holds: 2, 4, 8 */
     eval_block_fn kajiya_kay; /* the Kajiya-Kay kind */
     eval_block_fn cubic;      /* the cubic map, a circular fiber (1.3: elliptical too), every option (dispatch.c) */
     eval_block_fn exact;      /* the same with the exact Snell map (exact_kernel.c) */
@@ -63,8 +64,10 @@ dirs_angles_fn simd_select_dirs(void);
 /* The kernel for m's configuration on the widest ISA this CPU runs, capped by the
  * environment variable MARSCHNER_ISA (scalar, sse2, avx2, avx512; read here, at
  * model creation); NULL where the scalar loop over eval_item is to be used, with
- * *isa set to the path's name either way. */
-eval_block_fn simd_select(const marschner_model_t *m, const char **isa);
+ * *isa set to the path's name either way. *scalar_below: batches of fewer items
+ * take the scalar loop even so (0: none), where the kernel gives eval_item's bits
+ * (docs/simd.md) and so a batch's S does not depend on which one runs. */
+eval_block_fn simd_select(const marschner_model_t *m, const char **isa, size_t *scalar_below);
 
 /* The kernels of the widest ISA this CPU runs, capped by MARSCHNER_ISA (read here);
  * NULL for the scalar path. */

@@ -1,6 +1,5 @@
 /* The lane helpers the vector kernels share (kernels.c, exact_kernel.c): blocks in
- * structure-of-arrays form, the azimuth, wrap_angle as selects, the attenuation
- * A(p, h) of one path, and the scalar fallback. Included once per kernel file,
+ * structure-of-arrays form, the azimuth, and the scalar fallback. Included once per kernel file,
  * compiled with that file's ISA. Internal. */
 #ifndef MARSCHNER_SIMD_LANES_H
 #define MARSCHNER_SIMD_LANES_H
@@ -168,35 +167,6 @@ static void write_block(const marschner_model_t *m, const block_in *b, size_t nb
         }
     }
     fix_scalar_lanes(m, b, nb, first, rgb, lobes);
-}
-
-/* wrap_angle (numeric.h) for |x| <= 3 pi: its loops run at most once each, here
- * as selects, the same subtractions in the same order. */
-VM_INLINE double wrap_once(double x)
-{
-    x = x > MARSCHNER_PI ? x - MARSCHNER_TWO_PI : x;
-    return x <= -MARSCHNER_PI ? x + MARSCHNER_TWO_PI : x;
-}
-
-/* refraction_cos_gamma_t (attenuation.h). */
-VM_INLINE double lane_cos_gamma_t(double x, double one_minus_x2, double cos_gi)
-{
-    return sqrt(one_minus_x2 + x * x * cos_gi * cos_gi);
-}
-
-/* add_path's A(p, h) per channel at cos gamma_i (azimuthal.c, attenuation.c). */
-VM_INLINE void lane_attenuation(double x, double eta_pp, double one_minus_x2,
-                                double eta2_minus_1, double cos_theta_t, int p, double cos_gi,
-                                const double sigma_a[3], double *a0, double *a1, double *a2)
-{
-    double f, tf, cos_gt = lane_cos_gamma_t(x, one_minus_x2, cos_gi);
-    fresnel_terms(x, eta_pp, one_minus_x2, eta2_minus_1, cos_gi, cos_gt, &f, &tf);
-    double surface = tf * tf;
-    if (p == 2) surface *= f;
-    double path = (double)p * 2.0 * cos_gt / cos_theta_t;
-    *a0 = surface * vm_exp(-sigma_a[0] * path);
-    *a1 = surface * vm_exp(-sigma_a[1] * path);
-    *a2 = surface * vm_exp(-sigma_a[2] * path);
 }
 
 #endif /* MARSCHNER_SIMD_LANES_H */
