@@ -88,7 +88,7 @@ eval_block_fn simd_select(const marschner_model_t *m, const char **isa, size_t *
      * throughout, to the bit (test_simd), so a batch narrower than a vector, which
      * would pay the kernel's fixed cost for a lane or two, takes the scalar loop:
      * one cubic item measured 4 115 instructions in the AVX2 kernel against the
-     * scalar path's 3 206, and up to 3.7 times its time on AVX-512 (docs/simd.md). */
+     * scalar path's 3 206, and 1.8 times its time on AVX-512 (docs/simd.md). */
     if (fn && (m->kajiya_kay ||
                (fn == k->cubic && m->params.longitudinal == MARSCHNER_LONGITUDINAL_GAUSSIAN)))
         *scalar_below = k->width;

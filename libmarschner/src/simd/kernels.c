@@ -255,6 +255,10 @@ static void cubic_block_eval(const marschner_model_t *m, size_t n, const double 
 #define SIMD_WIDTH 2
 #endif
 
-const simd_kernels ISA_NAME(simd_kernels) = {STR(SIMD_ISA), SIMD_WIDTH, kajiya_kay_block, cubic_block_eval,
-                                             ISA_NAME(exact_block_eval), ISA_NAME(dirs_angles),
+const simd_kernels ISA_NAME(simd_kernels) = {STR(SIMD_ISA),
+                                             SIMD_WIDTH,
+                                             kajiya_kay_block,
+                                             cubic_block_eval,
+                                             ISA_NAME(exact_block_eval),
+                                             ISA_NAME(dirs_angles),
                                              &ISA_NAME(table_kernel)};

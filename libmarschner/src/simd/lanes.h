@@ -1,6 +1,7 @@
 /* The lane helpers the vector kernels share (kernels.c, exact_kernel.c): blocks in
- * structure-of-arrays form, the azimuth, and the scalar fallback. Included once per kernel file,
- * compiled with that file's ISA. Internal. */
+ * structure-of-arrays form, the azimuth, and the scalar fallback (the physics is the
+ * scalar path's own inline forms). Included once per kernel file, compiled with that
+ * file's ISA. Internal. */
 #ifndef MARSCHNER_SIMD_LANES_H
 #define MARSCHNER_SIMD_LANES_H
 
