@@ -158,7 +158,20 @@ int main()
     binning.phi_bins = 180;
     std::printf("| a | theta_i | rotation | sigma_a | R, TT, TRT exact/trace | P3 trace | residual/trace |"
                 " TRT cubic/exact | cubic CONSERVE/bare |\n|---|---|---|---|---|---|---|---|---|\n");
-    for (double a : axes)
+    for (double a : axes) {
+        // The models depend on a alone: made once for every theta_i and rotation.
+        // glints off: the bare lobes, whose power the trace tallies
+        marschner_model_t *exact = make(a, MARSCHNER_AZIMUTHAL_EXACT,
+                                        MARSCHNER_FEATURE_R | MARSCHNER_FEATURE_TT |
+                                            MARSCHNER_FEATURE_TRT,
+                                        MARSCHNER_GLINT_SCALE);
+        marschner_model_t *res = make(a, MARSCHNER_AZIMUTHAL_EXACT, MARSCHNER_FEATURE_RESIDUAL,
+                                      MARSCHNER_GLINT_SCALE);
+        marschner_model_t *cubic = make(a, MARSCHNER_AZIMUTHAL_CUBIC, MARSCHNER_FEATURE_TRT,
+                                        MARSCHNER_GLINT_SCALE);
+        marschner_model_t *cubic_c = make(a, MARSCHNER_AZIMUTHAL_CUBIC,
+                                          MARSCHNER_FEATURE_TRT | MARSCHNER_FEATURE_GLINTS,
+                                          MARSCHNER_GLINT_CONSERVE);
         for (double t : thetas)
             for (double rot : rotations) {
                 double theta_i = t * deg, phi_i = -rot * deg; // a tracer rotation psi is phi_i = -psi
@@ -168,18 +181,6 @@ int main()
                 fiber.rotation = rot * deg;
                 for (int c = 0; c < 3; ++c) fiber.sigma_a[c] = sigmas[c];
                 TraceResult r = trace(fiber, theta_i, 0.0, settings, binning);
-                // glints off: the bare lobes, whose power the trace tallies
-                marschner_model_t *exact = make(a, MARSCHNER_AZIMUTHAL_EXACT,
-                                                MARSCHNER_FEATURE_R | MARSCHNER_FEATURE_TT |
-                                                    MARSCHNER_FEATURE_TRT,
-                                                MARSCHNER_GLINT_SCALE);
-                marschner_model_t *res = make(a, MARSCHNER_AZIMUTHAL_EXACT,
-                                              MARSCHNER_FEATURE_RESIDUAL, MARSCHNER_GLINT_SCALE);
-                marschner_model_t *cubic = make(a, MARSCHNER_AZIMUTHAL_CUBIC, MARSCHNER_FEATURE_TRT,
-                                                MARSCHNER_GLINT_SCALE);
-                marschner_model_t *cubic_c = make(a, MARSCHNER_AZIMUTHAL_CUBIC,
-                                                  MARSCHNER_FEATURE_TRT | MARSCHNER_FEATURE_GLINTS,
-                                                  MARSCHNER_GLINT_CONSERVE);
                 double pw[3][3], p_res[3], p_cubic[3], p_cubic_c[3];
                 for (int l = 0; l < 3; ++l) lobe_power(exact, l, theta_i, phi_i, pw[l]);
                 lobe_power(res, 2, theta_i, phi_i, p_res);
@@ -221,11 +222,12 @@ int main()
                                   a, t, rot, sigmas[c], p_cubic_c[c], p_cubic[c]);
                     if (p_cubic[c] > 1e-9) check(std::fabs(p_cubic_c[c] / p_cubic[c] - 1) <= 1e-3, what);
                 }
-                marschner_model_destroy(exact);
-                marschner_model_destroy(res);
-                marschner_model_destroy(cubic);
-                marschner_model_destroy(cubic_c);
             }
+        marschner_model_destroy(exact);
+        marschner_model_destroy(res);
+        marschner_model_destroy(cubic);
+        marschner_model_destroy(cubic_c);
+    }
     std::printf("test_ellipse_energy: %d checks, %d failed\n", checks, failures);
     return failures ? 1 : 0;
 }

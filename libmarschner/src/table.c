@@ -161,8 +161,23 @@ static void free_planes(marschner_table_t *t)
     }
 }
 
-/* Fills lobe p's plane at the info's counts and range; 0 when out of memory. */
-static int build_plane(marschner_table_t *t, int p)
+/* The values of lobe p at a grid's nodes and probes: the grid refined along both
+ * axes, (2 nt - 1) x (2 np - 1) nodes of `channels` floats, row stride `phi_count`,
+ * whose even indices are the grid's nodes and the others its probes. A refinement
+ * (refined) keeps the old nodes and makes probes the new nodes, at the same
+ * (theta, phi) to the bit (axis_point: k / (count - 1) is the probe's (k / 2) /
+ * ((count - 1) / 2), the same quotient), so the next plane is copied from here. */
+typedef struct probe_grid {
+    float *values;         /* NULL: none kept, the next plane is evaluated */
+    uint32_t phi_count;    /* 2 np - 1 */
+    int theta_step, phi_step; /* 1 along a split axis, 2 along the other: the next
+                                 plane's node (i, j) is this grid's (i * theta_step,
+                                 j * phi_step) */
+} probe_grid;
+
+/* Fills lobe p's plane at the info's counts and range, from the probes of the grid
+ * before it where they were kept; 0 when out of memory. */
+static int build_plane(marschner_table_t *t, int p, const probe_grid *from)
 {
     const marschner_table_info_t *in = &t->info;
     uint32_t nt = in->theta_d_count[p], np = in->phi_count[p];
@@ -174,6 +189,15 @@ static int build_plane(marschner_table_t *t, int p)
     if (!t->plane[p]) return 0;
     t->plane[p][values] = 0.0f;
     for (uint32_t i = 0; i < nt; ++i) {
+        float *row = t->plane[p] + (size_t)i * np * (size_t)channels;
+        if (from && from->values) {
+            const float *src = from->values + (size_t)i * (size_t)from->theta_step *
+                                                  from->phi_count * (size_t)channels;
+            for (uint32_t j = 0; j < np; ++j)
+                for (int c = 0; c < channels; ++c)
+                    row[(size_t)j * channels + c] = src[(size_t)j * from->phi_step * channels + c];
+            continue;
+        }
         refraction r;
         double theta = axis_point(in->theta_d_min, in->theta_d_max, i, nt);
         refraction_at(&t->model, theta, &r);
@@ -181,8 +205,7 @@ static int build_plane(marschner_table_t *t, int p)
             double n[3];
             exact_lobe(&t->model, &r, theta, p, axis_point(0.0, MARSCHNER_PI, j, np),
                        axis_point(MARSCHNER_PI, 0.0, j, np), n);
-            float *dst = t->plane[p] + ((size_t)i * np + j) * (size_t)channels;
-            for (int c = 0; c < channels; ++c) dst[c] = (float)n[c];
+            for (int c = 0; c < channels; ++c) row[(size_t)j * channels + c] = (float)n[c];
         }
     }
     t->theta_scale[p] = (double)(nt - 1) / (in->theta_d_max - in->theta_d_min);
@@ -192,8 +215,10 @@ static int build_plane(marschner_table_t *t, int p)
 
 /* The probe errors of lobe p's grid: the largest relative error over channels at
  * the middles of the cells' edges along theta_d (err[0]) and along phi (err[1]),
- * and at the cells' centres (err[2]); their maximum into the info. */
-static void probe_errors(marschner_table_t *t, int p, double floor, double err[3])
+ * and at the cells' centres (err[2]); their maximum into the info. The nodes and
+ * probes go to keep->values where that is not NULL. */
+static void probe_errors(marschner_table_t *t, int p, double floor, double err[3],
+                         probe_grid *keep)
 {
     marschner_table_info_t *in = &t->info;
     uint32_t nt = in->theta_d_count[p], np = in->phi_count[p];
@@ -206,6 +231,7 @@ static void probe_errors(marschner_table_t *t, int p, double floor, double err[3
     err[0] = err[1] = err[2] = 0.0;
     /* Half-steps: u = i + 1/2 with v on a node (kind 0), v = j + 1/2 with u on a node
      * (kind 1), both halves (kind 2). */
+    float *kept = keep->values;
     for (uint32_t i2 = 0; i2 <= 2 * (nt - 1); ++i2) {
         double u = 0.5 * i2;
         refraction r;
@@ -213,7 +239,15 @@ static void probe_errors(marschner_table_t *t, int p, double floor, double err[3
         refraction_at(&t->model, theta, &r);
         for (uint32_t j2 = 0; j2 <= 2 * (np - 1); ++j2) {
             int odd_u = i2 & 1, odd_v = j2 & 1;
-            if (!odd_u && !odd_v) continue;
+            float *dst = kept ? kept + ((size_t)i2 * keep->phi_count + j2) * (size_t)channels : NULL;
+            if (!odd_u && !odd_v) {
+                if (dst) {
+                    const float *node = t->plane[p] +
+                                        ((size_t)(i2 / 2) * np + j2 / 2) * (size_t)channels;
+                    for (int c = 0; c < channels; ++c) dst[c] = node[c];
+                }
+                continue;
+            }
             int kind = odd_u && odd_v ? 2 : (odd_u ? 0 : 1);
             double v = 0.5 * j2, n[3];
             exact_lobe(&t->model, &r, theta, p, axis_point(0.0, MARSCHNER_PI, v, np),
@@ -221,6 +255,7 @@ static void probe_errors(marschner_table_t *t, int p, double floor, double err[3
             for (int c = 0; c < channels; ++c) {
                 double got = interpolate(t->plane[p], np, channels, u, v, nt, c);
                 err[kind] = fmax(err[kind], fabs(got - n[c]) / fmax(n[c], scale));
+                if (dst) dst[c] = (float)n[c];
             }
         }
     }
@@ -231,7 +266,7 @@ static void probe_errors(marschner_table_t *t, int p, double floor, double err[3
 static uint32_t refined(uint32_t count) { return 2u * (count - 1u) + 1u; }
 
 /* Builds lobe p's plane, refining a chosen grid until its probes hold the
- * tolerance. */
+ * tolerance; a refined plane's nodes are the grid before it's nodes and probes. */
 static marschner_result_t build_lobe(marschner_table_t *t, int p, const marschner_table_desc_t *desc)
 {
     marschner_table_info_t *in = &t->info;
@@ -242,13 +277,27 @@ static marschner_result_t build_lobe(marschner_table_t *t, int p, const marschne
         if (nt > desc->max_count) nt = desc->max_count;
         if (np > desc->max_count) np = desc->max_count;
     }
+    probe_grid probes = {NULL, 0, 1, 1};
+    marschner_result_t rc;
     for (;;) {
         in->theta_d_count[p] = nt;
         in->phi_count[p] = np;
-        if (!build_plane(t, p)) return MARSCHNER_ERROR_OUT_OF_MEMORY;
+        int built = build_plane(t, p, &probes);
+        free(probes.values);
+        probes.values = NULL;
+        if (!built) return MARSCHNER_ERROR_OUT_OF_MEMORY;
+        /* Kept where a refinement may follow and the probe grid is within the node
+         * limit (a next plane is smaller); out of memory, the next plane is evaluated. */
+        probes.phi_count = 2 * np - 1;
+        uint64_t probe_nodes = (uint64_t)(2 * nt - 1) * probes.phi_count;
+        if (chosen && probe_nodes <= TABLE_NODE_LIMIT)
+            probes.values = malloc((size_t)probe_nodes * (size_t)lobe_channels[p] * sizeof(float));
         double err[3], tol = desc->tolerance;
-        probe_errors(t, p, desc->floor, err);
-        if (!chosen || (err[0] <= tol && err[1] <= tol && err[2] <= tol)) return MARSCHNER_SUCCESS;
+        probe_errors(t, p, desc->floor, err, &probes);
+        if (!chosen || (err[0] <= tol && err[1] <= tol && err[2] <= tol)) {
+            rc = MARSCHNER_SUCCESS;
+            break;
+        }
         /* Bilinear error is about the sum of the two axes' errors, each falling 4 times
          * a split: split each axis whose own error passes half the tolerance, or, when
          * only the centres fail, the worse axis. */
@@ -257,11 +306,17 @@ static marschner_result_t build_lobe(marschner_table_t *t, int p, const marschne
             if (err[0] >= err[1]) split_theta = 1;
             else split_phi = 1;
         }
+        probes.theta_step = split_theta ? 1 : 2;
+        probes.phi_step = split_phi ? 1 : 2;
         if (split_theta) nt = refined(nt);
         if (split_phi) np = refined(np);
-        if (nt > desc->max_count || np > desc->max_count || (uint64_t)nt * np > TABLE_NODE_LIMIT)
-            return MARSCHNER_ERROR_TABLE_TOLERANCE;
+        if (nt > desc->max_count || np > desc->max_count || (uint64_t)nt * np > TABLE_NODE_LIMIT) {
+            rc = MARSCHNER_ERROR_TABLE_TOLERANCE;
+            break;
+        }
     }
+    free(probes.values);
+    return rc;
 }
 
 /* The vector path when every lobe the model computes is tabulated and M_p is the
