@@ -55,7 +55,9 @@ RUNS = {
         ([data, "--output", p("fit.json"), "--curves", p("curves.csv")], [p("fit.json"), p("curves.csv")]),
     ],
     "marschner-bench": [
-        (["--repeats", "1", "--points", "20", "--out", work], [p("bench.csv"), p("bench.json")]),
+        # one table row, at 1e-1: the tables at 1e-2 and 1e-3 take most of a full run's time
+        (["--repeats", "1", "--points", "20", "--tables", "1e-1", "--out", work],
+         [p("bench.csv"), p("bench.json")]),
     ],
     "marschner-bake": [
         (["--tolerance", "1e-2", "-o", p("b")], [p("b-M.exr"), p("b-N_TT.exr")]),
@@ -64,7 +66,7 @@ RUNS = {
         (["--rays", "1000", "--bins", "64", "--curves", work], [p("theta0_a1_phi0-trace-all.csv")]),
     ],
 }
-# The bench takes some 40 s a run: one limit for it.
+# The bench takes some 20 s a run even so: one limit for it.
 limits = [1024] if tool == "marschner-bench" else [512, 1024, 1536]
 
 for args, existing in RUNS[tool]:

@@ -290,18 +290,21 @@ enum { CALL_BATCH, CALL_SINGLE, CALL_DIRS, CALL_SCALAR, CALL_TABLE, CALL_PLAN, C
 
 typedef struct path {
     int mode, call;
-    double tolerance; /* tables only */
+    double tolerance; /* tables only; 0: a table row --tables left out */
     const char *name; /* the call's column */
 } path;
 
-static const path paths[] = {
+/* The table rows: up to TABLES tolerances (--tables), each row named by its text. */
+#define TABLES 3
+static char table_names[TABLES][48] = {"table 1e-1", "table 1e-2", "table 1e-3"};
+static path paths[] = {
     {MODE_KK, CALL_BATCH, 0, "batch"},      {MODE_KK, CALL_SINGLE, 0, "single"},
     {MODE_KK, CALL_DIRS, 0, "dirs"},        {MODE_CUBIC, CALL_BATCH, 0, "batch"},
     {MODE_CUBIC, CALL_SINGLE, 0, "single"}, {MODE_CUBIC, CALL_DIRS, 0, "dirs"},
     {MODE_CUBIC, CALL_SCALAR, 0, "scalar"}, {MODE_EXACT, CALL_BATCH, 0, "batch"},
     {MODE_EXACT, CALL_SINGLE, 0, "single"}, {MODE_EXACT, CALL_DIRS, 0, "dirs"},
-    {MODE_EXACT, CALL_SCALAR, 0, "scalar"}, {MODE_EXACT, CALL_TABLE, 1e-1, "table 1e-1"},
-    {MODE_EXACT, CALL_TABLE, 1e-2, "table 1e-2"}, {MODE_EXACT, CALL_TABLE, 1e-3, "table 1e-3"},
+    {MODE_EXACT, CALL_SCALAR, 0, "scalar"}, {MODE_EXACT, CALL_TABLE, 1e-1, table_names[0]},
+    {MODE_EXACT, CALL_TABLE, 1e-2, table_names[1]}, {MODE_EXACT, CALL_TABLE, 1e-3, table_names[2]},
     /* A scene's plan (marschner_plan_model_create), on the scene's own workload. */
     {MODE_CUBIC, CALL_PLAN, 0, "plan"},
     /* marschner_sample_angles_batch: ns per sample; errors of the estimate of the
@@ -776,8 +779,12 @@ static double plan_error(const workload *w)
 
 /* Whether a path has a row on a workload: tables on circular fibers, plans on
  * their scenes (beside the full cubic batch), sampling on the circular fibers. */
+/* Whether a path is measured at all: a table row --tables left out is not. */
+static int path_on(const path *pa) { return pa->call != CALL_TABLE || pa->tolerance > 0.0; }
+
 static int path_applies(const path *pa, const workload *w)
 {
+    if (!path_on(pa)) return 0;
     if (w->plan) return pa->call == CALL_PLAN || (pa->mode == MODE_CUBIC && pa->call == CALL_BATCH);
     if (pa->call == CALL_PLAN) return 0;
     if (pa->call == CALL_TABLE || pa->call == CALL_SAMPLE) return w->circular;
@@ -836,7 +843,8 @@ static double physics(trace_data *t, const path *pa)
 static void usage(FILE *out)
 {
     fprintf(out, "usage: marschner-bench [--out DIR] [--trace TABLE]... [--scene FILE.scene]...\n"
-                 "                       [--repeats N] [--points N] [--worst] [--features] [--dirs] [--sampling]\n"
+                 "                       [--repeats N] [--points N] [--tables LIST] [--worst] [--features]\n"
+                 "                       [--dirs] [--sampling]\n"
                  "  --out DIR   also write DIR/bench.csv and DIR/bench.json (both or neither)\n"
                  "  --trace     a marschner-trace table (CSV or EXR) of S (or N on the cone): every path's\n"
                  "              error against it (up to 4)\n"
@@ -845,11 +853,42 @@ static void usage(FILE *out)
                  "  --repeats N timings per row, 1 to 64 (11)\n"
                  "  --points N  points per fiber of the fixed workloads, 10 to 100000 (1500); fewer\n"
                  "              for a quick, noisier run\n"
+                 "  --tables LIST  the tolerances of the table rows, comma-separated, at most 3\n"
+                 "              (1e-1,1e-2,1e-3), or none; a table at 1e-3 takes seconds to build\n"
                  "  --worst     also print where each row's largest implementation error was seen\n"
                  "  --features  only ns per evaluation for every combination of params.features\n"
                  "  --dirs      only ns per evaluation of eval_dirs_batch against eval_angles_batch\n"
                  "  --sampling  only ns per sample and pdf beside ns per evaluation\n"
                  MARSCHNER_SHARE_NOTE);
+}
+
+/* --tables LIST: each tolerance in (0, 1), the row named "table TEXT"; "none" turns
+ * every table row off. */
+static int parse_tables(const char *list, cli_error *e)
+{
+    int slot = 0;
+    for (int k = 0; k < PATHS; ++k)
+        if (paths[k].call == CALL_TABLE) paths[k].tolerance = 0.0;
+    if (!strcmp(list, "none")) return 1;
+    const char *at = list;
+    for (;;) {
+        const char *comma = strchr(at, ',');
+        size_t len = comma ? (size_t)(comma - at) : strlen(at);
+        char text[32];
+        if (slot == TABLES) return cli_fail(e, "--tables: at most %d tolerances in '%s'", TABLES, list);
+        if (len == 0 || len >= sizeof text)
+            return cli_fail(e, "--tables: '%s' is not a list of tolerances (1e-1,1e-2,1e-3) or none", list);
+        memcpy(text, at, len);
+        text[len] = 0;
+        double tol;
+        if (!cli_number_in("--tables", text, 0.0, 1.0, CLI_OPEN, "", &tol, e)) return 0;
+        for (int k = 0; k < PATHS; ++k)
+            if (paths[k].call == CALL_TABLE && paths[k].name == table_names[slot]) paths[k].tolerance = tol;
+        snprintf(table_names[slot], sizeof table_names[slot], "table %s", text);
+        ++slot;
+        if (!comma) return 1;
+        at = comma + 1;
+    }
 }
 
 static int usage_error(const cli_error *e)
@@ -875,7 +914,7 @@ int main(int argc, char **argv)
         else if (!strcmp(a, "--dirs")) dirs = 1;
         else if (!strcmp(a, "--sampling")) sampling = 1;
         else if (!strcmp(a, "--out") || !strcmp(a, "--trace") || !strcmp(a, "--scene") ||
-                 !strcmp(a, "--repeats") || !strcmp(a, "--points")) {
+                 !strcmp(a, "--repeats") || !strcmp(a, "--points") || !strcmp(a, "--tables")) {
             if (k + 1 >= argc) return cli_missing_value(a, &e), usage_error(&e);
             const char *v = argv[++k];
             long long x;
@@ -887,6 +926,8 @@ int main(int argc, char **argv)
             } else if (!strcmp(a, "--scene")) {
                 if (n_scenes == SCENES) return cli_fail(&e, "--scene: at most %d files", SCENES), usage_error(&e);
                 scene_files[n_scenes++] = v;
+            } else if (!strcmp(a, "--tables")) {
+                if (!parse_tables(v, &e)) return usage_error(&e);
             } else if (!strcmp(a, "--repeats")) {
                 if (!cli_count(a, v, 1, 64, &x, &e)) return usage_error(&e);
                 repeats = (int)x;
@@ -938,7 +979,8 @@ int main(int argc, char **argv)
         evaluator e = evaluator_make(&exact, &trace->params, NULL);
         trace_error(trace, &exact, &e, &noise[t]);
         evaluator_destroy(&e);
-        for (int k = 0; k < PATHS; ++k) phys[t][k] = paths[k].call > CALL_TABLE ? NAN : physics(trace, &paths[k]);
+        for (int k = 0; k < PATHS; ++k)
+            phys[t][k] = paths[k].call > CALL_TABLE || !path_on(&paths[k]) ? NAN : physics(trace, &paths[k]);
     }
     enum { MAX_LOADS = 3 + SCENES };
     static workload loads[MAX_LOADS];

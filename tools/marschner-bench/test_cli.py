@@ -50,8 +50,10 @@ def limit():
     resource.setrlimit(resource.RLIMIT_FSIZE, (8192, 8192))
 
 
-r = subprocess.run([bench, "--repeats", "1", "--points", "20", "--trace", table, "--out", out],
-                   preexec_fn=limit, capture_output=True, text=True, timeout=600)
+# One table row (--tables, named as given): the tables at 1e-2 and 1e-3 take most
+# of a full run's time.
+r = subprocess.run([bench, "--repeats", "1", "--points", "20", "--tables", "5e-2", "--trace", table,
+                    "--out", out], preexec_fn=limit, capture_output=True, text=True, timeout=600)
 bins = [line for line in r.stdout.splitlines() if line.startswith("phys 1:")]
 check(bins and "8640 bins" in bins[0], f"every bin of the {ext} table read: {bins}")
 kept = all(open(os.path.join(out, n), "rb").read() == t for n, t in old.items())
@@ -60,6 +62,15 @@ check(r.returncode == 1 and "bench.json" in r.stderr and "File too large" in r.s
       and left == ["bench.csv", "bench.json"],
       f"bench.json cannot be written: exit {r.returncode}, both earlier files "
       f"{'kept' if kept else 'CHANGED'}, files {left}, '{r.stderr.strip()}'")
+calls = {line.split()[2] + " " + line.split()[3] for line in r.stdout.splitlines()
+         if line.startswith("circular ") and " table " in line}
+check(calls == {"table 5e-2"}, f"--tables 5e-2: the table rows {sorted(calls)}")
+# A bad list is a usage error naming it, before any work.
+for bad, said in (("0", "outside"), ("1e-1,1e-2,1e-3,1e-4", "at most 3"), ("1e-1,", "not a list"),
+                  ("nan", "not a number")):
+    r = subprocess.run([bench, "--tables", bad], capture_output=True, text=True, timeout=60)
+    check(r.returncode == 2 and "--tables" in r.stderr and said in r.stderr and not r.stdout,
+          f"--tables {bad}: exit {r.returncode}, '{r.stderr.strip()}'")
 shutil.rmtree(work)
 print(f"test_cli: {failures} failed")
 sys.exit(1 if failures else 0)
