@@ -7,6 +7,7 @@
 #include "marschner/eval.h"
 #include "angles.h"
 #include "eval_internal.h"
+#include "exit_cubic_map.h"
 #include "frame.h"
 #include "kajiya_kay.h"
 #include "model_internal.h"
@@ -104,13 +105,21 @@ static double eta_star_minus_1(const marschner_model_t *m, double phi_h, double 
     return (m->params.eta - 1.0) * (m->eta_star_b_min + 2.0 * ch * ch * m->eta_star_b_span);
 }
 
-/* The cubic TRT map's exit azimuth Phi(gamma; eta*) and d Phi / d eta* (through c). */
+/* The cubic TRT map's exit azimuth Phi(gamma; eta*) and d Phi / d eta* (through c),
+ * and the map into *map; map NULL (Newton's steps): the azimuth alone, the same bits
+ * without the caustic's terms. */
 static double cubic_trt_phi(double star_minus_1, double sin_n, double cos_n, double gamma,
                             double *d_deta, exit_map *map)
 {
     refraction rs;
     refraction_init(&rs, 1.0 + star_minus_1, star_minus_1, sin_n, cos_n);
-    exit_map_init(map, &rs, 2, 0);
+    double a1, a3, o_end;
+    if (map) {
+        exit_map_init(map, &rs, 2, 0);
+        a1 = map->a1, a3 = map->a3;
+    } else {
+        exit_cubic_terms(2, rs.inv_eta_prime, rs.cos_c, rs.c, rs.c_minus_pi6, &a1, &a3, &o_end);
+    }
     /* dPhi/dc = (12/pi) gamma - (16/pi^3) gamma^3; c = asin(x), x = cos / sqrt(eta*^2 -
      * sin^2): dc / d eta* = -x eta* / ((eta*^2 - sin^2) sqrt(1 - x^2)) */
     double eta = 1.0 + star_minus_1, x = rs.inv_eta_prime;
@@ -118,7 +127,7 @@ static double cubic_trt_phi(double star_minus_1, double sin_n, double cos_n, dou
     double dc = -x * eta / (q * rs.cos_c);
     double pi3 = MARSCHNER_PI * MARSCHNER_PI * MARSCHNER_PI;
     *d_deta = (12.0 / MARSCHNER_PI * gamma - 16.0 / pi3 * gamma * gamma * gamma) * dc;
-    return exit_map_odd(map, gamma) + MARSCHNER_TWO_PI;
+    return (a1 + a3 * gamma * gamma) * gamma + MARSCHNER_TWO_PI; /* exit_map_odd's cubic */
 }
 
 static double trt_h_powers(const marschner_model_t *m, const refraction *r, double pi_r,
@@ -148,7 +157,7 @@ static double trt_h_powers(const marschner_model_t *m, const refraction *r, doub
             double de_dphi, dphi_de, phi = 0.0, jac = 1.0;
             for (int it = 0; it < 30; ++it) {
                 double sm1 = eta_star_minus_1(m, pi_r + 0.5 * phi, &de_dphi);
-                double target = cubic_trt_phi(sm1, sin_n, cos_n, gamma, &dphi_de, &map);
+                double target = cubic_trt_phi(sm1, sin_n, cos_n, gamma, &dphi_de, NULL);
                 double f = wrap_angle(phi - target);
                 jac = 1.0 - dphi_de * de_dphi;
                 double step = f / jac;
