@@ -46,8 +46,12 @@ if get_option('tests') and ceres_lib.found() and glog_dep.found() and eigen_dep.
     link_with : fit_lib,
     dependencies : fit_deps,
     override_options : ['cpp_std=c++17'])
-  # Traces its fibers, then fits them: 127 s alone on 2 cores, up to twice that beside others
+  # Traces its fibers, then fits them: the fast form 5 of them (50 s alone), the full
+  # form (.ci/run) all 7 (95 s)
   test('fit_traced', test_fit_traced_exe,
     args : [marschner_trace_exe, meson.current_build_dir() / 'test-traced-work'],
     suite : 'fit', timeout : 600)
+  test('fit_traced-full', test_fit_traced_exe,
+    args : [marschner_trace_exe, meson.current_build_dir() / 'test-traced-work-full', '--full'],
+    suite : ['fit', 'full'], timeout : 900, priority : 10)
 endif

@@ -5,7 +5,10 @@
 // jackknife's) of the traced truth; the fractions within 1 and 3 sigma are
 // printed for both the jackknife and Ceres' covariance, and no parameter of
 // them may be flagged undetermined. The truth is the tracer's input,
-// independent of the model.
+// independent of the model. The fast form (the default run) fits the circular
+// fibers, one elliptical one (brown) and the light one; the full form (--full,
+// .ci/run) all seven: each elliptical fiber takes some 20 s, its models
+// tabulating their TRT power.
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -44,6 +47,7 @@ const Fiber kFibers[6] = {
     {"oval", {0.3, 0.5, 0.9}, -4.0, 9.0, 0.85},
     {"auburn", {0.3, 0.6, 1.1}, -8.0, 6.0, 0.9},
 };
+const bool kInFastForm[6] = {true, true, true, true, false, false};
 // A very light fiber, where the fit is biased beyond the jackknife's reach
 // (docs/fit.md, "What recovers means"): its figures are printed, and only the
 // misfit warning is required.
@@ -53,8 +57,9 @@ const Fiber kLight = {"light", {0.1, 0.15, 0.3}, -2.0, 6.0, 0.85};
 
 int main(int argc, char **argv)
 {
-    if (argc != 3) {
-        std::fprintf(stderr, "usage: test-fit-traced MARSCHNER_TRACE WORKDIR\n");
+    bool full = argc == 4 && std::string(argv[3]) == "--full";
+    if (argc != 3 && !full) {
+        std::fprintf(stderr, "usage: test-fit-traced MARSCHNER_TRACE WORKDIR [--full]\n");
         return 2;
     }
     std::string trace = argv[1], work = argv[2];
@@ -63,6 +68,7 @@ int main(int argc, char **argv)
     int within1[2] = {0, 0}, within3[2] = {0, 0}, total = 0;
     for (int n = 0; n < 7; ++n) {
         const Fiber &f = n < 6 ? kFibers[n] : kLight;
+        if (n < 6 && !full && !kInFastForm[n]) continue;
         bool counted = n < 6;
         std::string path = work + "/" + f.name + ".csv";
         char command[1024];
