@@ -14,17 +14,21 @@
 # test_ellipse_energy: the scalar path on every ISA, simd/dispatch.c; test_gradient
 # checks its elliptical fibers in its run without MARSCHNER_ISA alone) nor tests of
 # internal pieces that make no model (test_power, test_normal, test_longitudinal,
-# test_exit_roots). test_simd, test_frame, test_table_simd compare every ISA with the
+# test_exit_roots), nor two whose time goes to what no ISA changes: test_power_energy
+# (19 s a run, its long-double references; its single cubic items are the scalar
+# path on every ISA, dispatch.c's scalar_below) and the eval-gradient corpus (25 s a
+# run, elliptical models tabulating their TRT power; the S it gives is the eval
+# call's, whose corpus, eval-angles, is rerun). test_simd, test_frame, test_table_simd compare every ISA with the
 # scalar path inside one run, test_stability every ISA with the quad-precision
 # reference, and test_vmath is built per ISA: suite 'isa' too.
 isa_rerun_tests = [
   'test_r_lobe', 'test_energy_integral', 'test_symmetry', 'test_continuity', 'test_bad_input',
   'test_batch', 'test_check_batch', 'test_kajiya_kay', 'test_gradient', 'test_features',
-  'test_plan', 'test_table', 'test_params_1_3', 'test_furnace', 'test_power_energy',
+  'test_plan', 'test_table', 'test_params_1_3', 'test_furnace',
   'test_struct_sizes', 'test_edges_1_4', 'test_sample', 'test_sample_chi2', 'test_sample_holes',
   'vectors-c',
   'fuzz-corpus-params', 'fuzz-corpus-eval-angles', 'fuzz-corpus-eval-dirs',
-  'fuzz-corpus-check-batch', 'fuzz-corpus-eval-gradient', 'fuzz-corpus-plan',
+  'fuzz-corpus-check-batch', 'fuzz-corpus-plan',
   'fuzz-corpus-sample', 'fuzz-corpus-table-eval',
 ]
 # SSE2 runs the cubic and exact models on the scalar path (dispatch.c: two lanes do
@@ -32,7 +36,7 @@ isa_rerun_tests = [
 # and tables: for these tests of the angle calls of the hair model alone, an SSE2
 # rerun is the scalar one again, and is not registered.
 isa_angles_only = ['test_r_lobe', 'test_energy_integral', 'test_symmetry', 'test_continuity',
-                   'test_plan', 'test_params_1_3', 'test_furnace', 'test_power_energy']
+                   'test_plan', 'test_params_1_3', 'test_furnace']
 # Without kernels (-Dsimd=disabled, other architectures) NAME is the scalar path
 # and nothing is rerun.
 isa_names = []
