@@ -15,7 +15,8 @@
 //  - cubic mode's TRT power within 10 % of the exact mode's at every rotation and
 //    theta_i (the issue's: the paper's eta* moves the caustics, not the power), and a
 //    cubic ellipse with CONSERVE keeps its own bare TRT power within 1e-3.
-// Prints the tables of powers and ratios.
+// Prints the tables of powers and ratios. MARSCHNER_FULL_TESTS=1 traces 4 times the
+// rays (run by hand: 100 s here, against 18 s).
 #include "tracer.h"
 
 #include <marschner/marschner.h>

@@ -17,8 +17,8 @@
  * residual lobe shares TRT's entry of `lobes` with its own M, so it is integrated
  * from a second model with the residual alone (a lobe off is exactly 0 and the
  * others bit-identical: test_features), and the furnace is the sum of the two.
- * The full form (MARSCHNER_FULL_TESTS=1, .ci/run) takes more fibers, rotations and
- * angles. */
+ * The full form (MARSCHNER_FULL_TESTS=1, run by hand: more than 5 minutes on one
+ * core, against 35 s) takes more fibers, rotations and angles. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
