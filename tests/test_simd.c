@@ -210,6 +210,10 @@ typedef struct config {
     /* Every formula the kernel runs is the scalar path's own (docs/model.md): the
      * same bits, item by item, on every ISA. */
     int same_bits;
+    /* Batches narrower than a vector take the scalar loop (dispatch.c): the cubic
+     * and Kajiya-Kay kernels with the scalar path's bits; the exact one, whose single
+     * item costs the same either way, keeps every batch. */
+    int scalar_small;
 } config;
 
 static int isas_run = 0;
@@ -242,7 +246,7 @@ static void run_config(const config *cfg)
         /* A kernel that gives the scalar path's bits leaves batches narrower than a
          * vector to it (dispatch.c); any other runs every batch. */
         size_t width = !strcmp(isas[i], "avx512") ? 8 : !strcmp(isas[i], "avx2") ? 4 : 2;
-        CHECK(m->scalar_below == (cfg->same_bits ? width : 0),
+        CHECK(m->scalar_below == (cfg->scalar_small ? width : 0),
               "%s on %s: batches below %zu take the scalar loop", cfg->name, isas[i],
               m->scalar_below);
         static const size_t sizes[] = {1, 2, 31, 32, 33, 100, N};
@@ -287,7 +291,7 @@ int main(void)
         c->bound = 1e-15 * (4.0 + 0.5 * exponents[k]);
         c->caustic_bound = 0.0;
         c->floor = 1e-300;
-        c->same_bits = 1; /* kajiya_kay.h */
+        c->same_bits = c->scalar_small = 1; /* kajiya_kay.h */
         run_config(c);
     }
     /* The cubic circular fiber: default, glints off, lobe subsets, eta near its bound
@@ -355,7 +359,7 @@ int main(void)
         /* With the Gaussian M_p the cubic kernel is the scalar path's formulas
          * throughout; d'Eon's i0e rounds once per product with FMA in the kernels
          * (longitudinal.h), twice on the scalar path. */
-        c->same_bits = p->longitudinal == MARSCHNER_LONGITUDINAL_GAUSSIAN;
+        c->same_bits = c->scalar_small = p->longitudinal == MARSCHNER_LONGITUDINAL_GAUSSIAN;
         run_config(c);
     }
     /* The exact map on the circular fiber: the same configurations, and the places
@@ -368,8 +372,7 @@ int main(void)
         p->azimuthal = MARSCHNER_AZIMUTHAL_EXACT;
         p->eccentricity = 1.0;
         c->exact = 1;
-        /* Measured up to 2e-14 (docs/simd.md): the roots converge to rounding in both
-         * paths, whose O differ by an ulp or so. */
+        /* Measured up to 2e-14 before both paths took one iteration (docs/simd.md). */
         c->bound = 2e-13;
         c->caustic_bound = 0.0;
         c->floor = 1e-300;
@@ -399,6 +402,9 @@ int main(void)
             p->features |= MARSCHNER_FEATURE_RESIDUAL;
             break;
         }
+        /* The exact map, its caustic and its roots' iteration are exit_exact_map.h's
+         * in both paths: the same bits with the Gaussian M_p, as the cubic. */
+        c->same_bits = p->longitudinal == MARSCHNER_LONGITUDINAL_GAUSSIAN;
         run_config(c);
     }
     /* What the kernels do not cover stays on the scalar loop, whatever the ISA: the

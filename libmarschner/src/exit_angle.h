@@ -25,6 +25,7 @@ typedef struct exit_map {
     double phi_c;      /* O(gamma_c) wrapped to (-pi, pi] */
     double curvature;  /* |d2phi/dh2| at h_c = sin gamma_c */
     double o_end;      /* O(pi/2) */
+    double end_slope;  /* dO/dgamma at pi/2 (the exact map; unset for the cubic) */
     double o_turn;     /* O(gamma_c), 0 without a caustic */
 } exit_map;
 

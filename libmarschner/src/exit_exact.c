@@ -1,10 +1,10 @@
 /* The exact exit-angle map phi(p, gamma) = 2p asin(sin gamma / eta') - 2 gamma + p pi
- * and its roots: each monotone piece between the caustics is bracketed, then a
- * Newton step that cannot leave its bracket (bisection where it would). */
-#include <float.h>
+ * and its roots: each monotone piece between the caustics is bracketed, then the
+ * safeguarded Newton iteration of exit_exact_map.h, which the kernel runs too. */
 #include <math.h>
 
 #include "exit_angle.h"
+#include "exit_exact_map.h"
 #include "numeric.h"
 
 /* cos gamma_t = sqrt((1 - x^2) + x^2 cos^2 gamma), without cancellation. */
@@ -13,39 +13,11 @@ static double cos_gamma_t(const exit_map *m, double cos_g)
     return cos_gamma_t_terms(m->x, m->one_minus_x2, cos_g);
 }
 
-/* O(gamma) for gamma = pi/2 - u >= 0, u in [0, pi/2]: the exact map works in the
- * distance u from the grazing edge, so that cos gamma = sin u keeps its relative
- * accuracy where paths graze (|h| -> 1, and the caustic as eta' -> 1). */
-static double odd_from_edge_slope(const exit_map *m, double u, double *slope);
-
+/* O(pi/2 - u), u the distance from the grazing edge (exit_exact_map.h). */
 static double odd_from_edge(const exit_map *m, double u)
 {
     double slope;
-    return odd_from_edge_slope(m, u, &slope);
-}
-
-/* O(pi/2 - u) and, in *slope, dO/dgamma there: one sin, cos and sqrt for both. */
-static double odd_from_edge_slope(const exit_map *m, double u, double *slope)
-{
-    double s = cos(u), cg = sin(u), ct = cos_gamma_t(m, cg); /* sin, cos gamma; cos gamma_t */
-    double xs = s * m->x;                                   /* sin gamma_t */
-    if (m->p == 1) {
-        /* 2 (x cos gamma - cos gamma_t) / cos gamma_t, the difference formed exactly */
-        *slope = -2.0 * m->one_minus_x2 / (ct * (m->x * cg + ct));
-        /* 2 (gamma_t - gamma) = 2 asin(sin(gamma_t - gamma)) with
-         * sin(gamma_t - gamma) = -sin gamma (1 - x^2) / (x cos gamma + cos gamma_t):
-         * the difference of two nearly equal angles as eta' -> 1, formed directly.
-         * Where they differ by more than 30 deg nothing cancels, but asin near +-1
-         * would lose accuracy: subtract instead. */
-        double d = -s * m->one_minus_x2 / (m->x * cg + ct);
-        if (fabs(d) <= 0.5) return 2.0 * asin(d);
-    } else {
-        *slope = 4.0 * m->x * cg / ct - 2.0;
-    }
-    /* gamma_t: asin(x sin gamma) amplifies the rounding of its argument near 1, where
-     * paths graze with eta' -> 1; atan2(sin, cos) does not, at a higher cost. */
-    double gt = xs <= 0.75 ? asin(xs) : atan2(xs, ct);
-    return 2.0 * m->p * gt - MARSCHNER_PI + 2.0 * u;
+    return exit_exact_odd(m->p, m->x, m->one_minus_x2, u, &slope);
 }
 
 double exit_map_odd(const exit_map *m, double gamma)
@@ -67,10 +39,10 @@ void exit_exact_init(exit_map *m, const refraction *r, int p)
     m->exact = 1;
     double x = m->x;
     /* The end value from the very function the root finder brackets with, so a
-     * target is in range exactly when a root is. */
-    m->o_end = odd_from_edge(m, 0.0);
-    /* TRT: dphi/dgamma = 0 at h_c^2 = (4 - eta'^2)/3 = (4x^2 - 1)/(3x^2), for
-     * eta' <= 2. TT is monotone for every eta' > 1. */
+     * target is in range exactly when a root is; and dO/dgamma there, for a start. */
+    m->o_end = exit_exact_odd(p, x, m->one_minus_x2, 0.0, &m->end_slope);
+    /* TRT: dphi/dgamma = 0 at h_c (exit_exact_caustic), for eta' <= 2. TT is monotone
+     * for every eta' > 1. */
     m->caustic = p == 2 && x >= 0.5;
     if (!m->caustic) {
         m->gamma_c = m->o_turn = m->phi_c = m->curvature = 0.0;
@@ -78,49 +50,37 @@ void exit_exact_init(exit_map *m, const refraction *r, int p)
         m->u_c = MARSCHNER_HALF_PI;
         return;
     }
-    /* cos^2 gamma_c = 1 - h_c^2 = (1 - x^2) / (3 x^2): exact where gamma_c -> pi/2
-     * (eta' -> 1), unlike cos(asin(h_c)). */
-    double hc = sqrt((2.0 * x - 1.0) * (2.0 * x + 1.0) / 3.0) / x;
-    m->cos_gamma_c = sqrt(m->one_minus_x2 / 3.0) / x;
+    double hc;
+    exit_exact_caustic(x, m->one_minus_x2, &hc, &m->cos_gamma_c, &m->u_c, &m->curvature);
     m->gamma_c = atan2(hc, m->cos_gamma_c);
-    m->u_c = atan2(m->cos_gamma_c, hc);
     m->o_turn = odd_from_edge(m, m->u_c);
     m->phi_c = wrap_angle(m->o_turn);
-    /* d2phi/dh2 = 4 x^3 h / (1 - x^2 h^2)^(3/2) - 2 h / (1 - h^2)^(3/2) at h_c, where
-     * 1 - x^2 h_c^2 = 4 (1 - x^2) / 3 and 1 - h_c^2 = (1 - x^2) / (3 x^2):
-     * |d2phi/dh2| = (3 sqrt(27) / 2) x^3 h_c / (1 - x^2)^(3/2). */
-    m->curvature = 1.5 * 5.19615242270663188058 * x * x * x * hc /
-                   (m->one_minus_x2 * sqrt(m->one_minus_x2));
 }
 
-/* The root u in [ulo, uhi] of O(pi/2 - u) = target, where O is monotone on the
- * piece and the target lies between its end values olo and ohi. Newton in u,
- * kept inside the bracket (bisection where a step would leave it). */
+/* The root u in [ulo, uhi] of O(pi/2 - u) = target, from the start `guess`
+ * (exact_root_start: outside the bracket, the chord's), by the lanes' iteration
+ * (exact_root_step), so that a root takes the same steps on either path. */
 static double solve_piece(const exit_map *m, double ulo, double uhi, double olo, double ohi,
-                          double target)
+                          double target, double guess)
 {
-    if (olo == ohi) return 0.5 * (ulo + uhi);
-    double a = ulo, b = uhi, fa = olo - target;
-    double u = ulo + (uhi - ulo) * (target - olo) / (ohi - olo); /* the chord's crossing */
-    for (int iter = 0; iter < 60; ++iter) {
-        double slope;
-        double f = odd_from_edge_slope(m, u, &slope) - target;
-        if (f == 0.0) return u;
-        if ((f < 0.0) == (fa < 0.0)) {
-            a = u;
-            fa = f;
-        } else {
-            b = u;
-        }
-        double next = u + f / slope; /* dO/du = -dO/dgamma */
-        int newton = next > a && next < b;
-        if (!newton) next = 0.5 * (a + b);
-        double step = fabs(next - u);
-        u = next;
-        /* A Newton step of 1e-9 relative leaves an error of order its square. */
-        if ((newton && step <= 1e-9 * u) || b - a <= 2.0 * DBL_EPSILON * a) break;
-    }
+    double u, a, b, fa, done;
+    exact_root_start(ulo, uhi, olo, ohi, target, 1.0, guess, &u, &a, &b, &fa, &done);
+    for (int iter = 0; iter < 60 && done == 0.0; ++iter)
+        exact_root_step(m->p, m->x, m->one_minus_x2, target, &u, &a, &b, &fa, &done);
     return u;
+}
+
+/* Adds the root of piece [ulo, uhi] (O from olo to ohi) for target, if the target is
+ * in its range, as gamma = side (pi/2 - u). */
+static void add_root(const exit_map *m, double ulo, double uhi, double olo, double ohi,
+                     double target, double guess, double side, double roots[EXIT_MAX_ROOTS],
+                     double cos_roots[EXIT_MAX_ROOTS], int *n)
+{
+    if (!(uhi > ulo) || target < fmin(olo, ohi) || target > fmax(olo, ohi) || *n >= EXIT_MAX_ROOTS)
+        return;
+    double u = solve_piece(m, ulo, uhi, olo, ohi, target, guess);
+    roots[*n] = side * (MARSCHNER_HALF_PI - u);
+    cos_roots[(*n)++] = vm_sin(u);
 }
 
 int exit_exact_roots(const exit_map *m, double phi, double roots[EXIT_MAX_ROOTS],
@@ -129,30 +89,47 @@ int exit_exact_roots(const exit_map *m, double phi, double roots[EXIT_MAX_ROOTS]
     /* O is odd, so the roots at gamma < 0 for a target are those at gamma > 0 for
      * its negative. On gamma in [0, pi/2], in u = pi/2 - gamma: one monotone piece
      * u in [0, pi/2] from O(pi/2) to O(0) = 0, or with a caustic two, split at
-     * u_c = pi/2 - gamma_c. */
-    double ends[3] = {0.0, m->u_c, MARSCHNER_HALF_PI};
-    double vals[3] = {m->o_end, m->o_turn, 0.0};
+     * u_c = pi/2 - gamma_c. O = phi - p pi (mod 2 pi): the roots of the targets
+     * +-|base| first, in the lanes' order and from their starts (exact_kernel.c's
+     * slots B, A, C), then those of the targets a turn away (O beyond a half turn,
+     * eta' near 1), which the lanes leave to this path. */
+    double base = wrap_angle(phi - m->p * MARSCHNER_PI), abase = fabs(base);
+    double side = base < 0.0 ? -1.0 : 1.0; /* gamma's sign where O = +|base| */
+    const double h = MARSCHNER_HALF_PI, u_c = m->u_c, o_end = m->o_end, o_turn = m->o_turn;
+    int n = 0;
+    if (m->caustic) {
+        add_root(m, 0.0, u_c, o_end, o_turn, abase,
+                 exact_caustic_start(u_c, 0.0, o_turn, o_end, abase), side, roots, cos_roots, &n);
+        add_root(m, u_c, h, o_turn, 0.0, abase, exact_caustic_start(u_c, h, o_turn, 0.0, abase),
+                 side, roots, cos_roots, &n);
+        /* gamma = 0 counts once: with the piece ending at pi/2 (eta' = 2, gamma_c = 0)
+         * the first holds it */
+        if (!(abase == 0.0 && u_c == h))
+            add_root(m, 0.0, u_c, o_end, o_turn, -abase,
+                     exact_caustic_start(u_c, 0.0, o_turn, o_end, -abase), -side, roots,
+                     cos_roots, &n);
+    } else {
+        /* dO/du = 2 at the edge (u = 0: -dO/dgamma) and at gamma = 0 2 (1 - x) = 2 (1 -
+         * x^2) / (1 + x) for TT, 2 - 4x for TRT */
+        double k1 = m->p == 1 ? 2.0 * m->one_minus_x2 / (1.0 + m->x) : 2.0 - 4.0 * m->x;
+        add_root(m, 0.0, h, o_end, 0.0, -abase,
+                 exact_inverse_hermite(0.0, h, o_end, 0.0, -m->end_slope, k1, -abase), -side,
+                 roots, cos_roots, &n);
+    }
+    double ends[3] = {0.0, u_c, h};
+    double vals[3] = {o_end, o_turn, 0.0};
     int pieces = 2;
     if (!m->caustic) {
         ends[1] = ends[2];
         vals[1] = vals[2];
         pieces = 1;
     }
-    double base = wrap_angle(phi - m->p * MARSCHNER_PI);
-    int n = 0;
-    for (int side = 1; side >= -1; side -= 2)
-        for (int k = 0; k < pieces; ++k) {
-            double ulo = ends[k], uhi = ends[k + 1], olo = vals[k], ohi = vals[k + 1];
-            if (!(uhi > ulo)) continue; /* gamma_c = 0 at eta' = 2 */
-            double vmin = fmin(olo, ohi), vmax = fmax(olo, ohi);
-            for (int b = -1; b <= 1; ++b) {
-                double target = side * (base + b * MARSCHNER_TWO_PI); /* O = phi - p pi + 2 pi b */
-                if (target < vmin || target > vmax || n >= EXIT_MAX_ROOTS) continue;
-                if (side < 0 && target == 0.0 && uhi == MARSCHNER_HALF_PI) continue; /* gamma = 0 once */
-                double u = solve_piece(m, ulo, uhi, olo, ohi, target);
-                roots[n] = side * (MARSCHNER_HALF_PI - u);
-                cos_roots[n++] = sin(u);
+    for (int turn = -1; turn <= 1; turn += 2)
+        for (int sign = 1; sign >= -1; sign -= 2)
+            for (int k = 0; k < pieces; ++k) {
+                double target = sign * (base + turn * MARSCHNER_TWO_PI);
+                add_root(m, ends[k], ends[k + 1], vals[k], vals[k + 1], target, -1.0, sign,
+                         roots, cos_roots, &n);
             }
-        }
     return n;
 }

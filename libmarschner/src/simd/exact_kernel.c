@@ -11,130 +11,29 @@
 #include <stddef.h>
 
 #include "azimuthal.h"
+#include "exit_exact_map.h"
 #include "kernels.h"
 #include "lanes.h"
 
-/* A condition as 0 or 1 in a double: gcc 12 does not vectorise selects whose
- * condition combines comparisons with && or & (mask conversions), nor fmax, but
- * does products and sums of these. */
-#define FLAG(c) ((c) ? 1.0 : 0.0)
-
 /* The most safeguarded Newton steps a root takes here. From the starts below a block
  * of uniform directions stops within 4 to 7 (docs/simd.md); lanes beyond go to
- * eval_item. */
+ * eval_item, which takes the same steps on (exit_exact.c) to the same root. */
 #define EXACT_MAX_ITERS 12
 
-/* asin(t) near 1 from pi/2 - asin(ct), ct = sqrt(1 - t^2) given accurately: the
- * scalar path's atan2(t, ct) where asin(t) would amplify t's rounding. */
-VM_INLINE double lane_half_pi_minus(double a)
-{
-    return (VM_PIO2_HI - a) + VM_PIO2_LO;
-}
-
-/* odd_from_edge_slope (exit_exact.c): O(pi/2 - u) and, in *slope, dO/dgamma there,
- * with one sincos, one sqrt, one asin and one quotient besides: the argument of the
- * asin is selected (2 asin(d) for TT where |d| <= 1/2; else gamma_t = asin(x sin
- * gamma) or, above 0.75, acos(cos gamma_t) = pi/2 - asin(cos gamma_t)), and TT's
- * two quotients share one reciprocal. p is a constant where this is inlined. */
-VM_INLINE double lane_odd(int p, double x, double omx2, double u, double *slope)
-{
-    double cg, s;
-    vm_sincos(u, &cg, &s); /* cos gamma = sin u, sin gamma = cos u */
-    double ct = cos_gamma_t_terms(x, omx2, cg);
-    double xs = s * x;
-    double low = xs <= 0.75 ? 1.0 : 0.0;
-    double arg = low != 0.0 ? xs : ct;
-    double use_d = 0.0;
-    if (p == 1) {
-        double den = x * cg + ct;
-        double r = 1.0 / (ct * den);
-        double d = -s * omx2 * ct * r;
-        *slope = -2.0 * omx2 * r;
-        use_d = FLAG(fabs(d) <= 0.5);
-        arg = use_d != 0.0 ? d : arg;
-    } else {
-        *slope = 4.0 * x * cg / ct - 2.0;
-    }
-    double a = vm_asin(arg);
-    double gt = low != 0.0 ? a : lane_half_pi_minus(a);
-    double o = 2.0 * p * gt - MARSCHNER_PI + 2.0 * u;
-    return use_d != 0.0 ? 2.0 * a : o;
-}
-
-/* One root's iteration state per lane: solve_piece's (exit_exact.c) u, bracket
- * [a, b], the residual fa at a, the target, done (1 where the lane has stopped or
- * the slot is not in use) and use (1: the lane has this root). */
+/* One root's iteration state per lane (exact_root_start, exit_exact_map.h): u,
+ * bracket [a, b], the residual fa at a, the target, done (1 where the lane has
+ * stopped or the slot is not in use) and use (1: the lane has this root). */
 typedef struct root_slot {
     double u[BLOCK], a[BLOCK], b[BLOCK], fa[BLOCK], target[BLOCK], done[BLOCK], use[BLOCK];
 } root_slot;
 
-/* A start inside the bracket for a monotone piece with nonzero end slopes: the cubic
- * Hermite interpolant of the inverse map u(O) on [olo, ohi], given dO/du at both
- * ends (k0 at ulo, k1 at uhi). */
-VM_INLINE double lane_inverse_hermite(double ulo, double uhi, double olo, double ohi, double k0,
-                                      double k1, double target)
-{
-    double span = ohi - olo, t = (target - olo) / span;
-    double t2 = t * t, t3 = t2 * t;
-    return ulo + (t3 - 2.0 * t2 + t) * span / k0 + (3.0 * t2 - 2.0 * t3) * (uhi - ulo) +
-           (t3 - t2) * span / k1;
-}
-
-/* A start for a piece ending at the caustic u_c, where O is quadratic in u - u_c:
- * the chord in sqrt(o_turn - O) from u_c to the far end u_far (O there o_far). */
-VM_INLINE double lane_caustic_start(double u_c, double u_far, double o_turn, double o_far,
-                                    double target)
-{
-    double q = (o_turn - target) / (o_turn - o_far);
-    return u_c + (u_far - u_c) * sqrt(q > 0.0 ? q : 0.0);
-}
-
-/* solve_piece's start on [ulo, uhi] with end values olo, ohi: the scalar path's is
- * the chord's crossing, the midpoint where O is flat; here guess where it lies
- * inside the bracket (fewer steps: the iteration converges to the same root). */
 VM_INLINE void lane_root_start(root_slot *r, int l, double ulo, double uhi, double olo,
                                double ohi, double target, double use, double guess)
 {
-    double flat = olo == ohi ? 1.0 : 0.0;
-    double chord = ulo + (uhi - ulo) * (target - olo) / (ohi - olo);
-    chord = FLAG(guess > ulo) * FLAG(guess < uhi) != 0.0 ? guess : chord;
-    r->u[l] = flat != 0.0 ? 0.5 * (ulo + uhi) : chord;
-    r->a[l] = ulo;
-    r->b[l] = uhi;
-    r->fa[l] = olo - target;
+    exact_root_start(ulo, uhi, olo, ohi, target, use, guess, &r->u[l], &r->a[l], &r->b[l],
+                     &r->fa[l], &r->done[l]);
     r->target[l] = target;
-    r->done[l] = FLAG(flat + (1.0 - use) != 0.0);
     r->use[l] = use;
-}
-
-/* One step of solve_piece's loop; a lane that has stopped keeps its u. */
-VM_INLINE void lane_root_step(int p, double x, double omx2, root_slot *r, int l)
-{
-    double u = r->u[l], a = r->a[l], b = r->b[l], fa = r->fa[l], done = r->done[l];
-    double slope;
-    double f = lane_odd(p, x, omx2, u, &slope) - r->target[l];
-    double zero = f == 0.0 ? 1.0 : 0.0;
-    double same = FLAG(FLAG(f < 0.0) == FLAG(fa < 0.0));
-    double a2 = same != 0.0 ? u : a, fa2 = same != 0.0 ? f : fa;
-    double b2 = same != 0.0 ? b : u;
-    double q = f / slope;
-    double next = u + q; /* dO/du = -dO/dgamma */
-    double newton = FLAG(next > a2) * FLAG(next < b2);
-    /* A residual bound besides the scalar loop's criterion: a Newton correction
-     * within 4 ulp of u is u's rounding. The scalar loop, whose step can round to
-     * nothing there (next = u, not inside the bracket), bisects on until the bracket
-     * is 2 ulp wide, about the same u: here the lane stops at once. */
-    double converged = FLAG(fabs(q) <= 4.0 * DBL_EPSILON * u);
-    next = newton != 0.0 ? next : (converged != 0.0 ? u : 0.5 * (a2 + b2));
-    double step = fabs(next - u);
-    double stop = FLAG(newton * FLAG(step <= 1e-9 * next) + converged +
-                       FLAG(b2 - a2 <= 2.0 * DBL_EPSILON * a2) != 0.0);
-    double live = (1.0 - done) * (1.0 - zero);
-    r->a[l] = live != 0.0 ? a2 : a;
-    r->b[l] = live != 0.0 ? b2 : b;
-    r->fa[l] = live != 0.0 ? fa2 : fa;
-    r->u[l] = live != 0.0 ? next : u;
-    r->done[l] = FLAG(done + zero + stop != 0.0);
 }
 
 /* Steps every lane of slot r until all have stopped or EXACT_MAX_ITERS: a lane's u
@@ -151,12 +50,14 @@ static void solve_slot(int p, const double *x, const double *omx2, root_slot *r,
         }
         if (p == 1) {
             _Pragma("omp simd reduction(+ : left)") for (int l = 0; l < lanes; ++l) {
-                lane_root_step(1, x[l], omx2[l], r, l);
+                exact_root_step(1, x[l], omx2[l], r->target[l], &r->u[l], &r->a[l], &r->b[l],
+                                &r->fa[l], &r->done[l]);
                 left += 1.0 - r->done[l];
             }
         } else {
             _Pragma("omp simd reduction(+ : left)") for (int l = 0; l < lanes; ++l) {
-                lane_root_step(2, x[l], omx2[l], r, l);
+                exact_root_step(2, x[l], omx2[l], r->target[l], &r->u[l], &r->a[l], &r->b[l],
+                                &r->fa[l], &r->done[l]);
                 left += 1.0 - r->done[l];
             }
         }
@@ -247,11 +148,11 @@ void ISA_NAME(exact_block_eval)(const marschner_model_t *m, size_t n, const doub
              * (the side of gamma does not enter N). */
             LANES {
                 double slope0;
-                double o_end = lane_odd(1, eb.x[l], eb.one_minus_x2[l], 0.0, &slope0);
+                double o_end = exit_exact_odd(1, eb.x[l], eb.one_minus_x2[l], 0.0, &slope0);
                 double target = -fabs(wrap_once(phi_arr[l] - MARSCHNER_PI));
                 double use = target >= (o_end < 0.0 ? o_end : 0.0) ? 1.0 : 0.0;
                 /* dO/du = 2 at the edge and 2 (1 - x) = 2 (1 - x^2) / (1 + x) at gamma = 0 */
-                double guess = lane_inverse_hermite(0.0, MARSCHNER_HALF_PI, o_end, 0.0, -slope0,
+                double guess = exact_inverse_hermite(0.0, MARSCHNER_HALF_PI, o_end, 0.0, -slope0,
                                                     2.0 * eb.one_minus_x2[l] / (1.0 + eb.x[l]),
                                                     target);
                 lane_root_start(&eb.tt, l, 0.0, MARSCHNER_HALF_PI, o_end, 0.0, target, use, guess);
@@ -279,22 +180,15 @@ void ISA_NAME(exact_block_eval)(const marschner_model_t *m, size_t n, const doub
              * glints scaled by k_G or off. */
             double x = eb.x[l], omx2 = eb.one_minus_x2[l];
             double slope0;
-            double o_end = lane_odd(2, x, omx2, 0.0, &slope0);
+            double o_end = exit_exact_odd(2, x, omx2, 0.0, &slope0);
             double caustic = x >= 0.5 ? 1.0 : 0.0;
-            /* h_c, cos gamma_c as exit_exact_init; u_c = atan2(cos gamma_c, h_c) from
-             * the smaller of the two through one asin. */
-            double hc = sqrt((2.0 * x - 1.0) * (2.0 * x + 1.0) / 3.0) / x;
-            double cgc = sqrt(omx2 / 3.0) / x;
-            double small_c = cgc <= hc ? 1.0 : 0.0;
-            double ac = vm_asin(small_c != 0.0 ? cgc : hc);
-            double uc_any = small_c != 0.0 ? ac : lane_half_pi_minus(ac);
+            double hc, cgc, uc_any, curv_any; /* exit_exact_init's, selected by caustic */
+            exit_exact_caustic(x, omx2, &hc, &cgc, &uc_any, &curv_any);
             double u_c = caustic != 0.0 ? uc_any : MARSCHNER_HALF_PI;
             double slope_c;
-            double o_turn_any = lane_odd(2, x, omx2, u_c, &slope_c);
+            double o_turn_any = exit_exact_odd(2, x, omx2, u_c, &slope_c);
             double o_turn = caustic != 0.0 ? o_turn_any : 0.0;
             double phi_c = wrap_once(o_turn);
-            double curv_any = 1.5 * 5.19615242270663188058 * x * x * x * hc /
-                              (omx2 * sqrt(omx2));
             double curvature = caustic != 0.0 ? curv_any : 0.0;
             double cos_gc = caustic != 0.0 ? cgc : 1.0;
             double phi = phi_arr[l];
@@ -309,23 +203,25 @@ void ISA_NAME(exact_block_eval)(const marschner_model_t *m, size_t n, const doub
              * same target. Slot C: -|base| on [0, u_c], or without a caustic on the
              * one piece [0, pi/2] from o_end to 0. */
             double lo_b = o_end < o_turn ? o_end : o_turn, hi_b = o_end < o_turn ? o_turn : o_end;
-            double use_a = caustic * FLAG(u_c < MARSCHNER_HALF_PI) * FLAG(abase <= o_turn);
-            double use_b =
-                caustic * FLAG(u_c > 0.0) * FLAG(abase >= lo_b) * FLAG(abase <= hi_b);
+            double use_a =
+                caustic * EXACT_FLAG(u_c < MARSCHNER_HALF_PI) * EXACT_FLAG(abase <= o_turn);
+            double use_b = caustic * EXACT_FLAG(u_c > 0.0) * EXACT_FLAG(abase >= lo_b) *
+                           EXACT_FLAG(abase <= hi_b);
             double uhi_c = u_c, ohi_c = o_turn;
             double lo_c = caustic != 0.0 ? lo_b : (o_end < 0.0 ? o_end : 0.0);
             double hi_c = caustic != 0.0 ? hi_b : (o_end < 0.0 ? 0.0 : o_end);
             /* gamma = 0 counts once: with the piece ending at pi/2 (eta' = 2, gamma_c
              * = 0) slot B holds it. */
-            double twice = caustic * FLAG(abase == 0.0) * FLAG(uhi_c == MARSCHNER_HALF_PI);
-            double use_c =
-                FLAG(uhi_c > 0.0) * FLAG(-abase >= lo_c) * FLAG(-abase <= hi_c) * (1.0 - twice);
-            double guess_a = lane_caustic_start(u_c, MARSCHNER_HALF_PI, o_turn, 0.0, abase);
-            double guess_b = lane_caustic_start(u_c, 0.0, o_turn, o_end, abase);
+            double twice =
+                caustic * EXACT_FLAG(abase == 0.0) * EXACT_FLAG(uhi_c == MARSCHNER_HALF_PI);
+            double use_c = EXACT_FLAG(uhi_c > 0.0) * EXACT_FLAG(-abase >= lo_c) *
+                           EXACT_FLAG(-abase <= hi_c) * (1.0 - twice);
+            double guess_a = exact_caustic_start(u_c, MARSCHNER_HALF_PI, o_turn, 0.0, abase);
+            double guess_b = exact_caustic_start(u_c, 0.0, o_turn, o_end, abase);
             /* dO/du = 2 at the edge and 2 - 4x at gamma = 0 without a caustic */
             double guess_c = caustic != 0.0
-                                 ? lane_caustic_start(u_c, 0.0, o_turn, o_end, -abase)
-                                 : lane_inverse_hermite(0.0, MARSCHNER_HALF_PI, o_end, 0.0,
+                                 ? exact_caustic_start(u_c, 0.0, o_turn, o_end, -abase)
+                                 : exact_inverse_hermite(0.0, MARSCHNER_HALF_PI, o_end, 0.0,
                                                         -slope0, 2.0 - 4.0 * x, -abase);
             lane_root_start(&eb.trt[0], l, u_c, MARSCHNER_HALF_PI, o_turn, 0.0, abase, use_a,
                             guess_a);
