@@ -108,6 +108,20 @@ typedef struct longitudinal_geometry {
     double cos_b;          /* of theta_b, > 0 */
 } longitudinal_geometry;
 
+/* d'Eon's fields of longitudinal_geometry, into doubles: the form a lane loop calls
+ * (gcc 12 does not vectorise one whose per-lane struct's fields are written through
+ * pointers). */
+VM_INLINE void longitudinal_deon_angles(double theta_a, double theta_b, double *sin_a,
+                                        double *cos_a, double *sin_h, double *cos_h,
+                                        double *sin_d, double *cos_d, double *cos_b)
+{
+    vm_sincos(theta_a, sin_a, cos_a);
+    vm_sincos(0.5 * (theta_a + theta_b), sin_h, cos_h);
+    vm_sincos(0.5 * (theta_b - theta_a), sin_d, cos_d);
+    /* |theta_b| <= fl(pi/2) < pi/2, so cos theta_b >= 6e-17 > 0. */
+    *cos_b = vm_cos(theta_b);
+}
+
 /* cos_td = cos theta_d > 0; deon asks for d'Eon's fields too. */
 VM_INLINE void longitudinal_geometry_init(longitudinal_geometry *g, int deon, double theta_a,
                                           double theta_b, double cos_td)
@@ -115,11 +129,8 @@ VM_INLINE void longitudinal_geometry_init(longitudinal_geometry *g, int deon, do
     g->theta_h = 0.5 * (theta_a + theta_b);
     g->inv_cos2 = 1.0 / (cos_td * cos_td);
     if (deon) {
-        vm_sincos(theta_a, &g->sin_a, &g->cos_a);
-        vm_sincos(g->theta_h, &g->sin_h, &g->cos_h);
-        vm_sincos(0.5 * (theta_b - theta_a), &g->sin_d, &g->cos_d);
-        /* |theta_b| <= fl(pi/2) < pi/2, so cos theta_b >= 6e-17 > 0. */
-        g->cos_b = vm_cos(theta_b);
+        longitudinal_deon_angles(theta_a, theta_b, &g->sin_a, &g->cos_a, &g->sin_h, &g->cos_h,
+                                 &g->sin_d, &g->cos_d, &g->cos_b);
     } else {
         g->sin_a = g->cos_a = g->sin_h = g->cos_h = g->sin_d = g->cos_d = g->cos_b = 0.0;
     }
@@ -133,14 +144,22 @@ VM_INLINE void longitudinal_geometry_init(longitudinal_geometry *g, int deon, do
  * angles' sines and cosines are sums of products (their rounding an ulp of 1, as
  * that of the shifted angle itself). The integral of M_p cos theta_b over theta_b in
  * [-pi/2, pi/2] is 1 for every a'. */
+VM_INLINE double longitudinal_deon_terms(const longitudinal_lobe *lobe, double sin_a,
+                                        double cos_a_, double sin_h, double cos_h, double sin_d,
+                                        double cos_d, double cos_b)
+{
+    double cos_a = cos_a_ * lobe->cos_two_alpha + sin_a * lobe->sin_two_alpha;
+    double sh = sin_h * lobe->cos_alpha - cos_h * lobe->sin_alpha;  /* sin(theta_h - alpha) */
+    double cd = cos_d * lobe->cos_alpha - sin_d * lobe->sin_alpha;  /* cos(theta_d + alpha) */
+    double s = cos_a >= 0.0 ? sh : cd;
+    double a = fabs(cos_a) * cos_b * lobe->inv_v;
+    return vm_exp(-2.0 * s * s * lobe->inv_v) * longitudinal_i0e(a) * lobe->deon_norm;
+}
+
 VM_INLINE double longitudinal_deon_at(const longitudinal_lobe *lobe, const longitudinal_geometry *g)
 {
-    double cos_a = g->cos_a * lobe->cos_two_alpha + g->sin_a * lobe->sin_two_alpha;
-    double sh = g->sin_h * lobe->cos_alpha - g->cos_h * lobe->sin_alpha;  /* sin(theta_h - alpha) */
-    double cd = g->cos_d * lobe->cos_alpha - g->sin_d * lobe->sin_alpha;  /* cos(theta_d + alpha) */
-    double s = cos_a >= 0.0 ? sh : cd;
-    double a = fabs(cos_a) * g->cos_b * lobe->inv_v;
-    return vm_exp(-2.0 * s * s * lobe->inv_v) * longitudinal_i0e(a) * lobe->deon_norm;
+    return longitudinal_deon_terms(lobe, g->sin_a, g->cos_a, g->sin_h, g->cos_h, g->sin_d,
+                                   g->cos_d, g->cos_b);
 }
 
 /* The same at two angles (cos_b = cos theta_b). */
@@ -170,10 +189,19 @@ VM_INLINE double longitudinal_gaussian_factor(const longitudinal_lobe *lobe,
     return longitudinal_eval(lobe, g->theta_h) * g->inv_cos2;
 }
 
+VM_INLINE double longitudinal_deon_factor_terms(const longitudinal_lobe *lobe, double sin_a,
+                                               double cos_a, double sin_h, double cos_h,
+                                               double sin_d, double cos_d, double cos_b)
+{
+    return 2.0 * longitudinal_deon_terms(lobe, sin_a, cos_a, sin_h, cos_h, sin_d, cos_d, cos_b) /
+           cos_b;
+}
+
 VM_INLINE double longitudinal_deon_factor(const longitudinal_lobe *lobe,
                                           const longitudinal_geometry *g)
 {
-    return 2.0 * longitudinal_deon_at(lobe, g) / g->cos_b;
+    return longitudinal_deon_factor_terms(lobe, g->sin_a, g->cos_a, g->sin_h, g->cos_h, g->sin_d,
+                                          g->cos_d, g->cos_b);
 }
 
 VM_INLINE double longitudinal_factor(const longitudinal_lobe *lobe, const longitudinal_geometry *g)

@@ -75,12 +75,17 @@ static void geometry_block(const marschner_model_t *m, block_in *b, int lanes,
     if (m->params.longitudinal == MARSCHNER_LONGITUDINAL_DEON) {
         LANES {
             lane_azimuth(b->ap[l], b->bp[l], &g->phi[l], &g->gap[l], &b->scalar[l]);
-            longitudinal_geometry lg;
-            longitudinal_geometry_init(&lg, 1, b->at[l], b->bt[l], 1.0);
+            /* longitudinal_geometry's d'Eon fields as doubles: a struct here keeps gcc
+             * from vectorising the loop */
+            double sa, ca, sh, ch, sd, cd, cb;
+            longitudinal_deon_angles(b->at[l], b->bt[l], &sa, &ca, &sh, &ch, &sd, &cd, &cb);
             UNROLL for (int p = 0; p < MARSCHNER_LOBE_COUNT; ++p)
-                g->mp[p][l] = longitudinal_deon_factor(&m->lobe[p], &lg);
-            g->res_mp[l] = longitudinal_deon_factor(&m->residual_lobe, &lg) / MARSCHNER_TWO_PI;
-            double sin_n = fabs(lg.sin_a), cos_n = lg.cos_a; /* N_p refracts at theta_a */
+                g->mp[p][l] =
+                    longitudinal_deon_factor_terms(&m->lobe[p], sa, ca, sh, ch, sd, cd, cb);
+            double res = longitudinal_deon_factor_terms(&m->residual_lobe, sa, ca, sh, ch, sd,
+                                                        cd, cb);
+            g->res_mp[l] = res / MARSCHNER_TWO_PI;
+            double sin_n = fabs(sa), cos_n = ca; /* N_p refracts at theta_a */
             g->sin_n[l] = sin_n;
             g->cos_n[l] = cos_n;
             g->theta_n[l] = vm_atan_abs(sin_n, cos_n);
