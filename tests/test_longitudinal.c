@@ -2,7 +2,7 @@
  * - longitudinal_i0e(x) = e^{-x} I0(x) against reference.h's long-double ref_i0e
  *   (the integral (1/pi) int_0^pi e^{x (cos t - 1)} dt by the trapezoid rule up to
  *   x = 2000, the asymptotic series beyond); its worst relative error is printed and bounded
- *   by 1e-15 (4.5 ulp; measured 2.13 ulp at x = 19.94, below the switch at x = 20);
+ *   by 1e-15 (4.5 ulp; measured 1.23 ulp at x = 28.66; the pieces meet at x = 12);
  * - the normalisation: int M_p cos theta_r dtheta_r over [-pi/2, pi/2] = 1 within
  *   1e-10 for many theta_i, alpha and beta (beta from 1e-5 to pi; 1e-8 for beta =
  *   1e-8, whose width double theta_r resolves only so far), by Gauss-Legendre panels
@@ -23,10 +23,27 @@
 static void test_i0e(void)
 {
     double worst = 0, worst_x = 0;
-    for (int k = 0; k <= 400; ++k) {
-        /* 0 and 1e-6 ... 1e16 logarithmically, then 10 ... 30 densely (the switch). */
+    /* The pieces' edges: the split at 12 and x = 3, below which t = x - 6 is rounded
+     * (longitudinal.h); 40 doubles each side of each, and 1e-3 around them. */
+    static const double edges[2] = {3.0, 12.0};
+    double near[2][100];
+    for (int e = 0; e < 2; ++e) {
+        double lo = edges[e], hi = edges[e];
+        for (int j = 0; j < 40; ++j) {
+            lo = nextafter(lo, 0.0);
+            hi = nextafter(hi, INFINITY);
+            near[e][2 * j] = lo;
+            near[e][2 * j + 1] = hi;
+        }
+        for (int j = 0; j < 20; ++j) near[e][80 + j] = edges[e] + 1e-3 * (j - 9.5) / 9.5;
+    }
+    for (int k = 0; k <= 603; ++k) {
+        /* 0 and 1e-6 ... 1e16 logarithmically, then 10 ... 30 densely (the split at 12),
+         * the edges' neighbours, and 1e300 and DBL_MAX. */
         double x = k == 0 ? 0.0 : k <= 220 ? pow(10.0, -6.0 + 22.0 * (k - 1) / 219.0)
-                                           : 10.0 + 20.0 * (k - 221) / 179.0;
+                                : k <= 400 ? 10.0 + 20.0 * (k - 221) / 179.0
+                                : k <= 600 ? near[(k - 401) / 100][(k - 401) % 100]
+                                : k == 601 ? 1e300 : k == 602 ? DBL_MAX : 1e-300;
         long double want = ref_i0e(x);
         double got = longitudinal_i0e(x);
         double err = (double)(fabsl(got - want) / want);

@@ -24,11 +24,13 @@ typedef struct longitudinal_lobe {
 /* deon selects d'Eon's lobe (MARSCHNER_LONGITUDINAL_DEON). */
 void longitudinal_lobe_init(longitudinal_lobe *lobe, double alpha, double beta, int deon);
 
-/* Below it the power series, above it the asymptotic series: at 20 both reach
- * ~1e-17 (the asymptotic one's smallest term is near e^{-2x}, at k ~ 2x >= 40). */
-#define I0E_SWITCH 20.0
-#define I0E_SERIES_TERMS 36     /* q^k / (k!)^2 < 1e-17 I0 for every x < 20 past it */
-#define I0E_ASYMPTOTIC_TERMS 40 /* up to the asymptotic series' smallest term at x = 20 */
+/* i0e's two pieces (scripts/i0e-coefficients.py writes i0e_coefficients.h): below
+ * I0E_SPLIT a polynomial in t = x - I0E_CENTRE, above it sqrt(u) times one in u = 1/x. */
+#define I0E_SPLIT 12.0
+#define I0E_CENTRE 6.0
+#define I0E_SMALL_DEGREE 33
+#define I0E_LARGE_DEGREE 16
+#define I0E_SLOPE_DEGREE 3
 
 /* a b + c: one rounding where the objects are built with FMA (the kernels), two in
  * the generic objects, where fma() would be a libm call. */
@@ -38,60 +40,49 @@ void longitudinal_lobe_init(longitudinal_lobe *lobe, double alpha, double beta, 
 #define I0E_MADD(a, b, c) ((a) * (b) + (c))
 #endif
 
-/* The rounding error of fl(a b) = ab, exactly: by fma, or by Dekker's product on
- * Veltkamp's split halves without it. For |a b| well inside the double range. */
-VM_INLINE double product_error(double a, double b, double ab)
+/* e^{-x} I0(x) for 0 <= x <= I0E_SPLIT: e^{-x} I0(x) itself by Horner's rule in
+ * t = x - I0E_CENTRE (no exp: the function is completely monotone, its expansion
+ * alternates, and the terms cancel at most 8.6 times, at x = I0E_SPLIT). t is exact
+ * for x >= I0E_CENTRE / 2 (Sterbenz); below it, Fast2Sum gives its rounding e exactly
+ * (|x| < I0E_CENTRE), and e f'(x), f' a cubic fit, is added to the constant term. */
+VM_INLINE double i0e_small_piece(double x)
 {
-#ifdef __FMA__
-    return fma(a, b, -ab);
-#else
-    const double split = 134217729.0; /* 2^27 + 1 */
-    double ca = split * a, ah = ca - (ca - a), al = a - ah;
-    double cb = split * b, bh = cb - (cb - b), bl = b - bh;
-    return ((ah * bh - ab) + ah * bl + al * bh) + al * bl;
-#endif
+    double t = x - I0E_CENTRE;
+    double e = x - (t + I0E_CENTRE); /* 0 for x >= I0E_CENTRE / 2 */
+    double d = i0e_slope[I0E_SLOPE_DEGREE];
+    _Pragma("GCC unroll 8") for (int k = I0E_SLOPE_DEGREE - 1; k >= 0; --k)
+        d = I0E_MADD(d, x, i0e_slope[k]);
+    double p = i0e_small[I0E_SMALL_DEGREE];
+    _Pragma("GCC unroll 64") for (int k = I0E_SMALL_DEGREE - 1; k >= 1; --k)
+        p = I0E_MADD(p, t, i0e_small[k]);
+    return I0E_MADD(p, t, i0e_small[0] + e * d);
 }
 
-VM_INLINE double i0e_power_series(double x)
+/* e^{-x} I0(x) for x >= I0E_SPLIT: sqrt(u) H(u), u = 1/x, H(u) = sqrt(x) e^{-x} I0(x)
+ * fitted on [0, 1 / I0E_SPLIT] (H(0) = 1 / sqrt(2 pi)); positive terms, and u's
+ * rounding reaches H damped by u H' / H < 1 / (8 I0E_SPLIT). Accurate while u is
+ * normal (x < 2^1022); 0 at x = inf. */
+VM_INLINE double i0e_large_piece(double x)
 {
-    /* I0(x) = sum_k (x^2/4)^k / (k!)^2: positive terms. */
-    double xx = x * x, q = 0.25 * xx, d = q > 0.0 ? product_error(x, x, xx) / xx : 0.0;
-    double p = i0e_series[I0E_SERIES_TERMS], dp = i0e_series_k[I0E_SERIES_TERMS];
-    _Pragma("GCC unroll 64") for (int k = I0E_SERIES_TERMS - 1; k >= 0; --k) {
-        p = I0E_MADD(p, q, i0e_series[k]);
-        dp = I0E_MADD(dp, q, i0e_series_k[k]);
-    }
-    return (p + d * dp) * vm_exp(-x);
+    double u = 1.0 / x;
+    double h = i0e_large[I0E_LARGE_DEGREE];
+    _Pragma("GCC unroll 64") for (int k = I0E_LARGE_DEGREE - 1; k >= 0; --k)
+        h = I0E_MADD(h, u, i0e_large[k]);
+    return h * sqrt(u);
 }
 
-VM_INLINE double i0e_asymptotic_series(double x)
-{
-    /* e^{-x} I0(x) ~ (2 pi x)^{-1/2} sum_k ((2k-1)!!)^2 / (k! (8x)^k). */
-    double u = 1.0 / x, xu = x * u;
-    double du = (1.0 - xu) - product_error(x, u, xu); /* u (1 + du) = 1/x */
-    double a = i0e_asymptotic[I0E_ASYMPTOTIC_TERMS], da = i0e_asymptotic_k[I0E_ASYMPTOTIC_TERMS];
-    _Pragma("GCC unroll 64") for (int k = I0E_ASYMPTOTIC_TERMS - 1; k >= 0; --k) {
-        a = I0E_MADD(a, u, i0e_asymptotic[k]);
-        da = I0E_MADD(da, u, i0e_asymptotic_k[k]);
-    }
-    return (a + du * da) / sqrt(MARSCHNER_TWO_PI * x);
-}
-
-/* exp(-x) I0(x) for x >= 0, I0 the modified Bessel function of order 0: below the
- * switch the power series, above it the asymptotic one, each formed by Horner's rule
- * on its coefficients (i0e_coefficients.h); within 2.2 ulp of a long-double reference
- * (tests/test_longitudinal.c). The rounding d of each series' variable (q = x^2/4,
- * u = 1/x) enters term k as (1 + d)^k: d sum k c_k q^k, formed beside, is added back.
- * Written as a branch: the scalar path forms one series, a lane loop (gcc's
- * if-conversion) both and a select, each lane's value the same. */
+/* exp(-x) I0(x) for x >= 0, I0 the modified Bessel function of order 0: both pieces
+ * formed, each on its argument clamped to its side of the split (so that neither
+ * forms inf or NaN from a finite x), and one selected; NaN gives NaN. Branch-free, so
+ * the scalar path and a lane loop run the same operations. Against mpmath over
+ * [0, 1e300] and up to DBL_MAX: within 1.76 ulp without FMA, 1.40 with it (1.23 ulp
+ * against test_longitudinal's long-double reference). */
 VM_INLINE double longitudinal_i0e(double x)
 {
-    double r;
-    if (x < I0E_SWITCH)
-        r = i0e_power_series(x);
-    else
-        r = i0e_asymptotic_series(x);
-    return r;
+    double xs = x < I0E_SPLIT ? x : I0E_SPLIT;
+    double xl = x < I0E_SPLIT ? I0E_SPLIT : x;
+    double small = i0e_small_piece(xs), large = i0e_large_piece(xl);
+    return x < I0E_SPLIT ? small : large;
 }
 
 /* What every lobe's factor needs of the two angles (theta_a, theta_b: omega_i and
