@@ -29,6 +29,8 @@ for group in "${groups[@]}"; do
       # the Python bindings (bindings/python), their pictures and their tests
       python3-dev python3-venv python3-setuptools python3-wheel
       python3-cffi python3-numpy python3-pytest python3-pil
+      # the check that i0e's committed coefficients are what their fit gives
+      python3-mpmath
       # the ABI baseline test (abidw, abidiff)
       abigail-tools
       # Mitsuba 3's llvm_* variants (the wavefront plugin, marschner.mitsuba, and its
