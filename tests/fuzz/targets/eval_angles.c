@@ -3,7 +3,13 @@
  * Requires: MARSCHNER_ERROR_INVALID_ANGLE exactly when some theta is outside
  * [-pi/2, pi/2] or not finite, or some phi is not finite, and then nothing
  * written; otherwise success with every S and lobe finite and non-negative, the
- * lobes summing to S, and each item bit-identical to the single-item call. */
+ * lobes summing to S, each item bit-identical to the single-item call, and the
+ * batch against the same model made on the scalar path (MARSCHNER_ISA=scalar):
+ * bit-identical with the Gaussian M_p, within the documented 2e-13 relative with
+ * d'Eon's (docs/simd.md). */
+#define _POSIX_C_SOURCE 200112L /* setenv */
+#include <stdlib.h>
+
 #include "../fuzz_params.h"
 
 #define MAX_ITEMS 8
@@ -88,6 +94,37 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             FUZZ_REQUIRE(fabs(sum - s[c]) <= 1e-12 * s[c], "lobes sum to %.17g, S is %.17g",
                          sum, s[c]);
         }
+    }
+    /* The scalar path's S for the same items (an elliptical fiber has no kernel:
+     * nothing to compare). The ISA is read when a model is made. */
+    int elliptical = (p.features & MARSCHNER_FEATURE_ECCENTRICITY) && p.eccentricity != 1.0;
+    if (!elliptical) {
+        const char *was = getenv("MARSCHNER_ISA");
+        char saved[32] = "";
+        if (was) snprintf(saved, sizeof saved, "%s", was);
+        setenv("MARSCHNER_ISA", "scalar", 1);
+        marschner_model_t *scalar = NULL;
+        rc = marschner_model_create(&p, &scalar);
+        if (was) setenv("MARSCHNER_ISA", saved, 1);
+        else unsetenv("MARSCHNER_ISA");
+        FUZZ_REQUIRE(rc == MARSCHNER_SUCCESS, "the scalar path's model: %s",
+                     marschner_result_name(rc));
+        double srgb[3 * MAX_ITEMS];
+        rc = marschner_eval_angles_batch(scalar, n, ti, pi_, tr, pr, srgb, NULL);
+        FUZZ_REQUIRE(rc == MARSCHNER_SUCCESS, "the scalar path gave %s",
+                     marschner_result_name(rc));
+        int gaussian = p.longitudinal == MARSCHNER_LONGITUDINAL_GAUSSIAN;
+        for (size_t k = 0; k < 3 * n; ++k) {
+            double a = rgb[k], b = srgb[k];
+            FUZZ_REQUIRE(gaussian ? memcmp(&a, &b, sizeof a) == 0
+                                  : fabs(a - b) <= 2e-13 * fmax(fabs(a), fabs(b)),
+                         "item %zu channel %zu: %.17g here, %.17g on the scalar path "
+                         "(theta_i %.17g phi_i %.17g theta_r %.17g phi_r %.17g, eta %.17g, "
+                         "azimuthal %d, longitudinal %d)", k / 3, k % 3, a, b, ti[k / 3],
+                         pi_[k / 3], tr[k / 3], pr[k / 3], p.eta, (int)p.azimuthal,
+                         (int)p.longitudinal);
+        }
+        marschner_model_destroy(scalar);
     }
     marschner_model_destroy(model);
     return 0;
