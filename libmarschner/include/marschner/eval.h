@@ -39,10 +39,10 @@ MARSCHNER_EXTERN_C_BEGIN
  * Where the CPU and model have a vector kernel (docs/simd.md) a batch runs it,
  * within 2e-13 relative (times the size of the value's exponent) of the scalar
  * path that MARSCHNER_ISA=scalar selects. Since 1.4 the Kajiya-Kay kind and the
- * cubic circular fiber with the Gaussian M_p give the scalar path's bits there, and
- * their batches narrower than a vector (a single item among them) run the scalar
- * path, at its cost; in other configurations a single item costs up to twice the
- * scalar path's. */
+ * circular fiber with the Gaussian M_p, cubic or exact, give the scalar path's bits
+ * there; batches of Kajiya-Kay and of that cubic fiber narrower than a vector (a
+ * single item among them) run the scalar path, at its cost; in other configurations
+ * a single item costs up to twice the scalar path's. */
 
 /* Batch over n items; each array has n entries. rgb has 3n doubles, lobes (or
  * NULL) 9n. n = 0 succeeds and writes nothing. Since 1.0. */
