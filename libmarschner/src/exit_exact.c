@@ -76,7 +76,8 @@ static void add_root(const exit_map *m, double ulo, double uhi, double olo, doub
                      double target, double guess, double side, double roots[EXIT_MAX_ROOTS],
                      double cos_roots[EXIT_MAX_ROOTS], int *n)
 {
-    if (!(uhi > ulo) || target < fmin(olo, ohi) || target > fmax(olo, ohi) || *n >= EXIT_MAX_ROOTS)
+    if (!(uhi > ulo) || target < fmin(olo, ohi) || target > fmax(olo, ohi) ||
+        *n >= EXIT_MAX_ROOTS)
         return;
     double u = solve_piece(m, ulo, uhi, olo, ohi, target, guess);
     roots[*n] = side * (MARSCHNER_HALF_PI - u);

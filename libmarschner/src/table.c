@@ -239,7 +239,8 @@ static void probe_errors(marschner_table_t *t, int p, double floor, double err[3
         refraction_at(&t->model, theta, &r);
         for (uint32_t j2 = 0; j2 <= 2 * (np - 1); ++j2) {
             int odd_u = i2 & 1, odd_v = j2 & 1;
-            float *dst = kept ? kept + ((size_t)i2 * keep->phi_count + j2) * (size_t)channels : NULL;
+            float *dst =
+                kept ? kept + ((size_t)i2 * keep->phi_count + j2) * (size_t)channels : NULL;
             if (!odd_u && !odd_v) {
                 if (dst) {
                     const float *node = t->plane[p] +
@@ -266,7 +267,7 @@ static void probe_errors(marschner_table_t *t, int p, double floor, double err[3
 static uint32_t refined(uint32_t count) { return 2u * (count - 1u) + 1u; }
 
 /* Builds lobe p's plane, refining a chosen grid until its probes hold the
- * tolerance; a refined plane's nodes are the grid before it's nodes and probes. */
+ * tolerance; a refined plane's nodes are the nodes and probes of the grid before it. */
 static marschner_result_t build_lobe(marschner_table_t *t, int p, const marschner_table_desc_t *desc)
 {
     marschner_table_info_t *in = &t->info;
@@ -287,7 +288,8 @@ static marschner_result_t build_lobe(marschner_table_t *t, int p, const marschne
         probes.values = NULL;
         if (!built) return MARSCHNER_ERROR_OUT_OF_MEMORY;
         /* Kept where a refinement may follow and the probe grid is within the node
-         * limit (a next plane is smaller); out of memory, the next plane is evaluated. */
+         * limit (a next plane is smaller), so that a build holds at most the plane and
+         * 4 times its nodes at once; out of memory, the next plane is evaluated. */
         probes.phi_count = 2 * np - 1;
         uint64_t probe_nodes = (uint64_t)(2 * nt - 1) * probes.phi_count;
         if (chosen && probe_nodes <= TABLE_NODE_LIMIT)
