@@ -18,9 +18,10 @@
 # (19 s a run, its long-double references; its single cubic items are the scalar
 # path on every ISA, dispatch.c's scalar_below) and the eval-gradient corpus (25 s a
 # run, elliptical models tabulating their TRT power; the S it gives is the eval
-# call's, whose corpus, eval-angles, is rerun). test_simd, test_frame, test_table_simd compare every ISA with the
-# scalar path inside one run, test_stability every ISA with the quad-precision
-# reference, and test_vmath is built per ISA: suite 'isa' too.
+# call's, whose corpus, eval-angles, is rerun). test_simd, test_frame and
+# test_table_simd compare every ISA with the scalar path inside one run,
+# test_stability every ISA with the quad-precision reference, and test_vmath is
+# built per ISA: suite 'isa' too.
 isa_rerun_tests = [
   'test_r_lobe', 'test_energy_integral', 'test_symmetry', 'test_continuity', 'test_bad_input',
   'test_batch', 'test_check_batch', 'test_kajiya_kay', 'test_gradient', 'test_features',

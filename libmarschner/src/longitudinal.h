@@ -136,14 +136,14 @@ VM_INLINE void longitudinal_geometry_init(longitudinal_geometry *g, int deon, do
  * that of the shifted angle itself). The integral of M_p cos theta_b over theta_b in
  * [-pi/2, pi/2] is 1 for every a'. */
 VM_INLINE double longitudinal_deon_terms(const longitudinal_lobe *lobe, double sin_a,
-                                        double cos_a_, double sin_h, double cos_h, double sin_d,
+                                        double cos_a, double sin_h, double cos_h, double sin_d,
                                         double cos_d, double cos_b)
 {
-    double cos_a = cos_a_ * lobe->cos_two_alpha + sin_a * lobe->sin_two_alpha;
+    double cos_ap = cos_a * lobe->cos_two_alpha + sin_a * lobe->sin_two_alpha; /* cos a' */
     double sh = sin_h * lobe->cos_alpha - cos_h * lobe->sin_alpha;  /* sin(theta_h - alpha) */
     double cd = cos_d * lobe->cos_alpha - sin_d * lobe->sin_alpha;  /* cos(theta_d + alpha) */
-    double s = cos_a >= 0.0 ? sh : cd;
-    double a = fabs(cos_a) * cos_b * lobe->inv_v;
+    double s = cos_ap >= 0.0 ? sh : cd;
+    double a = fabs(cos_ap) * cos_b * lobe->inv_v;
     return vm_exp(-2.0 * s * s * lobe->inv_v) * longitudinal_i0e(a) * lobe->deon_norm;
 }
 

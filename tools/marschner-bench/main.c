@@ -777,11 +777,11 @@ static double plan_error(const workload *w)
     return worst;
 }
 
-/* Whether a path has a row on a workload: tables on circular fibers, plans on
- * their scenes (beside the full cubic batch), sampling on the circular fibers. */
 /* Whether a path is measured at all: a table row --tables left out is not. */
 static int path_on(const path *pa) { return pa->call != CALL_TABLE || pa->tolerance > 0.0; }
 
+/* Whether a path has a row on a workload: tables on circular fibers, plans on
+ * their scenes (beside the full cubic batch), sampling on the circular fibers. */
 static int path_applies(const path *pa, const workload *w)
 {
     if (!path_on(pa)) return 0;
