@@ -110,9 +110,8 @@ int exit_exact_roots(const exit_map *m, double phi, double roots[EXIT_MAX_ROOTS]
                      exact_caustic_start(u_c, 0.0, o_turn, o_end, -abase), -side, roots,
                      cos_roots, &n);
     } else {
-        /* dO/du = 2 at the edge (u = 0: -dO/dgamma) and at gamma = 0 2 (1 - x) = 2 (1 -
-         * x^2) / (1 + x) for TT, 2 - 4x for TRT */
-        double k1 = m->p == 1 ? 2.0 * m->one_minus_x2 / (1.0 + m->x) : 2.0 - 4.0 * m->x;
+        /* dO/du at the edge (u = 0: -dO/dgamma) and at gamma = 0 */
+        double k1 = exit_exact_centre_slope(m->p, m->x, m->one_minus_x2);
         add_root(m, 0.0, h, o_end, 0.0, -abase,
                  exact_inverse_hermite(0.0, h, o_end, 0.0, -m->end_slope, k1, -abase), -side,
                  roots, cos_roots, &n);

@@ -79,6 +79,13 @@ VM_INLINE void exit_exact_caustic(double x, double omx2, double *hc, double *cos
     *curvature = 1.5 * 5.19615242270663188058 * x * x * x * h / (omx2 * sqrt(omx2));
 }
 
+/* dO/du at gamma = 0 (u = pi/2), -dO/dgamma there: 2 (1 - x) = 2 (1 - x^2) / (1 + x)
+ * for TT, 2 - 4x for TRT (without a caustic, x < 1/2). p is a constant where inlined. */
+VM_INLINE double exit_exact_centre_slope(int p, double x, double omx2)
+{
+    return p == 1 ? 2.0 * omx2 / (1.0 + x) : 2.0 - 4.0 * x;
+}
+
 /* A start inside the bracket for a monotone piece with nonzero end slopes: the cubic
  * Hermite interpolant of the inverse map u(O) on [olo, ohi], given dO/du at both
  * ends (k0 at ulo, k1 at uhi). */

@@ -151,9 +151,10 @@ void ISA_NAME(exact_block_eval)(const marschner_model_t *m, size_t n, const doub
                 double o_end = exit_exact_odd(1, eb.x[l], eb.one_minus_x2[l], 0.0, &slope0);
                 double target = -fabs(wrap_once(phi_arr[l] - MARSCHNER_PI));
                 double use = target >= (o_end < 0.0 ? o_end : 0.0) ? 1.0 : 0.0;
-                /* dO/du = 2 at the edge and 2 (1 - x) = 2 (1 - x^2) / (1 + x) at gamma = 0 */
+                /* dO/du at the edge and at gamma = 0 */
                 double guess = exact_inverse_hermite(0.0, MARSCHNER_HALF_PI, o_end, 0.0, -slope0,
-                                                    2.0 * eb.one_minus_x2[l] / (1.0 + eb.x[l]),
+                                                    exit_exact_centre_slope(1, eb.x[l],
+                                                                            eb.one_minus_x2[l]),
                                                     target);
                 lane_root_start(&eb.tt, l, 0.0, MARSCHNER_HALF_PI, o_end, 0.0, target, use, guess);
             }
@@ -218,11 +219,13 @@ void ISA_NAME(exact_block_eval)(const marschner_model_t *m, size_t n, const doub
                            EXACT_FLAG(-abase <= hi_c) * (1.0 - twice);
             double guess_a = exact_caustic_start(u_c, MARSCHNER_HALF_PI, o_turn, 0.0, abase);
             double guess_b = exact_caustic_start(u_c, 0.0, o_turn, o_end, abase);
-            /* dO/du = 2 at the edge and 2 - 4x at gamma = 0 without a caustic */
+            /* dO/du at the edge and at gamma = 0 without a caustic */
             double guess_c = caustic != 0.0
                                  ? exact_caustic_start(u_c, 0.0, o_turn, o_end, -abase)
                                  : exact_inverse_hermite(0.0, MARSCHNER_HALF_PI, o_end, 0.0,
-                                                        -slope0, 2.0 - 4.0 * x, -abase);
+                                                        -slope0,
+                                                        exit_exact_centre_slope(2, x, omx2),
+                                                        -abase);
             lane_root_start(&eb.trt[0], l, u_c, MARSCHNER_HALF_PI, o_turn, 0.0, abase, use_a,
                             guess_a);
             lane_root_start(&eb.trt[1], l, 0.0, u_c, o_end, o_turn, abase, use_b, guess_b);
