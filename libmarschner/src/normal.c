@@ -85,7 +85,12 @@ void normal_interval_init(normal_interval *s, double a, double b)
     else
         s->mass = (0.5 - s->lower) + (0.5 - s->upper);
     if (s->mass < 0.0) s->mass = 0.0;
-    s->log_mass = log(s->mass);
+    s->log_mass = NAN; /* normal_interval_log_mass forms it when asked */
+}
+
+double normal_interval_log_mass(const normal_interval *s)
+{
+    return s->far ? s->log_mass : log(s->mass);
 }
 
 double normal_interval_density(const normal_interval *s, double x)

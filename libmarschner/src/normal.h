@@ -30,10 +30,14 @@ typedef struct normal_interval {
     int far;
     double x0;       /* far: the end nearest 0 */
     double m;        /* far: mass / phi(x0) */
-    double log_mass; /* log(mass), finite whenever the interval has a < b */
+    double log_mass; /* far: log(mass) */
 } normal_interval;
 
 void normal_interval_init(normal_interval *s, double a, double b);
+
+/* log(mass), finite whenever the interval has a < b (near 0 formed here, so that a
+ * caller that takes the mass itself pays no log). */
+double normal_interval_log_mass(const normal_interval *s);
 
 /* phi(x) / mass, the truncated density at x in [a, b], finite and > 0 wherever
  * phi(x) / phi(x0) does not underflow. */

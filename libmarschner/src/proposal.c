@@ -160,32 +160,50 @@ void proposal_init(proposal *pr, const marschner_model_t *m, double theta_r)
     pr->uniform = 0.0;
     for (int c = 0; c < PROPOSAL_COMPONENTS; ++c) pr->choice[c] = 0.0;
     if (m->kajiya_kay) return;
-    double power[PROPOSAL_COMPONENTS], log_weight[PROPOSAL_COMPONENTS], top = -INFINITY;
+    double power[PROPOSAL_COMPONENTS], weight[PROPOSAL_COMPONENTS];
     component_powers(m, theta_r, power);
     /* theta_i in [-pi/2, pi/2] is theta_h in [(theta_r - pi/2) / 2, (theta_r + pi/2) / 2]. */
     double lo = 0.5 * (theta_r - MARSCHNER_HALF_PI), hi = 0.5 * (theta_r + MARSCHNER_HALF_PI);
+    int any = 0, in_logs = 0;
     for (int c = 0; c < PROPOSAL_COMPONENTS; ++c) {
-        log_weight[c] = -INFINITY;
+        weight[c] = 0.0;
         if (!component_on(m, c) || !(power[c] > 0.0)) continue;
-        /* Each component's power times its lobe's mass inside the range, in logs: a
-         * lobe 38 widths outside the range has a mass of 1e-314, which must neither
-         * vanish nor, alone, divide its density into an overflow. */
-        double log_mass = 0.0; /* the vMF draw covers all of [-pi/2, pi/2] */
-        if (!pr->deon) {
-            double alpha = component_alpha(m, c), beta = component_beta(m, c);
-            normal_interval_init(&pr->range[c], (lo - alpha) / beta, (hi - alpha) / beta);
-            log_mass = pr->range[c].log_mass;
+        any = 1;
+        if (pr->deon) { /* the vMF draw covers all of [-pi/2, pi/2]: mass 1 */
+            weight[c] = power[c];
+            continue;
         }
-        log_weight[c] = log(power[c]) + log_mass;
-        if (log_weight[c] > top) top = log_weight[c];
+        double alpha = component_alpha(m, c), beta = component_beta(m, c);
+        normal_interval_init(&pr->range[c], (lo - alpha) / beta, (hi - alpha) / beta);
+        weight[c] = power[c] * pr->range[c].mass;
+        /* Each component's power times its lobe's mass inside the range: a lobe 38
+         * widths outside the range has a mass of 1e-314, which must neither vanish
+         * nor, alone, divide its density into an overflow. Such weights (far, or
+         * below 2^-900) are taken in logs; the others as they are, without a log
+         * and an exp each. */
+        in_logs |= pr->range[c].far || !(weight[c] >= 0x1p-900);
     }
-    if (!(top > -INFINITY && top < INFINITY)) { /* no lobe carries power here (opaque, lobes off) */
+    if (!any) { /* no lobe carries power here (opaque, lobes off) */
         pr->uniform = 1.0;
         return;
     }
+    if (in_logs) {
+        double log_weight[PROPOSAL_COMPONENTS], top = -INFINITY;
+        for (int c = 0; c < PROPOSAL_COMPONENTS; ++c) {
+            log_weight[c] = -INFINITY;
+            if (!component_on(m, c) || !(power[c] > 0.0)) continue;
+            log_weight[c] = log(power[c]) + (pr->deon ? 0.0 : normal_interval_log_mass(&pr->range[c]));
+            if (log_weight[c] > top) top = log_weight[c];
+        }
+        if (!(top > -INFINITY && top < INFINITY)) {
+            pr->uniform = 1.0;
+            return;
+        }
+        for (int c = 0; c < PROPOSAL_COMPONENTS; ++c) weight[c] = exp(log_weight[c] - top);
+    }
     double total = 0.0;
-    for (int c = 0; c < PROPOSAL_COMPONENTS; ++c) total += exp(log_weight[c] - top);
-    for (int c = 0; c < PROPOSAL_COMPONENTS; ++c) pr->choice[c] = exp(log_weight[c] - top) / total;
+    for (int c = 0; c < PROPOSAL_COMPONENTS; ++c) total += weight[c];
+    for (int c = 0; c < PROPOSAL_COMPONENTS; ++c) pr->choice[c] = weight[c] / total;
     /* A defensive share of the uniform sphere keeps the pdf > 0 and the weight finite
      * wherever S is, far outside every lobe's draw included. */
     pr->uniform = m->elliptical ? ELLIPSE_UNIFORM_SHARE : DEFENSIVE_UNIFORM_SHARE;
