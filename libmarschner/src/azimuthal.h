@@ -197,9 +197,10 @@ typedef struct azimuthal_derivatives {
 /* The density in phi of h uniform on [-1, 1] through an exit map, one path's
  * term: (1/2) dh/dphi = cos gamma / (2 |dphi/dgamma|), the slope floored as the
  * bare lobe's. The sampler's azimuth (proposal.c); N_p without its attenuation. */
-static inline double pushforward_term(double cos_gamma, double slope)
+VM_INLINE double pushforward_term(double cos_gamma, double slope)
 {
-    return cos_gamma / (2.0 * fmax(fabs(slope), BARE_SLOPE_FLOOR));
+    double s = fabs(slope); /* a select, not fmax, so that the lanes vectorise it */
+    return cos_gamma / (2.0 * (s > BARE_SLOPE_FLOOR ? s : BARE_SLOPE_FLOOR));
 }
 
 /* N_TT(phi) per channel, from the TT map (p = 1) of the same refraction; d (or

@@ -379,7 +379,7 @@ static void eval_circle_or_eta_star(const marschner_model_t *m, const refraction
                 out[c] *= scale[c];
             }
         }
-        if (za) za->trt = trt;
+        if (za) eval_azimuths_set_trt(za, &trt, &m->glint);
     }
 }
 
@@ -529,9 +529,18 @@ void eval_item(const marschner_model_t *m, double theta_i, double phi_i, double 
 }
 
 void eval_item_azimuths(const marschner_model_t *m, double theta_i, double phi_i,
-                        double theta_r, double phi_r, double *rgb, eval_azimuths *za)
+                        double theta_r, double phi_r, double *rgb, double *lobes,
+                        eval_azimuths *za)
 {
-    eval_item_full(m, theta_i, phi_i, theta_r, phi_r, rgb, NULL, NULL, za);
+    eval_item_full(m, theta_i, phi_i, theta_r, phi_r, rgb, lobes, NULL, za);
+}
+
+void eval_azimuths_set_trt(eval_azimuths *za, const exit_map *trt, const glint_params *g)
+{
+    double one_minus_t;
+    za->glint_t = glint_strength(trt, g, &one_minus_t);
+    za->glint_dh = glint_extent(trt, g);
+    za->phi_c = trt->phi_c;
 }
 
 /* Every batch size runs the kernel where the model has one, so that an item's S does
@@ -548,12 +557,25 @@ void eval_block(const marschner_model_t *m, size_t n, const double *theta_i, con
                 const double *theta_r, const double *phi_r, double *rgb, double *lobes)
 {
     if (eval_block_vectorised(m, n)) {
-        m->block_kernel(m, n, theta_i, phi_i, theta_r, phi_r, rgb, lobes);
+        m->block_kernel(m, n, theta_i, phi_i, theta_r, phi_r, rgb, lobes, NULL);
         return;
     }
     for (size_t i = 0; i < n; ++i)
         eval_item(m, theta_i[i], phi_i[i], theta_r[i], phi_r[i], rgb + 3 * i,
                   lobes ? lobes + 9 * i : NULL, NULL);
+}
+
+void eval_block_azimuths(const marschner_model_t *m, size_t n, const double *theta_i,
+                         const double *phi_i, const double *theta_r, const double *phi_r,
+                         double *rgb, eval_azimuths *za)
+{
+    if (eval_block_vectorised(m, n)) {
+        m->block_kernel(m, n, theta_i, phi_i, theta_r, phi_r, rgb, NULL, za);
+        return;
+    }
+    for (size_t i = 0; i < n; ++i)
+        eval_item_azimuths(m, theta_i[i], phi_i[i], theta_r[i], phi_r[i], rgb + 3 * i, NULL,
+                           za + i);
 }
 
 int eval_angles_ok(double theta_i, double phi_i, double theta_r, double phi_r)

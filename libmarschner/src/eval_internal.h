@@ -9,6 +9,7 @@
 #include "marschner/result.h"
 
 #include "angles.h"
+#include "azimuthal.h"
 #include "exit_angle.h"
 
 typedef struct eval_derivatives {
@@ -62,16 +63,28 @@ void eval_block(const marschner_model_t *m, size_t n, const double *theta_i, con
 /* What the sampler's density (proposal.c) takes from an evaluation of a circular
  * fiber, so that a sample finds the exit-map roots once: the pair's azimuth, each
  * lobe's pushforward density there (R: cos(gamma_i) / 4; TT, TRT: the sum of
- * pushforward_term over the paths, azimuthal.h) and the TRT map. */
+ * pushforward_term over the paths, azimuthal.h) and what the glint share needs of
+ * the TRT map. The vector kernels fill it too (eval_block_azimuths). */
 typedef struct eval_azimuths {
     int ok;                            /* 0 for an elliptical fiber or Kajiya-Kay: unset */
     azimuth az;
     double bare[MARSCHNER_LOBE_COUNT]; /* of the lobes the model computes */
-    exit_map trt;                      /* when TRT is computed */
+    /* when TRT is computed: its map's glint_strength t, glint_extent dh and caustic
+     * azimuth phi_c (azimuthal.h) */
+    double glint_t, glint_dh, phi_c;
 } eval_azimuths;
 
-/* eval_item (rgb only) that also fills *za. */
+/* eval_item (without derivatives) that also fills *za (or NULL). */
 void eval_item_azimuths(const marschner_model_t *m, double theta_i, double phi_i,
-                        double theta_r, double phi_r, double *rgb, eval_azimuths *za);
+                        double theta_r, double phi_r, double *rgb, double *lobes,
+                        eval_azimuths *za);
+
+/* za's TRT fields from the TRT map m. */
+void eval_azimuths_set_trt(eval_azimuths *za, const exit_map *trt, const glint_params *g);
+
+/* eval_block that also fills za[0 .. n) (za[i].ok 0 where the model has none). */
+void eval_block_azimuths(const marschner_model_t *m, size_t n, const double *theta_i,
+                         const double *phi_i, const double *theta_r, const double *phi_r,
+                         double *rgb, eval_azimuths *za);
 
 #endif /* MARSCHNER_EVAL_INTERNAL_H */

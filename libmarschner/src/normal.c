@@ -1,21 +1,16 @@
-/* The standard normal's lower tail and its quantile: erfc for the tail, a
- * rational first guess (Abramowitz and Stegun 26.2.23) and Halley's iteration. */
+/* The standard normal's quantile and truncated intervals: the tail from normal.h's
+ * fitted form, a rational first guess (Abramowitz and Stegun 26.2.23) and Halley's
+ * iteration. */
 #include <math.h>
 
 #include "normal.h"
 #include "numeric.h"
 
-#define SQRT_HALF 0.70710678118654752440
 #define SQRT_TWO_PI 2.50662827463100050242
 
 /* Below it the quantile's Halley step would need exp(x^2 / 2) past the overflow;
  * the probability this cut moves is below 1e-300. */
 #define QUANTILE_P_MIN 1e-300
-
-double normal_lower(double x)
-{
-    return 0.5 * erfc(-x * SQRT_HALF);
-}
 
 double normal_lower_quantile(double p)
 {
@@ -43,10 +38,6 @@ double normal_mills(double x)
     return 1.0 / t;
 }
 
-/* Below it a tail is under 2^-54, and of an interval about 0 (whose mass is then
- * at least 1/2) it is taken as 0. */
-#define NEGLIGIBLE_TAIL -8.3
-
 #define LOG_SQRT_TWO_PI 0.91893853320467274178
 
 /* exp(-(x^2 - x0^2) / 2) for the far form: (x - x0)(x + x0) has no cancellation. */
@@ -73,18 +64,9 @@ void normal_interval_init(normal_interval *s, double a, double b)
         s->lower = s->upper = 0.0;
         return;
     }
-    int about_zero = a < 0.0 && b > 0.0;
     s->x0 = 0.0;
     s->m = 0.0;
-    s->lower = about_zero && a < NEGLIGIBLE_TAIL ? 0.0 : normal_lower(a);
-    s->upper = about_zero && -b < NEGLIGIBLE_TAIL ? 0.0 : normal_lower(-b);
-    if (b <= 0.0)
-        s->mass = normal_lower(b) - s->lower;
-    else if (a >= 0.0)
-        s->mass = normal_lower(-a) - s->upper;
-    else
-        s->mass = (0.5 - s->lower) + (0.5 - s->upper);
-    if (s->mass < 0.0) s->mass = 0.0;
+    normal_near_masses(a, b, &s->lower, &s->upper, &s->mass);
     s->log_mass = NAN; /* normal_interval_log_mass forms it when asked */
 }
 
@@ -95,9 +77,8 @@ double normal_interval_log_mass(const normal_interval *s)
 
 double normal_interval_density(const normal_interval *s, double x)
 {
-    static const double inv_sqrt_two_pi = 0.39894228040143267794;
     if (s->far) return far_ratio(x, s->x0) / s->m; /* phi(x) / (phi(x0) m) */
-    return inv_sqrt_two_pi * exp(-0.5 * x * x) / s->mass;
+    return normal_near_density(x, s->mass);
 }
 
 /* The far upper tail's inversion: the x in [a, b] with P(X >= x | [a, b]) = w, i.e.

@@ -3,9 +3,75 @@
 #ifndef MARSCHNER_NORMAL_H
 #define MARSCHNER_NORMAL_H
 
-/* Phi(x) = P(X <= x) for x <= 0 (the lower tail, to full relative accuracy down to
- * the underflow of erfc); callers form the upper tail as normal_lower(-x). */
-double normal_lower(double x);
+#include <math.h>
+
+#include "normal_coefficients.h"
+#include "simd/vmath.h"
+
+/* scripts/normal-coefficients.py's pieces: their ends, centres and degrees. */
+#define NORMAL_TAIL_NEAR_END 1.0
+#define NORMAL_TAIL_MIDDLE_END 3.0
+#define NORMAL_TAIL_ASYMPTOTIC_FROM 8.0
+#define NORMAL_TAIL_NEAR_DEGREE 16
+#define NORMAL_TAIL_MIDDLE_DEGREE 18
+#define NORMAL_TAIL_FAR_DEGREE 22
+#define NORMAL_TAIL_ASYMPTOTIC_DEGREE 10
+/* Beyond it Phi(-y) < 2^-1075: 0. */
+#define NORMAL_TAIL_ZERO 38.6
+
+/* Horner's rule on coefficients c[0..degree], low first, unrolled, so that a lane
+ * loop calling it vectorises; a * b + c rounded twice on every ISA
+ * (-ffp-contract=off), so that the lanes and the scalar path agree to the bit. */
+#define NORMAL_HORNER(result, c, degree, t)                                   \
+    do {                                                                      \
+        double h_ = (c)[degree];                                              \
+        _Pragma("GCC unroll 32") for (int k_ = (degree) - 1; k_ >= 0; --k_)   \
+            h_ = h_ * (t) + (c)[k_];                                          \
+        (result) = h_;                                                        \
+    } while (0)
+
+/* Phi(-y) = P(X >= y) for y >= 0 (NaN gives NaN): e^{-y^2/2} Q(y), Q from its
+ * fitted pieces (normal_coefficients.h), all four formed on arguments clamped to
+ * their ranges and one selected. e^{-y^2/2} keeps its relative accuracy for large y:
+ * y = y_h + y_l with y_h of 26 bits, so y_h^2 / 2 is exact, and
+ * e^{-(y^2 - y_h^2)/2} = e^{-d}, d = (y - y_h)(y + y_h) / 2 < 2^-14, by its cubic.
+ * Branch-free and without calls: the scalar path and the lanes run the same
+ * operations. Within 2.5 ulp of mpmath's (test_normal). */
+VM_INLINE double normal_tail(double y)
+{
+    double yn = y < NORMAL_TAIL_NEAR_END ? y : NORMAL_TAIL_NEAR_END;
+    double ym = y < NORMAL_TAIL_MIDDLE_END ? (y > NORMAL_TAIL_NEAR_END ? y : NORMAL_TAIL_NEAR_END)
+                                           : NORMAL_TAIL_MIDDLE_END;
+    double yf = y < NORMAL_TAIL_ASYMPTOTIC_FROM
+                    ? (y > NORMAL_TAIL_MIDDLE_END ? y : NORMAL_TAIL_MIDDLE_END)
+                    : NORMAL_TAIL_ASYMPTOTIC_FROM;
+    double ya = y > NORMAL_TAIL_ASYMPTOTIC_FROM
+                    ? (y < NORMAL_TAIL_ZERO ? y : NORMAL_TAIL_ZERO)
+                    : NORMAL_TAIL_ASYMPTOTIC_FROM;
+    double qn, qm, qf, qa;
+    NORMAL_HORNER(qn, normal_tail_near, NORMAL_TAIL_NEAR_DEGREE, yn - 0.5);
+    NORMAL_HORNER(qm, normal_tail_middle, NORMAL_TAIL_MIDDLE_DEGREE, ym - 2.0);
+    NORMAL_HORNER(qf, normal_tail_far, NORMAL_TAIL_FAR_DEGREE, yf - 5.5);
+    NORMAL_HORNER(qa, normal_tail_asymptotic, NORMAL_TAIL_ASYMPTOTIC_DEGREE, 1.0 / (ya * ya));
+    qa = qa / ya;
+    double q = y < NORMAL_TAIL_NEAR_END ? qn
+               : y < NORMAL_TAIL_MIDDLE_END ? qm
+               : y < NORMAL_TAIL_ASYMPTOTIC_FROM ? qf : qa;
+    double yc = y < NORMAL_TAIL_ZERO ? y : NORMAL_TAIL_ZERO; /* inf: no inf - inf below */
+    double yh = vm_double(vm_bits(yc) & 0xfffffffff8000000ull);
+    double d = 0.5 * (yc - yh) * (yc + yh);
+    double e = vm_exp(-0.5 * yh * yh) * (1.0 - d * (1.0 - d * (0.5 - d * (1.0 / 6.0))));
+    double p = e * q;
+    return y < NORMAL_TAIL_ZERO ? p : (y == y ? 0.0 : y);
+}
+
+/* Phi(x) = P(X <= x): for x <= 0 the lower tail to full relative accuracy down to
+ * its underflow (normal_tail); callers form the upper tail as normal_lower(-x). */
+VM_INLINE double normal_lower(double x)
+{
+    double tail = normal_tail(fabs(x));
+    return x <= 0.0 ? tail : 1.0 - tail;
+}
 
 /* The x <= 0 with Phi(x) = p, for p in (0, 0.5]: within a few ulp of x, or -inf for
  * p = 0 (tests/test_normal.c checks it against long double). */
@@ -18,6 +84,35 @@ double normal_mills(double x);
 /* Beyond it an interval lying on one side of 0 is held scaled by the density at its
  * end nearest 0: its mass (below 3e-89) would lose accuracy, then underflow. */
 #define NORMAL_FAR 20.0
+
+/* Below it a tail is under 2^-54, and of an interval about 0 (whose mass is then
+ * at least 1/2) it is taken as 0. */
+#define NORMAL_NEGLIGIBLE_TAIL -8.3
+
+/* An interval [a, b] (a < b, neither end beyond NORMAL_FAR on its side): its tails
+ * P(X <= a), P(X >= b) and the mass between, each formed from the tail that keeps
+ * it accurate. Branch-free (the sampler's lanes, simd/pdf_kernel.c, and
+ * normal_interval_init run it alike). */
+VM_INLINE void normal_near_masses(double a, double b, double *lower, double *upper,
+                                  double *mass)
+{
+    double ta = normal_tail(fabs(a)), tb = normal_tail(fabs(b));
+    double phi_a = a <= 0.0 ? ta : 1.0 - ta, phi_minus_a = a >= 0.0 ? ta : 1.0 - ta;
+    double phi_b = b <= 0.0 ? tb : 1.0 - tb, phi_minus_b = b >= 0.0 ? tb : 1.0 - tb;
+    double about_zero = (a < 0.0) & (b > 0.0) ? 1.0 : 0.0;
+    double lo = about_zero != 0.0 && a < NORMAL_NEGLIGIBLE_TAIL ? 0.0 : phi_a;
+    double up = about_zero != 0.0 && -b < NORMAL_NEGLIGIBLE_TAIL ? 0.0 : phi_minus_b;
+    double m = b <= 0.0 ? phi_b - lo : (a >= 0.0 ? phi_minus_a - up : (0.5 - lo) + (0.5 - up));
+    *lower = lo;
+    *upper = up;
+    *mass = m < 0.0 ? 0.0 : m;
+}
+
+/* phi(x) / mass, the density at x of a near interval of that mass. */
+VM_INLINE double normal_near_density(double x, double mass)
+{
+    return 0.39894228040143267794 * vm_exp(-0.5 * x * x) / mass;
+}
 
 /* An interval [a, b] (a < b) of the standard normal. Near 0: its tails P(X <= a)
  * and P(X >= b) and the mass between, each formed from the tail that keeps it

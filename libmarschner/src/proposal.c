@@ -14,14 +14,10 @@
 #include "proposal.h"
 
 /* The uniform sphere's share for elliptical fibers, whose lobes can leave where the
- * circular proposal never goes, and for every other model (2^-12: it costs a
- * draw's weight at most 1 / (1 - 2^-12) more): it keeps the pdf > 0 wherever S is. */
+ * circular proposal never goes, and for every other model (PROPOSAL_DEFENSIVE_SHARE,
+ * 2^-12: it costs a draw's weight at most 1 / (1 - 2^-12) more): it keeps the
+ * pdf > 0 wherever S is. */
 #define ELLIPSE_UNIFORM_SHARE 0.1
-#define DEFENSIVE_UNIFORM_SHARE 0x1p-12
-
-/* The glint component's share of TRT from its power G against the lobe's (about
- * 1 in h): G / (1 + G). For conserved glints G is taken as half the strength t. */
-#define CONSERVED_GLINT_POWER 0.5
 
 static const double INV_FOUR_PI = 0.07957747154594766788;
 static const double INV_PI_SQUARED = 0.10132118364233777144;
@@ -142,15 +138,11 @@ void proposal_table_init(proposal_table *t, const marschner_model_t *m)
     }
 }
 
-/* Each component's power for omega_r: the table, linear in theta_r between nodes. */
+/* Each component's power for omega_r. */
 static void component_powers(const marschner_model_t *m, double theta_r, double power[4])
 {
-    double x = (theta_r + MARSCHNER_HALF_PI) * ((PROPOSAL_TABLE_NODES - 1) / MARSCHNER_PI);
-    int k = (int)x;
-    if (k > PROPOSAL_TABLE_NODES - 2) k = PROPOSAL_TABLE_NODES - 2;
-    double f = x - k; /* theta_r >= -fl(pi/2) > -pi/2: k >= 0 */
     for (int c = 0; c < PROPOSAL_COMPONENTS; ++c)
-        power[c] = (1.0 - f) * m->proposal.power[k][c] + f * m->proposal.power[k + 1][c];
+        power[c] = proposal_power_at(&m->proposal, c, theta_r);
 }
 
 void proposal_init(proposal *pr, const marschner_model_t *m, double theta_r)
@@ -181,7 +173,7 @@ void proposal_init(proposal *pr, const marschner_model_t *m, double theta_r)
          * nor, alone, divide its density into an overflow. Such weights (far, or
          * below 2^-900) are taken in logs; the others as they are, without a log
          * and an exp each. */
-        in_logs |= pr->range[c].far || !(weight[c] >= 0x1p-900);
+        in_logs |= pr->range[c].far || !(weight[c] >= PROPOSAL_WEIGHT_IN_LOGS);
     }
     if (!any) { /* no lobe carries power here (opaque, lobes off) */
         pr->uniform = 1.0;
@@ -206,23 +198,14 @@ void proposal_init(proposal *pr, const marschner_model_t *m, double theta_r)
     for (int c = 0; c < PROPOSAL_COMPONENTS; ++c) pr->choice[c] = weight[c] / total;
     /* A defensive share of the uniform sphere keeps the pdf > 0 and the weight finite
      * wherever S is, far outside every lobe's draw included. */
-    pr->uniform = m->elliptical ? ELLIPSE_UNIFORM_SHARE : DEFENSIVE_UNIFORM_SHARE;
+    pr->uniform = m->elliptical ? ELLIPSE_UNIFORM_SHARE : PROPOSAL_DEFENSIVE_SHARE;
 }
 
-/* The glint component's share of the TRT azimuth for this map. */
-static double glint_share(const marschner_model_t *m, const exit_map *trt)
+/* The glint component's share of the TRT azimuth from the map itself (the draw). */
+static double glint_share_of(const marschner_model_t *m, const exit_map *trt)
 {
     double one_minus_t, t = glint_strength(trt, &m->glint, &one_minus_t);
-    if (!(t > 0.0)) return 0.0;
-    double g = m->glint.conserve ? CONSERVED_GLINT_POWER * t
-                                 : 2.0 * t * m->glint.scale * glint_extent(trt, &m->glint);
-    return g / (1.0 + g);
-}
-
-/* The wrapped glint offset's density: a Gaussian of width w_c cut to [-pi, pi]. */
-static double glint_offset_density(const glint_params *g, double d)
-{
-    return 2.0 * g->norm * g->inv_two_erf * exp(-d * d * g->inv_two_var);
+    return proposal_glint_share(&m->glint, t, glint_extent(trt, &m->glint));
 }
 
 /* The density in phi of h uniform on [-1, 1] through the map, as the evaluation
@@ -254,13 +237,8 @@ static double component_azimuth(const marschner_model_t *m, int c, const eval_az
 {
     if (c == PROPOSAL_RESIDUAL) return 1.0 / MARSCHNER_TWO_PI;
     if (c != MARSCHNER_LOBE_TRT) return za->bare[c];
-    double q = glint_share(m, &za->trt), density = (1.0 - q) * za->bare[c];
-    if (q > 0.0) {
-        double phi = za->az.phi, phi_c = za->trt.phi_c;
-        density += 0.5 * q * (glint_offset_density(&m->glint, wrap_angle(phi - phi_c)) +
-                              glint_offset_density(&m->glint, wrap_angle(phi + phi_c)));
-    }
-    return density;
+    double q = proposal_glint_share(&m->glint, za->glint_t, za->glint_dh);
+    return proposal_trt_azimuth(&m->glint, q, za->bare[c], za->az.phi, za->phi_c);
 }
 
 /* The circular fiber's azimuths as the evaluation finds them, for the components
@@ -283,15 +261,17 @@ static void proposal_azimuths(const proposal *pr, const marschner_model_t *m, do
         za->bare[MARSCHNER_LOBE_TT] = pushforward_density(&tt, za->az.phi);
     }
     if (pr->choice[MARSCHNER_LOBE_TRT] > 0.0) {
-        exit_map_init(&za->trt, &r, 2, m->exact);
-        za->bare[MARSCHNER_LOBE_TRT] = pushforward_density(&za->trt, za->az.phi);
+        exit_map trt;
+        exit_map_init(&trt, &r, 2, m->exact);
+        za->bare[MARSCHNER_LOBE_TRT] = pushforward_density(&trt, za->az.phi);
+        eval_azimuths_set_trt(za, &trt, &m->glint);
     }
 }
 
 double proposal_pdf_from(const proposal *pr, const marschner_model_t *m, double theta_i,
                          const eval_azimuths *za)
 {
-    double cos_i = cos(theta_i); /* |theta_i| <= fl(pi/2): >= 6e-17 */
+    double cos_i = vm_cos(theta_i); /* |theta_i| <= fl(pi/2): >= 6e-17 */
     if (m->kajiya_kay) return cos_i * INV_PI_SQUARED;
     if (pr->uniform >= 1.0) return INV_FOUR_PI;
     double theta_h = 0.5 * (theta_i + pr->theta_r), sum = 0.0;
@@ -301,10 +281,12 @@ double proposal_pdf_from(const proposal *pr, const marschner_model_t *m, double 
         if (pr->deon) {
             longitudinal = pr->choice[c] * deon_proposal(m, c, theta_i, pr->theta_r);
         } else {
-            /* theta_i = 2 (alpha + beta x) - theta_r: d theta_i = 2 beta dx */
             double beta = component_beta(m, c), x = (theta_h - component_alpha(m, c)) / beta;
-            longitudinal = pr->choice[c] * normal_interval_density(&pr->range[c], x) /
-                           (2.0 * beta * cos_i);
+            const normal_interval *range = &pr->range[c];
+            longitudinal = range->far ? pr->choice[c] * normal_interval_density(range, x) /
+                                            (2.0 * beta * cos_i)
+                                      : proposal_gaussian_longitudinal(pr->choice[c], x,
+                                                                       range->mass, beta, cos_i);
         }
         if (longitudinal > 0.0) sum += longitudinal * component_azimuth(m, c, za);
     }
@@ -351,7 +333,7 @@ static double draw_azimuth(const marschner_model_t *m, int c, const refraction *
         return wrap_angle(exit_map_odd(&map, gamma) + MARSCHNER_PI);
     case MARSCHNER_LOBE_TRT: {
         exit_map_init(&map, r, 2, m->exact);
-        double q = glint_share(m, &map);
+        double q = glint_share_of(m, &map);
         if (u3 == PROPOSAL_CHOICE_FROM_U2) { /* the three-uniform draw */
             trt_uniforms_from_one(q, u2, &u2, &u3);
             gamma = asin(2.0 * u2 - 1.0 + 0x1p-53);

@@ -8,8 +8,10 @@
 
 #include "marschner/model.h"
 
+#include "azimuthal.h"
 #include "eval_internal.h"
 #include "normal.h"
+#include "numeric.h"
 
 /* The mixture's components: the three lobes and the p >= 3 residual. */
 enum { PROPOSAL_RESIDUAL = 3, PROPOSAL_COMPONENTS = 4 };
@@ -39,6 +41,61 @@ typedef struct proposal {
     normal_interval range[PROPOSAL_COMPONENTS]; /* Gaussian: the theta_h range, standardised */
     double uniform;                     /* the uniform sphere's share (defensive, elliptical) */
 } proposal;
+
+/* The uniform sphere's share of the proposal of a circular fiber (proposal.c). */
+#define PROPOSAL_DEFENSIVE_SHARE 0x1p-12
+/* Below it a component's weight (power times mass) is taken in logs. */
+#define PROPOSAL_WEIGHT_IN_LOGS 0x1p-900
+/* The glint component's share of TRT from its power G against the lobe's (about
+ * 1 in h): G / (1 + G). For conserved glints G is taken as half the strength t. */
+#define PROPOSAL_CONSERVED_GLINT_POWER 0.5
+
+/* The pieces of the mixture's density shared by the scalar path (proposal.c) and
+ * the lanes (simd/pdf_kernel.c), branch-free, so that both run the same operations. */
+
+/* Component c's power at theta_r: the table, linear in theta_r between nodes. */
+VM_INLINE double proposal_power_at(const proposal_table *t, int c, double theta_r)
+{
+    double x = (theta_r + MARSCHNER_HALF_PI) * ((PROPOSAL_TABLE_NODES - 1) / MARSCHNER_PI);
+    int k = (int)x; /* theta_r >= -fl(pi/2) > -pi/2: k >= 0 */
+    k = k > PROPOSAL_TABLE_NODES - 2 ? PROPOSAL_TABLE_NODES - 2 : k;
+    double f = x - k;
+    return (1.0 - f) * t->power[k][c] + f * t->power[k + 1][c];
+}
+
+/* The glint component's share of the TRT azimuth, from its map's glint strength t
+ * and extent dh (eval_azimuths). */
+VM_INLINE double proposal_glint_share(const glint_params *g, double t, double dh)
+{
+    double power = g->conserve ? PROPOSAL_CONSERVED_GLINT_POWER * t : 2.0 * t * g->scale * dh;
+    return t > 0.0 ? power / (1.0 + power) : 0.0;
+}
+
+/* The wrapped glint offset's density: a Gaussian of width w_c cut to [-pi, pi]. */
+VM_INLINE double proposal_glint_offset_density(const glint_params *g, double d)
+{
+    return 2.0 * g->norm * g->inv_two_erf * vm_exp(-d * d * g->inv_two_var);
+}
+
+/* TRT's azimuthal density: its lobe's pushforward density bare (share 1 - q) and
+ * the glints about -+phi_c (q/2 each), phi and phi_c in [-pi, pi]. */
+VM_INLINE double proposal_trt_azimuth(const glint_params *g, double q, double bare,
+                                      double phi, double phi_c)
+{
+    double density = (1.0 - q) * bare;
+    double glints = 0.5 * q * (proposal_glint_offset_density(g, wrap_once(phi - phi_c)) +
+                               proposal_glint_offset_density(g, wrap_once(phi + phi_c)));
+    return q > 0.0 ? density + glints : density;
+}
+
+/* A Gaussian component's density per unit solid angle of theta_i (share choice,
+ * theta_h standardised as x, mass of its range): theta_i = 2 (alpha + beta x) -
+ * theta_r, so d theta_i = 2 beta dx, and d omega = cos theta_i d theta_i d phi_i. */
+VM_INLINE double proposal_gaussian_longitudinal(double choice, double x, double mass,
+                                                double beta, double cos_i)
+{
+    return choice * normal_near_density(x, mass) / (2.0 * beta * cos_i);
+}
 
 /* Fills the table of a Marschner-kind model m (its params and sigma_a set). */
 void proposal_table_init(proposal_table *t, const marschner_model_t *m);

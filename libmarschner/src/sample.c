@@ -33,49 +33,45 @@ static int outgoing_ok(double theta_r, double phi_r)
     return fabs(theta_r) <= MARSCHNER_HALF_PI && isfinite(phi_r);
 }
 
-/* One item, with S and the pdf from one evaluation (eval_item_azimuths): the path
- * of a batch on the scalar path, bit for bit its evaluation's S. */
-static void sample_item(const marschner_model_t *m, double theta_r, double phi_r,
-                        const double *u, int uniforms, double *theta_i, double *phi_i,
-                        double *pdf, double weight[3])
+/* Items per block of the sample and pdf calls: their proposals, azimuths and angles
+ * on the stack (32 KiB). */
+#define SAMPLE_BLOCK 64
+
+/* An item's pdf from its proposal and the azimuths its evaluation found (za->ok), or
+ * found again (elliptical fibers, Kajiya-Kay): proposal_pdf's bits either way. */
+static double drawn_pdf(const proposal *pr, const marschner_model_t *m, double theta_i,
+                        double phi_i, double phi_r, const eval_azimuths *za)
 {
-    proposal pr;
-    proposal_init(&pr, m, theta_r);
-    draw(&pr, m, phi_r, u, uniforms, theta_i, phi_i);
-    /* S, and for a circular fiber the azimuths the pdf needs, from one evaluation. */
-    double rgb[3];
-    eval_azimuths za;
-    eval_item_azimuths(m, *theta_i, *phi_i, theta_r, phi_r, rgb, &za);
-    double p = za.ok ? proposal_pdf_from(&pr, m, *theta_i, &za)
-                     : proposal_pdf(&pr, m, *theta_i, *phi_i, phi_r);
-    double scale = 0.5 * cos(*theta_i) / p; /* S' cos theta_i / pdf, S' = S / 2 */
-    for (int c = 0; c < 3; ++c) weight[c] = rgb[c] * scale;
-    *pdf = p;
+    return za->ok ? proposal_pdf_from(pr, m, theta_i, za) : proposal_pdf(pr, m, theta_i, phi_i, phi_r);
 }
 
-/* n items of checked angles and uniforms. Where the batch runs a vector kernel S
- * comes from eval_block over the drawn directions, as the eval calls take it, so
- * the weight is S' cos theta_i / pdf with the eval call's S to the last bit. */
+/* n items of checked angles and uniforms, a block at a time: the draws, then S and
+ * the azimuths from one evaluation of the block (eval_block_azimuths, the eval
+ * calls' S to the last bit), so that the pdf takes the exit-map roots the
+ * evaluation found; the weight is S' cos theta_i / pdf. */
 static void sample_block(const marschner_model_t *m, size_t n, const double *theta_r,
                          const double *phi_r, const double *u, int uniforms, double *theta_i,
                          double *phi_i, double *pdf, double *weight)
 {
-    if (!eval_block_vectorised(m, n)) {
-        for (size_t i = 0; i < n; ++i)
-            sample_item(m, theta_r[i], phi_r[i], u + (size_t)uniforms * i, uniforms, theta_i + i,
-                        phi_i + i, pdf + i, weight + 3 * i);
-        return;
-    }
-    for (size_t i = 0; i < n; ++i) {
-        proposal pr;
-        proposal_init(&pr, m, theta_r[i]);
-        draw(&pr, m, phi_r[i], u + (size_t)uniforms * i, uniforms, theta_i + i, phi_i + i);
-        pdf[i] = proposal_pdf(&pr, m, theta_i[i], phi_i[i], phi_r[i]);
-    }
-    eval_block(m, n, theta_i, phi_i, theta_r, phi_r, weight, NULL);
-    for (size_t i = 0; i < n; ++i) {
-        double scale = 0.5 * cos(theta_i[i]) / pdf[i];
-        for (int c = 0; c < 3; ++c) weight[3 * i + c] *= scale;
+    proposal drawn[SAMPLE_BLOCK];
+    eval_azimuths za[SAMPLE_BLOCK];
+    for (size_t start = 0; start < n; start += SAMPLE_BLOCK) {
+        size_t count = n - start < SAMPLE_BLOCK ? n - start : SAMPLE_BLOCK;
+        for (size_t k = 0; k < count; ++k) {
+            size_t i = start + k;
+            proposal_init(&drawn[k], m, theta_r[i]);
+            draw(&drawn[k], m, phi_r[i], u + (size_t)uniforms * i, uniforms, theta_i + i,
+                 phi_i + i);
+        }
+        double *w = weight + 3 * start;
+        eval_block_azimuths(m, count, theta_i + start, phi_i + start, theta_r + start,
+                            phi_r + start, w, za);
+        for (size_t k = 0; k < count; ++k) {
+            size_t i = start + k;
+            pdf[i] = drawn_pdf(&drawn[k], m, theta_i[i], phi_i[i], phi_r[i], &za[k]);
+            double scale = 0.5 * cos(theta_i[i]) / pdf[i]; /* S' cos theta_i / pdf, S' = S / 2 */
+            for (int c = 0; c < 3; ++c) w[3 * k + c] *= scale;
+        }
     }
 }
 
@@ -85,6 +81,27 @@ static double pdf_item(const marschner_model_t *m, double theta_i, double phi_i,
     proposal pr;
     proposal_init(&pr, m, theta_r);
     return proposal_pdf(&pr, m, theta_i, phi_i, phi_r);
+}
+
+/* The pdf of n <= SAMPLE_BLOCK items of checked angles: where the batch runs a
+ * vector kernel, from the exit-map roots its evaluation finds in lanes (S itself
+ * unused), else item by item; the same bits either way. */
+static void pdf_block(const marschner_model_t *m, size_t n, const double *theta_i,
+                      const double *phi_i, const double *theta_r, const double *phi_r,
+                      double *pdf)
+{
+    if (m->kajiya_kay || !eval_block_vectorised(m, n)) {
+        for (size_t k = 0; k < n; ++k) pdf[k] = pdf_item(m, theta_i[k], phi_i[k], theta_r[k], phi_r[k]);
+        return;
+    }
+    double rgb[3 * SAMPLE_BLOCK];
+    eval_azimuths za[SAMPLE_BLOCK];
+    eval_block_azimuths(m, n, theta_i, phi_i, theta_r, phi_r, rgb, za);
+    for (size_t k = 0; k < n; ++k) {
+        proposal pr;
+        proposal_init(&pr, m, theta_r[k]);
+        pdf[k] = drawn_pdf(&pr, m, theta_i[k], phi_i[k], phi_r[k], &za[k]);
+    }
 }
 
 static marschner_result_t sample_angles(const marschner_model_t *model, size_t n,
@@ -132,13 +149,11 @@ marschner_result_t marschner_pdf_angles_batch(const marschner_model_t *model, si
     for (size_t i = 0; i < n; ++i)
         if (!eval_angles_ok(theta_i[i], phi_i[i], theta_r[i], phi_r[i]))
             return MARSCHNER_ERROR_INVALID_ANGLE;
-    for (size_t i = 0; i < n; ++i)
-        pdf[i] = pdf_item(model, theta_i[i], phi_i[i], theta_r[i], phi_r[i]);
+    for (size_t start = 0; start < n; start += SAMPLE_BLOCK)
+        pdf_block(model, n - start < SAMPLE_BLOCK ? n - start : SAMPLE_BLOCK, theta_i + start,
+                  phi_i + start, theta_r + start, phi_r + start, pdf + start);
     return MARSCHNER_SUCCESS;
 }
-
-/* Items per block of the vector calls: 2 KiB of angles on the stack. */
-#define SAMPLE_DIRS_BLOCK 64
 
 /* Every item of the vector calls, in eval.h's order (wi, wr, the frame), then the
  * uniforms; u NULL for the pdf call, wi NULL for the sample call. */
@@ -182,11 +197,12 @@ static marschner_result_t sample_dirs(const marschner_model_t *model, size_t n,
     /* Each drawn wi is turned back into angles as the eval and pdf calls turn it,
      * and S and the pdf are taken there: sample, pdf_dirs and eval_dirs then agree
      * on the drawn wi to the last bit. */
-    double ti[SAMPLE_DIRS_BLOCK], pi_[SAMPLE_DIRS_BLOCK], tr[SAMPLE_DIRS_BLOCK],
-        pr[SAMPLE_DIRS_BLOCK], t_r[SAMPLE_DIRS_BLOCK], p_r[SAMPLE_DIRS_BLOCK];
-    proposal drawn[SAMPLE_DIRS_BLOCK];
-    for (size_t start = 0; start < n; start += SAMPLE_DIRS_BLOCK) {
-        size_t count = n - start < SAMPLE_DIRS_BLOCK ? n - start : SAMPLE_DIRS_BLOCK, bad;
+    double ti[SAMPLE_BLOCK], pi_[SAMPLE_BLOCK], tr[SAMPLE_BLOCK],
+        pr[SAMPLE_BLOCK], t_r[SAMPLE_BLOCK], p_r[SAMPLE_BLOCK];
+    proposal drawn[SAMPLE_BLOCK];
+    eval_azimuths za[SAMPLE_BLOCK];
+    for (size_t start = 0; start < n; start += SAMPLE_BLOCK) {
+        size_t count = n - start < SAMPLE_BLOCK ? n - start : SAMPLE_BLOCK, bad;
         const double *vb = v ? v + 3 * start : NULL;
         /* wr's own angles by the model's conversion, the block at once (an item's
          * angles do not depend on its batch); ti and pi_ take wr's unused copy. */
@@ -203,13 +219,13 @@ static marschner_result_t sample_dirs(const marschner_model_t *model, size_t n,
         }
         model->dirs_angles(count, wi + 3 * start, wr + 3 * start, tangent + 3 * start, vb,
                            model->elliptical, ti, pi_, tr, pr, &bad);
+        double *w = weight + 3 * start;
+        eval_block_azimuths(model, count, ti, pi_, tr, pr, w, za);
         for (size_t k = 0; k < count; ++k) {
             /* theta_r comes from wr alone: the same bits, and the same proposal. */
             if (tr[k] != t_r[k]) proposal_init(&drawn[k], model, tr[k]);
-            pdf[start + k] = proposal_pdf(&drawn[k], model, ti[k], pi_[k], pr[k]);
+            pdf[start + k] = drawn_pdf(&drawn[k], model, ti[k], pi_[k], pr[k], &za[k]);
         }
-        double *w = weight + 3 * start;
-        eval_block(model, count, ti, pi_, tr, pr, w, NULL);
         for (size_t k = 0; k < count; ++k) {
             double scale = 0.5 * cos(ti[k]) / pdf[start + k]; /* S' cos theta_i / pdf */
             for (int c = 0; c < 3; ++c) w[3 * k + c] *= scale;
@@ -245,14 +261,13 @@ marschner_result_t marschner_pdf_dirs_batch(const marschner_model_t *model, size
     marschner_result_t rc = dirs_all_ok(model, n, wi, wr, tangent, v, NULL, 0);
     if (rc != MARSCHNER_SUCCESS) return rc;
     /* The angles by the model's conversion, as the eval and sample calls take them. */
-    double ti[SAMPLE_DIRS_BLOCK], pi_[SAMPLE_DIRS_BLOCK], tr[SAMPLE_DIRS_BLOCK],
-        pr[SAMPLE_DIRS_BLOCK];
-    for (size_t start = 0; start < n; start += SAMPLE_DIRS_BLOCK) {
-        size_t count = n - start < SAMPLE_DIRS_BLOCK ? n - start : SAMPLE_DIRS_BLOCK, bad;
+    double ti[SAMPLE_BLOCK], pi_[SAMPLE_BLOCK], tr[SAMPLE_BLOCK],
+        pr[SAMPLE_BLOCK];
+    for (size_t start = 0; start < n; start += SAMPLE_BLOCK) {
+        size_t count = n - start < SAMPLE_BLOCK ? n - start : SAMPLE_BLOCK, bad;
         model->dirs_angles(count, wi + 3 * start, wr + 3 * start, tangent + 3 * start,
                            v ? v + 3 * start : NULL, model->elliptical, ti, pi_, tr, pr, &bad);
-        for (size_t k = 0; k < count; ++k)
-            pdf[start + k] = pdf_item(model, ti[k], pi_[k], tr[k], pr[k]);
+        pdf_block(model, count, ti, pi_, tr, pr, pdf + start);
     }
     return MARSCHNER_SUCCESS;
 }

@@ -6,8 +6,44 @@
 #include "../check.h"
 #include "normal.h"
 
+/* normal_tail (since 1.4 its own fitted form, not erfc): Phi(-y) against long
+ * double's erfcl over [0, 37.5] (above the subnormals), dense and random, and at its
+ * pieces' ends; within 2.5 ulp (2.42 measured), flat: y is exact, so no condition
+ * number enters. Inf gives 0, NaN NaN, 0 one half. */
+static void check_tail(void)
+{
+    static const double ends[] = {1.0, 3.0, 8.0, 0.25, 0.5, 2.0, 5.5, 37.5};
+    double worst = 0.0, at = 0.0;
+    unsigned long long s = 88172645463325252ull;
+    for (int k = 0; k <= 400000 + 8 * 41; ++k) {
+        double y;
+        if (k <= 200000) {
+            y = 37.5 * k / 200000.0;
+        } else if (k <= 400000) {
+            s ^= s << 13, s ^= s >> 7, s ^= s << 17;
+            y = 37.5 * (double)(s >> 11) * 0x1p-53;
+        } else { /* 20 doubles on each side of each end */
+            int j = (k - 400001) % 41 - 20;
+            y = ends[(k - 400001) / 41];
+            for (; j < 0; ++j) y = nextafter(y, 0.0);
+            for (; j > 0; --j) y = nextafter(y, 100.0);
+        }
+        long double ref = 0.5L * erfcl((long double)y / sqrtl(2.0L));
+        double got = normal_tail(y);
+        double ulps = (double)fabsl((got - ref) / ref) / 2.220446049250313e-16;
+        if (ulps > worst) worst = ulps, at = y;
+        CHECK(ulps <= 2.5, "Phi(-%.17g) = %.17g, long double %.20Lg (%.2f ulp)", y, got, ref, ulps);
+    }
+    CHECK(normal_tail(0.0) == 0.5 && normal_tail(INFINITY) == 0.0 && normal_tail(40.0) == 0.0 &&
+              isnan(normal_tail(NAN)),
+          "tail at 0, inf, 40, NaN: %g %g %g %g", normal_tail(0.0), normal_tail(INFINITY),
+          normal_tail(40.0), normal_tail(NAN));
+    printf("Phi(-y): within %.2f ulp of long double (y = %.17g)\n", worst, at);
+}
+
 int main(void)
 {
+    check_tail();
     double worst_lower = 0.0, worst_quantile = 0.0;
     /* Phi's relative condition number is about x^2 (d ln Phi / dx ~ |x|), so the
      * bound is a few ulp times 1 + x^2; down to x = -37.5, above the subnormals. */

@@ -290,30 +290,38 @@ static void check_finite_and_consistent(void)
            items, worst_weight, worst_dirs);
 }
 
+/* A batch (the vector kernels where the model has them: S, and since 1.4 the
+ * azimuths the pdf takes) against single items (the scalar path where the kernel
+ * gives its bits, simd_select), every setup but the slow exact ellipse. */
 static void check_batch_equals_single(void)
 {
     enum { N = 37 };
-    const sampling_setup *s = &sampling_setups[10]; /* d'Eon, conserve, residual */
-    marschner_model_t *m = sampling_model(s);
-    rng r = {5};
-    double tr[N], pr[N], u[4 * N], ti[N], pi_[N], pdf[N], w[3 * N], pdf2[N];
-    for (int k = 0; k < N; ++k) tr[k] = rng_range(&r, -HALF_PI, HALF_PI), pr[k] = rng_range(&r, -9, 9);
-    for (int k = 0; k < 4 * N; ++k) u[k] = rng_uniform(&r);
-    CHECK(marschner_sample_angles_batch(m, N, tr, pr, u, ti, pi_, pdf, w) == MARSCHNER_SUCCESS,
-          "batch sample");
-    CHECK(marschner_pdf_angles_batch(m, N, ti, pi_, tr, pr, pdf2) == MARSCHNER_SUCCESS,
-          "batch pdf");
-    for (int k = 0; k < N; ++k) {
-        double a, b, p, q, x[3];
-        marschner_sample_angles(m, tr[k], pr[k], u + 4 * k, &a, &b, &p, x);
-        marschner_pdf_angles(m, ti[k], pi_[k], tr[k], pr[k], &q);
-        CHECK(memcmp(&a, ti + k, 8) == 0 && memcmp(&b, pi_ + k, 8) == 0 &&
-                  memcmp(&p, pdf + k, 8) == 0 && memcmp(x, w + 3 * k, 24) == 0,
-              "item %d: single sample differs from the batch", k);
-        CHECK(memcmp(&q, pdf2 + k, 8) == 0 && memcmp(&q, pdf + k, 8) == 0,
-              "item %d: pdf %.17g, batch %.17g, sample %.17g", k, q, pdf2[k], pdf[k]);
+    for (int i = 0; i < SAMPLING_SETUP_COUNT; ++i) {
+        const sampling_setup *s = &sampling_setups[i];
+        if (s->slow) continue;
+        marschner_model_t *m = sampling_model(s);
+        rng r = {5 + (uint64_t)i};
+        double tr[N], pr[N], u[4 * N], ti[N], pi_[N], pdf[N], w[3 * N], pdf2[N];
+        for (int k = 0; k < N; ++k)
+            tr[k] = rng_range(&r, -HALF_PI, HALF_PI), pr[k] = rng_range(&r, -9, 9);
+        for (int k = 0; k < 4 * N; ++k) u[k] = rng_uniform(&r);
+        CHECK(marschner_sample_angles_batch(m, N, tr, pr, u, ti, pi_, pdf, w) ==
+                  MARSCHNER_SUCCESS, "%s: batch sample", s->name);
+        CHECK(marschner_pdf_angles_batch(m, N, ti, pi_, tr, pr, pdf2) == MARSCHNER_SUCCESS,
+              "%s: batch pdf", s->name);
+        for (int k = 0; k < N; ++k) {
+            double a, b, p, q, x[3];
+            marschner_sample_angles(m, tr[k], pr[k], u + 4 * k, &a, &b, &p, x);
+            marschner_pdf_angles(m, ti[k], pi_[k], tr[k], pr[k], &q);
+            CHECK(memcmp(&a, ti + k, 8) == 0 && memcmp(&b, pi_ + k, 8) == 0 &&
+                      memcmp(&p, pdf + k, 8) == 0 && memcmp(x, w + 3 * k, 24) == 0,
+                  "%s item %d: single sample differs from the batch", s->name, k);
+            CHECK(memcmp(&q, pdf2 + k, 8) == 0 && memcmp(&q, pdf + k, 8) == 0,
+                  "%s item %d: pdf %.17g, batch %.17g, sample %.17g", s->name, k, q, pdf2[k],
+                  pdf[k]);
+        }
+        marschner_model_destroy(m);
     }
-    marschner_model_destroy(m);
 }
 
 /* Every output still holds SENTINEL. */

@@ -15,6 +15,12 @@ test('vectors-reproducible', python3,
   args : [files('make_vectors.py'), '--check', meson.current_source_dir()],
   suite : 'scripts')
 
+# The normal tail's coefficients committed in libmarschner/src are what their script
+# writes.
+test('normal-coefficients-reproducible', python3,
+  args : [files('../../scripts/normal-coefficients.py'), '--check',
+          files('../../libmarschner/src/normal_coefficients.h')],
+  suite : 'scripts')
 # The i0e coefficients committed in libmarschner/src are what their script writes.
 test('i0e-coefficients-reproducible', python3,
   args : [files('../../scripts/i0e-coefficients.py'), '--check',

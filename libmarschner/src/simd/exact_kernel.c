@@ -76,6 +76,7 @@ typedef struct exact_block {
     root_slot tt, trt[3];
     /* TRT's suppressions and glint, between its passes */
     double s_past[BLOCK], sp[BLOCK], sm[BLOCK], glint[3][BLOCK];
+    block_densities dens;
 } exact_block;
 
 /* Whether any lane of the block uses slot r. */
@@ -91,11 +92,14 @@ static int slot_used(const root_slot *r, int lanes)
 VM_INLINE void lane_trt_root(const glint_params *g, double u, double use, double caustic,
                              double s_past, double sp, double sm, double x, double eta_pp, double omx2,
                              double eta2_minus_1, double cos_tt, const double sigma_a[3],
-                             double *acc0, double *acc1, double *acc2)
+                             double *acc0, double *acc1, double *acc2, double *path_cos,
+                             double *path_slope)
 {
     double cg = vm_sin(u);
     double ct = cos_gamma_t_terms(x, omx2, cg);
     double slope = fabs(exit_exact_slope(2, x, omx2, cg, ct));
+    *path_cos = use != 0.0 ? cg : 0.0; /* for the sampler's density (block_densities) */
+    *path_slope = slope;
     double w = trt_root_weight(g, caustic, slope, 2.0 - 4.0 * x, cg, s_past,
                                exact_caustic_weight(slope, cg, sp, sm));
     double a0, a1, a2;
@@ -108,7 +112,8 @@ VM_INLINE void lane_trt_root(const glint_params *g, double u, double use, double
 /* eval_item (eval.c) for the configurations simd_select gives this kernel. */
 void ISA_NAME(exact_block_eval)(const marschner_model_t *m, size_t n, const double *theta_i,
                                 const double *phi_i, const double *theta_r,
-                                const double *phi_r, double *rgb, double *lobes)
+                                const double *phi_r, double *rgb, double *lobes,
+                                eval_azimuths *za)
 {
     const double eta = m->params.eta, eta_minus_1 = m->params.eta - 1.0;
     const double eta2_minus_1 = eta_minus_1 * (eta + 1.0);
@@ -168,6 +173,8 @@ void ISA_NAME(exact_block_eval)(const marschner_model_t *m, size_t n, const doub
                 double ct = cos_gamma_t_terms(x, omx2, cg);
                 double slope = exit_exact_slope(1, x, omx2, cg, ct);
                 double w = cg / (2.0 * fabs(slope));
+                eb.dens.tt_cos[l] = use != 0.0 ? cg : 0.0;
+                eb.dens.tt_slope[l] = slope;
                 double t0, t1, t2;
                 attenuation_terms(x, eta_pp, omx2, eta2_minus_1, cos_tt, 1, cg, sigma_a, &t0,
                                   &t1, &t2);
@@ -258,6 +265,13 @@ void ISA_NAME(exact_block_eval)(const marschner_model_t *m, size_t n, const doub
             eb.sm[l] = sm;
             /* The glint: t k_G A(2, h_c) dh (g(phi - phi_c) + g(phi + phi_c)). */
             double dh = glint_extent_at(g, curvature);
+            eb.dens.glint_t[l] = t;
+            eb.dens.glint_dh[l] = dh;
+            eb.dens.phi_c[l] = phi_c;
+            UNROLL for (int k = 0; k < 3; ++k) {
+                eb.dens.trt_cos[k][l] = 0.0; /* slots no lane of the block uses */
+                eb.dens.trt_slope[k][l] = 1.0;
+            }
             double e_p, e_m;
             glint_gaussians(g, phi, phi_c, &e_p, &e_m);
             double lobe = glint_lobe(g, e_p, e_m);
@@ -280,12 +294,15 @@ void ISA_NAME(exact_block_eval)(const marschner_model_t *m, size_t n, const doub
         for (int k = 0; on_trt && k < 3; ++k) {
             const root_slot *r = &eb.trt[slot_order[k]];
             if (!slot_used(r, lanes)) continue;
+            double *path_cos = eb.dens.trt_cos[k], *path_slope = eb.dens.trt_slope[k];
             LANES {
                 double acc0 = eb.n[MARSCHNER_LOBE_TRT][0][l], acc1 = eb.n[MARSCHNER_LOBE_TRT][1][l],
-                       acc2 = eb.n[MARSCHNER_LOBE_TRT][2][l];
+                       acc2 = eb.n[MARSCHNER_LOBE_TRT][2][l], pc, ps;
                 lane_trt_root(g, r->u[l], r->use[l], eb.caustic[l], eb.s_past[l], eb.sp[l],
                               eb.sm[l], eb.x[l], eb.eta_pp[l], eb.one_minus_x2[l], eta2_minus_1,
-                              eb.cos_theta_t[l], sigma_a, &acc0, &acc1, &acc2);
+                              eb.cos_theta_t[l], sigma_a, &acc0, &acc1, &acc2, &pc, &ps);
+                path_cos[l] = pc;
+                path_slope[l] = ps;
                 eb.n[MARSCHNER_LOBE_TRT][0][l] = acc0;
                 eb.n[MARSCHNER_LOBE_TRT][1][l] = acc1;
                 eb.n[MARSCHNER_LOBE_TRT][2][l] = acc2;
@@ -297,6 +314,7 @@ void ISA_NAME(exact_block_eval)(const marschner_model_t *m, size_t n, const doub
         if (on_trt && conserve)
             conserved_glint_block(m, &eb.geo, eb.cons, lanes, eb.n[MARSCHNER_LOBE_TRT]);
         residual_block(m, &eb.geo, lanes, eb.res);
-        write_block(m, &b, nb, first, eb.geo.mp, eb.n, eb.res, rgb, lobes);
+        if (za) write_densities(m, &eb.geo, &eb.dens, lanes, nb, first, za);
+        write_block(m, &b, nb, first, eb.geo.mp, eb.n, eb.res, rgb, lobes, za);
     }
 }

@@ -29,7 +29,7 @@
 /* eval_kajiya_kay (eval.c): S = K_d + K_s sin^p(T, H) (kajiya_kay.h). */
 static void kajiya_kay_block(const marschner_model_t *m, size_t n, const double *theta_i,
                              const double *phi_i, const double *theta_r, const double *phi_r,
-                             double *rgb, double *lobes)
+                             double *rgb, double *lobes, eval_azimuths *za)
 {
     const double half_p = 0.5 * m->params.kk_exponent;
     const double *ks = m->params.kk_specular, *kd = m->params.kk_diffuse;
@@ -57,7 +57,9 @@ static void kajiya_kay_block(const marschner_model_t *m, size_t n, const double 
                     out[3 * MARSCHNER_LOBE_TRT + c] = 0.0;
                 }
             }
-        fix_scalar_lanes(m, &b, nb, first, rgb, lobes);
+        if (za) /* the proposal is the cosine-weighted draw's: nothing to take */
+            for (size_t l = 0; l < nb; ++l) za[first + l].ok = 0;
+        fix_scalar_lanes(m, &b, nb, first, rgb, lobes, za);
     }
 }
 
@@ -69,10 +71,12 @@ VM_INLINE void lane_trt_root(const glint_params *g, double gamma, int use, doubl
                              double gc, double sup, double c, double phi, double target,
                              double x, double eta_pp, double omx2, double eta2_minus_1,
                              double cos_tt, const double sigma_a[3], double *acc0, double *acc1,
-                             double *acc2)
+                             double *acc2, double *path_cos, double *path_slope)
 {
     double cos_g = exit_cubic_root_cos(2, c, a1, a3, phi, target, gamma);
     double slope = fabs(a1 + 3.0 * a3 * gamma * gamma);
+    *path_cos = use ? cos_g : 0.0; /* for the sampler's density (block_densities) */
+    *path_slope = slope;
     /* The caustic's test as a comparison of doubles: gcc 12 does not vectorise a
      * select on an int mask passed in. */
     double w = trt_root_weight(g, a1 >= 0.0 ? 1.0 : 0.0, slope, 0.0, cos_g, sup,
@@ -95,12 +99,13 @@ typedef struct cubic_block {
     /* TRT's roots past the first, and its glint, between the passes */
     double trt_a1[BLOCK], trt_a3[BLOCK], trt_gc[BLOCK], trt_sup[BLOCK];
     double root1[BLOCK], root2[BLOCK], use1[BLOCK], use2[BLOCK], glint[3][BLOCK];
+    block_densities dens;
 } cubic_block;
 
 /* eval_item (eval.c) for the configurations simd_select gives this kernel. */
 static void cubic_block_eval(const marschner_model_t *m, size_t n, const double *theta_i,
                              const double *phi_i, const double *theta_r, const double *phi_r,
-                             double *rgb, double *lobes)
+                             double *rgb, double *lobes, eval_azimuths *za)
 {
     const double eta = m->params.eta, eta_minus_1 = m->params.eta - 1.0;
     const double eta2_minus_1 = eta_minus_1 * (eta + 1.0);
@@ -149,7 +154,10 @@ static void cubic_block_eval(const marschner_model_t *m, size_t n, const double 
             cubic_depressed_roots(a3, a1, -target, CUBIC_SINH_FORM, &gamma, &x1, &x2, &three);
             int use = (fabs(target) <= o_max) & (fabs(gamma) <= MARSCHNER_HALF_PI);
             double cos_g = exit_cubic_root_cos(1, cb.c[l], a1, a3, phi_arr[l], target, gamma);
-            double w = cos_g / (2.0 * fabs(a1 + 3.0 * a3 * gamma * gamma));
+            double slope = a1 + 3.0 * a3 * gamma * gamma;
+            double w = cos_g / (2.0 * fabs(slope));
+            cb.dens.tt_cos[l] = use ? cos_g : 0.0;
+            cb.dens.tt_slope[l] = slope;
             double t0, t1, t2;
             attenuation_terms(x, eta_pp, omx2, eta2_minus_1, cos_tt, 1, cos_g, sigma_a, &t0,
                               &t1, &t2);
@@ -186,10 +194,14 @@ static void cubic_block_eval(const marschner_model_t *m, size_t n, const double 
             int in_range = fabs(target) <= o_max;
             /* Past the caustic: S = (1 - t) + t (1 - g/g0), the same for every root. */
             double sup = glint_suppression_past(g, t, one_minus_t, phi);
-            double acc0 = 0.0, acc1 = 0.0, acc2 = 0.0;
+            double acc0 = 0.0, acc1 = 0.0, acc2 = 0.0, path_cos, path_slope;
             lane_trt_root(g, x0, in_range & (fabs(x0) <= MARSCHNER_HALF_PI), a1, a3, gc,
                           sup, cb.c[l], phi, target, x, eta_pp, omx2, eta2_minus_1, cos_tt,
-                          sigma_a, &acc0, &acc1, &acc2);
+                          sigma_a, &acc0, &acc1, &acc2, &path_cos, &path_slope);
+            cb.dens.trt_cos[0][l] = path_cos;
+            cb.dens.trt_slope[0][l] = path_slope;
+            cb.dens.trt_cos[1][l] = cb.dens.trt_cos[2][l] = 0.0;
+            cb.dens.trt_slope[1][l] = cb.dens.trt_slope[2][l] = 1.0;
             cb.n[MARSCHNER_LOBE_TRT][0][l] = acc0;
             cb.n[MARSCHNER_LOBE_TRT][1][l] = acc1;
             cb.n[MARSCHNER_LOBE_TRT][2][l] = acc2;
@@ -206,6 +218,9 @@ static void cubic_block_eval(const marschner_model_t *m, size_t n, const double 
             cb.trt_sup[l] = sup;
             /* The glint: t k_G A(2, h_c) dh (g(phi - phi_c) + g(phi + phi_c)). */
             double dh = glint_extent_at(g, curvature);
+            cb.dens.glint_t[l] = t;
+            cb.dens.glint_dh[l] = dh;
+            cb.dens.phi_c[l] = phi_c;
             double e_p, e_m;
             glint_gaussians(g, phi, phi_c, &e_p, &e_m);
             double lobe = glint_lobe(g, e_p, e_m);
@@ -229,10 +244,17 @@ static void cubic_block_eval(const marschner_model_t *m, size_t n, const double 
                    cos_tt = cb.cos_theta_t[l];
             double a1 = cb.trt_a1[l], a3 = cb.trt_a3[l], gc = cb.trt_gc[l], sup = cb.trt_sup[l];
             double phi = phi_arr[l], target = wrap_once(phi - 2.0 * MARSCHNER_PI), c = cb.c[l];
+            double cos1, slope1, cos2, slope2;
             lane_trt_root(g, cb.root1[l], cb.use1[l] > 0.0, a1, a3, gc, sup, c, phi, target, x,
-                          eta_pp, omx2, eta2_minus_1, cos_tt, sigma_a, &acc0, &acc1, &acc2);
+                          eta_pp, omx2, eta2_minus_1, cos_tt, sigma_a, &acc0, &acc1, &acc2,
+                          &cos1, &slope1);
             lane_trt_root(g, cb.root2[l], cb.use2[l] > 0.0, a1, a3, gc, sup, c, phi, target, x,
-                          eta_pp, omx2, eta2_minus_1, cos_tt, sigma_a, &acc0, &acc1, &acc2);
+                          eta_pp, omx2, eta2_minus_1, cos_tt, sigma_a, &acc0, &acc1, &acc2,
+                          &cos2, &slope2);
+            cb.dens.trt_cos[1][l] = cos1;
+            cb.dens.trt_slope[1][l] = slope1;
+            cb.dens.trt_cos[2][l] = cos2;
+            cb.dens.trt_slope[2][l] = slope2;
             cb.n[MARSCHNER_LOBE_TRT][0][l] = acc0 + cb.glint[0][l];
             cb.n[MARSCHNER_LOBE_TRT][1][l] = acc1 + cb.glint[1][l];
             cb.n[MARSCHNER_LOBE_TRT][2][l] = acc2 + cb.glint[2][l];
@@ -243,7 +265,8 @@ static void cubic_block_eval(const marschner_model_t *m, size_t n, const double 
         if (on_trt && conserve)
             conserved_glint_block(m, &cb.geo, cb.cons, lanes, cb.n[MARSCHNER_LOBE_TRT]);
         residual_block(m, &cb.geo, lanes, cb.res);
-        write_block(m, &b, nb, first, cb.geo.mp, cb.n, cb.res, rgb, lobes);
+        if (za) write_densities(m, &cb.geo, &cb.dens, lanes, nb, first, za);
+        write_block(m, &b, nb, first, cb.geo.mp, cb.n, cb.res, rgb, lobes, za);
     }
 }
 

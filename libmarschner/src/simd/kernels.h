@@ -9,10 +9,14 @@
 #include "marschner/model.h"
 #include "marschner/result.h"
 
-/* eval_block's contract: n items whose angles eval_angles_ok accepts. */
+struct eval_azimuths; /* eval_internal.h */
+
+/* eval_block's contract: n items whose angles eval_angles_ok accepts; za (or NULL)
+ * receives what the sampler's density takes from each evaluation
+ * (eval_block_azimuths). */
 typedef void (*eval_block_fn)(const marschner_model_t *m, size_t n, const double *theta_i,
                               const double *phi_i, const double *theta_r, const double *phi_r,
-                              double *rgb, double *lobes);
+                              double *rgb, double *lobes, struct eval_azimuths *za);
 
 /* The direction calls' conversion: n items of eval.h's arrays (wi, wr, tangent and
  * v or NULL, 3 doubles an item) each checked as dirs_item_scaled checks it, the
@@ -42,13 +46,13 @@ typedef struct simd_kernels {
  * (declared for every build: the kernel files are compiled without MARSCHNER_SIMD). */
 void exact_block_eval_sse2(const marschner_model_t *m, size_t n, const double *theta_i,
                            const double *phi_i, const double *theta_r, const double *phi_r,
-                           double *rgb, double *lobes);
+                           double *rgb, double *lobes, struct eval_azimuths *za);
 void exact_block_eval_avx2(const marschner_model_t *m, size_t n, const double *theta_i,
                            const double *phi_i, const double *theta_r, const double *phi_r,
-                           double *rgb, double *lobes);
+                           double *rgb, double *lobes, struct eval_azimuths *za);
 void exact_block_eval_avx512(const marschner_model_t *m, size_t n, const double *theta_i,
                              const double *phi_i, const double *theta_r, const double *phi_r,
-                             double *rgb, double *lobes);
+                             double *rgb, double *lobes, struct eval_azimuths *za);
 #if defined(MARSCHNER_SIMD)
 extern const simd_kernels simd_kernels_sse2;
 extern const simd_kernels simd_kernels_avx2;

@@ -136,12 +136,52 @@ static void conserved_glint_block(const marschner_model_t *m, const block_geomet
 }
 
 static void fix_scalar_lanes(const marschner_model_t *m, const block_in *b, size_t nb,
-                             size_t first, double *rgb, double *lobes)
+                             size_t first, double *rgb, double *lobes, eval_azimuths *za)
 {
     for (size_t l = 0; l < nb; ++l)
         if (b->scalar[l] != 0.0)
-            eval_item(m, b->ti[l], b->pi[l], b->tr[l], b->pr[l], rgb + 3 * (first + l),
-                      lobes ? lobes + 9 * (first + l) : NULL, NULL);
+            eval_item_azimuths(m, b->ti[l], b->pi[l], b->tr[l], b->pr[l], rgb + 3 * (first + l),
+                               lobes ? lobes + 9 * (first + l) : NULL,
+                               za ? za + first + l : NULL);
+}
+
+/* A block's lobe densities for the sampler (eval_azimuths): the R lobe's as
+ * eval_item forms it, and TT's and TRT's from each path's cos gamma and
+ * dphi/dgamma (cos 0 where a path is not taken, adding an exact 0), summed in
+ * eval_item's order; the lanes marked scalar are filled by fix_scalar_lanes. */
+typedef struct block_densities {
+    double tt_cos[BLOCK], tt_slope[BLOCK];
+    double trt_cos[3][BLOCK], trt_slope[3][BLOCK]; /* in the order of the sum */
+    double glint_t[BLOCK], glint_dh[BLOCK], phi_c[BLOCK];
+    double tt[BLOCK], trt[BLOCK];
+} block_densities;
+
+static void write_densities(const marschner_model_t *m, const block_geometry *geo,
+                            block_densities *d, int lanes, size_t nb, size_t first,
+                            eval_azimuths *za)
+{
+    const int on_r = m->lobe_on[MARSCHNER_LOBE_R], on_tt = m->lobe_on[MARSCHNER_LOBE_TT],
+              on_trt = m->lobe_on[MARSCHNER_LOBE_TRT];
+    if (on_tt) LANES { d->tt[l] = pushforward_term(d->tt_cos[l], d->tt_slope[l]); }
+    if (on_trt) LANES {
+        double sum = 0.0;
+        UNROLL for (int k = 0; k < 3; ++k) sum += pushforward_term(d->trt_cos[k][l], d->trt_slope[k][l]);
+        d->trt[l] = sum;
+    }
+    for (size_t l = 0; l < nb; ++l) {
+        eval_azimuths *z = za + first + l;
+        z->ok = 1;
+        z->az.phi = geo->phi[l];
+        z->az.gap = geo->gap[l];
+        if (on_r) z->bare[MARSCHNER_LOBE_R] = 0.25 * sin(0.5 * geo->gap[l]);
+        if (on_tt) z->bare[MARSCHNER_LOBE_TT] = d->tt[l];
+        if (on_trt) {
+            z->bare[MARSCHNER_LOBE_TRT] = d->trt[l];
+            z->glint_t = d->glint_t[l];
+            z->glint_dh = d->glint_dh[l];
+            z->phi_c = d->phi_c[l];
+        }
+    }
 }
 
 /* A Marschner kernel's block written out: S = sum_p M_p N_p over the lobes on, in
@@ -150,7 +190,7 @@ static void fix_scalar_lanes(const marschner_model_t *m, const block_in *b, size
 static void write_block(const marschner_model_t *m, const block_in *b, size_t nb, size_t first,
                         double mp[MARSCHNER_LOBE_COUNT][BLOCK],
                         double n[MARSCHNER_LOBE_COUNT][3][BLOCK], double res[3][BLOCK],
-                        double *rgb, double *lobes)
+                        double *rgb, double *lobes, eval_azimuths *za)
 {
     for (size_t l = 0; l < nb; ++l) {
         double *out = rgb + 3 * (first + l);
@@ -172,7 +212,7 @@ static void write_block(const marschner_model_t *m, const block_in *b, size_t nb
             }
         }
     }
-    fix_scalar_lanes(m, b, nb, first, rgb, lobes);
+    fix_scalar_lanes(m, b, nb, first, rgb, lobes, za);
 }
 
 #endif /* MARSCHNER_SIMD_LANES_H */
