@@ -63,7 +63,7 @@ if get_option('simd') == 'auto' and host_machine.cpu_family() == 'x86_64' and \
   foreach isa : simd_isas
     kernel_lib = static_library('marschner_simd_' + isa[0],
       'src/simd/kernels.c', 'src/simd/exact_kernel.c', 'src/simd/frame_kernels.c',
-      'src/simd/table_kernel.c',
+      'src/simd/table_kernel.c', 'src/simd/pdf_kernel.c',
       include_directories : [core_inc, include_directories('src')],
       dependencies : m_dep,
       gnu_symbol_visibility : 'hidden',

@@ -218,6 +218,33 @@ typedef struct config {
 
 static int isas_run = 0;
 
+/* The sampler on a kernel's model against the scalar path's (MARSCHNER_ISA=scalar):
+ * with the Gaussian lobes its proposal and density run in lanes (pdf_kernel.c) over
+ * the azimuths the eval kernel found, and must give proposal.c's bits: the pdf of
+ * every input pair, and every draw, pdf and weight of a sample batch (its S being
+ * the scalar path's where same_bits holds). Returns the items that differ. */
+static size_t sampler_differs(const marschner_model_t *scalar, const marschner_model_t *m)
+{
+    static double u[4 * N], pdf_s[N], pdf_k[N], ti_s[N], pi_s[N], ti_k[N], pi_k[N],
+        w_s[3 * N], w_k[3 * N];
+    rng r = {77};
+    for (size_t k = 0; k < 4 * N; ++k) u[k] = rng_uniform(&r);
+    CHECK(marschner_pdf_angles_batch(scalar, N, ti, pi_, tr, pr, pdf_s) == MARSCHNER_SUCCESS &&
+              marschner_pdf_angles_batch(m, N, ti, pi_, tr, pr, pdf_k) == MARSCHNER_SUCCESS,
+          "pdf_angles_batch");
+    size_t differ = 0;
+    for (size_t k = 0; k < N; ++k) differ += memcmp(&pdf_s[k], &pdf_k[k], 8) != 0;
+    CHECK(marschner_sample_angles_batch(scalar, N, tr, pr, u, ti_s, pi_s, pdf_s, w_s) ==
+                  MARSCHNER_SUCCESS &&
+              marschner_sample_angles_batch(m, N, tr, pr, u, ti_k, pi_k, pdf_k, w_k) ==
+                  MARSCHNER_SUCCESS,
+          "sample_angles_batch");
+    for (size_t k = 0; k < N; ++k)
+        differ += memcmp(&ti_s[k], &ti_k[k], 8) != 0 || memcmp(&pi_s[k], &pi_k[k], 8) != 0 ||
+                  memcmp(&pdf_s[k], &pdf_k[k], 8) != 0 || memcmp(&w_s[3 * k], &w_k[3 * k], 24) != 0;
+    return differ;
+}
+
 static void run_config(const config *cfg)
 {
     rng r = {20261218};
@@ -226,11 +253,12 @@ static void run_config(const config *cfg)
     if (cfg->exact) aim_at_edges(&r, cfg->params.eta);
     /* The scalar cap gives the scalar loop itself. */
     marschner_model_t *scalar = model_on(&cfg->params, "scalar", 0);
-    if (scalar) {
-        CHECK(scalar->block_kernel == NULL && !strcmp(scalar->isa, "scalar"),
+    if (scalar)
+        CHECK(scalar->block_kernel == NULL && scalar->proposal_kernel == NULL &&
+                  !strcmp(scalar->isa, "scalar"),
               "%s: MARSCHNER_ISA=scalar still picks %s", cfg->name, scalar->isa);
-        marschner_model_destroy(scalar);
-    }
+    int gaussian_lobes = cfg->params.kind == MARSCHNER_KIND_MARSCHNER &&
+                         cfg->params.longitudinal == MARSCHNER_LONGITUDINAL_GAUSSIAN;
     for (size_t i = 0; i < sizeof isas / sizeof isas[0]; ++i) {
         marschner_model_t *m = model_on(&cfg->params, isas[i], 1);
         if (!m) {
@@ -263,6 +291,15 @@ static void run_config(const config *cfg)
             CHECK(differ == 0, "%s on %s: %zu items differ from the scalar path in their bits",
                   cfg->name, isas[i], differ);
         }
+        if (cfg->same_bits && gaussian_lobes && scalar) {
+            CHECK(m->proposal_kernel != NULL, "%s on %s: the proposal has no kernel", cfg->name,
+                  isas[i]);
+            size_t sampler = sampler_differs(scalar, m);
+            printf("  %-28s %-7s sampler items (pdf, then draw, pdf, weight) not bit-identical "
+                   "to scalar: %zu\n", cfg->name, isas[i], sampler);
+            CHECK(sampler == 0, "%s on %s: %zu sampler items differ from the scalar path",
+                  cfg->name, isas[i], sampler);
+        }
         printf("  %-28s %-7s max relative difference to scalar %.3g (bound %.3g)\n", cfg->name,
                isas[i], worst, cfg->bound);
         CHECK(worst <= cfg->bound, "%s on %s: %g > %g", cfg->name, isas[i], worst, cfg->bound);
@@ -274,6 +311,7 @@ static void run_config(const config *cfg)
         }
         marschner_model_destroy(m);
     }
+    marschner_model_destroy(scalar);
 }
 
 int main(void)

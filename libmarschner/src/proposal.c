@@ -19,15 +19,14 @@
  * pdf > 0 wherever S is. */
 #define ELLIPSE_UNIFORM_SHARE 0.1
 
-static const double INV_FOUR_PI = 0.07957747154594766788;
 static const double INV_PI_SQUARED = 0.10132118364233777144;
 
-static double component_alpha(const marschner_model_t *m, int c)
+double proposal_component_alpha(const marschner_model_t *m, int c)
 {
     return c == PROPOSAL_RESIDUAL ? 0.0 : m->params.alpha[c];
 }
 
-static double component_beta(const marschner_model_t *m, int c)
+double proposal_component_beta(const marschner_model_t *m, int c)
 {
     return c == PROPOSAL_RESIDUAL ? m->params.beta[MARSCHNER_LOBE_TRT] : m->params.beta[c];
 }
@@ -44,7 +43,7 @@ static double deon_proposal(const marschner_model_t *m, int c, double theta_i, d
     longitudinal_lobe unshifted = *component_lobe(m, c);
     unshifted.alpha = unshifted.two_alpha = unshifted.sin_alpha = unshifted.sin_two_alpha = 0.0;
     unshifted.cos_alpha = unshifted.cos_two_alpha = 1.0;
-    return longitudinal_deon(&unshifted, theta_r - 2.0 * component_alpha(m, c), theta_i,
+    return longitudinal_deon(&unshifted, theta_r - 2.0 * proposal_component_alpha(m, c), theta_i,
                              cos(theta_i));
 }
 
@@ -62,12 +61,12 @@ static double deon_draw(const marschner_model_t *m, int c, double theta_r, doubl
     double log_sum = u >= 0.5 ? log1p(-(1.0 - u) * -expm1(-2.0 * lobe->inv_v))
                               : log(u + (1.0 - u) * exp(-2.0 * lobe->inv_v));
     double d = fmin(2.0, -v * log_sum);
-    double y = theta_r - 2.0 * component_alpha(m, c);
+    double y = theta_r - 2.0 * proposal_component_alpha(m, c);
     double s = -(1.0 - d) * sin(y) + sqrt(d * (2.0 - d)) * cos(MARSCHNER_TWO_PI * w) * cos(y);
     return asin(s < -1.0 ? -1.0 : (s > 1.0 ? 1.0 : s));
 }
 
-static int component_on(const marschner_model_t *m, int c)
+int proposal_component_on(const marschner_model_t *m, int c)
 {
     return c == PROPOSAL_RESIDUAL ? m->residual : m->lobe_on[c];
 }
@@ -127,7 +126,7 @@ void proposal_table_init(proposal_table *t, const marschner_model_t *m)
                 t->power[k][c] = refracted_power(t, c, theta_r);
                 continue;
             }
-            double alpha = component_alpha(m, c), beta = component_beta(m, c);
+            double alpha = proposal_component_alpha(m, c), beta = proposal_component_beta(m, c);
             double centre = theta_r - alpha, sum = 0.0;
             for (int j = -1; j <= 1; ++j) {
                 double theta = fmin(MARSCHNER_HALF_PI, fmax(-MARSCHNER_HALF_PI, centre + j * beta));
@@ -142,7 +141,7 @@ void proposal_table_init(proposal_table *t, const marschner_model_t *m)
 static void component_powers(const marschner_model_t *m, double theta_r, double power[4])
 {
     for (int c = 0; c < PROPOSAL_COMPONENTS; ++c)
-        power[c] = proposal_power_at(&m->proposal, c, theta_r);
+        power[c] = proposal_power_at(&m->proposal.power[0][0], c, theta_r);
 }
 
 void proposal_init(proposal *pr, const marschner_model_t *m, double theta_r)
@@ -159,13 +158,13 @@ void proposal_init(proposal *pr, const marschner_model_t *m, double theta_r)
     int any = 0, in_logs = 0;
     for (int c = 0; c < PROPOSAL_COMPONENTS; ++c) {
         weight[c] = 0.0;
-        if (!component_on(m, c) || !(power[c] > 0.0)) continue;
+        if (!proposal_component_on(m, c) || !(power[c] > 0.0)) continue;
         any = 1;
         if (pr->deon) { /* the vMF draw covers all of [-pi/2, pi/2]: mass 1 */
             weight[c] = power[c];
             continue;
         }
-        double alpha = component_alpha(m, c), beta = component_beta(m, c);
+        double alpha = proposal_component_alpha(m, c), beta = proposal_component_beta(m, c);
         normal_interval_init(&pr->range[c], (lo - alpha) / beta, (hi - alpha) / beta);
         weight[c] = power[c] * pr->range[c].mass;
         /* Each component's power times its lobe's mass inside the range: a lobe 38
@@ -183,7 +182,7 @@ void proposal_init(proposal *pr, const marschner_model_t *m, double theta_r)
         double log_weight[PROPOSAL_COMPONENTS], top = -INFINITY;
         for (int c = 0; c < PROPOSAL_COMPONENTS; ++c) {
             log_weight[c] = -INFINITY;
-            if (!component_on(m, c) || !(power[c] > 0.0)) continue;
+            if (!proposal_component_on(m, c) || !(power[c] > 0.0)) continue;
             log_weight[c] = log(power[c]) + (pr->deon ? 0.0 : normal_interval_log_mass(&pr->range[c]));
             if (log_weight[c] > top) top = log_weight[c];
         }
@@ -273,7 +272,7 @@ double proposal_pdf_from(const proposal *pr, const marschner_model_t *m, double 
 {
     double cos_i = vm_cos(theta_i); /* |theta_i| <= fl(pi/2): >= 6e-17 */
     if (m->kajiya_kay) return cos_i * INV_PI_SQUARED;
-    if (pr->uniform >= 1.0) return INV_FOUR_PI;
+    if (pr->uniform >= 1.0) return PROPOSAL_INV_FOUR_PI;
     double theta_h = 0.5 * (theta_i + pr->theta_r), sum = 0.0;
     for (int c = 0; c < PROPOSAL_COMPONENTS; ++c) {
         if (!(pr->choice[c] > 0.0)) continue;
@@ -281,7 +280,7 @@ double proposal_pdf_from(const proposal *pr, const marschner_model_t *m, double 
         if (pr->deon) {
             longitudinal = pr->choice[c] * deon_proposal(m, c, theta_i, pr->theta_r);
         } else {
-            double beta = component_beta(m, c), x = (theta_h - component_alpha(m, c)) / beta;
+            double beta = proposal_component_beta(m, c), x = (theta_h - proposal_component_alpha(m, c)) / beta;
             const normal_interval *range = &pr->range[c];
             longitudinal = range->far ? pr->choice[c] * normal_interval_density(range, x) /
                                             (2.0 * beta * cos_i)
@@ -290,7 +289,7 @@ double proposal_pdf_from(const proposal *pr, const marschner_model_t *m, double 
         }
         if (longitudinal > 0.0) sum += longitudinal * component_azimuth(m, c, za);
     }
-    return (1.0 - pr->uniform) * sum + pr->uniform * INV_FOUR_PI;
+    return (1.0 - pr->uniform) * sum + pr->uniform * PROPOSAL_INV_FOUR_PI;
 }
 
 double proposal_pdf(const proposal *pr, const marschner_model_t *m, double theta_i,
@@ -390,7 +389,7 @@ void proposal_draw(const proposal *pr, const marschner_model_t *m, double phi_r,
             *theta_i = deon_draw(m, c, pr->theta_r, u1, rest < 0.0 ? 0.0 : (rest >= 1.0 ? 0.0 : rest));
         } else {
             double x = normal_interval_draw(&pr->range[c], u1);
-            double theta_h = component_alpha(m, c) + component_beta(m, c) * x;
+            double theta_h = proposal_component_alpha(m, c) + proposal_component_beta(m, c) * x;
             double t = 2.0 * theta_h - pr->theta_r;
             *theta_i = t < -MARSCHNER_HALF_PI ? -MARSCHNER_HALF_PI
                                               : (t > MARSCHNER_HALF_PI ? MARSCHNER_HALF_PI : t);

@@ -42,6 +42,8 @@ typedef struct proposal {
     double uniform;                     /* the uniform sphere's share (defensive, elliptical) */
 } proposal;
 
+/* The uniform sphere's density per unit solid angle, 1 / (4 pi). */
+#define PROPOSAL_INV_FOUR_PI 0.07957747154594766788
 /* The uniform sphere's share of the proposal of a circular fiber (proposal.c). */
 #define PROPOSAL_DEFENSIVE_SHARE 0x1p-12
 /* Below it a component's weight (power times mass) is taken in logs. */
@@ -53,21 +55,24 @@ typedef struct proposal {
 /* The pieces of the mixture's density shared by the scalar path (proposal.c) and
  * the lanes (simd/pdf_kernel.c), branch-free, so that both run the same operations. */
 
-/* Component c's power at theta_r: the table, linear in theta_r between nodes. */
-VM_INLINE double proposal_power_at(const proposal_table *t, int c, double theta_r)
+/* Component c's power at theta_r: the table (power, proposal_table's as one flat
+ * array, so that a lane loop gathers from it), linear in theta_r between nodes. */
+VM_INLINE double proposal_power_at(const double *power, int c, double theta_r)
 {
     double x = (theta_r + MARSCHNER_HALF_PI) * ((PROPOSAL_TABLE_NODES - 1) / MARSCHNER_PI);
     int k = (int)x; /* theta_r >= -fl(pi/2) > -pi/2: k >= 0 */
     k = k > PROPOSAL_TABLE_NODES - 2 ? PROPOSAL_TABLE_NODES - 2 : k;
     double f = x - k;
-    return (1.0 - f) * t->power[k][c] + f * t->power[k + 1][c];
+    int at = k * PROPOSAL_COMPONENTS + c;
+    return (1.0 - f) * power[at] + f * power[at + PROPOSAL_COMPONENTS];
 }
 
 /* The glint component's share of the TRT azimuth, from its map's glint strength t
  * and extent dh (eval_azimuths). */
 VM_INLINE double proposal_glint_share(const glint_params *g, double t, double dh)
 {
-    double power = g->conserve ? PROPOSAL_CONSERVED_GLINT_POWER * t : 2.0 * t * g->scale * dh;
+    double scaled = 2.0 * t * g->scale * dh, conserved = PROPOSAL_CONSERVED_GLINT_POWER * t;
+    double power = g->conserve ? conserved : scaled; /* both formed: no load under a branch */
     return t > 0.0 ? power / (1.0 + power) : 0.0;
 }
 
@@ -96,6 +101,12 @@ VM_INLINE double proposal_gaussian_longitudinal(double choice, double x, double 
 {
     return choice * normal_near_density(x, mass) / (2.0 * beta * cos_i);
 }
+
+/* Component c's shift and width (the residual's: 0 and beta_TRT) and whether the
+ * model computes it. */
+double proposal_component_alpha(const marschner_model_t *m, int c);
+double proposal_component_beta(const marschner_model_t *m, int c);
+int proposal_component_on(const marschner_model_t *m, int c);
 
 /* Fills the table of a Marschner-kind model m (its params and sigma_a set). */
 void proposal_table_init(proposal_table *t, const marschner_model_t *m);

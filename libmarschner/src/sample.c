@@ -37,12 +37,33 @@ static int outgoing_ok(double theta_r, double phi_r)
  * on the stack (32 KiB). */
 #define SAMPLE_BLOCK 64
 
-/* An item's pdf from its proposal and the azimuths its evaluation found (za->ok), or
- * found again (elliptical fibers, Kajiya-Kay): proposal_pdf's bits either way. */
-static double drawn_pdf(const proposal *pr, const marschner_model_t *m, double theta_i,
-                        double phi_i, double phi_r, const eval_azimuths *za)
+/* The proposals of n items (proposal_init), in lanes where the model has the
+ * proposal's kernel (pdf_kernel.c): the same bits either way. */
+static void proposals_init(const marschner_model_t *m, size_t n, const double *theta_r,
+                           proposal *pr)
 {
-    return za->ok ? proposal_pdf_from(pr, m, theta_i, za) : proposal_pdf(pr, m, theta_i, phi_i, phi_r);
+    if (m->proposal_kernel) {
+        m->proposal_kernel->init(m, n, theta_r, pr);
+        return;
+    }
+    for (size_t k = 0; k < n; ++k) proposal_init(&pr[k], m, theta_r[k]);
+}
+
+/* The pdf of n items from their proposals and the azimuths their evaluation found
+ * (za), or found again where it has none (elliptical fibers, Kajiya-Kay): in lanes
+ * where the model has the proposal's kernel, else item by item; proposal_pdf's bits
+ * either way. */
+static void block_pdf(const marschner_model_t *m, size_t n, const double *theta_i,
+                      const double *phi_i, const double *phi_r, const eval_azimuths *za,
+                      const proposal *pr, double *pdf)
+{
+    if (m->proposal_kernel) {
+        m->proposal_kernel->pdf(m, n, theta_i, phi_i, phi_r, za, pr, pdf);
+        return;
+    }
+    for (size_t k = 0; k < n; ++k)
+        pdf[k] = za[k].ok ? proposal_pdf_from(&pr[k], m, theta_i[k], &za[k])
+                          : proposal_pdf(&pr[k], m, theta_i[k], phi_i[k], phi_r[k]);
 }
 
 /* n items of checked angles and uniforms, a block at a time: the draws, then S and
@@ -57,18 +78,19 @@ static void sample_block(const marschner_model_t *m, size_t n, const double *the
     eval_azimuths za[SAMPLE_BLOCK];
     for (size_t start = 0; start < n; start += SAMPLE_BLOCK) {
         size_t count = n - start < SAMPLE_BLOCK ? n - start : SAMPLE_BLOCK;
+        proposals_init(m, count, theta_r + start, drawn);
         for (size_t k = 0; k < count; ++k) {
             size_t i = start + k;
-            proposal_init(&drawn[k], m, theta_r[i]);
             draw(&drawn[k], m, phi_r[i], u + (size_t)uniforms * i, uniforms, theta_i + i,
                  phi_i + i);
         }
         double *w = weight + 3 * start;
         eval_block_azimuths(m, count, theta_i + start, phi_i + start, theta_r + start,
                             phi_r + start, w, za);
+        block_pdf(m, count, theta_i + start, phi_i + start, phi_r + start, za, drawn,
+                  pdf + start);
         for (size_t k = 0; k < count; ++k) {
             size_t i = start + k;
-            pdf[i] = drawn_pdf(&drawn[k], m, theta_i[i], phi_i[i], phi_r[i], &za[k]);
             double scale = 0.5 * cos(theta_i[i]) / pdf[i]; /* S' cos theta_i / pdf, S' = S / 2 */
             for (int c = 0; c < 3; ++c) w[3 * k + c] *= scale;
         }
@@ -84,24 +106,22 @@ static double pdf_item(const marschner_model_t *m, double theta_i, double phi_i,
 }
 
 /* The pdf of n <= SAMPLE_BLOCK items of checked angles: where the batch runs a
- * vector kernel, from the exit-map roots its evaluation finds in lanes (S itself
- * unused), else item by item; the same bits either way. */
+ * vector kernel or the model has the density's, from the exit-map roots an
+ * evaluation finds (S itself unused), else item by item; the same bits either way. */
 static void pdf_block(const marschner_model_t *m, size_t n, const double *theta_i,
                       const double *phi_i, const double *theta_r, const double *phi_r,
                       double *pdf)
 {
-    if (m->kajiya_kay || !eval_block_vectorised(m, n)) {
+    if (m->kajiya_kay || !(m->proposal_kernel || eval_block_vectorised(m, n))) {
         for (size_t k = 0; k < n; ++k) pdf[k] = pdf_item(m, theta_i[k], phi_i[k], theta_r[k], phi_r[k]);
         return;
     }
     double rgb[3 * SAMPLE_BLOCK];
     eval_azimuths za[SAMPLE_BLOCK];
+    proposal pr[SAMPLE_BLOCK];
     eval_block_azimuths(m, n, theta_i, phi_i, theta_r, phi_r, rgb, za);
-    for (size_t k = 0; k < n; ++k) {
-        proposal pr;
-        proposal_init(&pr, m, theta_r[k]);
-        pdf[k] = drawn_pdf(&pr, m, theta_i[k], phi_i[k], phi_r[k], &za[k]);
-    }
+    proposals_init(m, n, theta_r, pr);
+    block_pdf(m, n, theta_i, phi_i, phi_r, za, pr, pdf);
 }
 
 static marschner_result_t sample_angles(const marschner_model_t *model, size_t n,
@@ -208,12 +228,12 @@ static marschner_result_t sample_dirs(const marschner_model_t *model, size_t n,
          * angles do not depend on its batch); ti and pi_ take wr's unused copy. */
         model->dirs_angles(count, wr + 3 * start, wr + 3 * start, tangent + 3 * start, vb, 1,
                            t_r, p_r, ti, pi_, &bad);
+        proposals_init(model, count, t_r, drawn);
         for (size_t k = 0; k < count; ++k) {
             size_t i = start + k;
             frame f;
             double t_i, p_i;
             dirs_frame(wr + 3 * i, tangent + 3 * i, v ? v + 3 * i : NULL, &f);
-            proposal_init(&drawn[k], model, t_r[k]);
             draw(&drawn[k], model, p_r[k], u + (size_t)uniforms * i, uniforms, &t_i, &p_i);
             frame_from_angles(&f, t_i, p_i, wi + 3 * i);
         }
@@ -221,11 +241,10 @@ static marschner_result_t sample_dirs(const marschner_model_t *model, size_t n,
                            model->elliptical, ti, pi_, tr, pr, &bad);
         double *w = weight + 3 * start;
         eval_block_azimuths(model, count, ti, pi_, tr, pr, w, za);
-        for (size_t k = 0; k < count; ++k) {
-            /* theta_r comes from wr alone: the same bits, and the same proposal. */
+        /* theta_r comes from wr alone: the same bits, and the same proposal. */
+        for (size_t k = 0; k < count; ++k)
             if (tr[k] != t_r[k]) proposal_init(&drawn[k], model, tr[k]);
-            pdf[start + k] = drawn_pdf(&drawn[k], model, ti[k], pi_[k], pr[k], &za[k]);
-        }
+        block_pdf(model, count, ti, pi_, pr, za, drawn, pdf + start);
         for (size_t k = 0; k < count; ++k) {
             double scale = 0.5 * cos(ti[k]) / pdf[start + k]; /* S' cos theta_i / pdf */
             for (int c = 0; c < 3; ++c) w[3 * k + c] *= scale;

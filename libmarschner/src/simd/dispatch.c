@@ -99,6 +99,23 @@ eval_block_fn simd_select(const marschner_model_t *m, const char **isa, size_t *
 #endif
 }
 
+const proposal_kernel *simd_select_proposal(const marschner_model_t *m)
+{
+#if defined(MARSCHNER_SIMD)
+    const simd_kernels *k = simd_kernels_for_cpu();
+    /* The lanes take the Gaussian lobes' ranges (d'Eon's vMF density has its i0e,
+     * which FMA rounds apart) where S has a Marschner kernel: the azimuths come from
+     * it. */
+    if (!k || !m->block_kernel || m->kajiya_kay ||
+        m->params.longitudinal != MARSCHNER_LONGITUDINAL_GAUSSIAN)
+        return NULL;
+    return k->proposal;
+#else
+    (void)m;
+    return NULL;
+#endif
+}
+
 dirs_angles_fn simd_select_dirs(void)
 {
     const simd_kernels *k = simd_kernels_for_cpu();

@@ -284,4 +284,5 @@ const simd_kernels ISA_NAME(simd_kernels) = {STR(SIMD_ISA),
                                              cubic_block_eval,
                                              ISA_NAME(exact_block_eval),
                                              ISA_NAME(dirs_angles),
-                                             &ISA_NAME(table_kernel)};
+                                             &ISA_NAME(table_kernel),
+                                             &ISA_NAME(proposal_kernel)};

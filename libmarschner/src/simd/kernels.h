@@ -32,6 +32,20 @@ typedef marschner_result_t dirs_angles_fn_type(size_t n, const double *wi, const
 typedef dirs_angles_fn_type *dirs_angles_fn;
 struct table_kernel; /* table_kernel.h */
 
+/* The sampler's proposal and density in lanes (pdf_kernel.c), each to the bit what
+ * proposal.c gives: init fills pr[0 .. n) as proposal_init does for each theta_r;
+ * pdf gives proposal_pdf_from's value for each item from its proposal and the
+ * azimuths an evaluation found (eval_block_azimuths; proposal_pdf's where za->ok
+ * is 0, from phi_i and phi_r). */
+struct proposal;
+typedef struct proposal_kernel {
+    void (*init)(const marschner_model_t *m, size_t n, const double *theta_r,
+                 struct proposal *pr);
+    void (*pdf)(const marschner_model_t *m, size_t n, const double *theta_i,
+                const double *phi_i, const double *phi_r, const struct eval_azimuths *za,
+                const struct proposal *pr, double *pdf);
+} proposal_kernel;
+
 typedef struct simd_kernels {
     const char *isa;          /* "sse2", "avx2", "avx512": MARSCHNER_ISA's names */
     size_t width;             /* doubles a vector holds: 2, 4, 8 */
@@ -40,6 +54,7 @@ typedef struct simd_kernels {
     eval_block_fn exact;      /* the same with the exact Snell map (exact_kernel.c) */
     dirs_angles_fn dirs_angles; /* every configuration (frame_kernels.c) */
     const struct table_kernel *table; /* a table's evaluation (table_kernel.c) */
+    const proposal_kernel *proposal;  /* the Gaussian lobes' proposal (pdf_kernel.c) */
 } simd_kernels;
 
 /* exact_kernel.c's kernel, one per ISA, for the tables in kernels.c
@@ -53,6 +68,8 @@ void exact_block_eval_avx2(const marschner_model_t *m, size_t n, const double *t
 void exact_block_eval_avx512(const marschner_model_t *m, size_t n, const double *theta_i,
                              const double *phi_i, const double *theta_r, const double *phi_r,
                              double *rgb, double *lobes, struct eval_azimuths *za);
+/* pdf_kernel.c's, one per ISA (declared for every build, as above) */
+extern const proposal_kernel proposal_kernel_sse2, proposal_kernel_avx2, proposal_kernel_avx512;
 #if defined(MARSCHNER_SIMD)
 extern const simd_kernels simd_kernels_sse2;
 extern const simd_kernels simd_kernels_avx2;
@@ -72,6 +89,10 @@ dirs_angles_fn simd_select_dirs(void);
  * take the scalar loop even so (0: none), where the kernel gives eval_item's bits
  * (docs/simd.md) and so a batch's S does not depend on which one runs. */
 eval_block_fn simd_select(const marschner_model_t *m, const char **isa, size_t *scalar_below);
+
+/* The proposal's kernel for m on the same ISA as simd_select's (NULL: the scalar
+ * path): Gaussian lobes on a fiber whose evaluation has a kernel. */
+const proposal_kernel *simd_select_proposal(const marschner_model_t *m);
 
 /* The kernels of the widest ISA this CPU runs, capped by MARSCHNER_ISA (read here);
  * NULL for the scalar path. */

@@ -11,27 +11,11 @@
 #include "attenuation.h"
 #include "eval_internal.h"
 #include "lane_geometry.h"
+#include "lane_loop.h"
 #include "model_internal.h"
 #include "numeric.h"
 #include "power.h"
 #include "vmath.h"
-
-#define CAT2(a, b) a##_##b
-#define CAT(a, b) CAT2(a, b)
-#define ISA_NAME(x) CAT(x, SIMD_ISA)
-#define STR2(x) #x
-#define STR(x) STR2(x)
-
-#define BLOCK 32
-/* The lanes of a block that carry items: a batch of one pays for one lane (rounding
- * up to a whole vector measured slower: 978 ns for one item on AVX-512, against 700
- * in the loop's scalar remainder). The loop's vector body and its scalar remainder do the same IEEE operations
- * (no contraction, no fast math), so a lane's S does not depend on where it falls. */
-#define LANES_OF(nb) ((int)(nb))
-#define LANES _Pragma("omp simd") for (int l = 0; l < lanes; ++l)
-/* Inner loops of a lane (channels, roots, lobes) unrolled completely, so that the
- * lane loop has no loop inside it left to stop its vectorisation. */
-#define UNROLL _Pragma("GCC unroll 8")
 
 /* One block's inputs, the tail padded with a harmless direction, and the two
  * directions in the order the model's formulas take them: (omega_i, omega_r), or
