@@ -66,7 +66,8 @@ void normal_interval_init(normal_interval *s, double a, double b)
     }
     s->x0 = 0.0;
     s->m = 0.0;
-    normal_near_masses(a, b, &s->lower, &s->upper, &s->mass);
+    normal_near_masses(a, b, normal_tail_one(fabs(a)), normal_tail_one(fabs(b)), &s->lower,
+                       &s->upper, &s->mass);
     s->log_mass = NAN; /* normal_interval_log_mass forms it when asked */
 }
 

@@ -30,13 +30,50 @@
         (result) = h_;                                                        \
     } while (0)
 
-/* Phi(-y) = P(X >= y) for y >= 0 (NaN gives NaN): e^{-y^2/2} Q(y), Q from its
- * fitted pieces (normal_coefficients.h), all four formed on arguments clamped to
- * their ranges and one selected. e^{-y^2/2} keeps its relative accuracy for large y:
- * y = y_h + y_l with y_h of 26 bits, so y_h^2 / 2 is exact, and
- * e^{-(y^2 - y_h^2)/2} = e^{-d}, d = (y - y_h)(y + y_h) / 2 < 2^-14, by its cubic.
- * Branch-free and without calls: the scalar path and the lanes run the same
- * operations. Within 2.5 ulp of mpmath's (test_normal). */
+/* Q(y) = Phi(-y) e^{y^2/2} on each fitted piece (normal_coefficients.h), for y in
+ * the piece: y - c is exact there (scripts/normal-coefficients.py). */
+VM_INLINE double normal_q_near(double y)
+{
+    double q;
+    NORMAL_HORNER(q, normal_tail_near, NORMAL_TAIL_NEAR_DEGREE, y - 0.5);
+    return q;
+}
+
+VM_INLINE double normal_q_middle(double y)
+{
+    double q;
+    NORMAL_HORNER(q, normal_tail_middle, NORMAL_TAIL_MIDDLE_DEGREE, y - 2.0);
+    return q;
+}
+
+VM_INLINE double normal_q_far(double y)
+{
+    double q;
+    NORMAL_HORNER(q, normal_tail_far, NORMAL_TAIL_FAR_DEGREE, y - 5.5);
+    return q;
+}
+
+VM_INLINE double normal_q_asymptotic(double y)
+{
+    double q;
+    NORMAL_HORNER(q, normal_tail_asymptotic, NORMAL_TAIL_ASYMPTOTIC_DEGREE, 1.0 / (y * y));
+    return q / y;
+}
+
+/* e^{-y^2/2} Q for 0 <= y < NORMAL_TAIL_ZERO, keeping its relative accuracy for large
+ * y: y = y_h + y_l with y_h of 26 bits, so y_h^2 / 2 is exact, and
+ * e^{-(y^2 - y_h^2)/2} = e^{-d}, d = (y - y_h)(y + y_h) / 2 < 2^-14, by its cubic. */
+VM_INLINE double normal_tail_from(double y, double q)
+{
+    double yh = vm_double(vm_bits(y) & 0xfffffffff8000000ull);
+    double d = 0.5 * (y - yh) * (y + yh);
+    return vm_exp(-0.5 * yh * yh) * (1.0 - d * (1.0 - d * (0.5 - d * (1.0 / 6.0)))) * q;
+}
+
+/* Phi(-y) = P(X >= y) for y >= 0 (NaN gives NaN; 0 from NORMAL_TAIL_ZERO on):
+ * e^{-y^2/2} Q(y). In lanes: every piece formed on its argument clamped to its range
+ * and one selected, without branches or calls. Within 2.5 ulp of mpmath's
+ * (test_normal). normal_tail_one gives the same bits with a branch to the one piece. */
 VM_INLINE double normal_tail(double y)
 {
     double yn = y < NORMAL_TAIL_NEAR_END ? y : NORMAL_TAIL_NEAR_END;
@@ -48,28 +85,31 @@ VM_INLINE double normal_tail(double y)
     double ya = y > NORMAL_TAIL_ASYMPTOTIC_FROM
                     ? (y < NORMAL_TAIL_ZERO ? y : NORMAL_TAIL_ZERO)
                     : NORMAL_TAIL_ASYMPTOTIC_FROM;
-    double qn, qm, qf, qa;
-    NORMAL_HORNER(qn, normal_tail_near, NORMAL_TAIL_NEAR_DEGREE, yn - 0.5);
-    NORMAL_HORNER(qm, normal_tail_middle, NORMAL_TAIL_MIDDLE_DEGREE, ym - 2.0);
-    NORMAL_HORNER(qf, normal_tail_far, NORMAL_TAIL_FAR_DEGREE, yf - 5.5);
-    NORMAL_HORNER(qa, normal_tail_asymptotic, NORMAL_TAIL_ASYMPTOTIC_DEGREE, 1.0 / (ya * ya));
-    qa = qa / ya;
+    double qn = normal_q_near(yn), qm = normal_q_middle(ym), qf = normal_q_far(yf),
+           qa = normal_q_asymptotic(ya);
     double q = y < NORMAL_TAIL_NEAR_END ? qn
                : y < NORMAL_TAIL_MIDDLE_END ? qm
                : y < NORMAL_TAIL_ASYMPTOTIC_FROM ? qf : qa;
-    double yc = y < NORMAL_TAIL_ZERO ? y : NORMAL_TAIL_ZERO; /* inf: no inf - inf below */
-    double yh = vm_double(vm_bits(yc) & 0xfffffffff8000000ull);
-    double d = 0.5 * (yc - yh) * (yc + yh);
-    double e = vm_exp(-0.5 * yh * yh) * (1.0 - d * (1.0 - d * (0.5 - d * (1.0 / 6.0))));
-    double p = e * q;
+    double p = normal_tail_from(y < NORMAL_TAIL_ZERO ? y : NORMAL_TAIL_ZERO, q); /* inf: no inf - inf */
     return y < NORMAL_TAIL_ZERO ? p : (y == y ? 0.0 : y);
+}
+
+/* normal_tail one item at a time (the scalar path): the piece y lies in alone. */
+static inline double normal_tail_one(double y)
+{
+    if (!(y < NORMAL_TAIL_ZERO)) return y == y ? 0.0 : y;
+    double q = y < NORMAL_TAIL_NEAR_END        ? normal_q_near(y)
+               : y < NORMAL_TAIL_MIDDLE_END    ? normal_q_middle(y)
+               : y < NORMAL_TAIL_ASYMPTOTIC_FROM ? normal_q_far(y)
+                                                 : normal_q_asymptotic(y);
+    return normal_tail_from(y, q);
 }
 
 /* Phi(x) = P(X <= x): for x <= 0 the lower tail to full relative accuracy down to
  * its underflow (normal_tail); callers form the upper tail as normal_lower(-x). */
-VM_INLINE double normal_lower(double x)
+static inline double normal_lower(double x)
 {
-    double tail = normal_tail(fabs(x));
+    double tail = normal_tail_one(fabs(x));
     return x <= 0.0 ? tail : 1.0 - tail;
 }
 
@@ -89,14 +129,13 @@ double normal_mills(double x);
  * at least 1/2) it is taken as 0. */
 #define NORMAL_NEGLIGIBLE_TAIL -8.3
 
-/* An interval [a, b] (a < b, neither end beyond NORMAL_FAR on its side): its tails
- * P(X <= a), P(X >= b) and the mass between, each formed from the tail that keeps
- * it accurate. Branch-free (the sampler's lanes, simd/pdf_kernel.c, and
- * normal_interval_init run it alike). */
-VM_INLINE void normal_near_masses(double a, double b, double *lower, double *upper,
-                                  double *mass)
+/* An interval [a, b] (a < b, neither end beyond NORMAL_FAR on its side), with ta and
+ * tb normal_tail of |a| and |b|: its tails P(X <= a), P(X >= b) and the mass between,
+ * each formed from the tail that keeps it accurate. Branch-free (the sampler's
+ * lanes, simd/pdf_kernel.c, and normal_interval_init run it alike). */
+VM_INLINE void normal_near_masses(double a, double b, double ta, double tb, double *lower,
+                                  double *upper, double *mass)
 {
-    double ta = normal_tail(fabs(a)), tb = normal_tail(fabs(b));
     double phi_a = a <= 0.0 ? ta : 1.0 - ta, phi_minus_a = a >= 0.0 ? ta : 1.0 - ta;
     double phi_b = b <= 0.0 ? tb : 1.0 - tb, phi_minus_b = b >= 0.0 ? tb : 1.0 - tb;
     int about_zero = (a < 0.0) & (b > 0.0); /* & not &&: no branch to if-convert */

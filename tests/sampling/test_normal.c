@@ -2,6 +2,7 @@
  * Phi(x) = erfcl(-x / sqrt 2) / 2 and the quantile's inverse through it. */
 #include <math.h>
 #include <stdio.h>
+#include <string.h>
 
 #include "../check.h"
 #include "normal.h"
@@ -9,7 +10,8 @@
 /* normal_tail (since 1.4 its own fitted form, not erfc): Phi(-y) against long
  * double's erfcl over [0, 37.5] (above the subnormals), dense and random, and at its
  * pieces' ends; within 2.5 ulp (2.42 measured), flat: y is exact, so no condition
- * number enters. Inf gives 0, NaN NaN, 0 one half. */
+ * number enters. Inf gives 0, NaN NaN, 0 one half. normal_tail_one, the scalar
+ * path's form with a branch to one piece, gives normal_tail's bits throughout. */
 static void check_tail(void)
 {
     static const double ends[] = {1.0, 3.0, 8.0, 0.25, 0.5, 2.0, 5.5, 37.5};
@@ -29,13 +31,16 @@ static void check_tail(void)
             for (; j > 0; --j) y = nextafter(y, 100.0);
         }
         long double ref = 0.5L * erfcl((long double)y / sqrtl(2.0L));
-        double got = normal_tail(y);
+        double got = normal_tail(y), one = normal_tail_one(y);
+        CHECK(memcmp(&got, &one, sizeof got) == 0, "Phi(-%.17g): %.17g in lanes, %.17g one at a time",
+              y, got, one);
         double ulps = (double)fabsl((got - ref) / ref) / 2.220446049250313e-16;
         if (ulps > worst) worst = ulps, at = y;
         CHECK(ulps <= 2.5, "Phi(-%.17g) = %.17g, long double %.20Lg (%.2f ulp)", y, got, ref, ulps);
     }
     CHECK(normal_tail(0.0) == 0.5 && normal_tail(INFINITY) == 0.0 && normal_tail(40.0) == 0.0 &&
-              isnan(normal_tail(NAN)),
+              isnan(normal_tail(NAN)) && normal_tail_one(INFINITY) == 0.0 &&
+              normal_tail_one(40.0) == 0.0 && isnan(normal_tail_one(NAN)),
           "tail at 0, inf, 40, NaN: %g %g %g %g", normal_tail(0.0), normal_tail(INFINITY),
           normal_tail(40.0), normal_tail(NAN));
     printf("Phi(-y): within %.2f ulp of long double (y = %.17g)\n", worst, at);

@@ -66,7 +66,8 @@ static void proposal_init_lanes(const marschner_model_t *m, size_t n, const doub
                 double power = proposal_power_at(table, c, tr[l]);
                 double a = (lo - alpha) / beta, b = (hi - alpha) / beta;
                 double below, above, ms;
-                normal_near_masses(a, b, &below, &above, &ms);
+                normal_near_masses(a, b, normal_tail(fabs(a)), normal_tail(fabs(b)), &below,
+                                   &above, &ms);
                 int has = power > 0.0;
                 double w = power * ms;
                 int in_logs = (a >= NORMAL_FAR) | (b <= -NORMAL_FAR) | !(w >= PROPOSAL_WEIGHT_IN_LOGS);
