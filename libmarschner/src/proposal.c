@@ -36,15 +36,22 @@ static const longitudinal_lobe *component_lobe(const marschner_model_t *m, int c
     return c == PROPOSAL_RESIDUAL ? &m->residual_lobe : &m->lobe[c];
 }
 
-/* d'Eon's M(theta_i, theta_r - 2 alpha), the density of the vMF draw per unit solid
- * angle: his lobe (symmetric in its angles) with the shift on theta_r. */
-static double deon_proposal(const marschner_model_t *m, int c, double theta_i, double theta_r)
+void proposal_deon_lobe(const marschner_model_t *m, int c, longitudinal_lobe *unshifted)
 {
-    longitudinal_lobe unshifted = *component_lobe(m, c);
-    unshifted.alpha = unshifted.two_alpha = unshifted.sin_alpha = unshifted.sin_two_alpha = 0.0;
-    unshifted.cos_alpha = unshifted.cos_two_alpha = 1.0;
-    return longitudinal_deon(&unshifted, theta_r - 2.0 * proposal_component_alpha(m, c), theta_i,
-                             cos(theta_i));
+    *unshifted = *component_lobe(m, c);
+    unshifted->alpha = unshifted->two_alpha = unshifted->sin_alpha = unshifted->sin_two_alpha = 0.0;
+    unshifted->cos_alpha = unshifted->cos_two_alpha = 1.0;
+}
+
+/* d'Eon's M(theta_i, theta_r - 2 alpha), the density of the vMF draw per unit solid
+ * angle (proposal_deon_longitudinal). */
+static double deon_proposal(const marschner_model_t *m, int c, double theta_i, double theta_r,
+                            double cos_i)
+{
+    longitudinal_lobe unshifted;
+    proposal_deon_lobe(m, c, &unshifted);
+    return proposal_deon_longitudinal(&unshifted, theta_r - 2.0 * proposal_component_alpha(m, c),
+                                      theta_i, cos_i);
 }
 
 /* theta_i from d'Eon's lobe about theta_r - 2 alpha (u1, and w for the vMF's own
@@ -278,7 +285,7 @@ double proposal_pdf_from(const proposal *pr, const marschner_model_t *m, double 
         if (!(pr->choice[c] > 0.0)) continue;
         double longitudinal; /* per unit solid angle: d omega = cos theta_i d theta_i d phi_i */
         if (pr->deon) {
-            longitudinal = pr->choice[c] * deon_proposal(m, c, theta_i, pr->theta_r);
+            longitudinal = pr->choice[c] * deon_proposal(m, c, theta_i, pr->theta_r, cos_i);
         } else {
             double beta = proposal_component_beta(m, c), x = (theta_h - proposal_component_alpha(m, c)) / beta;
             const normal_interval *range = &pr->range[c];

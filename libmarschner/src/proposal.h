@@ -10,6 +10,7 @@
 
 #include "azimuthal.h"
 #include "eval_internal.h"
+#include "longitudinal.h"
 #include "normal.h"
 #include "numeric.h"
 
@@ -107,6 +108,20 @@ VM_INLINE double proposal_gaussian_longitudinal(double choice, double x, double 
 double proposal_component_alpha(const marschner_model_t *m, int c);
 double proposal_component_beta(const marschner_model_t *m, int c);
 int proposal_component_on(const marschner_model_t *m, int c);
+
+/* Component c's d'Eon lobe without its shift (the shift moves onto theta_r). */
+void proposal_deon_lobe(const marschner_model_t *m, int c, longitudinal_lobe *unshifted);
+
+/* d'Eon's M(theta_i, theta_a), theta_a = theta_r - 2 alpha, of the unshifted lobe: the
+ * density of the vMF draw per unit solid angle (his lobe is symmetric in its angles);
+ * cos_i = cos theta_i. */
+VM_INLINE double proposal_deon_longitudinal(const longitudinal_lobe *unshifted, double theta_a,
+                                            double theta_i, double cos_i)
+{
+    double sa, ca, sh, ch, sd, cd, cb;
+    longitudinal_deon_angles(theta_a, theta_i, &sa, &ca, &sh, &ch, &sd, &cd, &cb);
+    return longitudinal_deon_terms(unshifted, sa, ca, sh, ch, sd, cd, cos_i);
+}
 
 /* Fills the table of a Marschner-kind model m (its params and sigma_a set). */
 void proposal_table_init(proposal_table *t, const marschner_model_t *m);

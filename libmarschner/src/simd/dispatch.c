@@ -103,12 +103,8 @@ const proposal_kernel *simd_select_proposal(const marschner_model_t *m)
 {
 #if defined(MARSCHNER_SIMD)
     const simd_kernels *k = simd_kernels_for_cpu();
-    /* The lanes take the Gaussian lobes' ranges (d'Eon's vMF density has its i0e,
-     * which FMA rounds apart) where S has a Marschner kernel: the azimuths come from
-     * it. */
-    if (!k || !m->block_kernel || m->kajiya_kay ||
-        m->params.longitudinal != MARSCHNER_LONGITUDINAL_GAUSSIAN)
-        return NULL;
+    /* Where S has a Marschner kernel, which finds the azimuths the density takes. */
+    if (!k || !m->block_kernel || m->kajiya_kay) return NULL;
     return k->proposal;
 #else
     (void)m;

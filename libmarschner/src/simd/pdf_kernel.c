@@ -1,7 +1,8 @@
 /* The sampler's proposal and density in lanes: proposal_init and proposal_pdf_from
- * (proposal.c) for the Gaussian lobes of a circular fiber, from proposal.h's shared
- * pieces in the same operations, so that a lane's proposal and pdf are the scalar
- * path's to the bit. A lane the pieces do not cover (a lobe's range past NORMAL_FAR,
+ * (proposal.c) for a circular fiber, from proposal.h's shared pieces in the same
+ * operations, so that a lane's proposal and pdf are the scalar path's to the bit with
+ * the Gaussian lobes (d'Eon's: within the rounding of i0e, which FMA fuses in the
+ * lanes; docs/simd.md). A lane the pieces do not cover (a lobe's range past NORMAL_FAR,
  * a weight taken in logs, no lobe with power; for the pdf also an evaluation without
  * azimuths) takes the scalar path after its block. Each component the model computes
  * has lane loops of its own, so that a model pays for the lobes it has. Compiled
@@ -17,18 +18,22 @@
 
 #include "lane_loop.h"
 
-/* What the lanes take of the model: each component's switch, shift and width. */
+/* What the lanes take of the model: each component's switch, shift and width, and
+ * with d'Eon's lobe each one's unshifted lobe. */
 typedef struct components {
-    int on[PROPOSAL_COMPONENTS];
+    int on[PROPOSAL_COMPONENTS], deon;
     double alpha[PROPOSAL_COMPONENTS], beta[PROPOSAL_COMPONENTS];
+    longitudinal_lobe unshifted[PROPOSAL_COMPONENTS];
 } components;
 
 static void components_of(const marschner_model_t *m, components *k)
 {
+    k->deon = m->params.longitudinal == MARSCHNER_LONGITUDINAL_DEON;
     for (int c = 0; c < PROPOSAL_COMPONENTS; ++c) {
         k->on[c] = proposal_component_on(m, c);
         k->alpha[c] = proposal_component_alpha(m, c);
         k->beta[c] = proposal_component_beta(m, c);
+        if (k->deon) proposal_deon_lobe(m, c, &k->unshifted[c]);
     }
 }
 
@@ -59,7 +64,13 @@ static void proposal_init_lanes(const marschner_model_t *m, size_t n, const doub
             const double alpha = k.alpha[c], beta = k.beta[c];
             double *w_c = weight[c], *lo_c = lower[c], *up_c = upper[c], *mass_c = mass[c],
                    *a_c = a_arr[c], *b_c = b_arr[c];
-            LANES {
+            if (k.deon) LANES { /* the vMF draw covers all of [-pi/2, pi/2]: mass 1 */
+                double power = proposal_power_at(table, c, tr[l]);
+                int has = power > 0.0;
+                any[l] = has ? 1.0 : any[l];
+                w_c[l] = has ? power : 0.0;
+            }
+            if (!k.deon) LANES {
                 /* theta_i in [-pi/2, pi/2] is theta_h in [(theta_r - pi/2) / 2,
                  * (theta_r + pi/2) / 2] */
                 double lo = 0.5 * (tr[l] - MARSCHNER_HALF_PI), hi = 0.5 * (tr[l] + MARSCHNER_HALF_PI);
@@ -93,10 +104,10 @@ static void proposal_init_lanes(const marschner_model_t *m, size_t n, const doub
                 continue;
             }
             p->theta_r = tr[l];
-            p->deon = 0;
+            p->deon = k.deon;
             for (int c = 0; c < PROPOSAL_COMPONENTS; ++c) {
                 p->choice[c] = weight[c][l] / total[l];
-                if (!k.on[c]) continue;
+                if (!k.on[c] || k.deon) continue;
                 normal_interval *r = &p->range[c];
                 r->a = a_arr[c][l];
                 r->b = b_arr[c][l];
@@ -122,7 +133,7 @@ static void proposal_pdf_lanes(const marschner_model_t *m, size_t n, const doubl
     components_of(m, &k);
     const glint_params *g = &m->glint;
     double ti[BLOCK], theta_h[BLOCK], cos_i[BLOCK], sum[BLOCK], out[BLOCK], scalar[BLOCK];
-    double choice[BLOCK], mass[BLOCK], azimuth[BLOCK];
+    double choice[BLOCK], mass[BLOCK], azimuth[BLOCK], longitudinal[BLOCK], tr[BLOCK];
     double phi[BLOCK], phi_c[BLOCK], glint_t[BLOCK], glint_dh[BLOCK];
     for (size_t first = 0; first < n; first += BLOCK) {
         size_t nb = n - first < BLOCK ? n - first : BLOCK;
@@ -130,11 +141,12 @@ static void proposal_pdf_lanes(const marschner_model_t *m, size_t n, const doubl
         for (size_t l = 0; l < nb; ++l) {
             const proposal *p = pr + first + l;
             const eval_azimuths *z = za + first + l;
-            int covered = z->ok && !p->deon && p->uniform == PROPOSAL_DEFENSIVE_SHARE;
-            for (int c = 0; c < PROPOSAL_COMPONENTS; ++c)
+            int covered = z->ok && p->uniform == PROPOSAL_DEFENSIVE_SHARE;
+            for (int c = 0; c < PROPOSAL_COMPONENTS && !k.deon; ++c)
                 covered &= !(p->choice[c] > 0.0) || !p->range[c].far;
             scalar[l] = covered ? 0.0 : 1.0;
             ti[l] = theta_i[first + l];
+            tr[l] = p->theta_r;
             theta_h[l] = 0.5 * (ti[l] + p->theta_r);
         }
         LANES {
@@ -148,7 +160,7 @@ static void proposal_pdf_lanes(const marschner_model_t *m, size_t n, const doubl
                 const eval_azimuths *z = za + first + l;
                 int usable = scalar[l] == 0.0;
                 choice[l] = p->choice[c];
-                mass[l] = usable ? p->range[c].mass : 1.0;
+                mass[l] = usable && !k.deon ? p->range[c].mass : 1.0;
                 if (c < MARSCHNER_LOBE_COUNT) azimuth[l] = usable ? z->bare[c] : 0.0;
                 if (c == MARSCHNER_LOBE_TRT) {
                     phi[l] = usable ? z->az.phi : 0.0;
@@ -162,13 +174,23 @@ static void proposal_pdf_lanes(const marschner_model_t *m, size_t n, const doubl
                 double q = proposal_glint_share(g, glint_t[l], glint_dh[l]);
                 azimuth[l] = proposal_trt_azimuth(g, q, azimuth[l], phi[l], phi_c[l]);
             }
-            LANES {
+            /* per unit solid angle: d omega = cos theta_i d theta_i d phi_i */
+            const longitudinal_lobe *unshifted = &k.unshifted[c];
+            if (k.deon) LANES {
+                longitudinal[l] = choice[l] * proposal_deon_longitudinal(unshifted,
+                                                                         tr[l] - 2.0 * alpha,
+                                                                         ti[l], cos_i[l]);
+            }
+            if (!k.deon) LANES {
                 double x = (theta_h[l] - alpha) / beta;
-                double longitudinal =
+                longitudinal[l] =
                     proposal_gaussian_longitudinal(choice[l], x, mass[l], beta, cos_i[l]);
+            }
+            LANES {
                 double az = c == PROPOSAL_RESIDUAL ? 1.0 / MARSCHNER_TWO_PI : azimuth[l];
-                sum[l] = (choice[l] > 0.0) & (longitudinal > 0.0) ? sum[l] + longitudinal * az
-                                                                   : sum[l];
+                sum[l] = (choice[l] > 0.0) & (longitudinal[l] > 0.0)
+                             ? sum[l] + longitudinal[l] * az
+                             : sum[l];
             }
         }
         LANES {
