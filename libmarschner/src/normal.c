@@ -66,8 +66,11 @@ void normal_interval_init(normal_interval *s, double a, double b)
     }
     s->x0 = 0.0;
     s->m = 0.0;
-    normal_near_masses(a, b, normal_tail_one(fabs(a)), normal_tail_one(fabs(b)), &s->lower,
-                       &s->upper, &s->mass);
+    /* A tail normal_near_masses takes as 0 (negligible, of an interval about 0) is not
+     * formed: the same bits. */
+    double ta = a < NORMAL_NEGLIGIBLE_TAIL && b > 0.0 ? 0.0 : normal_tail_one(fabs(a));
+    double tb = -b < NORMAL_NEGLIGIBLE_TAIL && a < 0.0 ? 0.0 : normal_tail_one(fabs(b));
+    normal_near_masses(a, b, ta, tb, &s->lower, &s->upper, &s->mass);
     s->log_mass = NAN; /* normal_interval_log_mass forms it when asked */
 }
 

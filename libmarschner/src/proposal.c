@@ -401,8 +401,9 @@ void proposal_draw(const proposal *pr, const marschner_model_t *m, double phi_r,
             *theta_i = t < -MARSCHNER_HALF_PI ? -MARSCHNER_HALF_PI
                                               : (t > MARSCHNER_HALF_PI ? MARSCHNER_HALF_PI : t);
         }
-        refraction r;
-        proposal_refraction(m, *theta_i, pr->theta_r, &r);
+        refraction r; /* the exit maps' alone (TT, TRT): R's and the residual's take none */
+        if (c == MARSCHNER_LOBE_TT || c == MARSCHNER_LOBE_TRT)
+            proposal_refraction(m, *theta_i, pr->theta_r, &r);
         phi = draw_azimuth(m, c, &r, u2, u[3]);
     }
     *phi_i = wrap_angle(reduce_angle(phi_r) - phi);
