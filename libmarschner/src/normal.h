@@ -139,8 +139,8 @@ VM_INLINE void normal_near_masses(double a, double b, double ta, double tb, doub
     double phi_a = a <= 0.0 ? ta : 1.0 - ta, phi_minus_a = a >= 0.0 ? ta : 1.0 - ta;
     double phi_b = b <= 0.0 ? tb : 1.0 - tb, phi_minus_b = b >= 0.0 ? tb : 1.0 - tb;
     int about_zero = (a < 0.0) & (b > 0.0); /* & not &&: no branch to if-convert */
-    double lo = about_zero & (a < NORMAL_NEGLIGIBLE_TAIL) ? 0.0 : phi_a;
-    double up = about_zero & (-b < NORMAL_NEGLIGIBLE_TAIL) ? 0.0 : phi_minus_b;
+    double lo = (about_zero & (a < NORMAL_NEGLIGIBLE_TAIL)) ? 0.0 : phi_a;
+    double up = (about_zero & (-b < NORMAL_NEGLIGIBLE_TAIL)) ? 0.0 : phi_minus_b;
     double m = b <= 0.0 ? phi_b - lo : (a >= 0.0 ? phi_minus_a - up : (0.5 - lo) + (0.5 - up));
     *lower = lo;
     *upper = up;

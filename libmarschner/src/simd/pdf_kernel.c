@@ -82,7 +82,7 @@ static void proposal_init_lanes(const marschner_model_t *m, size_t n, const doub
                 int has = power > 0.0;
                 double w = power * ms;
                 int in_logs = (a >= NORMAL_FAR) | (b <= -NORMAL_FAR) | !(w >= PROPOSAL_WEIGHT_IN_LOGS);
-                scalar[l] = has & in_logs ? 1.0 : scalar[l];
+                scalar[l] = (has & in_logs) ? 1.0 : scalar[l];
                 any[l] = has ? 1.0 : any[l];
                 w_c[l] = has ? w : 0.0;
                 lo_c[l] = below;
@@ -188,7 +188,7 @@ static void proposal_pdf_lanes(const marschner_model_t *m, size_t n, const doubl
             }
             LANES {
                 double az = c == PROPOSAL_RESIDUAL ? 1.0 / MARSCHNER_TWO_PI : azimuth[l];
-                sum[l] = (choice[l] > 0.0) & (longitudinal[l] > 0.0)
+                sum[l] = ((choice[l] > 0.0) & (longitudinal[l] > 0.0))
                              ? sum[l] + longitudinal[l] * az
                              : sum[l];
             }
