@@ -218,16 +218,14 @@ typedef struct config {
 
 static int isas_run = 0;
 
-/* d'Eon's pdf in lanes against the scalar path's: i0e fused (docs/simd.md). */
-#define SAMPLER_DEON_BOUND 2e-15 /* 6.1e-16 measured */
-
 /* The sampler on a kernel's model against the scalar path's (MARSCHNER_ISA=scalar):
  * its proposal and density run in lanes (pdf_kernel.c) over the azimuths the eval
- * kernel found. Counts the items whose pdf (of every input pair, and of a sample
- * batch), draw or weight differ in their bits (*draws: the draws alone), and the
- * largest relative difference of a pdf. */
+ * kernel found, in proposal.c's operations. Counts the items whose pdf (of every
+ * input pair, and of a sample batch) or draw differ in their bits; *weights those
+ * whose weight does, *worst_weight the largest relative difference of one (S's own:
+ * the weight is S' cos theta_i / pdf). */
 static size_t sampler_differs(const marschner_model_t *scalar, const marschner_model_t *m,
-                              size_t *draws, double *worst_pdf)
+                              size_t *weights, double *worst_weight)
 {
     static double u[4 * N], pdf_s[N], pdf_k[N], ti_s[N], pi_s[N], ti_k[N], pi_k[N],
         w_s[3 * N], w_k[3 * N];
@@ -237,23 +235,22 @@ static size_t sampler_differs(const marschner_model_t *scalar, const marschner_m
               marschner_pdf_angles_batch(m, N, ti, pi_, tr, pr, pdf_k) == MARSCHNER_SUCCESS,
           "pdf_angles_batch");
     size_t differ = 0;
-    *draws = 0;
-    *worst_pdf = 0.0;
-    for (size_t k = 0; k < N; ++k) {
-        differ += memcmp(&pdf_s[k], &pdf_k[k], 8) != 0;
-        *worst_pdf = fmax(*worst_pdf, fabs(pdf_k[k] - pdf_s[k]) / pdf_s[k]);
-    }
+    for (size_t k = 0; k < N; ++k) differ += memcmp(&pdf_s[k], &pdf_k[k], 8) != 0;
     CHECK(marschner_sample_angles_batch(scalar, N, tr, pr, u, ti_s, pi_s, pdf_s, w_s) ==
                   MARSCHNER_SUCCESS &&
               marschner_sample_angles_batch(m, N, tr, pr, u, ti_k, pi_k, pdf_k, w_k) ==
                   MARSCHNER_SUCCESS,
           "sample_angles_batch");
+    *weights = 0;
+    *worst_weight = 0.0;
     for (size_t k = 0; k < N; ++k) {
-        int draw = memcmp(&ti_s[k], &ti_k[k], 8) != 0 || memcmp(&pi_s[k], &pi_k[k], 8) != 0;
-        *draws += draw;
-        differ += draw || memcmp(&pdf_s[k], &pdf_k[k], 8) != 0 ||
-                  memcmp(&w_s[3 * k], &w_k[3 * k], 24) != 0;
-        *worst_pdf = fmax(*worst_pdf, fabs(pdf_k[k] - pdf_s[k]) / pdf_s[k]);
+        differ += memcmp(&ti_s[k], &ti_k[k], 8) != 0 || memcmp(&pi_s[k], &pi_k[k], 8) != 0 ||
+                  memcmp(&pdf_s[k], &pdf_k[k], 8) != 0;
+        *weights += memcmp(&w_s[3 * k], &w_k[3 * k], 24) != 0;
+        for (int c = 0; c < 3; ++c) {
+            double a = w_s[3 * k + c], b = w_k[3 * k + c];
+            if (a != b) *worst_weight = fmax(*worst_weight, fabs(a - b) / fmax(fabs(a), 1e-300));
+        }
     }
     return differ;
 }
@@ -304,24 +301,24 @@ static void run_config(const config *cfg)
                   cfg->name, isas[i], differ);
         }
         if (marschner_lobes && scalar) {
-            /* The Gaussian lobes give the scalar path's bits; d'Eon's the same draws
-             * (the lobe choice takes no i0e) and pdfs within i0e's FMA rounding. */
+            /* Draws and pdfs are the scalar path's bits in every configuration; the
+             * weights wherever S is (same_bits), else within S's bound. */
             CHECK(m->proposal_kernel != NULL, "%s on %s: the proposal has no kernel", cfg->name,
                   isas[i]);
-            size_t draws;
-            double worst_pdf;
-            size_t sampler = sampler_differs(scalar, m, &draws, &worst_pdf);
-            printf("  %-28s %-7s sampler items (pdf, then draw, pdf, weight) not bit-identical "
-                   "to scalar: %zu, draws %zu, pdf within %.3g\n", cfg->name, isas[i], sampler,
-                   draws, worst_pdf);
-            CHECK(draws == 0, "%s on %s: %zu draws differ from the scalar path", cfg->name,
-                  isas[i], draws);
+            size_t weights;
+            double worst_weight;
+            size_t sampler = sampler_differs(scalar, m, &weights, &worst_weight);
+            printf("  %-28s %-7s sampler items (pdf; draw, pdf) not bit-identical to scalar: "
+                   "%zu; weights %zu, within %.3g\n", cfg->name, isas[i], sampler, weights,
+                   worst_weight);
+            CHECK(sampler == 0, "%s on %s: %zu sampler items differ from the scalar path",
+                  cfg->name, isas[i], sampler);
             if (cfg->same_bits)
-                CHECK(sampler == 0, "%s on %s: %zu sampler items differ from the scalar path",
-                      cfg->name, isas[i], sampler);
+                CHECK(weights == 0, "%s on %s: %zu weights differ from the scalar path",
+                      cfg->name, isas[i], weights);
             else
-                CHECK(worst_pdf <= SAMPLER_DEON_BOUND, "%s on %s: pdf %g from the scalar path's",
-                      cfg->name, isas[i], worst_pdf);
+                CHECK(worst_weight <= cfg->bound, "%s on %s: a weight %g from the scalar path's",
+                      cfg->name, isas[i], worst_weight);
         }
         printf("  %-28s %-7s max relative difference to scalar %.3g (bound %.3g)\n", cfg->name,
                isas[i], worst, cfg->bound);

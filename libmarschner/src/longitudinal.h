@@ -33,8 +33,9 @@ void longitudinal_lobe_init(longitudinal_lobe *lobe, double alpha, double beta, 
 #define I0E_SLOPE_DEGREE 3
 
 /* a b + c: one rounding where the objects are built with FMA (the kernels), two in
- * the generic objects, where fma() would be a libm call. */
-#ifdef __FMA__
+ * the generic objects, where fma() would be a libm call, and in a file that asks
+ * for the generic objects' bits (MARSCHNER_I0E_UNFUSED: simd/pdf_kernel.c). */
+#if defined(__FMA__) && !defined(MARSCHNER_I0E_UNFUSED)
 #define I0E_MADD(a, b, c) fma(a, b, c)
 #else
 #define I0E_MADD(a, b, c) ((a) * (b) + (c))

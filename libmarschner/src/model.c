@@ -84,7 +84,7 @@ marschner_result_t marschner_model_create(const marschner_params_t *params,
     if (!m->kajiya_kay) proposal_table_init(&m->proposal, m);
     /* Last: the kernel's choice reads the configuration above. */
     m->block_kernel = simd_select(m, &m->isa, &m->scalar_below);
-    m->proposal_kernel = simd_select_proposal(m);
+    m->proposal_kernel = simd_select_proposal(m, &m->proposal_scalar_below);
     m->dirs_angles = simd_select_dirs();
 
     *out = m;

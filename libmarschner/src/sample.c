@@ -37,12 +37,18 @@ static int outgoing_ok(double theta_r, double phi_r)
  * on the stack (32 KiB). */
 #define SAMPLE_BLOCK 64
 
-/* The proposals of n items (proposal_init), in lanes where the model has the
- * proposal's kernel (pdf_kernel.c): the same bits either way. */
+/* Whether a batch of n takes the proposal's kernel (pdf_kernel.c): where the model
+ * has one, and n is not below its scalar_below; the same bits either way. */
+static int proposal_lanes(const marschner_model_t *m, size_t n)
+{
+    return m->proposal_kernel && n >= m->proposal_scalar_below;
+}
+
+/* The proposals of n items (proposal_init), in lanes where proposal_lanes says so. */
 static void proposals_init(const marschner_model_t *m, size_t n, const double *theta_r,
                            proposal *pr)
 {
-    if (m->proposal_kernel) {
+    if (proposal_lanes(m, n)) {
         m->proposal_kernel->init(m, n, theta_r, pr);
         return;
     }
@@ -57,7 +63,7 @@ static void block_pdf(const marschner_model_t *m, size_t n, const double *theta_
                       const double *phi_i, const double *phi_r, const eval_azimuths *za,
                       const proposal *pr, double *pdf)
 {
-    if (m->proposal_kernel) {
+    if (proposal_lanes(m, n)) {
         m->proposal_kernel->pdf(m, n, theta_i, phi_i, phi_r, za, pr, pdf);
         return;
     }
@@ -105,14 +111,15 @@ static double pdf_item(const marschner_model_t *m, double theta_i, double phi_i,
     return proposal_pdf(&pr, m, theta_i, phi_i, phi_r);
 }
 
-/* The pdf of n <= SAMPLE_BLOCK items of checked angles: where the batch runs a
- * vector kernel or the model has the density's, from the exit-map roots an
- * evaluation finds (S itself unused), else item by item; the same bits either way. */
+/* The pdf of n <= SAMPLE_BLOCK items of checked angles: where the batch takes the
+ * proposal's lanes, from the exit-map roots the eval kernel finds (S itself unused),
+ * else item by item with proposal.c's own roots (a lone exact item: 685 ns, against
+ * 888 through the kernel); the same bits either way. */
 static void pdf_block(const marschner_model_t *m, size_t n, const double *theta_i,
                       const double *phi_i, const double *theta_r, const double *phi_r,
                       double *pdf)
 {
-    if (m->kajiya_kay || !(m->proposal_kernel || eval_block_vectorised(m, n))) {
+    if (!proposal_lanes(m, n)) {
         for (size_t k = 0; k < n; ++k) pdf[k] = pdf_item(m, theta_i[k], phi_i[k], theta_r[k], phi_r[k]);
         return;
     }

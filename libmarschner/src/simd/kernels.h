@@ -91,8 +91,9 @@ dirs_angles_fn simd_select_dirs(void);
 eval_block_fn simd_select(const marschner_model_t *m, const char **isa, size_t *scalar_below);
 
 /* The proposal's kernel for m on the same ISA as simd_select's (NULL: the scalar
- * path): a Marschner-kind fiber whose evaluation has a kernel. */
-const proposal_kernel *simd_select_proposal(const marschner_model_t *m);
+ * path): a Marschner-kind fiber whose evaluation has a kernel; batches of fewer than
+ * *scalar_below items take proposal.c, which gives the same bits. */
+const proposal_kernel *simd_select_proposal(const marschner_model_t *m, size_t *scalar_below);
 
 /* The kernels of the widest ISA this CPU runs, capped by MARSCHNER_ISA (read here);
  * NULL for the scalar path. */

@@ -1,12 +1,16 @@
 /* The sampler's proposal and density in lanes: proposal_init and proposal_pdf_from
  * (proposal.c) for a circular fiber, from proposal.h's shared pieces in the same
- * operations, so that a lane's proposal and pdf are the scalar path's to the bit with
- * the Gaussian lobes (d'Eon's: within the rounding of i0e, which FMA fuses in the
- * lanes; docs/simd.md). A lane the pieces do not cover (a lobe's range past NORMAL_FAR,
+ * operations, so that a lane's proposal and pdf are the scalar path's to the bit, and
+ * a batch narrower than a vector can take the scalar path (sample.c). A lane the
+ * pieces do not cover (a lobe's range past NORMAL_FAR,
  * a weight taken in logs, no lobe with power; for the pdf also an evaluation without
  * azimuths) takes the scalar path after its block. Each component the model computes
  * has lane loops of its own, so that a model pays for the lobes it has. Compiled
  * once per instruction set (libmarschner/meson.build). Internal. */
+/* d'Eon's i0e rounded as the scalar path rounds it, unfused (longitudinal.h): the
+ * same bits, at 12 % more of its instructions. */
+#define MARSCHNER_I0E_UNFUSED
+
 #include <math.h>
 #include <stddef.h>
 
