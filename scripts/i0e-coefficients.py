@@ -21,6 +21,8 @@ a skip, without mpmath). Needs mpmath (Debian python3-mpmath).
 """
 import sys
 
+from generated_header import check_or_print
+
 try:
     import mpmath as mp
 except ImportError:
@@ -82,13 +84,7 @@ text = "\n".join([
     "#endif /* MARSCHNER_I0E_COEFFICIENTS_H */",
 ]) + "\n"
 
-if len(sys.argv) == 3 and sys.argv[1] == "--check":
-    # The committed header is what this script writes (tests/vectors/meson.build).
-    with open(sys.argv[2]) as f:
-        same = f.read() == text
-    print("%s: %s" % (sys.argv[2], "this script's output" if same else "differs from this script's output"))
-    sys.exit(0 if same else 1)
-sys.stdout.write(text)
+check_or_print(text)
 
 # The rounded coefficients' worst relative error, in exact arithmetic, in units of
 # 2^-52 (DBL_EPSILON, as tests/test_longitudinal.c prints it).

@@ -19,6 +19,8 @@ python3-mpmath).
 """
 import sys
 
+from generated_header import check_or_print
+
 try:
     import mpmath as mp
 except ImportError:
@@ -76,13 +78,7 @@ parts.append(array("normal_tail_asymptotic", "y >= %d: y Phi(-y) e^{y^2/2} in u 
 parts.append("#endif /* MARSCHNER_NORMAL_COEFFICIENTS_H */")
 text = "\n".join(parts) + "\n"
 
-if len(sys.argv) == 3 and sys.argv[1] == "--check":
-    # The committed header is what this script writes (tests/vectors/meson.build).
-    with open(sys.argv[2]) as f:
-        same = f.read() == text
-    print("%s: %s" % (sys.argv[2], "this script's output" if same else "differs from this script's output"))
-    sys.exit(0 if same else 1)
-sys.stdout.write(text)
+check_or_print(text)
 
 # Each piece's worst relative error, in units of 2^-53 (half an ulp), over 2001 points.
 report = []

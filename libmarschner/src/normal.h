@@ -19,45 +19,36 @@
 /* Beyond it Phi(-y) < 2^-1075: 0. */
 #define NORMAL_TAIL_ZERO 38.6
 
-/* Horner's rule on coefficients c[0..degree], low first, unrolled, so that a lane
- * loop calling it vectorises; a * b + c rounded twice on every ISA
+/* Horner's rule on coefficients c[0..degree], low first, unrolled once inlined, so
+ * that a lane loop calling it vectorises; a * b + c rounded twice on every ISA
  * (-ffp-contract=off), so that the lanes and the scalar path agree to the bit. */
-#define NORMAL_HORNER(result, c, degree, t)                                   \
-    do {                                                                      \
-        double h_ = (c)[degree];                                              \
-        _Pragma("GCC unroll 32") for (int k_ = (degree) - 1; k_ >= 0; --k_)   \
-            h_ = h_ * (t) + (c)[k_];                                          \
-        (result) = h_;                                                        \
-    } while (0)
+VM_INLINE double normal_horner(const double *c, int degree, double t)
+{
+    double h = c[degree];
+    _Pragma("GCC unroll 32") for (int k = degree - 1; k >= 0; --k) h = h * t + c[k];
+    return h;
+}
 
 /* Q(y) = Phi(-y) e^{y^2/2} on each fitted piece (normal_coefficients.h), for y in
  * the piece: y - c is exact there (scripts/normal-coefficients.py). */
 VM_INLINE double normal_q_near(double y)
 {
-    double q;
-    NORMAL_HORNER(q, normal_tail_near, NORMAL_TAIL_NEAR_DEGREE, y - 0.5);
-    return q;
+    return normal_horner(normal_tail_near, NORMAL_TAIL_NEAR_DEGREE, y - 0.5);
 }
 
 VM_INLINE double normal_q_middle(double y)
 {
-    double q;
-    NORMAL_HORNER(q, normal_tail_middle, NORMAL_TAIL_MIDDLE_DEGREE, y - 2.0);
-    return q;
+    return normal_horner(normal_tail_middle, NORMAL_TAIL_MIDDLE_DEGREE, y - 2.0);
 }
 
 VM_INLINE double normal_q_far(double y)
 {
-    double q;
-    NORMAL_HORNER(q, normal_tail_far, NORMAL_TAIL_FAR_DEGREE, y - 5.5);
-    return q;
+    return normal_horner(normal_tail_far, NORMAL_TAIL_FAR_DEGREE, y - 5.5);
 }
 
 VM_INLINE double normal_q_asymptotic(double y)
 {
-    double q;
-    NORMAL_HORNER(q, normal_tail_asymptotic, NORMAL_TAIL_ASYMPTOTIC_DEGREE, 1.0 / (y * y));
-    return q / y;
+    return normal_horner(normal_tail_asymptotic, NORMAL_TAIL_ASYMPTOTIC_DEGREE, 1.0 / (y * y)) / y;
 }
 
 /* e^{-y^2/2} Q for 0 <= y < NORMAL_TAIL_ZERO, keeping its relative accuracy for large
