@@ -29,7 +29,8 @@ except ImportError:
 
 mp.mp.dps = 50
 # (name, lower end, upper end, centre, degree): NORMAL_TAIL_* in normal.h
-PIECES = [("near", 0, 1, mp.mpf(1) / 2, 16), ("middle", 1, 3, 2, 18), ("far", 3, 8, mp.mpf(11) / 2, 22)]
+PIECES = [("near", 0, 1, mp.mpf(1) / 2, 16), ("middle", 1, 3, 2, 18),
+          ("far", 3, 8, mp.mpf(11) / 2, 22)]
 ASYMPTOTIC_FROM, ASYMPTOTIC_DEGREE = 8, 10
 
 

@@ -44,8 +44,10 @@ struct marschner_model {
     eval_block_fn block_kernel;          /* eval_block's vector kernel, NULL: eval_item's loop */
     const char *isa;                     /* the path it runs: scalar, sse2, avx2, avx512 */
     size_t scalar_below;                 /* smaller batches take eval_item's loop (simd_select) */
-    const proposal_kernel *proposal_kernel; /* the sampler's proposal in lanes, NULL: proposal.c's */
-    size_t proposal_scalar_below;        /* smaller batches take proposal.c (simd_select_proposal) */
+    const proposal_kernel *proposal_kernel; /* the sampler's proposal in lanes, NULL:
+                                               proposal.c's */
+    size_t proposal_scalar_below;        /* smaller batches take proposal.c
+                                            (simd_select_proposal) */
     dirs_angles_fn dirs_angles;          /* the direction calls' conversion (every call of a
                                             model the same, for sample/pdf/eval to agree) */
 };

@@ -81,7 +81,8 @@ VM_INLINE double normal_tail(double y)
     double q = y < NORMAL_TAIL_NEAR_END ? qn
                : y < NORMAL_TAIL_MIDDLE_END ? qm
                : y < NORMAL_TAIL_ASYMPTOTIC_FROM ? qf : qa;
-    double p = normal_tail_from(y < NORMAL_TAIL_ZERO ? y : NORMAL_TAIL_ZERO, q); /* inf: no inf - inf */
+    /* clamped, so that y = inf forms no inf - inf */
+    double p = normal_tail_from(y < NORMAL_TAIL_ZERO ? y : NORMAL_TAIL_ZERO, q);
     return y < NORMAL_TAIL_ZERO ? p : (y == y ? 0.0 : y);
 }
 

@@ -190,7 +190,8 @@ void proposal_init(proposal *pr, const marschner_model_t *m, double theta_r)
         for (int c = 0; c < PROPOSAL_COMPONENTS; ++c) {
             log_weight[c] = -INFINITY;
             if (!proposal_component_on(m, c) || !(power[c] > 0.0)) continue;
-            log_weight[c] = log(power[c]) + (pr->deon ? 0.0 : normal_interval_log_mass(&pr->range[c]));
+            double log_mass = pr->deon ? 0.0 : normal_interval_log_mass(&pr->range[c]);
+            log_weight[c] = log(power[c]) + log_mass;
             if (log_weight[c] > top) top = log_weight[c];
         }
         if (!(top > -INFINITY && top < INFINITY)) {
@@ -287,7 +288,8 @@ double proposal_pdf_from(const proposal *pr, const marschner_model_t *m, double 
         if (pr->deon) {
             longitudinal = pr->choice[c] * deon_proposal(m, c, theta_i, pr->theta_r, cos_i);
         } else {
-            double beta = proposal_component_beta(m, c), x = (theta_h - proposal_component_alpha(m, c)) / beta;
+            double beta = proposal_component_beta(m, c);
+            double x = (theta_h - proposal_component_alpha(m, c)) / beta;
             const normal_interval *range = &pr->range[c];
             longitudinal = range->far ? pr->choice[c] * normal_interval_density(range, x) /
                                             (2.0 * beta * cos_i)

@@ -120,7 +120,8 @@ static void pdf_block(const marschner_model_t *m, size_t n, const double *theta_
                       double *pdf)
 {
     if (!proposal_lanes(m, n)) {
-        for (size_t k = 0; k < n; ++k) pdf[k] = pdf_item(m, theta_i[k], phi_i[k], theta_r[k], phi_r[k]);
+        for (size_t k = 0; k < n; ++k)
+            pdf[k] = pdf_item(m, theta_i[k], phi_i[k], theta_r[k], phi_r[k]);
         return;
     }
     double rgb[3 * SAMPLE_BLOCK];

@@ -32,8 +32,8 @@ static void check_tail(void)
         }
         long double ref = 0.5L * erfcl((long double)y / sqrtl(2.0L));
         double got = normal_tail(y), one = normal_tail_one(y);
-        CHECK(memcmp(&got, &one, sizeof got) == 0, "Phi(-%.17g): %.17g in lanes, %.17g one at a time",
-              y, got, one);
+        CHECK(memcmp(&got, &one, sizeof got) == 0,
+              "Phi(-%.17g): %.17g in lanes, %.17g one at a time", y, got, one);
         double ulps = (double)fabsl((got - ref) / ref) / 2.220446049250313e-16;
         if (ulps > worst) worst = ulps, at = y;
         CHECK(ulps <= 2.5, "Phi(-%.17g) = %.17g, long double %.20Lg (%.2f ulp)", y, got, ref, ulps);

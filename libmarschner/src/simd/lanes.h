@@ -149,7 +149,8 @@ static void write_densities(const marschner_model_t *m, const block_geometry *ge
     if (on_tt) LANES { d->tt[l] = pushforward_term(d->tt_cos[l], d->tt_slope[l]); }
     if (on_trt) LANES {
         double sum = 0.0;
-        UNROLL for (int k = 0; k < 3; ++k) sum += pushforward_term(d->trt_cos[k][l], d->trt_slope[k][l]);
+        UNROLL for (int k = 0; k < 3; ++k)
+            sum += pushforward_term(d->trt_cos[k][l], d->trt_slope[k][l]);
         d->trt[l] = sum;
     }
     for (size_t l = 0; l < nb; ++l) {

@@ -2,11 +2,12 @@
  * (proposal.c) for a circular fiber, from proposal.h's shared pieces in the same
  * operations, so that a lane's proposal and pdf are the scalar path's to the bit, and
  * a batch narrower than a vector can take the scalar path (sample.c). A lane the
- * pieces do not cover (a lobe's range past NORMAL_FAR,
- * a weight taken in logs, no lobe with power; for the pdf also an evaluation without
- * azimuths) takes the scalar path after its block. Each component the model computes
- * has lane loops of its own, so that a model pays for the lobes it has. Compiled
- * once per instruction set (libmarschner/meson.build). Internal. */
+ * pieces do not cover (a lobe's range past NORMAL_FAR, a weight taken in logs, no
+ * lobe with power; for the pdf also an evaluation without azimuths) takes the scalar
+ * path after its block. Each component the model computes has lane loops of its own,
+ * so that a model pays for the lobes it has. Compiled once per instruction set
+ * (libmarschner/meson.build). Internal. */
+
 /* d'Eon's i0e rounded as the scalar path rounds it, unfused (longitudinal.h): the
  * same bits, at 12 % more of its instructions. */
 #define MARSCHNER_I0E_UNFUSED
@@ -77,7 +78,8 @@ static void proposal_init_lanes(const marschner_model_t *m, size_t n, const doub
             if (!k.deon) LANES {
                 /* theta_i in [-pi/2, pi/2] is theta_h in [(theta_r - pi/2) / 2,
                  * (theta_r + pi/2) / 2] */
-                double lo = 0.5 * (tr[l] - MARSCHNER_HALF_PI), hi = 0.5 * (tr[l] + MARSCHNER_HALF_PI);
+                double lo = 0.5 * (tr[l] - MARSCHNER_HALF_PI);
+                double hi = 0.5 * (tr[l] + MARSCHNER_HALF_PI);
                 double power = proposal_power_at(table, c, tr[l]);
                 double a = (lo - alpha) / beta, b = (hi - alpha) / beta;
                 double below, above, ms;
@@ -85,7 +87,8 @@ static void proposal_init_lanes(const marschner_model_t *m, size_t n, const doub
                                    &above, &ms);
                 int has = power > 0.0;
                 double w = power * ms;
-                int in_logs = (a >= NORMAL_FAR) | (b <= -NORMAL_FAR) | !(w >= PROPOSAL_WEIGHT_IN_LOGS);
+                int in_logs =
+                    (a >= NORMAL_FAR) | (b <= -NORMAL_FAR) | !(w >= PROPOSAL_WEIGHT_IN_LOGS);
                 scalar[l] = (has & in_logs) ? 1.0 : scalar[l];
                 any[l] = has ? 1.0 : any[l];
                 w_c[l] = has ? w : 0.0;
@@ -164,7 +167,8 @@ static void proposal_pdf_lanes(const marschner_model_t *m, size_t n, const doubl
                 const eval_azimuths *z = za + first + l;
                 int usable = scalar[l] == 0.0;
                 choice[l] = p->choice[c];
-                mass[l] = usable && !k.deon ? p->range[c].mass : 1.0;
+                /* a range is set where its component has a share (proposal_init) */
+                mass[l] = usable && !k.deon && choice[l] > 0.0 ? p->range[c].mass : 1.0;
                 if (c < MARSCHNER_LOBE_COUNT) azimuth[l] = usable ? z->bare[c] : 0.0;
                 if (c == MARSCHNER_LOBE_TRT) {
                     phi[l] = usable ? z->az.phi : 0.0;
