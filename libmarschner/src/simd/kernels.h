@@ -54,7 +54,7 @@ typedef struct simd_kernels {
     eval_block_fn exact;      /* the same with the exact Snell map (exact_kernel.c) */
     dirs_angles_fn dirs_angles; /* every configuration (frame_kernels.c) */
     const struct table_kernel *table; /* a table's evaluation (table_kernel.c) */
-    const proposal_kernel *proposal;  /* the Gaussian lobes' proposal (pdf_kernel.c) */
+    const proposal_kernel *proposal;  /* the sampler's proposal and density (pdf_kernel.c) */
 } simd_kernels;
 
 /* exact_kernel.c's kernel, one per ISA, for the tables in kernels.c
