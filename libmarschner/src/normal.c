@@ -50,7 +50,7 @@ void normal_interval_init(normal_interval *s, double a, double b)
 {
     s->a = a;
     s->b = b;
-    s->far = a >= NORMAL_FAR || b <= -NORMAL_FAR;
+    s->far = normal_is_far(a, b);
     if (s->far) {
         /* In the upper tail (a >= 20; the lower one mirrored): mass / phi(a) =
          * R(a) - e^{-(b^2 - a^2)/2} R(b) = (R(a) - R(b)) + R(b)(1 - e^{-(b^2 - a^2)/2}),

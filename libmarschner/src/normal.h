@@ -117,6 +117,12 @@ double normal_mills(double x);
  * end nearest 0: its mass (below 3e-89) would lose accuracy, then underflow. */
 #define NORMAL_FAR 20.0
 
+/* Whether [a, b] lies past NORMAL_FAR on one side of 0 (normal_interval's far form). */
+VM_INLINE int normal_is_far(double a, double b)
+{
+    return (a >= NORMAL_FAR) | (b <= -NORMAL_FAR);
+}
+
 /* Below it a tail is under 2^-54, and of an interval about 0 (whose mass is then
  * at least 1/2) it is taken as 0. */
 #define NORMAL_NEGLIGIBLE_TAIL -8.3

@@ -174,12 +174,9 @@ void proposal_init(proposal *pr, const marschner_model_t *m, double theta_r)
         double alpha = proposal_component_alpha(m, c), beta = proposal_component_beta(m, c);
         normal_interval_init(&pr->range[c], (lo - alpha) / beta, (hi - alpha) / beta);
         weight[c] = power[c] * pr->range[c].mass;
-        /* Each component's power times its lobe's mass inside the range: a lobe 38
-         * widths outside the range has a mass of 1e-314, which must neither vanish
-         * nor, alone, divide its density into an overflow. Such weights (far, or
-         * below 2^-900) are taken in logs; the others as they are, without a log
-         * and an exp each. */
-        in_logs |= pr->range[c].far || !(weight[c] >= PROPOSAL_WEIGHT_IN_LOGS);
+        /* Each component's power times its lobe's mass inside the range; far out
+         * in logs, the others as they are, without a log and an exp each. */
+        in_logs |= proposal_weight_in_logs(pr->range[c].far, weight[c]);
     }
     if (!any) { /* no lobe carries power here (opaque, lobes off) */
         pr->uniform = 1.0;
@@ -298,7 +295,7 @@ double proposal_pdf_from(const proposal *pr, const marschner_model_t *m, double 
         }
         if (longitudinal > 0.0) sum += longitudinal * component_azimuth(m, c, za);
     }
-    return (1.0 - pr->uniform) * sum + pr->uniform * PROPOSAL_INV_FOUR_PI;
+    return proposal_mixture(pr->uniform, sum);
 }
 
 double proposal_pdf(const proposal *pr, const marschner_model_t *m, double theta_i,

@@ -56,6 +56,20 @@ typedef struct proposal {
 /* The pieces of the mixture's density shared by the scalar path (proposal.c) and
  * the lanes (simd/pdf_kernel.c), branch-free, so that both run the same operations. */
 
+/* Whether a component's weight w = power * mass (its range far or not) is to be taken
+ * in logs: a lobe 38 widths outside the range has a mass of 1e-314, which must
+ * neither vanish nor, alone, divide its density into an overflow. */
+VM_INLINE int proposal_weight_in_logs(int far, double w)
+{
+    return far | !(w >= PROPOSAL_WEIGHT_IN_LOGS);
+}
+
+/* The mixture's density from its lobes' sum and the uniform sphere's share. */
+VM_INLINE double proposal_mixture(double uniform, double sum)
+{
+    return (1.0 - uniform) * sum + uniform * PROPOSAL_INV_FOUR_PI;
+}
+
 /* Component c's power at theta_r: the table (power, proposal_table's as one flat
  * array, so that a lane loop gathers from it), linear in theta_r between nodes. */
 VM_INLINE double proposal_power_at(const double *power, int c, double theta_r)

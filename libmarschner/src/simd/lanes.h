@@ -105,7 +105,6 @@ static void residual_block(const marschner_model_t *m, const block_geometry *g, 
     }
 }
 
-/* The lanes marked scalar, again through eval_item. */
 /* CONSERVE's glint (conserved_glint, azimuthal.c) added to TRT's n per channel: the
  * removed power from the model's table at the refraction angle, times the lobe's shape
  * cons (0 where t = 0). */
@@ -119,6 +118,7 @@ static void conserved_glint_block(const marschner_model_t *m, const block_geomet
     }
 }
 
+/* The lanes marked scalar, again through eval_item (and their azimuths, za not NULL). */
 static void fix_scalar_lanes(const marschner_model_t *m, const block_in *b, size_t nb,
                              size_t first, double *rgb, double *lobes, eval_azimuths *za)
 {

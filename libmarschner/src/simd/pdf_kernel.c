@@ -87,8 +87,7 @@ static void proposal_init_lanes(const marschner_model_t *m, size_t n, const doub
                                    &above, &ms);
                 int has = power > 0.0;
                 double w = power * ms;
-                int in_logs =
-                    (a >= NORMAL_FAR) | (b <= -NORMAL_FAR) | !(w >= PROPOSAL_WEIGHT_IN_LOGS);
+                int in_logs = proposal_weight_in_logs(normal_is_far(a, b), w);
                 scalar[l] = (has & in_logs) ? 1.0 : scalar[l];
                 any[l] = has ? 1.0 : any[l];
                 w_c[l] = has ? w : 0.0;
@@ -202,8 +201,7 @@ static void proposal_pdf_lanes(const marschner_model_t *m, size_t n, const doubl
             }
         }
         LANES {
-            out[l] = (1.0 - PROPOSAL_DEFENSIVE_SHARE) * sum[l] +
-                     PROPOSAL_DEFENSIVE_SHARE * PROPOSAL_INV_FOUR_PI;
+            out[l] = proposal_mixture(PROPOSAL_DEFENSIVE_SHARE, sum[l]);
         }
         for (size_t l = 0; l < nb; ++l) {
             size_t i = first + l;
