@@ -83,17 +83,18 @@ foreach t : public_tests
     link_whole : t in isa_rerun_tests ? [isa_guard] : [])
   # Generous: the furnace's quadrature takes 28 s alone, more beside other tests.
   test(t, exe, suite : t in isa_rerun_tests ? ['core', 'isa'] : 'core', timeout : 300,
-    priority : t in full_form_tests ? 10 : 0)
+    priority : test_priority.get(t, 0))
   if t in isa_rerun_tests
     foreach isa : isa_names
       if not (isa == 'sse2' and t in isa_angles_only)
         test(t + '@' + isa, exe, env : {'MARSCHNER_ISA' : isa}, timeout : 300,
-          suite : ['isa', 'isa-' + isa, 'isa-rerun'], priority : t in full_form_tests ? 10 : 0)
+          suite : ['isa', 'isa-' + isa, 'isa-rerun'], priority : test_priority.get(t, 0))
       endif
     endforeach
   endif
   if t in full_form_tests
-    test(t + '-full', exe, args : ['--full'], suite : 'full', timeout : 900, priority : 10)
+    test(t + '-full', exe, args : ['--full'], suite : 'full', timeout : 900,
+      priority : test_priority.get(t + '-full', test_priority.get(t, 0)))
   endif
 endforeach
 
@@ -110,7 +111,8 @@ foreach t : internal_tests
   per_isa = t in ['test_simd', 'test_table_simd', 'test_frame']
   exe = executable(t, t + '.c', dependencies : [marschner_internal_dep],
     c_args : t == 'test_simd' ? test_isa_args : [])
-  test(t, exe, suite : per_isa ? ['core', 'isa'] : 'core', timeout : 120)
+  test(t, exe, suite : per_isa ? ['core', 'isa'] : 'core', timeout : 120,
+    priority : test_priority.get(t, 0))
 endforeach
 
 # The vector math, built with each ISA's flags as the kernels are (simd_isas and
@@ -142,14 +144,15 @@ subdir('sampling')
 if find_program('pkg-config', required : false).found() and find_program('bash', required : false).found()
   test('install_consumer', find_program('install/check-install.sh'),
     args : [meson.project_build_root(), meson.project_source_root()],
-    depends : libmarschner, suite : 'install', is_parallel : false, timeout : 120)
+    depends : libmarschner, suite : 'install', is_parallel : false, timeout : 120,
+    priority : alone_priority)
   # The README's commands for an install in a folder of one's own, as written: a
   # core-only build installed into a scratch prefix (about a minute).
   python3_for_install = find_program('python3', required : false)
   if python3_for_install.found()
     test('install_readme', python3_for_install,
       args : [files('install/readme_consumer.py'), meson.project_source_root()],
-      suite : 'install', is_parallel : false, timeout : 900)
+      suite : 'install', is_parallel : false, timeout : 900, priority : alone_priority)
   endif
 endif
 
@@ -158,7 +161,8 @@ if have_model_quad
   # Every ISA in one run, against one quad-precision reference (its cost).
   test_stability_exe = executable('test_stability', 'test_stability.c',
     dependencies : [marschner_dep, model_quad_dep, m_dep], c_args : test_isa_args)
-  test('test_stability', test_stability_exe, suite : ['stability', 'isa'], timeout : 300)
+  test('test_stability', test_stability_exe, suite : ['stability', 'isa'], timeout : 300,
+    priority : test_priority['test_stability'])
   test_ellipse_quad_exe = executable('test_ellipse_quad', 'test_ellipse_quad.c',
     dependencies : [marschner_dep, model_quad_dep, m_dep])
   test('test_ellipse_quad', test_ellipse_quad_exe, suite : 'stability', timeout : 300)
@@ -184,7 +188,7 @@ if is_variable('trace_dep')
     dependencies : [marschner_internal_dep, trace_dep],
     override_options : ['cpp_std=c++17'])
   test('test_elliptical', test_elliptical_exe, suite : 'accuracy', timeout : 180,
-    is_parallel : false)
+    is_parallel : false, priority : alone_priority)
 endif
 
 # The conserving glint and the residual lobe against the ray tracer (where the
@@ -197,5 +201,6 @@ if is_variable('trace_dep')
   test_ellipse_energy_exe = executable('test_ellipse_energy', 'test_ellipse_energy.cpp',
     dependencies : [marschner_dep, trace_dep],
     override_options : ['cpp_std=c++17'])
-  test('test_ellipse_energy', test_ellipse_energy_exe, suite : 'trace', timeout : 600)
+  test('test_ellipse_energy', test_ellipse_energy_exe, suite : 'trace', timeout : 600,
+    priority : test_priority['test_ellipse_energy'])
 endif

@@ -81,7 +81,8 @@ if get_option('tests')
                 meson.current_build_dir() / 'full-disk-' + exe.name(),
                 meson.project_source_root() / 'data/brown-fiber.csv',
                 openexr_dep.found() ? 'exr' : 'csv'],
-        depends : exe, suite : 'tools', timeout : 300)
+        depends : exe, suite : 'tools', timeout : 300,
+        priority : test_priority.get('full-disk-' + exe.name().substring(10), 0))
     endif
   endforeach
 endif

@@ -5,5 +5,5 @@ test_accuracy_exe = executable('test-accuracy', 'test_accuracy.cpp', 'compare.cp
   override_options : ['cpp_std=c++17'])
 foreach t : ['circular', 'elliptical']
   test('accuracy-' + t, test_accuracy_exe, args : [t], suite : 'accuracy', timeout : 240,
-    is_parallel : false)
+    is_parallel : false, priority : alone_priority)
 endforeach

@@ -56,12 +56,13 @@ foreach name, target : fuzz_targets
   # The gradient's corpus makes elliptical models, each with its traced power tables
   # (about 0.1 s a model, ten a gradient call): 20 s on one core.
   test('fuzz-corpus-' + name, replay, args : [fuzz_corpus_dir / name],
-    suite : rerun ? ['fuzz', 'isa'] : 'fuzz', timeout : 180)
+    suite : rerun ? ['fuzz', 'isa'] : 'fuzz', timeout : 180,
+    priority : test_priority.get('fuzz-corpus-' + name, 0))
   if rerun
     foreach isa : isa_names
       test('fuzz-corpus-' + name + '@' + isa, replay, args : [fuzz_corpus_dir / name],
         env : {'MARSCHNER_ISA' : isa}, suite : ['isa', 'isa-' + isa, 'isa-rerun'],
-        timeout : 180)
+        timeout : 180, priority : test_priority.get('fuzz-corpus-' + name, 0))
     endforeach
   endif
   if fuzz_with_libfuzzer

@@ -4,10 +4,11 @@ vector_files = files('bcsdf.csv', 'validation.csv')
 
 check_vectors_exe = executable('check-vectors', 'check_vectors.c',
   dependencies : [marschner_dep, m_dep], link_whole : isa_guard)
-test('vectors-c', check_vectors_exe, args : vector_files, suite : ['vectors', 'isa'])
+test('vectors-c', check_vectors_exe, args : vector_files, suite : ['vectors', 'isa'],
+  priority : test_priority['vectors-c'])
 foreach isa : isa_names
   test('vectors-c@' + isa, check_vectors_exe, args : vector_files, env : {'MARSCHNER_ISA' : isa},
-    suite : ['isa', 'isa-' + isa, 'isa-rerun'])
+    suite : ['isa', 'isa-' + isa, 'isa-rerun'], priority : test_priority['vectors-c'])
 endforeach
 
 # The committed files are what make_vectors.py writes.

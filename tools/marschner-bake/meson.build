@@ -22,11 +22,11 @@ if openexr_dep.found()
       dependencies : [marschner_dep, openexr_dep, output_files_dep, m_dep],
       override_options : ['cpp_std=c++17'])
     test('bake', test_bake_exe, suite : 'bake', timeout : 120,
-      workdir : meson.current_build_dir())
+      workdir : meson.current_build_dir(), priority : test_priority['bake'])
     test('bake-cli', find_program('python3'),
       args : [files('test_cli.py'), marschner_bake_exe,
               meson.project_source_root() / 'examples/scenes/blond-backlit.scene',
               meson.current_build_dir() / 'test-cli-work'],
-      suite : 'bake', timeout : 120)
+      suite : 'bake', timeout : 120, priority : test_priority['bake-cli'])
   endif
 endif

@@ -13,5 +13,5 @@ if get_option('tests')
   test('bench-cli', find_program('python3'),
     args : [files('test_cli.py'), marschner_bench_exe, marschner_trace_exe,
             meson.current_build_dir() / 'test-cli-work', openexr_dep.found() ? 'exr' : 'csv'],
-    suite : 'tools', timeout : 600)
+    suite : 'tools', timeout : 600, priority : test_priority['bench-cli'])
 endif

@@ -30,7 +30,7 @@ if get_option('tests') and ceres_lib.found() and glog_dep.found() and eigen_dep.
     override_options : ['cpp_std=c++17'])
   test('fit_statistics', test_fit_exe, args : [meson.project_source_root() / 'data/brown-fiber.csv'],
     # 50 s on an idle 2-core machine, twice that beside other tests
-    suite : 'fit', timeout : 300)
+    suite : 'fit', timeout : 300, priority : test_priority['fit_statistics'])
 endif
 
 if get_option('tests') and ceres_lib.found() and glog_dep.found() and eigen_dep.found()
@@ -38,7 +38,7 @@ if get_option('tests') and ceres_lib.found() and glog_dep.found() and eigen_dep.
     args : [files('test_cli.py'), marschner_fit_exe, marschner_eval_exe, marschner_trace_exe,
             meson.project_source_root() / 'data/brown-fiber.csv',
             meson.current_build_dir() / 'test-cli-work'],
-    suite : 'fit', timeout : 120)
+    suite : 'fit', timeout : 120, priority : test_priority['fit_cli'])
 endif
 
 if get_option('tests') and ceres_lib.found() and glog_dep.found() and eigen_dep.found()
@@ -50,8 +50,8 @@ if get_option('tests') and ceres_lib.found() and glog_dep.found() and eigen_dep.
   # form (.ci/run) all 7 (95 s)
   test('fit_traced', test_fit_traced_exe,
     args : [marschner_trace_exe, meson.current_build_dir() / 'test-traced-work'],
-    suite : 'fit', timeout : 600)
+    suite : 'fit', timeout : 600, priority : test_priority['fit_traced'])
   test('fit_traced-full', test_fit_traced_exe,
     args : [marschner_trace_exe, meson.current_build_dir() / 'test-traced-work-full', '--full'],
-    suite : ['fit', 'full'], timeout : 900, priority : 10)
+    suite : ['fit', 'full'], timeout : 900, priority : test_priority['fit_traced-full'])
 endif

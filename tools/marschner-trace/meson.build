@@ -24,7 +24,7 @@ if get_option('tests')
     override_options : ['cpp_std=c++17'])
   foreach t : ['r-lobe', 'paths', 'energy', 'convergence', 'reciprocity', 'determinism']
     test('trace-' + t, test_trace_exe, args : [t], suite : 'trace', timeout : 240,
-      workdir : meson.current_build_dir(), is_parallel : false)
+      workdir : meson.current_build_dir(), is_parallel : false, priority : alone_priority)
   endforeach
 endif
 
