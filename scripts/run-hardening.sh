@@ -42,7 +42,8 @@ step "valgrind memcheck (build-test)"
 [ -d build-test ] || meson setup build-test -Dwerror=true -Dabi_check=enabled -Dconsumer_rust=enabled
 meson compile -C build-test "${jobs[@]}"
 # Every test of the valgrind setup but these: test_exit_roots, test_frame,
-# test_longitudinal and test_vmath_* check against long double, which valgrind computes in double only; test_energy_integral,
+# test_longitudinal, test_trt_power and test_vmath_* check against long double,
+# which valgrind computes in double only; test_energy_integral,
 # fit_statistics, fit_traced, the furnaces, the power integrals' and the gradient's
 # tests need minutes each under memcheck (natively: the furnace 28 s, the ellipse's
 # 39 s, the power test 20 s, the gradient test 72 s and its fuzz corpus 25 s, both
@@ -50,7 +51,7 @@ meson compile -C build-test "${jobs[@]}"
 # the gradient test ran past 6 minutes). For CI's time, test_plan and test_features
 # (241 and 203 s under memcheck) and the fuzz corpora's replays (minutes each) too:
 # the fuzzers' findings are ASan's and UBSan's. All run under ASan + UBSan below.
-valgrind_skip=" test_exit_roots test_frame test_longitudinal test_vmath test_vmath_sse2 test_vmath_avx2 test_vmath_avx512 test_energy_integral fit_statistics fit_traced test_furnace test_furnace_ellipse test_power test_power_energy test_gradient test_plan test_features tables_hostile "
+valgrind_skip=" test_exit_roots test_frame test_longitudinal test_trt_power test_vmath test_vmath_sse2 test_vmath_avx2 test_vmath_avx512 test_energy_integral fit_statistics fit_traced test_furnace test_furnace_ellipse test_power test_power_energy test_gradient test_plan test_features tables_hostile "
 valgrind_tests=()
 while read -r name; do
   [[ "$valgrind_skip" == *" $name "* || "$name" == fuzz-corpus-* ]] || valgrind_tests+=("$name")

@@ -105,6 +105,7 @@ internal_tests = [
   'test_frame',
   'test_longitudinal',
   'test_power',
+  'test_trt_power',
 ]
 
 foreach t : internal_tests

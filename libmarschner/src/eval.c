@@ -3,6 +3,7 @@
  * in a fiber frame in eval_dirs.c. */
 #include <math.h>
 #include <stddef.h>
+#include <stdlib.h>
 
 #include "marschner/eval.h"
 #include "angles.h"
@@ -90,12 +91,14 @@ static double glint_shape(const exit_map *map, const glint_params *g, double phi
  * (mod 2 pi), and N's sum over the paths to phi integrates to
  *     int N dphi = (1/2) int A(2, h) S(phi(h)) / |1 - (d Phi / d eta*) (d eta* / d phi)| dh,
  * S the glint suppression at phi(h) (1 for the bare lobe), since dphi/dh along the
- * paths is dPhi/dh over that denominator. The glint's shape (glint_shape) is smooth
- * in phi and is integrated there. Gauss-Legendre, 16 panels of 12 nodes each in
- * gamma (h = sin gamma) and in phi: deterministic nodes, so the tables are smooth in
- * eta and a (the gradient's differences). From them the conserving glint's height
- * is what the suppression removed at that beam, so that with CONSERVE the lobe keeps
- * the bare lobe's power. */
+ * paths is dPhi/dh over that denominator. That phi is bracketed on a grid of phi
+ * before Newton's steps (trt_exit_azimuth), and the denominator's least value sets
+ * the panels. The glint's shape (glint_shape) is smooth in phi and is integrated
+ * there. Gauss-Legendre, 16 to 128 panels of 12 nodes each in gamma (h = sin gamma)
+ * and in phi: deterministic nodes, so the tables are smooth in eta and a (the
+ * gradient's differences). From them the conserving glint's height is what the
+ * suppression removed at that beam, so that with CONSERVE the lobe keeps the bare
+ * lobe's power. */
 
 /* eta*(phi_h) - 1 and its derivative in phi = 2 (phi_h - pi_r), as trt_lobe takes it. */
 static double eta_star_minus_1(const marschner_model_t *m, double phi_h, double *d_dphi)
@@ -105,20 +108,29 @@ static double eta_star_minus_1(const marschner_model_t *m, double phi_h, double 
     return (m->params.eta - 1.0) * (m->eta_star_b_min + 2.0 * ch * ch * m->eta_star_b_span);
 }
 
+/* The cubic TRT map's a1, a3 (Phi = (a1 + a3 gamma^2) gamma + 2 pi) at eta*. */
+static void cubic_trt_coefficients(double star_minus_1, double sin_n, double cos_n,
+                                   refraction *rs, double *a1, double *a3)
+{
+    double o_end;
+    refraction_init(rs, 1.0 + star_minus_1, star_minus_1, sin_n, cos_n);
+    exit_cubic_terms(2, rs->inv_eta_prime, rs->cos_c, rs->c, rs->c_minus_pi6, a1, a3, &o_end);
+}
+
 /* The cubic TRT map's exit azimuth Phi(gamma; eta*) and d Phi / d eta* (through c),
- * and the map into *map; map NULL (Newton's steps): the azimuth alone, the same bits
+ * and the map into *map; map NULL (the root solves): the azimuth alone, the same bits
  * without the caustic's terms. */
 static double cubic_trt_phi(double star_minus_1, double sin_n, double cos_n, double gamma,
                             double *d_deta, exit_map *map)
 {
     refraction rs;
-    refraction_init(&rs, 1.0 + star_minus_1, star_minus_1, sin_n, cos_n);
-    double a1, a3, o_end;
+    double a1, a3;
     if (map) {
+        refraction_init(&rs, 1.0 + star_minus_1, star_minus_1, sin_n, cos_n);
         exit_map_init(map, &rs, 2, 0);
         a1 = map->a1, a3 = map->a3;
     } else {
-        exit_cubic_terms(2, rs.inv_eta_prime, rs.cos_c, rs.c, rs.c_minus_pi6, &a1, &a3, &o_end);
+        cubic_trt_coefficients(star_minus_1, sin_n, cos_n, &rs, &a1, &a3);
     }
     /* dPhi/dc = (12/pi) gamma - (16/pi^3) gamma^3; c = asin(x), x = cos / sqrt(eta*^2 -
      * sin^2): dc / d eta* = -x eta* / ((eta*^2 - sin^2) sqrt(1 - x^2)) */
@@ -130,18 +142,103 @@ static double cubic_trt_phi(double star_minus_1, double sin_n, double cos_n, dou
     return (a1 + a3 * gamma * gamma) * gamma + MARSCHNER_TWO_PI; /* exit_map_odd's cubic */
 }
 
-static double trt_h_powers(const marschner_model_t *m, const refraction *r, double pi_r,
-                           double sin_n, double cos_n, double bare[3], double d_bare[3],
-                           double supp[3], double d_supp[3], double *area)
+/* One node's beam: the cubic's coefficients at TRT_GRID + 1 phi over its period, from
+ * which G(phi) = phi - Phi(gamma; eta*(pi_r + phi/2)) is formed for any gamma. G rises
+ * by 2 pi over the period (eta* has period pi in phi_h), so it crosses the multiples
+ * of 2 pi once where the exit azimuth of gamma is unique, and three or more times
+ * where the map folds there. */
+enum { TRT_GRID = 64 };
+typedef struct trt_beam {
+    const marschner_model_t *m;
+    double pi_r, sin_n, cos_n;
+    double a1[TRT_GRID + 1], a3[TRT_GRID + 1];
+} trt_beam;
+
+static double trt_grid_phi(int q) { return -MARSCHNER_PI + MARSCHNER_TWO_PI * q / TRT_GRID; }
+
+static void trt_beam_init(trt_beam *b, const marschner_model_t *m, double pi_r, double sin_n,
+                          double cos_n)
 {
-    double least = HUGE_VAL; /* the least 1 - (d Phi / d eta*)(d eta* / d phi) */
+    b->m = m;
+    b->pi_r = pi_r, b->sin_n = sin_n, b->cos_n = cos_n;
+    for (int q = 0; q <= TRT_GRID; ++q) {
+        double unused;
+        refraction rs;
+        cubic_trt_coefficients(eta_star_minus_1(m, pi_r + 0.5 * trt_grid_phi(q), &unused),
+                               sin_n, cos_n, &rs, &b->a1[q], &b->a3[q]);
+    }
+}
+
+/* G(phi) - 2 pi level, from the map at phi itself, and its slope, the h integral's
+ * denominator 1 - (d Phi / d eta*)(d eta* / d phi). */
+static double trt_offset(const trt_beam *b, double gamma, double phi, double level,
+                         double *slope)
+{
+    double de_dphi, dphi_de;
+    double sm1 = eta_star_minus_1(b->m, b->pi_r + 0.5 * phi, &de_dphi);
+    double g = phi - (cubic_trt_phi(sm1, b->sin_n, b->cos_n, gamma, &dphi_de, NULL) -
+                      MARSCHNER_TWO_PI);
+    *slope = 1.0 - dphi_de * de_dphi;
+    return g - MARSCHNER_TWO_PI * level;
+}
+
+/* The exit azimuth of the path entering at gamma, in (-pi, pi]: returns how many
+ * times G crosses a multiple of 2 pi over the grid, and where it crosses exactly
+ * once, the crossing into *phi, by Newton's steps kept inside the grid's bracket
+ * (bisection where a step leaves it; Newton from a fixed start alone can settle
+ * nowhere: at a = 0.84, theta 15 deg, pi_r 60 deg it gave the bare power 18 % high). */
+static int trt_exit_azimuth(const trt_beam *b, double gamma, double *phi)
+{
+    int crossings = 0, q_at = 0, level = 0, hi_level = 0;
+    double x_at[2] = {0.0, 0.0}, prev = 0.0; /* G / 2 pi at the bracket's ends */
+    for (int q = 0; q <= TRT_GRID; ++q) {
+        double x = (trt_grid_phi(q) - (b->a1[q] + b->a3[q] * gamma * gamma) * gamma) *
+                   (1.0 / MARSCHNER_TWO_PI);
+        int at = (int)x; /* floor(x), |x| < 3 here */
+        at -= x < at;
+        if (q > 0 && at != level) {
+            crossings += abs(at - level);
+            q_at = q;
+            hi_level = at > level ? at : level;
+            x_at[0] = prev, x_at[1] = x;
+        }
+        level = at;
+        prev = x;
+    }
+    if (crossings != 1) return crossings;
+    double lo = trt_grid_phi(q_at - 1), hi = trt_grid_phi(q_at), slope;
+    /* rising through the level: below it at lo, at or above it at hi; the start
+     * interpolates the grid's values */
+    double x = lo + (hi - lo) * (hi_level - x_at[0]) / (x_at[1] - x_at[0]);
+    for (int it = 0; it < 100; ++it) {
+        double f = trt_offset(b, gamma, x, hi_level, &slope);
+        if (f < 0.0) lo = x;
+        else hi = x;
+        double next = x - f / slope;
+        if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+        double step = fabs(next - x);
+        x = next;
+        if (step <= 0x1p-50 * fmax(1.0, fabs(x)) || !(hi - lo > 0x1p-52 * fmax(1.0, fabs(x))))
+            break;
+    }
+    *phi = wrap_angle(x);
+    return 1;
+}
+
+/* The powers over h at a beam, with 16 Gauss-Legendre panels or more. Returns the
+ * least denominator 1 - (d Phi / d eta*)(d eta* / d phi) over the nodes, or -1 where
+ * some gamma leaves towards more than one phi. */
+static double trt_h_powers(const trt_beam *b, const refraction *r, int panels, double bare[3],
+                           double d_bare[3], double supp[3], double d_supp[3], double *area)
+{
+    const marschner_model_t *m = b->m;
+    double pi_r = b->pi_r, sin_n = b->sin_n, cos_n = b->cos_n, least = HUGE_VAL;
     static const double x12[6] = {0.98156063424671925069, 0.90411725637047485668,
                                   0.76990267419430468704, 0.5873179542866174473,
                                   0.36783149899818019375, 0.12523340851146891547};
     static const double w12[6] = {0.047175336386511827195, 0.10693932599531843096,
                                   0.16007832854334622633, 0.20316742672306592175,
                                   0.23349253653835480876, 0.249147045813402785};
-    const int panels = 16;
     for (int c = 0; c < 3; ++c) bare[c] = d_bare[c] = supp[c] = d_supp[c] = 0.0;
     *area = 0.0;
     const glint_params *g = &m->glint;
@@ -152,21 +249,13 @@ static double trt_h_powers(const marschner_model_t *m, const refraction *r, doub
             double half = 0.5 * MARSCHNER_PI / panels;
             double gamma = -MARSCHNER_HALF_PI + (2 * k + 1) * half + half * x;
             double phi_g = -MARSCHNER_PI + 2.0 * ((2 * k + 1) * half + half * x);
-            /* The exit azimuth of h = sin gamma: Newton on phi - Phi(gamma; eta*(phi)) */
+            /* The exit azimuth of h = sin gamma, where it is unique */
+            double phi, de_dphi, dphi_de;
+            if (trt_exit_azimuth(b, gamma, &phi) != 1) return -1.0;
             exit_map map;
-            double de_dphi, dphi_de, phi = 0.0, jac = 1.0;
-            for (int it = 0; it < 30; ++it) {
-                double sm1 = eta_star_minus_1(m, pi_r + 0.5 * phi, &de_dphi);
-                double target = cubic_trt_phi(sm1, sin_n, cos_n, gamma, &dphi_de, NULL);
-                double f = wrap_angle(phi - target);
-                jac = 1.0 - dphi_de * de_dphi;
-                double step = f / jac;
-                phi = wrap_angle(phi - step);
-                if (fabs(step) <= 1e-15) break;
-            }
             double sm1 = eta_star_minus_1(m, pi_r + 0.5 * phi, &de_dphi);
             cubic_trt_phi(sm1, sin_n, cos_n, gamma, &dphi_de, &map);
-            jac = 1.0 - dphi_de * de_dphi;
+            double jac = 1.0 - dphi_de * de_dphi;
             least = fmin(least, jac);
             jac = fabs(jac);
             double cos_g = cos(gamma), a[3];
@@ -191,11 +280,12 @@ static double trt_h_powers(const marschner_model_t *m, const refraction *r, doub
     return least;
 }
 
-/* The same over phi, where the map folds over phi_h (a below about 0.83 for eta
- * 1.55: some h then leave towards three phi and the h integral has peaks at the
- * folds): adaptive Simpson, 64 panels refined to 1e-9 of the power, which resolves
- * the bare lobe's integrable caustic peaks; slower (0.5 to 1 s a model) and its
- * adaptive nodes move with eta and a (the gradient's differences see 2e-7 of S). */
+/* The same over phi, where the map folds over phi_h at some node (a below about
+ * 0.835 for eta 1.55: some h then leave towards three phi and the h integral has
+ * peaks at the folds): adaptive Simpson, 64 panels refined to 1e-9 of the power,
+ * which resolves the bare lobe's integrable caustic peaks; slower (1.2 to 1.8 s a
+ * model) and its adaptive nodes move with eta and a (the gradient's differences see
+ * 2e-7 of S). */
 typedef struct trt_integrand {
     const marschner_model_t *m;
     const refraction *r;
@@ -281,37 +371,92 @@ static void trt_phi_powers(const marschner_model_t *m, const refraction *r, doub
     *area = acc[12];
 }
 
-/* Below it some h leave towards more than one phi (the map folds over phi_h). */
+/* Below it the h integral's denominator is too near 0 for its nodes. */
 #define TRT_FOLD_MARGIN 0.05
 
-void eval_trt_power_init(marschner_model_t *m)
+/* Whether the map cannot fold over phi_h at this refraction angle, for any beam: the
+ * denominator 1 - (d Phi / d eta*)(d eta* / d phi) stays above TRT_FOLD_MARGIN for
+ * every gamma and phi, d Phi / d eta* = (12/pi gamma - 16/pi^3 gamma^3) dc/deta* being
+ * at most 4 |dc/deta*| (at gamma = +-pi/2). Over 64 steps of phi_h. */
+static int trt_cannot_fold(const marschner_model_t *m, double sin_n, double cos_n)
+{
+    for (int q = 0; q < 64; ++q) {
+        double de_dphi, dphi_de;
+        double sm1 = eta_star_minus_1(m, MARSCHNER_PI * (q + 0.5) / 64, &de_dphi);
+        cubic_trt_phi(sm1, sin_n, cos_n, MARSCHNER_HALF_PI, &dphi_de, NULL);
+        if (1.0 - fabs(dphi_de * de_dphi) <= TRT_FOLD_MARGIN) return 0;
+    }
+    return 1;
+}
+
+/* Whether the denominator falls to TRT_FOLD_MARGIN along the paths: at every root gamma
+ * of the map at 256 phi over the period. A fold that the h integral's gamma nodes step
+ * over spans a wider range of phi (at a = 0.82, theta 20 deg, pi_r 50 deg: 1 of phi,
+ * about 0.03 of gamma). */
+static int trt_paths_near_fold(const trt_beam *b, const refraction *r)
+{
+    for (int q = 0; q < 256; ++q) {
+        double phi = -MARSCHNER_PI + MARSCHNER_TWO_PI * (q + 0.5) / 256, de_dphi, dphi_de;
+        double sm1 = eta_star_minus_1(b->m, b->pi_r + 0.5 * phi, &de_dphi);
+        exit_map map;
+        trt_lobe_map(b->m, r, b->pi_r, b->sin_n, b->cos_n, phi, &map);
+        double roots[EXIT_MAX_ROOTS], cos_roots[EXIT_MAX_ROOTS];
+        int n = exit_map_roots(&map, phi, roots, cos_roots);
+        for (int k = 0; k < n; ++k) {
+            cubic_trt_phi(sm1, b->sin_n, b->cos_n, roots[k], &dphi_de, NULL);
+            if (1.0 - dphi_de * de_dphi <= TRT_FOLD_MARGIN) return 1;
+        }
+    }
+    return 0;
+}
+
+/* Every node over h; 0 at the first node where the map folds or comes within
+ * TRT_FOLD_MARGIN of folding. */
+static int trt_h_table(marschner_model_t *m)
 {
     ellipse_residual_table *t = &m->residual_ellipse;
-    double least = HUGE_VAL;
-    for (int pass = 0; pass < 2; ++pass) {
-        int over_phi = pass == 1;
-        for (int i = 0; i < ELLIPSE_RESIDUAL_THETA_NODES; ++i) {
-            double theta = MARSCHNER_HALF_PI * i / (ELLIPSE_RESIDUAL_THETA_NODES - 1);
-            double sin_n = sin(theta), cos_n = cos(theta);
-            refraction r;
-            refraction_init(&r, m->params.eta, m->params.eta - 1.0, sin_n, cos_n);
-            for (int j = 0; j < ELLIPSE_RESIDUAL_PHI_NODES; ++j) {
-                double pi_r = MARSCHNER_HALF_PI * j / (ELLIPSE_RESIDUAL_PHI_NODES - 1);
-                if (over_phi) {
-                    double scale = fmax(fmax(t->trt[i][j][0], t->trt[i][j][1]), t->trt[i][j][2]);
-                    trt_phi_powers(m, &r, pi_r, sin_n, cos_n, scale, t->model_trt[i][j],
-                                   t->d_model_trt[i][j], t->suppressed_trt[i][j],
-                                   t->d_suppressed_trt[i][j], &t->glint_area[i][j]);
-                } else {
-                    least = fmin(least, trt_h_powers(m, &r, pi_r, sin_n, cos_n,
-                                                     t->model_trt[i][j], t->d_model_trt[i][j],
-                                                     t->suppressed_trt[i][j],
-                                                     t->d_suppressed_trt[i][j],
-                                                     &t->glint_area[i][j]));
-                }
-            }
+    for (int i = 0; i < ELLIPSE_RESIDUAL_THETA_NODES; ++i) {
+        double theta = MARSCHNER_HALF_PI * i / (ELLIPSE_RESIDUAL_THETA_NODES - 1);
+        double sin_n = sin(theta), cos_n = cos(theta);
+        refraction r;
+        refraction_init(&r, m->params.eta, m->params.eta - 1.0, sin_n, cos_n);
+        int may_fold = !trt_cannot_fold(m, sin_n, cos_n);
+        for (int j = 0; j < ELLIPSE_RESIDUAL_PHI_NODES; ++j) {
+            trt_beam b;
+            trt_beam_init(&b, m, MARSCHNER_HALF_PI * j / (ELLIPSE_RESIDUAL_PHI_NODES - 1), sin_n,
+                          cos_n);
+            double *bare = t->model_trt[i][j], *d_bare = t->d_model_trt[i][j];
+            double *supp = t->suppressed_trt[i][j], *d_supp = t->d_suppressed_trt[i][j];
+            double *area = &t->glint_area[i][j];
+            double least = trt_h_powers(&b, &r, 16, bare, d_bare, supp, d_supp, area);
+            if (least <= TRT_FOLD_MARGIN || (may_fold && trt_paths_near_fold(&b, &r))) return 0;
+            /* 1 / denominator peaks as the denominator falls: more panels (16 left the
+             * power 0.8 % off at a = 0.84, theta 0, pi_r 55 deg; 128 leave 2e-8) */
+            int panels = least >= 0.4 ? 16 : least >= 0.2 ? 32 : least >= 0.1 ? 64 : 128;
+            if (panels > 16) trt_h_powers(&b, &r, panels, bare, d_bare, supp, d_supp, area);
         }
-        if (least > TRT_FOLD_MARGIN) return;
+    }
+    return 1;
+}
+
+/* Every node over h where the map folds nowhere (the block comment above), else every
+ * node over phi. */
+void eval_trt_power_init(marschner_model_t *m)
+{
+    if (trt_h_table(m)) return;
+    ellipse_residual_table *t = &m->residual_ellipse;
+    for (int i = 0; i < ELLIPSE_RESIDUAL_THETA_NODES; ++i) {
+        double theta = MARSCHNER_HALF_PI * i / (ELLIPSE_RESIDUAL_THETA_NODES - 1);
+        double sin_n = sin(theta), cos_n = cos(theta);
+        refraction r;
+        refraction_init(&r, m->params.eta, m->params.eta - 1.0, sin_n, cos_n);
+        for (int j = 0; j < ELLIPSE_RESIDUAL_PHI_NODES; ++j) {
+            double pi_r = MARSCHNER_HALF_PI * j / (ELLIPSE_RESIDUAL_PHI_NODES - 1);
+            double scale = fmax(fmax(t->trt[i][j][0], t->trt[i][j][1]), t->trt[i][j][2]);
+            trt_phi_powers(m, &r, pi_r, sin_n, cos_n, scale, t->model_trt[i][j],
+                           t->d_model_trt[i][j], t->suppressed_trt[i][j],
+                           t->d_suppressed_trt[i][j], &t->glint_area[i][j]);
+        }
     }
 }
 

@@ -21,9 +21,9 @@ typedef struct marschner_model marschner_model_t;
  * (they move by a third with the machine's load): 7 us for the paper's circular
  * fiber; 28 ms with d'Eon's lobe, CONSERVE and RESIDUAL (their power tables); an
  * elliptical fiber in exact mode 6 us, 50 to 75 ms with RESIDUAL; in the cubic,
- * whose TRT power is tabulated from the traced ellipse, 70 ms at a = 0.9 and 1.0
- * to 1.5 s at a = 0.8 (below a = 0.83 the cubic's map folds and the power is
- * integrated over phi). */
+ * whose TRT power is tabulated from the traced ellipse, 60 ms at a = 0.9, 110 ms
+ * at a = 0.84 and 1.2 to 1.3 s at a = 0.8 (below a = 0.835 the cubic's map folds
+ * and the power is integrated over phi). */
 MARSCHNER_API marschner_result_t marschner_model_create(const marschner_params_t *params,
                                                         marschner_model_t **out);
 
