@@ -141,12 +141,24 @@ fuzz_one() {
   } > "$work/$name/report"
   echo FAIL > "$work/$name/verdict"
 }
-# Two lanes, one a core: each target's inputs and verdict stay the same, the
-# step takes half the time. Reports print in the targets' order.
+# Two lanes, one a core, each taking the next target from one queue, the longest
+# first (about the seconds each took here, fuzz_seconds_of), so that neither lane
+# ends long after the other; each target's inputs and verdict stay the same.
+# Reports print in the targets' order.
+declare -A fuzz_seconds_of=([eval-dirs]=112 [sample]=112 [eval-angles]=75
+  [check-batch]=71 [plan]=60 [table-eval]=50 [eval-gradient]=40 [params]=38
+  [table-csv]=16 [table-exr]=15)
 names=() exes=()
 while read -r name exe; do names+=("$name"); exes+=("$exe"); done <<< "$fuzzers"
+mapfile -t order < <(for k in "${!names[@]}"; do
+  echo "${fuzz_seconds_of[${names[k]}]:-0} $k"; done | sort -rn | cut -d' ' -f2)
+echo 0 > "$work/next"
 for lane in 0 1; do
-  (for ((k = lane; k < ${#names[@]}; k += 2)); do fuzz_one "${names[k]}" "${exes[k]}"; done) &
+  (while :; do
+    k=$(flock "$work/next" sh -c 'read -r i < "$1"; echo $((i + 1)) > "$1"; echo "$i"' sh "$work/next")
+    [ "$k" -lt "${#order[@]}" ] || break
+    fuzz_one "${names[order[k]]}" "${exes[order[k]]}"
+  done) &
 done
 wait
 for name in "${names[@]}"; do
