@@ -155,7 +155,8 @@ mapfile -t order < <(for k in "${!names[@]}"; do
 echo 0 > "$work/next"
 for lane in 0 1; do
   (while :; do
-    k=$(flock "$work/next" sh -c 'read -r i < "$1"; echo $((i + 1)) > "$1"; echo "$i"' sh "$work/next")
+    k=$(flock "$work/next" sh -c 'read -r i < "$1"; echo $((i + 1)) > "$1"; echo "$i"' \
+      sh "$work/next")
     [ "$k" -lt "${#order[@]}" ] || break
     fuzz_one "${names[order[k]]}" "${exes[order[k]]}"
   done) &

@@ -9,8 +9,8 @@
  * Legendre on 64 panels of 32 nodes in gamma. Each channel within 1e-6 relative. The
  * nodes include those where the table was wrong before 1.4: at a = 0.84, theta 15
  * deg, pi_r 60 deg the exit azimuth's Newton iteration settled on no root and gave
- * the power 18 % high; at theta 0, pi_r 55 deg its 16 panels missed the peaks of
- * 1 / (dG/dphi) by 0.8 %. */
+ * the power 18 to 26 % high (by channel); at theta 0, pi_r 55 deg its 16 panels
+ * missed the peaks of 1 / (dG/dphi) by 0.8 %. */
 #include <stdio.h>
 
 #include <marschner/marschner.h>
@@ -31,9 +31,9 @@ typedef struct beam {
  * O(gamma) = (12 c / pi - 2) gamma - 16 c / pi^3 gamma^3, c = asin(1 / eta'). */
 static long double ref_g(const beam *b, long double gamma, long double phi)
 {
-    long double ch = cosl(b->pi_r + 0.5L * phi);
-    long double star = 1.0L + (b->eta - 1.0L) * ((2.0L * b->a * b->a - 1.0L) +
-                                                  2.0L * ch * ch * (1.0L / (b->a * b->a) - b->a * b->a));
+    long double ch = cosl(b->pi_r + 0.5L * phi), a2 = b->a * b->a;
+    long double star = 1.0L + (b->eta - 1.0L) * ((2.0L * a2 - 1.0L) +
+                                                  2.0L * ch * ch * (1.0L / a2 - a2));
     long double c = asinl(1.0L / ref_eta_prime(star, b->theta));
     long double o = (12.0L * c / REF_PI - 2.0L) * gamma -
                     16.0L * c / (REF_PI * REF_PI * REF_PI) * gamma * gamma * gamma;

@@ -186,7 +186,8 @@ static double trt_offset(const trt_beam *b, double gamma, double phi, double lev
  * times G crosses a multiple of 2 pi over the grid, and where it crosses exactly
  * once, the crossing into *phi, by Newton's steps kept inside the grid's bracket
  * (bisection where a step leaves it; Newton from a fixed start alone can settle
- * nowhere: at a = 0.84, theta 15 deg, pi_r 60 deg it gave the bare power 18 % high). */
+ * nowhere: at a = 0.84, theta 15 deg, pi_r 60 deg it gave the bare power 18 to 26 %
+ * high). */
 static int trt_exit_azimuth(const trt_beam *b, double gamma, double *phi)
 {
     int crossings = 0, q_at = 0, level = 0, hi_level = 0;
@@ -410,21 +411,34 @@ static int trt_paths_near_fold(const trt_beam *b, const refraction *r)
     return 0;
 }
 
+/* The table's row i: the refraction angle's sine and cosine, and the refraction at eta;
+ * trt_node_pi_r: the beam's rotation at column j. */
+static void trt_row(const marschner_model_t *m, int i, double *sin_n, double *cos_n,
+                    refraction *r)
+{
+    double theta = MARSCHNER_HALF_PI * i / (ELLIPSE_RESIDUAL_THETA_NODES - 1);
+    *sin_n = sin(theta), *cos_n = cos(theta);
+    refraction_init(r, m->params.eta, m->params.eta - 1.0, *sin_n, *cos_n);
+}
+
+static double trt_node_pi_r(int j)
+{
+    return MARSCHNER_HALF_PI * j / (ELLIPSE_RESIDUAL_PHI_NODES - 1);
+}
+
 /* Every node over h; 0 at the first node where the map folds or comes within
  * TRT_FOLD_MARGIN of folding. */
 static int trt_h_table(marschner_model_t *m)
 {
     ellipse_residual_table *t = &m->residual_ellipse;
     for (int i = 0; i < ELLIPSE_RESIDUAL_THETA_NODES; ++i) {
-        double theta = MARSCHNER_HALF_PI * i / (ELLIPSE_RESIDUAL_THETA_NODES - 1);
-        double sin_n = sin(theta), cos_n = cos(theta);
+        double sin_n, cos_n;
         refraction r;
-        refraction_init(&r, m->params.eta, m->params.eta - 1.0, sin_n, cos_n);
+        trt_row(m, i, &sin_n, &cos_n, &r);
         int may_fold = !trt_cannot_fold(m, sin_n, cos_n);
         for (int j = 0; j < ELLIPSE_RESIDUAL_PHI_NODES; ++j) {
             trt_beam b;
-            trt_beam_init(&b, m, MARSCHNER_HALF_PI * j / (ELLIPSE_RESIDUAL_PHI_NODES - 1), sin_n,
-                          cos_n);
+            trt_beam_init(&b, m, trt_node_pi_r(j), sin_n, cos_n);
             double *bare = t->model_trt[i][j], *d_bare = t->d_model_trt[i][j];
             double *supp = t->suppressed_trt[i][j], *d_supp = t->d_suppressed_trt[i][j];
             double *area = &t->glint_area[i][j];
@@ -446,12 +460,11 @@ void eval_trt_power_init(marschner_model_t *m)
     if (trt_h_table(m)) return;
     ellipse_residual_table *t = &m->residual_ellipse;
     for (int i = 0; i < ELLIPSE_RESIDUAL_THETA_NODES; ++i) {
-        double theta = MARSCHNER_HALF_PI * i / (ELLIPSE_RESIDUAL_THETA_NODES - 1);
-        double sin_n = sin(theta), cos_n = cos(theta);
+        double sin_n, cos_n;
         refraction r;
-        refraction_init(&r, m->params.eta, m->params.eta - 1.0, sin_n, cos_n);
+        trt_row(m, i, &sin_n, &cos_n, &r);
         for (int j = 0; j < ELLIPSE_RESIDUAL_PHI_NODES; ++j) {
-            double pi_r = MARSCHNER_HALF_PI * j / (ELLIPSE_RESIDUAL_PHI_NODES - 1);
+            double pi_r = trt_node_pi_r(j);
             double scale = fmax(fmax(t->trt[i][j][0], t->trt[i][j][1]), t->trt[i][j][2]);
             trt_phi_powers(m, &r, pi_r, sin_n, cos_n, scale, t->model_trt[i][j],
                            t->d_model_trt[i][j], t->suppressed_trt[i][j],
