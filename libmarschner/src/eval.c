@@ -108,7 +108,7 @@ static double eta_star_minus_1(const marschner_model_t *m, double phi_h, double 
     return (m->params.eta - 1.0) * (m->eta_star_b_min + 2.0 * ch * ch * m->eta_star_b_span);
 }
 
-/* The cubic TRT map's a1, a3 (Phi = (a1 + a3 gamma^2) gamma + 2 pi) at eta*. */
+/* The cubic TRT map's a1, a3 (Phi = exit_cubic_odd + 2 pi) at eta*. */
 static void cubic_trt_coefficients(double star_minus_1, double sin_n, double cos_n,
                                    refraction *rs, double *a1, double *a3)
 {
@@ -139,7 +139,7 @@ static double cubic_trt_phi(double star_minus_1, double sin_n, double cos_n, dou
     double dc = -x * eta / (q * rs.cos_c);
     double pi3 = MARSCHNER_PI * MARSCHNER_PI * MARSCHNER_PI;
     *d_deta = (12.0 / MARSCHNER_PI * gamma - 16.0 / pi3 * gamma * gamma * gamma) * dc;
-    return (a1 + a3 * gamma * gamma) * gamma + MARSCHNER_TWO_PI; /* exit_map_odd's cubic */
+    return exit_cubic_odd(a1, a3, gamma) + MARSCHNER_TWO_PI;
 }
 
 /* One node's beam: the cubic's coefficients at TRT_GRID + 1 phi over its period, from
@@ -193,7 +193,7 @@ static int trt_exit_azimuth(const trt_beam *b, double gamma, double *phi)
     int crossings = 0, q_at = 0, level = 0, hi_level = 0;
     double x_at[2] = {0.0, 0.0}, prev = 0.0; /* G / 2 pi at the bracket's ends */
     for (int q = 0; q <= TRT_GRID; ++q) {
-        double x = (trt_grid_phi(q) - (b->a1[q] + b->a3[q] * gamma * gamma) * gamma) *
+        double x = (trt_grid_phi(q) - exit_cubic_odd(b->a1[q], b->a3[q], gamma)) *
                    (1.0 / MARSCHNER_TWO_PI);
         int at = (int)x; /* floor(x), |x| < 3 here */
         at -= x < at;

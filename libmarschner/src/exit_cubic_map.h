@@ -10,6 +10,17 @@
 #include "numeric.h"
 #include "simd/vmath.h"
 
+/* The map O(gamma) = (a1 + a3 gamma^2) gamma and its slope dO/dgamma. */
+VM_INLINE double exit_cubic_odd(double a1, double a3, double gamma)
+{
+    return (a1 + a3 * gamma * gamma) * gamma;
+}
+
+VM_INLINE double exit_cubic_slope(double a1, double a3, double gamma)
+{
+    return a1 + 3.0 * a3 * gamma * gamma;
+}
+
 /* a1 = 6pc/pi - 2, a3 = -8pc/pi^3 and O(pi/2) = 2pc - pi for path p (1 or 2), from
  * refraction's x = 1/eta', cos c, c and c - pi/6. a1 = (6p/pi)(c - c0) with
  * c0 = pi/(3p), where a1 changes sign, written as asin(sin(c - c0)) =

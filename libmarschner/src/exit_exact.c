@@ -4,6 +4,7 @@
 #include <math.h>
 
 #include "exit_angle.h"
+#include "exit_cubic_map.h"
 #include "exit_exact_map.h"
 #include "numeric.h"
 
@@ -22,14 +23,14 @@ static double odd_from_edge(const exit_map *m, double u)
 
 double exit_map_odd(const exit_map *m, double gamma)
 {
-    if (!m->exact) return (m->a1 + m->a3 * gamma * gamma) * gamma;
+    if (!m->exact) return exit_cubic_odd(m->a1, m->a3, gamma);
     double o = odd_from_edge(m, MARSCHNER_HALF_PI - fabs(gamma));
     return gamma < 0.0 ? -o : o;
 }
 
 double exit_map_slope(const exit_map *m, double gamma, double cos_gamma)
 {
-    if (!m->exact) return m->a1 + 3.0 * m->a3 * gamma * gamma;
+    if (!m->exact) return exit_cubic_slope(m->a1, m->a3, gamma);
     return exit_exact_slope(m->p, m->x, m->one_minus_x2, cos_gamma, cos_gamma_t(m, cos_gamma));
 }
 

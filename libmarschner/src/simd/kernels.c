@@ -74,7 +74,7 @@ VM_INLINE void lane_trt_root(const glint_params *g, double gamma, int use, doubl
                              double *acc2, double *path_cos, double *path_slope)
 {
     double cos_g = exit_cubic_root_cos(2, c, a1, a3, phi, target, gamma);
-    double slope = fabs(a1 + 3.0 * a3 * gamma * gamma);
+    double slope = fabs(exit_cubic_slope(a1, a3, gamma));
     *path_cos = use ? cos_g : 0.0; /* for the sampler's density (block_densities) */
     *path_slope = slope;
     /* The caustic's test as a comparison of doubles: gcc 12 does not vectorise a
@@ -154,7 +154,7 @@ static void cubic_block_eval(const marschner_model_t *m, size_t n, const double 
             cubic_depressed_roots(a3, a1, -target, CUBIC_SINH_FORM, &gamma, &x1, &x2, &three);
             int use = (fabs(target) <= o_max) & (fabs(gamma) <= MARSCHNER_HALF_PI);
             double cos_g = exit_cubic_root_cos(1, cb.c[l], a1, a3, phi_arr[l], target, gamma);
-            double slope = a1 + 3.0 * a3 * gamma * gamma;
+            double slope = exit_cubic_slope(a1, a3, gamma);
             double w = cos_g / (2.0 * fabs(slope));
             cb.dens.tt_cos[l] = use ? cos_g : 0.0;
             cb.dens.tt_slope[l] = slope;
