@@ -39,15 +39,21 @@ static void eval_kajiya_kay(const marschner_model_t *m, double theta_i, double t
  * along the major axis meets the tight end of the ellipse, eta*_2. Its Fresnel factors
  * and chords stay eta's (r): eta* places the caustics, it is not the fiber's index.
  * trt_lobe_map makes the map at phi; trt_lobe evaluates the lobe on it. */
+/* eta*(phi_h) - 1 (model.c's eta_star_b_min and eta_star_b_span); cos^2 phi_h has
+ * period pi, so any wrap of phi = 2 (phi_h - pi_r) gives the same. */
+static double eta_star_minus_1_at(const marschner_model_t *m, double phi_h)
+{
+    double ch = cos(phi_h);
+    return (m->params.eta - 1.0) * (m->eta_star_b_min + 2.0 * ch * ch * m->eta_star_b_span);
+}
+
 static void trt_lobe_map(const marschner_model_t *m, const refraction *r, double pi_r,
                          double sin_n, double cos_n, double phi, exit_map *map)
 {
     const refraction *r_map = r;
     refraction r_star;
     if (m->elliptical) {
-        double ch = cos(pi_r + 0.5 * phi); /* its square has period pi: any wrap of phi */
-        double star_minus_1 = (m->params.eta - 1.0) *
-                              (m->eta_star_b_min + 2.0 * ch * ch * m->eta_star_b_span);
+        double star_minus_1 = eta_star_minus_1_at(m, pi_r + 0.5 * phi);
         refraction_init(&r_star, 1.0 + star_minus_1, star_minus_1, sin_n, cos_n);
         r_map = &r_star;
     }
@@ -100,12 +106,11 @@ static double glint_shape(const exit_map *map, const glint_params *g, double phi
  * suppression removed at that beam, so that with CONSERVE the lobe keeps the bare
  * lobe's power. */
 
-/* eta*(phi_h) - 1 and its derivative in phi = 2 (phi_h - pi_r), as trt_lobe takes it. */
+/* eta*(phi_h) - 1 as trt_lobe takes it, and its derivative in phi = 2 (phi_h - pi_r). */
 static double eta_star_minus_1(const marschner_model_t *m, double phi_h, double *d_dphi)
 {
-    double ch = cos(phi_h);
     *d_dphi = -(m->params.eta - 1.0) * m->eta_star_b_span * sin(2.0 * phi_h);
-    return (m->params.eta - 1.0) * (m->eta_star_b_min + 2.0 * ch * ch * m->eta_star_b_span);
+    return eta_star_minus_1_at(m, phi_h);
 }
 
 /* The cubic TRT map's a1, a3 (Phi = exit_cubic_odd + 2 pi) at eta*. */
