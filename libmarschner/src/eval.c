@@ -288,10 +288,18 @@ static double trt_h_powers(const trt_beam *b, const refraction *r, int panels, d
 
 /* The same over phi, where the map folds over phi_h at some node (a below about
  * 0.835 for eta 1.55: some h then leave towards three phi and the h integral has
- * peaks at the folds): adaptive Simpson, 64 panels refined to 1e-9 of the power,
- * which resolves the bare lobe's integrable caustic peaks; slower (1.2 to 1.8 s a
- * model) and its adaptive nodes move with eta and a (the gradient's differences see
- * 2e-7 of S). */
+ * peaks at the folds). Over phi the bare lobe has an integrable 1 / sqrt peak at each
+ * caustic, where two roots meet and the root count changes by 2 (the roots' curves
+ * over (gamma, phi) can also close on themselves, adding two roots over a range of
+ * phi as narrow as 0.013: at a = 0.76, theta 65 deg, pi_r 70 deg they carry 43 % of
+ * the power). Bisection finds every change of the count between TRT_COUNT_STEPS
+ * points of phi, and each piece between two changes is integrated in t,
+ *     phi = c1 + (c2 - c1)(3 t^2 - 2 t^3),  dphi/dt = 6 (c2 - c1) t (1 - t),
+ * whose 0 at either end cancels a 1 / sqrt peak there: adaptive Simpson to 1e-9 of
+ * the power, at most TRT_PIECE_DEPTH levels below its panels, since a double root's
+ * closed form is good to about sqrt(epsilon) and the integrand is noise within 1e-8
+ * of phi of a caustic (over phi itself the peaks took every panel to its depth limit,
+ * 1.2 to 2.4 s a model, and were 7e-4 off). */
 typedef struct trt_integrand {
     const marschner_model_t *m;
     const refraction *r;
@@ -301,6 +309,21 @@ typedef struct trt_integrand {
 
 enum { TRT_VALUES = 13 }; /* bare, d bare, suppressed, d suppressed (3 each), shape */
 
+/* phi wrapped into [-pi, pi]: the pieces of the period may run past pi. */
+static double trt_wrap(double phi)
+{
+    return phi > MARSCHNER_PI ? phi - MARSCHNER_TWO_PI : phi;
+}
+
+/* The number of TRT roots at phi. */
+static int trt_root_count(const trt_integrand *f, double phi)
+{
+    exit_map map;
+    double roots[EXIT_MAX_ROOTS], cos_roots[EXIT_MAX_ROOTS];
+    trt_lobe_map(f->m, f->r, f->pi_r, f->sin_n, f->cos_n, trt_wrap(phi), &map);
+    return exit_map_roots(&map, trt_wrap(phi), roots, cos_roots);
+}
+
 /* The bare and the suppressed lobe at phi on one map and one root solve (neither
  * variant reads CONSERVE's table: trt_phi_powers turns it off in both). */
 static void trt_at(const trt_integrand *f, double phi, double out[TRT_VALUES])
@@ -308,6 +331,7 @@ static void trt_at(const trt_integrand *f, double phi, double out[TRT_VALUES])
     exit_map map;
     trt_paths paths;
     azimuthal_derivatives dn;
+    phi = trt_wrap(phi);
     trt_lobe_map(f->m, f->r, f->pi_r, f->sin_n, f->cos_n, phi, &map);
     trt_paths_find(&map, f->r, phi, f->m->sigma_a, &paths);
     azimuthal_trt_paths(&map, f->r, phi, f->m->sigma_a, &paths, &f->bare, NULL, out, &dn, NULL);
@@ -318,27 +342,102 @@ static void trt_at(const trt_integrand *f, double phi, double out[TRT_VALUES])
     out[12] = glint_shape(&map, &f->m->glint, phi);
 }
 
-static void trt_simpson(const trt_integrand *f, double a, double b, const double *fa,
+/* A piece [c1, c1 + span] of phi, in t (the block comment above) when it ends at
+ * changes of the root count, else over phi itself. The t of the two points whose
+ * values give an end's limit, and the levels below a panel. */
+#define TRT_END_STEP 1e-4
+enum { TRT_PIECE_DEPTH = 12 };
+typedef struct trt_piece {
+    const trt_integrand *f;
+    double c1, span;
+    double area_weight; /* the powers' scale: the glint's area (near 1) to 1e-9 as well */
+    int smooth_ends;
+} trt_piece;
+
+static void trt_piece_at(const trt_piece *p, double t, double out[TRT_VALUES])
+{
+    if (!p->smooth_ends) {
+        trt_at(p->f, p->c1 + p->span * t, out);
+        return;
+    }
+    double dphi_dt = 6.0 * p->span * t * (1.0 - t);
+    if (dphi_dt == 0.0) {
+        /* at an end a peak's 1 / sqrt meets dphi/dt's 0: the limit, from two points
+         * linearly (the roots are too near a double root closer to it) */
+        double near[TRT_VALUES], far[TRT_VALUES], e = t == 0.0 ? TRT_END_STEP : -TRT_END_STEP;
+        trt_piece_at(p, t + e, near);
+        trt_piece_at(p, t + 2.0 * e, far);
+        for (int k = 0; k < TRT_VALUES; ++k) out[k] = 2.0 * near[k] - far[k];
+        return;
+    }
+    trt_at(p->f, p->c1 + p->span * t * t * (3.0 - 2.0 * t), out);
+    for (int k = 0; k < TRT_VALUES; ++k) out[k] *= dphi_dt;
+}
+
+static void trt_simpson(const trt_piece *p, double a, double b, const double *fa,
                         const double *fm, const double *fb, const double *whole, double tol,
                         int depth, double acc[TRT_VALUES])
 {
     double mid = 0.5 * (a + b), l[TRT_VALUES], r[TRT_VALUES], left[TRT_VALUES],
         right[TRT_VALUES], err = 0.0;
-    trt_at(f, 0.5 * (a + mid), l);
-    trt_at(f, 0.5 * (mid + b), r);
+    trt_piece_at(p, 0.5 * (a + mid), l);
+    trt_piece_at(p, 0.5 * (mid + b), r);
     double h = (b - a) / 12.0;
     for (int k = 0; k < TRT_VALUES; ++k) {
         left[k] = h * (fa[k] + 4.0 * l[k] + fm[k]);
         right[k] = h * (fm[k] + 4.0 * r[k] + fb[k]);
-        if (k < 3 || (k >= 6 && k < 9)) err = fmax(err, fabs(left[k] + right[k] - whole[k]));
+        double change = fabs(left[k] + right[k] - whole[k]);
+        if (k < 3 || (k >= 6 && k < 9)) err = fmax(err, change); /* the powers */
+        if (k == 12) err = fmax(err, change * p->area_weight);
     }
     if (depth <= 0 || err <= 15.0 * tol) {
         for (int k = 0; k < TRT_VALUES; ++k)
             acc[k] += left[k] + right[k] + (left[k] + right[k] - whole[k]) / 15.0;
         return;
     }
-    trt_simpson(f, a, mid, fa, l, fm, left, 0.5 * tol, depth - 1, acc);
-    trt_simpson(f, mid, b, fm, r, fb, right, 0.5 * tol, depth - 1, acc);
+    trt_simpson(p, a, mid, fa, l, fm, left, 0.5 * tol, depth - 1, acc);
+    trt_simpson(p, mid, b, fm, r, fb, right, 0.5 * tol, depth - 1, acc);
+}
+
+/* The piece over t in [0, 1], in panels, each to tol. */
+static void trt_piece_integrate(const trt_piece *p, int panels, double tol,
+                                double acc[TRT_VALUES])
+{
+    for (int k = 0; k < panels; ++k) {
+        double a = (double)k / panels, b = (double)(k + 1) / panels;
+        double fa[TRT_VALUES], fm[TRT_VALUES], fb[TRT_VALUES], whole[TRT_VALUES];
+        trt_piece_at(p, a, fa);
+        trt_piece_at(p, 0.5 * (a + b), fm);
+        trt_piece_at(p, b, fb);
+        for (int q = 0; q < TRT_VALUES; ++q)
+            whole[q] = (b - a) / 6.0 * (fa[q] + 4.0 * fm[q] + fb[q]);
+        trt_simpson(p, a, b, fa, fm, fb, whole, tol, p->smooth_ends ? TRT_PIECE_DEPTH : 24, acc);
+    }
+}
+
+/* The grid the root count is scanned on (a fold at a = 0.76 spans 0.013 of phi), the
+ * most changes kept, and the panels over the period. */
+enum { TRT_COUNT_STEPS = 1024, TRT_MAX_CHANGES = 64, TRT_PHI_PANELS = 64 };
+
+typedef struct trt_changes {
+    int n;
+    double lo[TRT_MAX_CHANGES], hi[TRT_MAX_CHANGES]; /* the two doubles either side */
+} trt_changes;
+
+/* Every change of the count between a (count na) and b (nb), by bisection down to
+ * adjacent doubles; returns 0 when there were more than TRT_MAX_CHANGES. */
+static int trt_find_changes(const trt_integrand *f, double a, int na, double b, int nb,
+                            trt_changes *out)
+{
+    if (na == nb) return 1;
+    double mid = 0.5 * (a + b);
+    if (mid <= a || mid >= b) {
+        if (out->n == TRT_MAX_CHANGES) return 0;
+        out->lo[out->n] = a, out->hi[out->n] = b, ++out->n;
+        return 1;
+    }
+    int nm = trt_root_count(f, mid);
+    return trt_find_changes(f, a, na, mid, nm, out) && trt_find_changes(f, mid, nm, b, nb, out);
 }
 
 static void trt_phi_powers(const marschner_model_t *m, const refraction *r, double pi_r,
@@ -355,18 +454,34 @@ static void trt_phi_powers(const marschner_model_t *m, const refraction *r, doub
     f.suppressed.conserve = 0; /* the suppression alone: SCALE with k_G = 0 */
     f.suppressed.scale = 0.0;
     f.pi_r = pi_r, f.sin_n = sin_n, f.cos_n = cos_n;
+
+    trt_changes changes;
+    changes.n = 0;
+    int ok = 1, first = trt_root_count(&f, -MARSCHNER_PI), prev = first;
+    for (int q = 1; q <= TRT_COUNT_STEPS && ok; ++q) {
+        double a = -MARSCHNER_PI + MARSCHNER_TWO_PI * (q - 1) / TRT_COUNT_STEPS;
+        double b = -MARSCHNER_PI + MARSCHNER_TWO_PI * q / TRT_COUNT_STEPS;
+        int n = q == TRT_COUNT_STEPS ? first : trt_root_count(&f, b);
+        ok = trt_find_changes(&f, a, prev, b, n, &changes);
+        prev = n;
+    }
+
     double acc[TRT_VALUES] = {0.0};
-    const int panels = 64;
-    double tol = fmax(1e-9 * scale, 1e-15) / panels;
-    for (int k = 0; k < panels; ++k) {
-        double a = -MARSCHNER_PI + MARSCHNER_TWO_PI * k / panels;
-        double b = a + MARSCHNER_TWO_PI / panels, fa[TRT_VALUES], fm[TRT_VALUES], fb[TRT_VALUES],
-               whole[TRT_VALUES];
-        trt_at(&f, a, fa);
-        trt_at(&f, 0.5 * (a + b), fm);
-        trt_at(&f, b, fb);
-        for (int q = 0; q < TRT_VALUES; ++q) whole[q] = (b - a) / 6.0 * (fa[q] + 4.0 * fm[q] + fb[q]);
-        trt_simpson(&f, a, b, fa, fm, fb, whole, tol, 24, acc);
+    double tol = fmax(1e-9 * scale, 1e-15) / TRT_PHI_PANELS;
+    trt_piece whole = {&f, -MARSCHNER_PI, MARSCHNER_TWO_PI, fmax(scale, 1e-15), 0};
+    if (!ok || changes.n == 0) { /* no peaks (or too many to part): over phi itself */
+        trt_piece_integrate(&whole, TRT_PHI_PANELS, tol, acc);
+    } else {
+        /* from each change to the next, the last piece wrapping past pi */
+        for (int k = 0; k < changes.n; ++k) {
+            double c1 = changes.hi[k];
+            double c2 = k + 1 < changes.n ? changes.lo[k + 1]
+                                          : changes.lo[0] + MARSCHNER_TWO_PI;
+            if (c2 <= c1) continue;
+            trt_piece piece = {&f, c1, c2 - c1, fmax(scale, 1e-15), 1};
+            int panels = (int)ceil(TRT_PHI_PANELS * piece.span / MARSCHNER_TWO_PI);
+            trt_piece_integrate(&piece, panels, tol, acc);
+        }
     }
     for (int c = 0; c < 3; ++c) {
         bare[c] = acc[c];

@@ -22,8 +22,8 @@ typedef struct marschner_model marschner_model_t;
  * fiber; 28 ms with d'Eon's lobe, CONSERVE and RESIDUAL (their power tables); an
  * elliptical fiber in exact mode 6 us, 50 to 75 ms with RESIDUAL; in the cubic,
  * whose TRT power is tabulated from the traced ellipse, 60 ms at a = 0.9, 110 ms
- * at a = 0.84 and 1.2 to 1.3 s at a = 0.8 (below a = 0.835 the cubic's map folds
- * and the power is integrated over phi). */
+ * at a = 0.84, 0.45 s at a = 0.8 and 0.7 s at a = 0.71 (below a = 0.835 the cubic's
+ * map folds and the power is integrated over phi). */
 MARSCHNER_API marschner_result_t marschner_model_create(const marschner_params_t *params,
                                                         marschner_model_t **out);
 
