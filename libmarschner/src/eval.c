@@ -157,6 +157,7 @@ typedef struct trt_beam {
     const marschner_model_t *m;
     double pi_r, sin_n, cos_n;
     double a1[TRT_GRID + 1], a3[TRT_GRID + 1];
+    int monotone; /* G rises over phi at every gamma (trt_cannot_fold) */
 } trt_beam;
 
 static double trt_grid_phi(int q) { return -MARSCHNER_PI + MARSCHNER_TWO_PI * q / TRT_GRID; }
@@ -166,6 +167,7 @@ static void trt_beam_init(trt_beam *b, const marschner_model_t *m, double pi_r, 
 {
     b->m = m;
     b->pi_r = pi_r, b->sin_n = sin_n, b->cos_n = cos_n;
+    b->monotone = 0;
     for (int q = 0; q <= TRT_GRID; ++q) {
         double unused;
         refraction rs;
@@ -193,23 +195,46 @@ static double trt_offset(const trt_beam *b, double gamma, double phi, double lev
  * (bisection where a step leaves it; Newton from a fixed start alone can settle
  * nowhere: at a = 0.84, theta 15 deg, pi_r 60 deg it gave the bare power 18 to 26 %
  * high). */
+static double trt_grid_g(const trt_beam *b, int q, double gamma, int *level)
+{
+    double x = (trt_grid_phi(q) - exit_cubic_odd(b->a1[q], b->a3[q], gamma)) *
+               (1.0 / MARSCHNER_TWO_PI);
+    *level = (int)x; /* floor(x), |x| < 3 here */
+    *level -= x < *level;
+    return x;
+}
+
 static int trt_exit_azimuth(const trt_beam *b, double gamma, double *phi)
 {
     int crossings = 0, q_at = 0, level = 0, hi_level = 0;
     double x_at[2] = {0.0, 0.0}, prev = 0.0; /* G / 2 pi at the bracket's ends */
-    for (int q = 0; q <= TRT_GRID; ++q) {
-        double x = (trt_grid_phi(q) - exit_cubic_odd(b->a1[q], b->a3[q], gamma)) *
-                   (1.0 / MARSCHNER_TWO_PI);
-        int at = (int)x; /* floor(x), |x| < 3 here */
-        at -= x < at;
-        if (q > 0 && at != level) {
-            crossings += abs(at - level);
-            q_at = q;
-            hi_level = at > level ? at : level;
-            x_at[0] = prev, x_at[1] = x;
+    int first, last;
+    double x_first = trt_grid_g(b, 0, gamma, &first), x_last = trt_grid_g(b, TRT_GRID, gamma, &last);
+    if (b->monotone && last == first + 1) {
+        /* the grid's values rise: its one crossing by bisection, the bracket the scan
+         * below would find */
+        int lo = 0, hi = TRT_GRID;
+        double x_lo = x_first, x_hi = x_last;
+        while (hi - lo > 1) {
+            int mid = (lo + hi) / 2, at;
+            double x = trt_grid_g(b, mid, gamma, &at);
+            if (at > first) hi = mid, x_hi = x;
+            else lo = mid, x_lo = x;
         }
-        level = at;
-        prev = x;
+        crossings = 1, q_at = hi, hi_level = last, x_at[0] = x_lo, x_at[1] = x_hi;
+    } else {
+        for (int q = 0; q <= TRT_GRID; ++q) {
+            int at;
+            double x = trt_grid_g(b, q, gamma, &at);
+            if (q > 0 && at != level) {
+                crossings += abs(at - level);
+                q_at = q;
+                hi_level = at > level ? at : level;
+                x_at[0] = prev, x_at[1] = x;
+            }
+            level = at;
+            prev = x;
+        }
     }
     if (crossings != 1) return crossings;
     double lo = trt_grid_phi(q_at - 1), hi = trt_grid_phi(q_at), slope;
@@ -559,6 +584,7 @@ static int trt_h_table(marschner_model_t *m)
         for (int j = 0; j < ELLIPSE_RESIDUAL_PHI_NODES; ++j) {
             trt_beam b;
             trt_beam_init(&b, m, trt_node_pi_r(j), sin_n, cos_n);
+            b.monotone = !may_fold;
             double *bare = t->model_trt[i][j], *d_bare = t->d_model_trt[i][j];
             double *supp = t->suppressed_trt[i][j], *d_supp = t->d_suppressed_trt[i][j];
             double *area = &t->glint_area[i][j];
