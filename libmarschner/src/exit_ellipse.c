@@ -182,6 +182,7 @@ static void residual_path(const ellipse_map *m, double s, double weight, int res
     double cos_gi = fmax(c, 0.0), f, tf;
     fresnel(r, cos_gi, refraction_cos_gamma_t(r, cos_gi), &f, &tf);
     double inside = tf, length = 0.0, leave_sum = 0.0;
+    double sigma_least = fmin(fmin(sigma_a[0], sigma_a[1]), sigma_a[2]);
     for (int k = 1; k <= ELLIPSE_RESIDUAL_CHORDS; ++k) {
         /* The chord to the far side: |X + L D| = 1 in coordinates scaled to the
          * unit circle (chord() above, without the derivative). */
@@ -195,18 +196,25 @@ static void residual_path(const ellipse_map *m, double s, double weight, int res
         tx = dx - c * nx, ty = dy - c * ny;
         fresnel_inside(r, fabs(c), tx * tx + ty * ty, &f, &tf);
         double path = length / r->cos_theta_t, strongest = 0.0;
-        for (int ch = 0; ch < 3; ++ch) {
-            double tau = path > 0.0 ? sigma_a[ch] * path : 0.0;
-            double kept = inside * exp(-tau);
-            if (k == 2) {
-                trt[ch] += weight * kept * tf;
-                d_trt[ch] -= path * weight * kept * tf;
+        if (tf > 0.0) {
+            for (int ch = 0; ch < 3; ++ch) {
+                double tau = path > 0.0 ? sigma_a[ch] * path : 0.0;
+                double kept = inside * exp(-tau);
+                if (k == 2) {
+                    trt[ch] += weight * kept * tf;
+                    d_trt[ch] -= path * weight * kept * tf;
+                }
+                if (k >= 3) {
+                    acc[ch] += weight * kept * tf;
+                    d_acc[ch] -= path * weight * kept * tf; /* d/dsigma_a of exp(-sigma_a L) */
+                }
+                strongest = fmax(strongest, kept * f);
             }
-            if (k >= 3) {
-                acc[ch] += weight * kept * tf;
-                d_acc[ch] -= path * weight * kept * tf; /* d/dsigma_a of exp(-sigma_a L) */
-            }
-            strongest = fmax(strongest, kept * f);
+        } else {
+            /* total internal reflection (most chords of the longest paths): nothing
+             * leaves, and the strongest channel is the least absorbing one */
+            double tau = path > 0.0 ? sigma_least * path : 0.0;
+            strongest = inside * exp(-tau) * f;
         }
         if (k == 2 && !residual) return; /* the TRT power alone is wanted */
         inside *= f;
