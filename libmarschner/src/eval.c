@@ -246,10 +246,14 @@ static int trt_exit_azimuth(const trt_beam *b, double gamma, double *phi)
         if (f < 0.0) lo = x;
         else hi = x;
         double next = x - f / slope;
-        if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+        int newton = next > lo && next < hi;
+        if (!newton) next = 0.5 * (lo + hi);
         double step = fabs(next - x);
         x = next;
-        if (step <= 0x1p-50 * fmax(1.0, fabs(x)) || !(hi - lo > 0x1p-52 * fmax(1.0, fabs(x))))
+        /* a Newton step of 2^-30 leaves an error near (G''/2G') times its square,
+         * below an ulp where G rises (G' >= TRT_FOLD_MARGIN) */
+        if (step <= (newton && b->monotone ? 0x1p-30 : 0x1p-50) * fmax(1.0, fabs(x)) ||
+            !(hi - lo > 0x1p-52 * fmax(1.0, fabs(x))))
             break;
     }
     *phi = wrap_angle(x);
