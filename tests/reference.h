@@ -8,6 +8,40 @@
 
 #define REF_PI 3.141592653589793238462643383279502884L
 
+/* pi/2 as the long double nearest it and the rest (to 1e-40). */
+#define REF_HALF_PI_HI 1.570796326794896619256404479703093102216L
+#define REF_HALF_PI_LO -2.508278806334166011778664e-20L
+
+/* cosl and sinl for |x| <= 5pi/4 with |x| in (pi/4, 5pi/4) shifted by pi/2 or pi first:
+ * glibc reduces any long double argument beyond pi/4 in multiple precision (a
+ * quarter of test_table's time was that), and REF_HALF_PI_HI - |x| and
+ * 2 REF_HALF_PI_HI - |x| are exact there (Sterbenz), so the shifted argument keeps
+ * full precision (within 1 ulp of cosl and sinl on 2e6 points). */
+static inline long double ref_shifted(long double a, int *quarters)
+{
+    *quarters = a > 3 * REF_PI / 4 ? 2 : a > REF_PI / 4 ? 1 : 0;
+    return *quarters * REF_HALF_PI_HI - a + *quarters * REF_HALF_PI_LO;
+}
+
+static inline long double ref_cos(long double x)
+{
+    int q;
+    long double a = fabsl(x), u;
+    if (a > 5 * REF_PI / 4) return cosl(x);
+    u = ref_shifted(a, &q); /* u = q pi/2 - a */
+    return q == 0 ? cosl(a) : q == 1 ? sinl(u) : -cosl(u);
+}
+
+static inline long double ref_sin(long double x)
+{
+    int q;
+    long double a = fabsl(x), u, s;
+    if (a > 5 * REF_PI / 4) return sinl(x);
+    u = ref_shifted(a, &q);
+    s = q == 0 ? sinl(a) : q == 1 ? cosl(u) : sinl(u);
+    return x < 0 ? -s : s;
+}
+
 /* Unpolarised Fresnel reflectance of a smooth interface from a medium of index 1
  * into index eta at incidence angle chi (radians), from
  * r_s = -sin(chi - t) / sin(chi + t), r_p = tan(chi - t) / tan(chi + t). */
@@ -18,8 +52,8 @@ static inline long double ref_fresnel(long double eta, long double chi)
         return r * r;
     }
     if (chi >= REF_PI / 2) return 1.0L;
-    long double t = asinl(sinl(chi) / eta);
-    long double rs = sinl(chi - t) / sinl(chi + t);
+    long double t = asinl(ref_sin(chi) / eta);
+    long double rs = ref_sin(chi - t) / ref_sin(chi + t);
     long double rp = tanl(chi - t) / tanl(chi + t);
     return 0.5L * (rs * rs + rp * rp);
 }
@@ -28,7 +62,7 @@ static inline long double ref_fresnel(long double eta, long double chi)
  * azimuthal offset gamma: cos chi = cos theta_d cos gamma. */
 static inline long double ref_incidence(long double theta_d, long double gamma)
 {
-    return acosl(cosl(theta_d) * cosl(gamma));
+    return acosl(ref_cos(theta_d) * ref_cos(gamma));
 }
 
 /* Normalised Gaussian of standard deviation beta. */
@@ -40,8 +74,8 @@ static inline long double ref_gaussian(long double beta, long double x)
 /* eta' = sqrt(eta^2 - sin^2 theta_d) / cos theta_d, as printed in the paper. */
 static inline long double ref_eta_prime(long double eta, long double theta_d)
 {
-    long double s = sinl(theta_d);
-    return sqrtl(eta * eta - s * s) / cosl(theta_d);
+    long double s = ref_sin(theta_d);
+    return sqrtl(eta * eta - s * s) / ref_cos(theta_d);
 }
 
 /* A(p, h) of docs/model.md for p >= 1, one channel, from the 3D quantities: the
@@ -54,9 +88,9 @@ static inline long double ref_attenuation(int p, long double eta, long double th
     long double ep = ref_eta_prime(eta, theta_d);
     long double gi = asinl(h), gt = asinl(h / ep);
     long double f = ref_fresnel(eta, ref_incidence(theta_d, gi));
-    long double st = sinl(theta_d) / eta;
+    long double st = ref_sin(theta_d) / eta;
     long double cos_tt = sqrtl(1.0L - st * st);
-    long double t = expl(-sigma_a * 2.0L * cosl(gt) / cos_tt);
+    long double t = expl(-sigma_a * 2.0L * ref_cos(gt) / cos_tt);
     long double a = (1.0L - f) * (1.0L - f);
     for (int k = 1; k < p; ++k) a *= f;
     for (int k = 0; k < p; ++k) a *= t;
@@ -73,7 +107,11 @@ static inline long double ref_i0e(long double x)
         /* 2n steps over 2 pi alias only I_{2n}(x) / I0(x) ~ e^{-2 n^2 / x}: nil. */
         const int n = 64 + (int)(40 * sqrtl(x));
         long double h = REF_PI / n, sum = 0.5L * (1 + expl(-2 * x));
-        for (int k = 1; k < n; ++k) sum += expl(x * (cosl(k * h) - 1));
+        for (int k = 1; k < n; ++k) {
+            long double term = expl(x * (ref_cos(k * h) - 1));
+            sum += term;
+            if (term * n < 1e-24L * sum) break; /* the terms fall with k: the rest is nil */
+        }
         return sum * h / REF_PI;
     }
     long double r = 1 / (8 * x), term = 1, sum = 1;
@@ -91,8 +129,8 @@ static inline long double ref_deon(long double alpha, long double beta, long dou
                                    long double tr)
 {
     long double v = 4 * beta * beta, tp = ti - 2 * alpha;
-    long double x = fabsl(cosl(tp) * cosl(tr) / v);
-    return expl(x - sinl(tp) * sinl(tr) / v) * ref_i0e(x) / (sinhl(1 / v) * 2 * v);
+    long double x = fabsl(ref_cos(tp) * ref_cos(tr) / v);
+    return expl(x - ref_sin(tp) * ref_sin(tr) / v) * ref_i0e(x) / (sinhl(1 / v) * 2 * v);
 }
 
 #endif /* MARSCHNER_TEST_REFERENCE_H */
