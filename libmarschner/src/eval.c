@@ -189,12 +189,7 @@ static double trt_offset(const trt_beam *b, double gamma, double phi, double lev
     return g - MARSCHNER_TWO_PI * level;
 }
 
-/* The exit azimuth of the path entering at gamma, in (-pi, pi]: returns how many
- * times G crosses a multiple of 2 pi over the grid, and where it crosses exactly
- * once, the crossing into *phi, by Newton's steps kept inside the grid's bracket
- * (bisection where a step leaves it; Newton from a fixed start alone can settle
- * nowhere: at a = 0.84, theta 15 deg, pi_r 60 deg it gave the bare power 18 to 26 %
- * high). */
+/* G / 2 pi at the grid's node q from its tabulated map, and its floor in *level. */
 static double trt_grid_g(const trt_beam *b, int q, double gamma, int *level)
 {
     double x = (trt_grid_phi(q) - exit_cubic_odd(b->a1[q], b->a3[q], gamma)) *
@@ -204,6 +199,12 @@ static double trt_grid_g(const trt_beam *b, int q, double gamma, int *level)
     return x;
 }
 
+/* The exit azimuth of the path entering at gamma, in (-pi, pi]: returns how many
+ * times G crosses a multiple of 2 pi over the grid, and where it crosses exactly
+ * once, the crossing into *phi, by Newton's steps kept inside the grid's bracket
+ * (bisection where a step leaves it; Newton from a fixed start alone can settle
+ * nowhere: at a = 0.84, theta 15 deg, pi_r 60 deg it gave the bare power 18 to 26 %
+ * high). */
 static int trt_exit_azimuth(const trt_beam *b, double gamma, double *phi)
 {
     int crossings = 0, q_at = 0, level = 0, hi_level = 0;
@@ -327,8 +328,8 @@ static double trt_h_powers(const trt_beam *b, const refraction *r, int panels, d
  * whose 0 at either end cancels a 1 / sqrt peak there: adaptive Simpson to 1e-9 of
  * the power, at most TRT_PIECE_DEPTH levels below its panels, since a double root's
  * closed form is good to about sqrt(epsilon) and the integrand is noise within 1e-8
- * of phi of a caustic (over phi itself the peaks took every panel to its depth limit,
- * 1.2 to 2.4 s a model, and were 7e-4 off). */
+ * of phi of a caustic (over phi itself the peaks took every panel to its depth limit:
+ * 1.2 to 2.4 s a model, and the power up to 8e-4 off). */
 typedef struct trt_integrand {
     const marschner_model_t *m;
     const refraction *r;
@@ -444,8 +445,8 @@ static void trt_piece_integrate(const trt_piece *p, int panels, double tol,
     }
 }
 
-/* The grid the root count is scanned on (a fold at a = 0.76 spans 0.013 of phi), the
- * most changes kept, and the panels over the period. */
+/* The grid the root count is scanned on (a closed curve of roots at a = 0.76 spans
+ * 0.013 of phi), the most changes kept, and the panels over the period. */
 enum { TRT_COUNT_STEPS = 1024, TRT_MAX_CHANGES = 64, TRT_PHI_PANELS = 64 };
 
 typedef struct trt_changes {
