@@ -30,9 +30,9 @@ typedef struct beam {
     long double eta, a, theta, pi_r;
 } beam;
 
-/* eta*(phi_h) = 1 + (eta - 1)((2 a^2 - 1) + 2 cos^2(phi_h) (a^-2 - a^2)), phi_h =
- * pi_r + phi/2 (docs/model.md, "Elliptical fibers"), then the cubic's
- * O(gamma) = (12 c / pi - 2) gamma - 16 c / pi^3 gamma^3, c = asin(1 / eta'). */
+/* c = asin(1 / eta') at eta*(phi_h) = 1 + (eta - 1)((2 a^2 - 1) + 2 cos^2(phi_h)
+ * (a^-2 - a^2)), phi_h = pi_r + phi/2 (docs/model.md, "Elliptical fibers"); the cubic's
+ * O(gamma) = (12 c / pi - 2) gamma - 16 c / pi^3 gamma^3. */
 static long double ref_c(const beam *b, long double phi)
 {
     long double ch = cosl(b->pi_r + 0.5L * phi), a2 = b->a * b->a;
@@ -41,7 +41,7 @@ static long double ref_c(const beam *b, long double phi)
     return asinl(1.0L / ref_eta_prime(star, b->theta));
 }
 
-/* G at c = ref_c(phi), and its derivatives in gamma and in c. */
+/* G = phi - O(gamma) at c = ref_c(phi). */
 static long double ref_g_at(long double c, long double gamma, long double phi)
 {
     long double o = (12.0L * c / REF_PI - 2.0L) * gamma -
@@ -54,9 +54,10 @@ static long double ref_g(const beam *b, long double gamma, long double phi)
     return ref_g_at(ref_c(b, phi), gamma, phi);
 }
 
-/* The exit azimuth of gamma and dG/dphi there; returns the crossings' count. */
 enum { REF_EXIT_STEPS = 128 };
 
+/* The exit azimuth of gamma and dG/dphi there, c holding ref_c on the scan's steps;
+ * returns the crossings' count. */
 static int ref_exit(const beam *b, const long double c[REF_EXIT_STEPS + 1], long double gamma,
                     long double *slope)
 {
@@ -109,9 +110,10 @@ static int ref_bare_power(const beam *b, const double sigma_a[3], long double ou
  * arc length |dh| / |dG/dphi| = cos(gamma) ds / |grad G|, so
  *     P = (1/2) sum over the curves of int A(2, sin gamma) cos(gamma) / |grad G| ds,
  * smooth even where the curves turn back over phi (the caustics) or over gamma (the
- * folds). Each curve is followed by RK4 steps of 1e-3 in s from each of its ends on
- * the strip's edges, with grad G by central differences; a curve that starts and ends
- * on the edges is counted once. Closed curves inside the strip are not looked for. */
+ * folds). Every root gamma on REF_LINES lines of constant phi starts a curve unless a
+ * curve already followed crossed it: followed both ways to the strip's edges, or once
+ * around where it closes on itself, by RK4 steps sized by step doubling; dG/dgamma in
+ * closed form, dc/dphi by a central difference. */
 static void ref_grad(const beam *b, long double gamma, long double phi, long double *gg,
                      long double *gp)
 {
@@ -135,6 +137,7 @@ static void ref_curve_rate(const beam *b, const double sigma_a[3], long double s
                     cosl(y[0]) / norm;
 }
 
+/* One classical Runge-Kutta step of h in s. */
 static void ref_rk4(const beam *b, const double sigma_a[3], long double sign, long double h,
                     long double y[5])
 {
@@ -149,10 +152,10 @@ static void ref_rk4(const beam *b, const double sigma_a[3], long double sign, lo
     for (int q = 0; q < 5; ++q) y[q] += h / 6.0L * (k[0][q] + 2 * k[1][q] + 2 * k[2][q] + k[3][q]);
 }
 
-/* The curves' points on REF_LINES lines of constant phi: every root gamma of each
- * line, by a scan of 2048 steps of gamma and bisection; visited once a curve through
- * it has been followed. */
-enum { REF_LINES = 512, REF_MAX_ROOTS = 8 };
+/* The curves' points on REF_LINES lines of constant phi (every 0.003 of phi, half the
+ * table's grid of root counts): every root gamma of each line, by a scan of 2048 steps
+ * of gamma and bisection; visited once a curve through it has been followed. */
+enum { REF_LINES = 2048, REF_MAX_ROOTS = 8 };
 
 typedef struct ref_lines {
     int n[REF_LINES];
