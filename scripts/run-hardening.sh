@@ -145,9 +145,9 @@ fuzz_one() {
 # first (about the seconds each took here, fuzz_seconds_of), so that neither lane
 # ends long after the other; each target's inputs and verdict stay the same.
 # Reports print in the targets' order.
-declare -A fuzz_seconds_of=([eval-dirs]=112 [sample]=112 [eval-angles]=75
-  [check-batch]=71 [plan]=60 [table-eval]=50 [eval-gradient]=40 [params]=38
-  [table-csv]=16 [table-exr]=15)
+declare -A fuzz_seconds_of=([plan]=26 [sample]=25 [eval-dirs]=21 [eval-angles]=20
+  [check-batch]=15 [table-eval]=15 [table-exr]=14 [table-csv]=13 [eval-gradient]=10
+  [params]=7)
 names=() exes=()
 while read -r name exe; do names+=("$name"); exes+=("$exe"); done <<< "$fuzzers"
 mapfile -t order < <(for k in "${!names[@]}"; do
