@@ -30,16 +30,13 @@ subdir('libmarschner')
 # it (memcheck, ASan + UBSan or the normal build, 2 cores); a rerun NAME@ISA and a
 # full form NAME-full take NAME's unless listed.
 test_priority = {
-  'test_table' : 160, 'test_simd' : 124, 'test_stability' : 103, 'vectors-c' : 95,
-  'test_symmetry' : 86, 'fit_traced-full' : 83, 'test_sample_chi2-full' : 74,
-  'test_gradient' : 72, 'bake' : 62, 'fit_traced' : 60, 'test_furnace_ellipse' : 48,
-  'fuzz-corpus-eval-gradient' : 41, 'test_batch' : 41, 'test_ellipse_energy' : 36,
-  'test_power_energy' : 28, 'test_table_simd' : 27, 'test_energy_integral' : 27,
-  'test_power' : 26, 'fuzz-corpus-eval-angles' : 24, 'test_furnace' : 22,
-  'test_continuity' : 22, 'fuzz-corpus-sample' : 20, 'test_sample' : 19, 'bench-cli' : 18,
-  'fuzz-corpus-eval-dirs' : 18, 'fit_cli' : 17, 'test_sample_chi2' : 16,
-  'fit_statistics' : 15, 'full-disk-bench' : 14, 'fuzz-corpus-table-eval' : 14,
-  'fuzz-corpus-check-batch' : 13, 'bake-cli' : 12, 'test_plan' : 10,
+  'test_table' : 100, 'fit_traced-full' : 89, 'test_simd' : 79, 'test_sample_chi2-full' : 76,
+  'test_symmetry' : 74, 'fit_traced' : 59, 'test_gradient' : 53, 'bake' : 50,
+  'test_furnace_ellipse' : 42, 'test_ellipse_energy' : 36, 'test_batch' : 34,
+  'test_stability' : 30, 'test_table_simd' : 27, 'test_power_energy' : 26, 'test_power' : 24,
+  'test_energy_integral' : 23, 'test_continuity' : 22, 'test_sample' : 22, 'vectors-c' : 21,
+  'test_sample_chi2' : 19, 'test_furnace' : 18, 'fit_statistics' : 18, 'fit_cli' : 17,
+  'bake-cli' : 14, 'bench-cli' : 12, 'full-disk-bench' : 10, 'test_plan' : 10,
 }
 # A test that runs alone (is_parallel false: the tracer's two threads, the installs)
 # waits for every test running before it to end; started before all others, it
