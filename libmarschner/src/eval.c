@@ -209,13 +209,16 @@ static int trt_exit_azimuth(const trt_beam *b, double gamma, double *phi)
 {
     int crossings = 0, q_at = 0, level = 0, hi_level = 0;
     double x_at[2] = {0.0, 0.0}, prev = 0.0; /* G / 2 pi at the bracket's ends */
-    int first, last;
-    double x_first = trt_grid_g(b, 0, gamma, &first), x_last = trt_grid_g(b, TRT_GRID, gamma, &last);
+    int first = 0, last = 0;
+    double x_lo = 0.0, x_hi = 0.0;
+    if (b->monotone) {
+        x_lo = trt_grid_g(b, 0, gamma, &first);
+        x_hi = trt_grid_g(b, TRT_GRID, gamma, &last);
+    }
     if (b->monotone && last == first + 1) {
         /* the grid's values rise: its one crossing by bisection, the bracket the scan
          * below would find */
         int lo = 0, hi = TRT_GRID;
-        double x_lo = x_first, x_hi = x_last;
         while (hi - lo > 1) {
             int mid = (lo + hi) / 2, at;
             double x = trt_grid_g(b, mid, gamma, &at);
@@ -339,19 +342,14 @@ typedef struct trt_integrand {
 
 enum { TRT_VALUES = 13 }; /* bare, d bare, suppressed, d suppressed (3 each), shape */
 
-/* phi wrapped into [-pi, pi]: the pieces of the period may run past pi. */
-static double trt_wrap(double phi)
-{
-    return phi > MARSCHNER_PI ? phi - MARSCHNER_TWO_PI : phi;
-}
-
 /* The number of TRT roots at phi. */
 static int trt_root_count(const trt_integrand *f, double phi)
 {
     exit_map map;
     double roots[EXIT_MAX_ROOTS], cos_roots[EXIT_MAX_ROOTS];
-    trt_lobe_map(f->m, f->r, f->pi_r, f->sin_n, f->cos_n, trt_wrap(phi), &map);
-    return exit_map_roots(&map, trt_wrap(phi), roots, cos_roots);
+    phi = wrap_angle(phi); /* the pieces of the period may run past pi */
+    trt_lobe_map(f->m, f->r, f->pi_r, f->sin_n, f->cos_n, phi, &map);
+    return exit_map_roots(&map, phi, roots, cos_roots);
 }
 
 /* The bare and the suppressed lobe at phi on one map and one root solve (neither
@@ -361,7 +359,7 @@ static void trt_at(const trt_integrand *f, double phi, double out[TRT_VALUES])
     exit_map map;
     trt_paths paths;
     azimuthal_derivatives dn;
-    phi = trt_wrap(phi);
+    phi = wrap_angle(phi);
     trt_lobe_map(f->m, f->r, f->pi_r, f->sin_n, f->cos_n, phi, &map);
     trt_paths_find(&map, f->r, phi, f->m->sigma_a, &paths);
     azimuthal_trt_paths(&map, f->r, phi, f->m->sigma_a, &paths, &f->bare, NULL, out, &dn, NULL);
